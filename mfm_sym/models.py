@@ -1,0 +1,187 @@
+"""Ready models, each a short readable definition.
+
+=====================  =====  ==========================================================
+name                   dim    essential velocities {q̇}
+=====================  =====  ==========================================================
+``planar_pendulum``    2      θ̇
+``double_pendulum``    2      θ̇1, θ̇2 (θ2 relative to link 1)
+``two_link_arm``       2      θ̇1, θ̇2, with motor torques tau1, tau2
+``rigid_body``         3      ẋ^(1) (inertial), ω^(1) (body) — torque-free, Euler's equations
+``heavy_top``          3      ω^(1) (body) — symmetric top about a fixed point
+``ship_crane``         3      ẋ^(1) (inertial), ω^(1) (ship frame), φ̇, ξ̇ (thesis Eq. 31)
+``simplified_ship_crane`` 3   ω^(1) (ship frame); φ and ξ prescribed (thesis section 4)
+``chain``              3      θ̇1 … θ̇n: n links, revolute about e2 and e1 in turn
+=====================  =====  ==========================================================
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import sympy as sp
+
+from .model import Free, Model, ModelError, Revolute, Spherical, t
+
+__all__ = [
+    "planar_pendulum",
+    "double_pendulum",
+    "two_link_arm",
+    "rigid_body",
+    "heavy_top",
+    "ship_crane",
+    "simplified_ship_crane",
+    "chain",
+    "READY_MODELS",
+    "ready_model",
+]
+
+E1, E2, E3 = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+
+
+def planar_pendulum() -> Model:
+    """A rigid pendulum: pivot at the origin, CM at distance l below it when θ = 0.
+
+    Closed form: (J + m l²) θ̈ + m g l sin θ = 0.
+    """
+    m = Model("planar_pendulum", dim=2)
+    m.description = "A rigid body on a revolute joint at the inertial origin, under gravity."
+    m.add_body("bob", mass="m", inertia="J", joint=Revolute("theta"), cm_offset=(0, "-l"))
+    m.set_gravity("g")
+    return m
+
+
+def double_pendulum() -> Model:
+    """Two links; joint 2 at distance L1 below joint 1 on link 1; θ2 measured from link 1."""
+    m = Model("double_pendulum", dim=2)
+    m.description = "Two rigid links in a vertical plane; the second angle is relative to the first link."
+    m.add_body("link1", mass="m1", inertia="J1", joint=Revolute("theta1"), cm_offset=(0, "-l1"))
+    m.add_body("link2", mass="m2", inertia="J2", parent="link1",
+               joint=Revolute("theta2", location=(0, sp.Symbol("l1", real=True) - sp.Symbol("L1", real=True))),
+               cm_offset=(0, "-l2"))
+    m.set_gravity("g")
+    return m
+
+
+def two_link_arm() -> Model:
+    """The double pendulum driven by motor torques tau1 (ground→link 1) and tau2 (link 1→link 2)."""
+    m = double_pendulum()
+    m.name = "two_link_arm"
+    m.description = "A two-link planar arm with a motor at each joint."
+    m.add_actuator("link1", "tau1")
+    m.add_actuator("link2", "tau2")
+    return m
+
+
+def rigid_body() -> Model:
+    """A free rigid body with no forces: m ẍ = 0 and Euler's equations J ω̇ + ω × J ω = 0."""
+    m = Model("rigid_body", dim=3)
+    m.description = "A torque-free rigid body with principal moments J1, J2, J3."
+    m.add_body("body", mass="m", inertia=("J1", "J2", "J3"), joint=Free())
+    return m
+
+
+def heavy_top() -> Model:
+    """A symmetric top on a fixed point O (the origin): CM at l e3 (body), inertia (A, A, C) about the CM."""
+    m = Model("heavy_top", dim=3)
+    m.description = "A symmetric heavy top spinning about a fixed point at the inertial origin."
+    m.add_body("top", mass="m", inertia=("A", "A", "C"), joint=Spherical(), cm_offset=(0, 0, "l"))
+    m.set_gravity("g")
+    return m
+
+
+def ship_crane(boom_cm_offset: bool = False) -> Model:
+    """The thesis's ship (1), crane tower (2) and boom (3) in full (section 3, Eq. 9–61).
+
+    Crane joint at h = (h1, h2, h3) from the ship's CM (ship frame), rotating by φ about e3;
+    boom joint at d = (d1, d2, d3) from the crane's CM (crane frame), rotating by ξ about e2
+    (Eq. 17, 19, 24, 26). Each CM sits at its joint unless ``boom_cm_offset`` adds the boom's CM
+    offset (c1, c2, c3) in the boom frame (the outreach of appendix F). Loads: gravity g;
+    motor torques Mc (crane, about e3) and Mb (boom, about e2) with their reactions (Eq. 54);
+    an external force (Fw1, Fw2, Fw3) in inertial components and moment (Mw1, Mw2, Mw3) in
+    ship components on the ship.
+    """
+    m = Model("ship_crane", dim=3)
+    m.description = "A ship carrying a rotating crane tower and a pitching boom (thesis section 3)."
+    m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Free())
+    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
+               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
+    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
+               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")),
+               cm_offset=("c1", "c2", "c3") if boom_cm_offset else None)
+    m.set_gravity("g")
+    m.add_actuator("crane", "Mc")
+    m.add_actuator("boom", "Mb")
+    m.add_force("ship", ("Fw1", "Fw2", "Fw3"), name="F^{(w)}")
+    m.add_moment("ship", ("Mw1", "Mw2", "Mw3"), name="M^{(w)}")
+    return m
+
+
+def simplified_ship_crane(
+    crane_rate=sp.Symbol("phi_rate", real=True),
+    boom_angle: sp.Expr | None = None,
+    boom_rate: sp.Expr | None = None,
+    massless_crane: bool = True,
+) -> Model:
+    """The thesis's simplified model (section 4, Eq. 62–66).
+
+    The ship only rotates about its CM (δx^(1) = 0: a spherical joint at the CM); the crane
+    turns at the prescribed rate φ̇ (default the parameter ``phi_rate``); the boom angle is
+    prescribed either as an angle ξ(t) (Eq. 70: default A sin(2π f t)) or, as the appendix
+    code does, as a rate ξ̇(t) = A sin(2π f t) with ξ(0) = 0 (pass ``boom_rate``). All offsets are
+    zero; the crane is massless when ``massless_crane`` (Eq. 64). Essential velocities: ω^(1).
+    """
+    A, f = sp.symbols("A f", real=True)
+    m = Model("simplified_ship_crane", dim=3)
+    m.description = "Thesis section 4: ship rotating about its CM, crane and boom motion prescribed."
+    m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical())
+    if massless_crane:
+        m.add_body("crane", mass=0, inertia=(0, 0, 0), parent="ship", joint=Revolute("phi", axis=E3))
+    else:
+        m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship", joint=Revolute("phi", axis=E3))
+    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane", joint=Revolute("xi", axis=E2))
+    m.prescribe("phi", rate=crane_rate, initial=0)
+    if boom_rate is not None and boom_angle is not None:
+        raise ModelError("simplified_ship_crane: give boom_angle or boom_rate, not both")
+    if boom_rate is not None:
+        m.prescribe("xi", rate=boom_rate, initial=0)
+    else:
+        m.prescribe("xi", angle=boom_angle if boom_angle is not None else A * sp.sin(2 * sp.pi * f * t))
+    return m
+
+
+def chain(n: int) -> Model:
+    """n rigid links hanging from the origin, joints about e2 and e1 in turn (for benchmarks)."""
+    if not isinstance(n, int) or n < 1:
+        raise ModelError(f"chain: n must be a positive integer, got {n!r}")
+    m = Model(f"chain{n}", dim=3)
+    m.description = f"A spatial chain of {n} links, revolute joints about e2 and e1 in turn."
+    parent = None
+    for k in range(1, n + 1):
+        loc = None if k == 1 else (0, 0, sp.Symbol(f"l{k - 1}", real=True) - sp.Symbol(f"L{k - 1}", real=True))
+        m.add_body(f"link{k}", mass=f"m{k}", inertia=(f"J{k}1", f"J{k}2", f"J{k}3"), parent=parent,
+                   joint=Revolute(f"theta{k}", axis=E2 if k % 2 else E1, location=loc),
+                   cm_offset=(0, 0, f"-l{k}"))
+        parent = f"link{k}"
+    m.set_gravity("g")
+    return m
+
+
+READY_MODELS: dict[str, Callable[[], Model]] = {
+    "planar_pendulum": planar_pendulum,
+    "double_pendulum": double_pendulum,
+    "two_link_arm": two_link_arm,
+    "rigid_body": rigid_body,
+    "heavy_top": heavy_top,
+    "ship_crane": ship_crane,
+    "simplified_ship_crane": simplified_ship_crane,
+}
+
+
+def ready_model(name: str) -> Model:
+    """Build a ready model by name (``chainN`` for a chain of N links)."""
+    if name.startswith("chain") and name[5:].isdigit():
+        return chain(int(name[5:]))
+    try:
+        return READY_MODELS[name]()
+    except KeyError:
+        raise ModelError(f"no ready model {name!r}; choose one of {', '.join(READY_MODELS)} or chainN") from None
