@@ -1,76 +1,92 @@
 """Restricted variations: δΠ, δπ and the restriction δω = d/dt δπ + ω̃ δπ (Eq. 42–49).
 
-The restriction is *derived* here, not typed in. A rotation is written as a family
-R(t, ε) = R₃(ψ) R₂(θ) R₁(φ) whose three angles are arbitrary functions of time t and of a
-variation parameter ε. Then
+The restriction is *derived* here, not typed in, at the level of matrices. Let R(t, ε) be a
+family of rotations, δ = ∂/∂ε and d/dt = ∂/∂t, and write R_t, R_ε, R_tε for the partial
+derivatives. With ω̃ = Rᵀ R_t (Eq. 13) and δπ̃ = Rᵀ R_ε (Eq. 43):
 
-* ω̃ = Rᵀ ∂R/∂t (Eq. 13) and the virtual rotation δπ̃ = Rᵀ ∂R/∂ε (Eq. 43);
-* the variation of ω is δω = ∂ω/∂ε, and δ and d/dt commute because ∂²/∂t∂ε = ∂²/∂ε∂t;
-* the difference δω − d/dt δπ is linear in δπ: sympy solves for its matrix A and simplifies
-  it, and A turns out to be ω̃ (Eq. 46). In 2D the same computation gives A = 0.
+* δω̃ = δ(Rᵀ R_t) = R_εᵀ R_t + Rᵀ R_tε and d/dt δπ̃ = R_tᵀ R_ε + Rᵀ R_εt;
+* δ and d/dt commute (R_tε = R_εt), so the second terms cancel in the difference;
+* substituting R_t = R ω̃, R_ε = R δπ̃, RᵀR = I and ω̃ᵀ = −ω̃, δπ̃ᵀ = −δπ̃ gives
+  δω̃ − d/dt δπ̃ = ω̃ δπ̃ − δπ̃ ω̃, whose vector sympy finds to be ω̃ δπ (Eq. 46).
 
-From A, D = diag(0, A^(1), 0, A^(2), …) (Eq. 48–49).
+In 2D ω̃ and δπ̃ are multiples of one matrix and commute: the restriction is δω = d/dt δπ.
+From the coefficient matrix A of δπ, D = diag(0, A^(1), 0, A^(2), …) (Eq. 48–49).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import sympy as sp
 
-from .lie.symbolic import rot1, rot2, rot2d, rot3, tilde, untilde
+from .lie.symbolic import tilde, untilde
 
 __all__ = ["Restriction", "derive_restriction", "D_matrix", "delta_Pi"]
 
 
 @dataclass(frozen=True)
 class Restriction:
-    """Result of :func:`derive_restriction`: δω − d/dt δπ = A δπ, with A expressed through ω."""
+    """The derivation of Eq. 46: each line a (label, matrix expression) pair, and the result A."""
 
     dim: int
-    omega: sp.Matrix  #: ω as a function of the angles and their t-derivatives
-    delta_pi: sp.Matrix  #: δπ as a function of the angles and their ε-derivatives
-    delta_omega: sp.Matrix  #: ∂ω/∂ε
-    A: sp.Matrix  #: the coefficient matrix, simplified
-    A_in_omega: sp.Matrix  #: A rewritten with ω's components w1, w2, w3 (or w)
+    lines: tuple[tuple[str, sp.Basic], ...]
+    A: sp.Matrix  #: δω − d/dt δπ = A δπ, A in terms of the components of ω
     omega_symbols: tuple[sp.Symbol, ...]
+    delta_pi_symbols: tuple[sp.Symbol, ...] = field(default=())
 
     def is_omega_tilde(self) -> bool:
         """True when A = ω̃ (3D) or A = 0 (2D), i.e. Eq. 46 holds."""
         expected = tilde(sp.Matrix(self.omega_symbols)) if self.dim == 3 else sp.zeros(1, 1)
-        return sp.simplify(self.A_in_omega - expected) == sp.zeros(*expected.shape)
+        return sp.expand(self.A - expected) == sp.zeros(*expected.shape)
+
+
+def _cancel_RtR(expr: sp.MatrixExpr, R: sp.MatrixSymbol) -> sp.MatrixExpr:
+    """Replace every product Rᵀ R inside a sum of matrix products by the identity."""
+    terms = sp.Add.make_args(expr) if isinstance(expr, sp.MatAdd) else [expr]
+    out = []
+    for term in sp.MatAdd(*terms).args if isinstance(expr, sp.MatAdd) else terms:
+        coeff, mats = term.as_coeff_matrices()
+        kept: list = []
+        for m in mats:
+            if kept and kept[-1] == R.T and m == R:
+                kept.pop()
+            else:
+                kept.append(m)
+        out.append(coeff * sp.MatMul(*kept) if kept else coeff * sp.Identity(R.shape[0]))
+    return sp.MatAdd(*out).doit() if len(out) > 1 else out[0]
 
 
 @lru_cache(maxsize=2)
 def derive_restriction(dim: int = 3) -> Restriction:
-    """Derive Eq. 46 by commuting δ (= ∂/∂ε) and d/dt (= ∂/∂t) on a rotation family."""
-    t, eps = sp.symbols("t epsilon", real=True)
-    if dim == 2:
-        th = sp.Function("theta", real=True)(t, eps)
-        R = rot2d(th)
-        angles = [th]
+    """Derive Eq. 46 by commuting δ (= ∂/∂ε) and d/dt (= ∂/∂t) on a family R(t, ε)."""
+    n = dim
+    R = sp.MatrixSymbol("R", n, n)
+    Rt, Re, Rte = (sp.MatrixSymbol(s, n, n) for s in ("R_{t}", "R_{\\epsilon}", "R_{t\\epsilon}"))
+    W, P = sp.MatrixSymbol("\\tilde{\\omega}", n, n), sp.MatrixSymbol("\\delta\\tilde{\\pi}", n, n)
+    delta_omega = Re.T * Rt + R.T * Rte  # δ(Rᵀ R_t)
+    ddt_delta_pi = Rt.T * Re + R.T * Rte  # d/dt (Rᵀ R_ε), with R_εt = R_tε
+    diff = (delta_omega - ddt_delta_pi).doit()
+    substituted = diff.subs({Rt: R * W, Re: R * P}).doit()
+    expanded = sp.expand(substituted)
+    cancelled = _cancel_RtR(expanded, R)
+    skew = cancelled.subs({W.T: -W, P.T: -P}).doit()
+    if dim == 3:
+        ws = sp.symbols("omega_1:4", real=True)
+        ps = sp.symbols("deltapi_1:4", real=True)
     else:
-        psi, th, ph = (sp.Function(n, real=True)(t, eps) for n in ("psi", "theta", "phi"))
-        R = rot3(psi) * rot2(th) * rot1(ph)
-        angles = [psi, th, ph]
-    simp = sp.trigsimp
-    omega = untilde((R.T * R.diff(t)).applyfunc(simp))
-    dpi = untilde((R.T * R.diff(eps)).applyfunc(simp))
-    domega = omega.diff(eps)
-    residual = domega - dpi.diff(t)
-    # residual and δπ are both linear in the ε-rates of the angles: A = S T⁻¹
-    eps_rates = [a.diff(eps) for a in angles]
-    S = residual.jacobian(eps_rates)
-    T = dpi.jacobian(eps_rates)
-    A = (S * T.inv()).applyfunc(lambda e: sp.simplify(simp(e)))
-    # express A with the components of ω: solve ω = W(angles) · (t-rates) for the t-rates
-    ws = sp.symbols("w1:4", real=True) if dim == 3 else (sp.Symbol("w", real=True),)
-    t_rates = [a.diff(t) for a in angles]
-    W = omega.jacobian(t_rates)
-    sol = W.inv() * sp.Matrix(ws)
-    A_w = A.subs(dict(zip(t_rates, sol))).applyfunc(lambda e: sp.simplify(simp(e)))
-    return Restriction(dim, omega, dpi, domega, A, A_w, tuple(ws))
+        ws, ps = (sp.Symbol("omega", real=True),), (sp.Symbol("deltapi", real=True),)
+    explicit = sp.Matrix(skew.subs({W: tilde(sp.Matrix(ws)), P: tilde(sp.Matrix(ps))}).doit())
+    vec = untilde(sp.expand(explicit))
+    A = vec.jacobian(ps)
+    lines = (
+        ("\\delta\\tilde{\\omega} - \\frac{d}{dt}\\delta\\tilde{\\pi}", diff),
+        ("R_t = R\\tilde{\\omega},\\ R_\\epsilon = R\\delta\\tilde{\\pi}", substituted),
+        ("R^T R = I", cancelled),
+        ("\\tilde{\\omega}^T = -\\tilde{\\omega},\\ \\delta\\tilde{\\pi}^T = -\\delta\\tilde{\\pi}", skew),
+        ("\\text{components}", vec),
+    )
+    return Restriction(dim, lines, A, tuple(ws), tuple(ps))
 
 
 def D_matrix(omegas: list[sp.Matrix], dim: int = 3) -> sp.Matrix:

@@ -1,0 +1,35 @@
+"""mfm_sym: symbolic derivations of multibody dynamics with the Moving Frame Method.
+
+Layout (one module per stage of the derivation):
+
+* :mod:`mfm_sym.lie` — SO(2), SE(2), SO(3), SE(3): ω̃, rotations, E, exp/log (symbolic and numeric);
+* :mod:`mfm_sym.model` — bodies, joints, loads, prescribed motions;
+* :mod:`mfm_sym.kinematics` — E, Ω, ω, ẋ, {Ẋ}, [B], [Ḃ];
+* :mod:`mfm_sym.variations` — δΠ, δπ, the restriction δω = d/dt δπ + ω̃ δπ, [D];
+* :mod:`mfm_sym.kinetics` — [M], {Q}, {F*}, M*, N*, Hamilton's principle;
+* :mod:`mfm_sym.derivation` — ``derive(model)`` and the step-by-step :class:`Derivation`;
+* :mod:`mfm_sym.printing` — LaTeX and Markdown in the thesis's notation;
+* :mod:`mfm_sym.numeric` — lambdified M*, forcing, rhs, energy, momenta;
+* :mod:`mfm_sym.models` — ready models (pendulums, rigid body, heavy top, ship–crane).
+"""
+
+from . import models
+from .derivation import Derivation, DerivedModel, Step, derive
+from .model import Fixed, Free, Model, ModelError, Prismatic, Revolute, Spherical, t
+
+__all__ = [
+    "derive",
+    "Derivation",
+    "DerivedModel",
+    "Step",
+    "Model",
+    "ModelError",
+    "Revolute",
+    "Prismatic",
+    "Free",
+    "Spherical",
+    "Fixed",
+    "t",
+    "models",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,348 @@
+"""The derivation, step by step: ``derive(model)`` → :class:`DerivedModel` with a :class:`Derivation`.
+
+The steps follow thesis section 3 and appendix F: E^(α/p), E^(α) (Eq. 7–8), Ω^(α) (Eq. 11–12),
+ω^(α) and ẋ^(α) (Eq. 15–30), {Ẋ} and {q̇} (Eq. 31), [B] (Eq. 32–33), [Ḃ], [M] (Eq. 40), δΠ
+(Eq. 42–44), the restriction δω = d/dt δπ + ω̃ δπ (Eq. 46, derived), [D] (Eq. 49), {Q}
+(Eq. 54), {F*} (Eq. 57), Hamilton's principle (Eq. 58–59) and M* q̈ + N* q̇ = F* (Eq. 61).
+
+Each step keeps its title, thesis equation number, a one-line explanation and the sympy
+object; it renders as LaTeX, a compilable ``.tex`` document and Markdown, and displays as math
+in Jupyter. Heavy objects (Ḃ, N*) are computed only when a step is rendered.
+
+>>> from mfm_sym import derive, models
+>>> dm = derive(models.planar_pendulum())
+>>> dm.speeds
+['theta_dot']
+>>> [s.eq for s in dm.derivation.steps][:3]
+['6', '11', '15']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any, Callable
+
+import sympy as sp
+
+from . import printing
+from .kinematics import Kinematics
+from .kinetics import Kinetics
+from .model import Free, Model, Spherical
+from .numeric import NumericModel
+from .variations import derive_restriction
+
+__all__ = ["Step", "Derivation", "DerivedModel", "derive"]
+
+_DISPLAY_SIMPLIFY_OPS = 60  # entries larger than this are shown as computed, not simplified
+
+
+def _display(expr):
+    """Light simplification for display only (never used for numerics)."""
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(_display)
+    if not isinstance(expr, sp.Expr) or expr.is_number:
+        return expr
+    if sp.count_ops(expr) > _DISPLAY_SIMPLIFY_OPS:
+        return sp.expand(expr) if sp.count_ops(expr) < 2 * _DISPLAY_SIMPLIFY_OPS else expr
+    return sp.trigsimp(sp.factor_terms(sp.expand(expr)))
+
+
+@dataclass
+class Step:
+    """One step of a derivation: ``lhs = rhs`` with its thesis equation number."""
+
+    title: str
+    eq: str
+    explanation: str
+    lhs: str
+    make: Callable[[], Any] = field(repr=False)
+    render: Callable[[Any], str] | None = field(default=None, repr=False)
+
+    @cached_property
+    def obj(self):
+        """The sympy object of the step (computed on first use)."""
+        return self.make()
+
+    @cached_property
+    def rhs(self) -> str:
+        """LaTeX of the right-hand side."""
+        return self.render(self.obj) if self.render else printing.latex(self.obj)
+
+    @property
+    def latex(self) -> str:
+        """``lhs = rhs`` as LaTeX."""
+        return printing.equation(self.lhs, self.rhs) if self.lhs else self.rhs
+
+    def to_markdown(self) -> str:
+        """The step as a Markdown section with display math."""
+        eq = f" (Eq. {self.eq})" if self.eq else ""
+        return f"### {self.title}{eq}\n\n{self.explanation}\n\n$$\n{self.latex}\n$$\n"
+
+    def _repr_markdown_(self) -> str:
+        return self.to_markdown()
+
+
+class Derivation:
+    """The ordered steps of a model's derivation, renderable as LaTeX, ``.tex`` or Markdown."""
+
+    def __init__(self, title: str, steps: list[Step]):
+        self.title = title
+        self.steps = steps
+
+    def __iter__(self):
+        return iter(self.steps)
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def find(self, text: str) -> Step:
+        """The first step whose title contains ``text``."""
+        for s in self.steps:
+            if text in s.title:
+                return s
+        raise KeyError(f"no step titled like {text!r}; steps: {[s.title for s in self.steps]}")
+
+    def to_latex(self) -> list[str]:
+        """Each step as one LaTeX equation string."""
+        return [s.latex for s in self.steps]
+
+    def to_markdown(self) -> str:
+        """The whole derivation as Markdown with display math."""
+        return f"## {self.title}\n\n" + "\n".join(s.to_markdown() for s in self.steps)
+
+    def to_tex_document(self) -> str:
+        """A compilable LaTeX document (amsmath; long equations broken over lines with dmath-free
+        ``\\begin{dmath*}``-less ``multline`` is avoided: each step is an ``equation*`` in a
+        ``\\resizebox`` when wide)."""
+        out = [
+            "\\documentclass[10pt]{article}",
+            "\\usepackage[margin=1.5cm,landscape]{geometry}",
+            "\\usepackage{amsmath,amssymb,graphicx}",
+            "\\allowdisplaybreaks",
+            f"\\title{{{_tex_escape(self.title)}}}",
+            "\\date{}",
+            "\\begin{document}",
+            "\\maketitle",
+        ]
+        for s in self.steps:
+            eq = f" (Eq.~{s.eq})" if s.eq else ""
+            out.append(f"\\subsection*{{{_tex_escape(s.title)}{eq}}}")
+            out.append(_tex_escape(s.explanation))
+            out.append("\\begin{equation*}\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}{$\\displaystyle "
+                       + s.latex + "$}\\end{equation*}")
+        out.append("\\end{document}")
+        return "\n".join(out) + "\n"
+
+    def _repr_markdown_(self) -> str:
+        return self.to_markdown()
+
+
+def _tex_escape(text: str) -> str:
+    out = text
+    for a, b in (("&", "\\&"), ("%", "\\%"), ("#", "\\#"), ("_", "\\_")):
+        out = out.replace(a, b)
+    return out
+
+
+class DerivedModel:
+    """A model with its kinematics, kinetics, derivation steps and numeric functions."""
+
+    def __init__(self, model: Model):
+        self.model = model
+        self.kinematics = Kinematics(model)
+        self.kinetics = Kinetics(self.kinematics)
+        self.names = dict(model.latex_names)
+
+    # ------------------------------------------------------------------ symbolic results
+    @property
+    def B(self) -> sp.Matrix:
+        """[B] (Eq. 32–33)."""
+        return self.kinematics.B
+
+    @property
+    def M(self) -> sp.Matrix:
+        """[M] (Eq. 40)."""
+        return self.kinetics.M
+
+    @property
+    def D(self) -> sp.Matrix:
+        """[D] (Eq. 49)."""
+        return self.kinetics.D
+
+    @property
+    def Q(self) -> sp.Matrix:
+        """{Q} (Eq. 54)."""
+        return self.kinetics.Q
+
+    @property
+    def M_star(self) -> sp.Matrix:
+        """[M*] = [B]ᵀ[M][B] (Eq. 61)."""
+        return self.kinetics.M_star
+
+    @property
+    def N_star(self) -> sp.Matrix:
+        """[N*] = [B]ᵀ([M][Ḃ] + [D][M][B]) (Eq. 61)."""
+        return self.kinetics.N_star
+
+    @property
+    def N_star_qdot(self) -> sp.Matrix:
+        """{N* q̇} (Eq. 61)."""
+        return self.kinetics.N_star_qdot
+
+    @property
+    def F_star(self) -> sp.Matrix:
+        """{F*} = [B]ᵀ{Q} (Eq. 57)."""
+        return self.kinetics.F_star
+
+    def latex(self, expr) -> str:
+        """LaTeX of any expression of this model, in the thesis's notation."""
+        return printing.latex(expr, self.names)
+
+    # ------------------------------------------------------------------ numeric interface
+    @cached_property
+    def numeric(self) -> NumericModel:
+        """The lambdified functions (built on first use)."""
+        return NumericModel(self.model, self.kinematics, self.kinetics)
+
+    @property
+    def coordinates(self) -> list[str]:
+        """Names of the free configuration q, in order (free base: x, then R row-major)."""
+        return [s.name for s in self.model.free_coordinates]
+
+    @property
+    def speeds(self) -> list[str]:
+        """Names of the free essential velocities u, in order."""
+        return [s.name for s in self.model.free_speeds]
+
+    @property
+    def parameters(self) -> list[str]:
+        """Names of the parameters p, sorted."""
+        return [s.name for s in self.model.parameters]
+
+    def mass_matrix(self, t, q, p):
+        """M*(t, q, p) over the free essential velocities."""
+        return self.numeric.mass_matrix(t, q, p)
+
+    def forcing(self, t, q, u, p):
+        """forcing(t, q, u, p) with mass_matrix · u̇ = forcing."""
+        return self.numeric.forcing(t, q, u, p)
+
+    def rhs(self, t, y, p):
+        """d/dt [q, u] for solve_ivp."""
+        return self.numeric.rhs(t, y, p)
+
+    def qdot(self, t, q, u, p):
+        """Rates of the configuration (Ṙ = R ω̃ row-major for a free base)."""
+        return self.numeric.qdot(t, q, u, p)
+
+    def accelerations(self, t, q, u, p):
+        """u̇, solved numerically."""
+        return self.numeric.accelerations(t, q, u, p)
+
+    def energy(self, t, q, u, p):
+        """(K, U)."""
+        return self.numeric.energy(t, q, u, p)
+
+    def momenta(self, t, q, u, p):
+        """(total linear momentum, angular momentum about the origin), inertial components."""
+        return self.numeric.momenta(t, q, u, p)
+
+    def joint_forces(self, t, q, u, p):
+        """Generalized forces the prescribed joints need (inverse dynamics)."""
+        return self.numeric.joint_forces(t, q, u, p)
+
+    # ------------------------------------------------------------------ the derivation
+    @cached_property
+    def derivation(self) -> Derivation:
+        """The ordered steps (see the module docstring)."""
+        return Derivation(f"Derivation of the equations of motion: {self.model.name}", self._steps())
+
+    def _steps(self) -> list[Step]:
+        kin, kn, m, names = self.kinematics, self.kinetics, self.model, self.names
+        L = lambda e: printing.latex(e, names)  # noqa: E731
+        LD = lambda e: printing.latex(_display(e), names)  # noqa: E731
+        steps: list[Step] = []
+        for bk in kin.bodies:
+            b = bk.body
+            a = b.index
+            p = m.body(b.parent).index if b.parent else None
+            rel = f"{a}/{p}" if p else f"{a}"
+            if isinstance(b.joint, (Free, Spherical)) or p is None:
+                steps.append(Step(f"Frame connection of body {a} ({b.name})", "6" if p is None else "7",
+                                  "Position and orientation of the body frame seen from the inertial frame.",
+                                  f"E^{{({a})}}", lambda bk=bk: bk.E, LD))
+            else:
+                steps.append(Step(f"Relative frame connection of body {a} ({b.name})", "7",
+                                  f"The {type(b.joint).__name__.lower()} joint: rotation R^({rel}) and position s^({rel}) "
+                                  f"of body {a}'s centre of mass in the frame of body {p}.",
+                                  f"E^{{({rel})}}", lambda bk=bk: bk.E_rel, LD))
+                steps.append(Step(f"Frame connection of body {a} ({b.name})", "8",
+                                  "Composition along the tree.",
+                                  f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, L))
+            steps.append(Step(f"Time rate of the frame connection of body {a}", "11",
+                              "Ω = E⁻¹Ė: the angular velocity matrix and the velocity in body components.",
+                              f"\\Omega^{{({a})}} = \\left(E^{{({a})}}\\right)^{{-1}} \\dot{{E}}^{{({a})}}",
+                              lambda bk=bk: bk.Omega, LD))
+            steps.append(Step(f"Angular velocity of body {a}", "22" if p else "15",
+                              "Body components; written linearly in the essential velocities.",
+                              f"\\omega^{{({a})}}", lambda bk=bk: bk.omega, LD))
+            steps.append(Step(f"Velocity of the centre of mass of body {a}", "23" if p else "16",
+                              "Inertial components.", f"\\dot{{x}}^{{({a})}}_{{C}}", lambda bk=bk: bk.xdot, LD))
+        steps.append(Step("Essential generalized velocities", "31",
+                          "The independent velocities of the model, in order.", "\\{\\dot{q}\\}",
+                          lambda: kin.qdot, L))
+        steps.append(Step("The B matrix", "32",
+                          "{Ẋ} = [B]{q̇}: B is the Jacobian of the velocity list in the essential velocities, "
+                          "shown by blocks (rows: ẋ^(α), ω^(α); columns: the joints).",
+                          "[B]", lambda: kin.B_blocks(), lambda blocks: printing.latex_blocks(
+                              [[_display(x) for x in row] for row in blocks], names)))
+        steps.append(Step("Time derivative of B", "61",
+                          "Ḃ by the chain rule, with Ṙ = R ω̃ for a free base and joint rates for joint angles.",
+                          "[\\dot{B}]", lambda: kin.B_dot, lambda e: printing.latex(_display(e), names)))
+        steps.append(Step("The mass matrix", "40",
+                          "Masses for the translations, inertia about the centre of mass in body axes.",
+                          "[M]", lambda: kn.M, L))
+        steps.append(Step("Variation of the frame connection", "42",
+                          "δΠ^(α) = (E^(α))⁻¹ δE^(α): the virtual rotation δπ̃ and the virtual displacement.",
+                          "\\delta\\Pi^{(\\alpha)}", lambda: sp.Matrix([[sp.Symbol("\\delta\\tilde{\\pi}^{(\\alpha)}"),
+                                                                         sp.Symbol("R^{(\\alpha)T}\\delta x^{(\\alpha)}")],
+                                                                        [0, 0]]), L))
+        restr = derive_restriction(m.dim)
+        for i, (label, expr) in enumerate(restr.lines):
+            steps.append(Step(f"Restricted variation, line {i + 1}", "46",
+                              "Commuting δ and d/dt on R(t, ε) and using RᵀR = I.", label,
+                              lambda expr=expr: expr, lambda e: printing.latex(e, names)))
+        steps.append(Step("Restricted variation, result", "46",
+                          "δω − d/dt δπ = A δπ, with A read off by sympy.",
+                          "A", lambda: restr.A, L))
+        steps.append(Step("The D matrix", "49",
+                          "Block-diagonal, with A = ω̃^(α) on the rotational blocks.",
+                          "[D]", lambda: kn.D, L))
+        steps.append(Step("Applied forces and moments", "54",
+                          "Forces in inertial components, moments in body components, actuator pairs.",
+                          "\\{Q\\}", lambda: kn.Q, LD))
+        steps.append(Step("Generalized forces", "57", "F* = BᵀQ.", "\\{F^{*}\\}", lambda: kn.F_star, LD))
+        steps.append(Step("Hamilton's principle", "59",
+                          "Integrating δ∫(K − U)dt + ∫δW dt = 0 by parts with the restriction (Eq. 46):",
+                          "", lambda: None,
+                          lambda _: "\\{\\delta\\tilde{X}\\}^{T}\\left(\\{\\dot{H}\\} + [D]\\{H\\} - \\{Q\\}\\right) = 0,"
+                                    "\\quad \\{H\\} = [M][B]\\{\\dot{q}\\}"))
+        steps.append(Step("Reduced mass matrix", "61", "M* = BᵀMB.", "[M^{*}]", lambda: kn.M_star, LD))
+        steps.append(Step("Velocity term", "61", "N* q̇ = Bᵀ(MḂ + DMB) q̇.", "[N^{*}]\\{\\dot{q}\\}",
+                          lambda: kn.N_star_qdot, LD))
+        steps.append(Step("Equations of motion", "61", "M* q̈ + N* q̇ = F*.", "", lambda: None,
+                          lambda _: "[M^{*}]\\{\\ddot{q}\\} + [N^{*}]\\{\\dot{q}\\} = \\{F^{*}\\}"))
+        if m.prescriptions:
+            steps.append(Step("Prescribed motions", "64",
+                              "Coordinates given as functions of time: their rows give the joint torques needed.",
+                              "", lambda: sp.Matrix([[sp.Eq(q, pr.angle)] for q, pr in m.prescriptions.items()]),
+                              lambda e: ",\\quad ".join(printing.latex(x, names) for x in e)))
+        return steps
+
+
+def derive(model: Model) -> DerivedModel:
+    """Derive the MFM equations of motion of ``model`` (see :class:`DerivedModel`)."""
+    if not isinstance(model, Model):
+        raise TypeError(f"derive needs a mfm_sym Model, got {type(model).__name__}")
+    return DerivedModel(model)
