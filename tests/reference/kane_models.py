@@ -106,7 +106,7 @@ class _Build:
     kd: list
     bodies: list
     loads: list
-    up: object  #: the inertial unit vector opposite to gravity
+    up: Vector  #: the inertial unit vector opposite to gravity
     coordinates: list[str]  #: MFM coordinate names this reference reads
     speeds: list[str]  #: MFM speed names, in the order of u
     parameters: dict[str, sp.Symbol]
