@@ -1,0 +1,9 @@
+# Table of contents. Each chapter is a MyST Markdown notebook executed at build time.
+format: jb-book
+root: intro
+parts:
+  - caption: Foundations
+    chapters:
+      - file: ch01_using_this_book
+      - file: ch02_frames_and_notation
+      - file: ch03_rotations_2d

@@ -1,0 +1,123 @@
+"""Build the online book offline with Jupyter Book 1.x, warnings as errors.
+
+Usage (from the repository root)::
+
+    python book/build.py                            # whole book -> book/_build/html
+    python book/build.py --only ch03_rotations_2d   # execute one chapter, render the rest unexecuted
+    python book/build.py --output /some/dir         # build elsewhere (cache: /some/dir/_build/.jupyter_cache)
+    python book/build.py --fresh                    # drop the execution cache first
+
+Every page is built; ``--only`` names the chapters (toc file names, several allowed) whose
+notebooks are executed. The other notebooks are rendered without outputs, so the build stays
+fast and cross-references between chapters still resolve. Notebook outputs are cached
+(``execute_notebooks: cache``): an unchanged notebook is not executed again. The cache keys on
+a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``.
+
+The exit status is 0 only if Sphinx reported no warning and no cell failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+BOOK = Path(__file__).resolve().parent
+
+
+@dataclass
+class BuildResult:
+    """Outcome of one build: exit status, combined log, and the HTML folder."""
+
+    returncode: int
+    log: str
+    html: Path
+
+    @property
+    def ok(self) -> bool:
+        return self.returncode == 0
+
+
+def toc_files(book: Path = BOOK) -> list[str]:
+    """Every document named in ``_toc.yml`` (root first), without suffix."""
+    toc = yaml.safe_load((book / "_toc.yml").read_text(encoding="utf8"))
+    found = [toc["root"]]
+
+    def walk(entries):
+        for entry in entries or []:
+            if "file" in entry:
+                found.append(entry["file"])
+            walk(entry.get("sections"))
+            walk(entry.get("chapters"))
+
+    walk(toc.get("parts"))
+    walk(toc.get("chapters"))
+    walk(toc.get("sections"))
+    return [str(Path(f).with_suffix("")) if Path(f).suffix in (".md", ".ipynb") else f for f in found]
+
+
+def _source_of(name: str, book: Path) -> Path:
+    for suffix in (".md", ".ipynb"):
+        if (book / f"{name}{suffix}").is_file():
+            return book / f"{name}{suffix}"
+    raise FileNotFoundError(f"_toc.yml names {name!r} but neither {name}.md nor {name}.ipynb exists in {book}")
+
+
+def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
+    """The book's ``_config.yml``, with execution restricted to ``only`` when given."""
+    config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
+    if only:
+        names = toc_files(book)
+        unknown = [o for o in only if o not in names]
+        if unknown:
+            raise SystemExit(f"--only: {unknown} not in _toc.yml; choose from {names}")
+        skipped = [_source_of(n, book).name for n in names if n not in only]
+        config.setdefault("execute", {})["exclude_patterns"] = skipped
+    return config
+
+
+def build(output: Path | None = None, only: list[str] | None = None, fresh: bool = False,
+          book: Path = BOOK, echo: bool = True) -> BuildResult:
+    """Run ``jupyter-book build`` with ``-W -n --keep-going``; see the module docstring."""
+    output = Path(output) if output else book
+    for name in toc_files(book):
+        _source_of(name, book)  # a clear error for a toc entry without a file
+    if (book / "_static").exists():
+        raise SystemExit(f"{book / '_static'} exists: Jupyter Book would inject every script in it "
+                         "into every page; put assets in book/vendor instead")
+    if fresh:
+        shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
+    jupyter_book = Path(sys.executable).with_name("jupyter-book")
+    command = [str(jupyter_book) if jupyter_book.exists() else "jupyter-book"]
+    with tempfile.TemporaryDirectory() as tmp:
+        config_path = Path(tmp) / "_config.yml"
+        config_path.write_text(yaml.safe_dump(config_for(only, book)), encoding="utf8")
+        command += ["build", str(book), "--path-output", str(output), "--config", str(config_path),
+                    "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
+        proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              text=True)
+    if echo:
+        print(proc.stdout)
+    return BuildResult(proc.returncode, proc.stdout, output / "_build" / "html")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--only", nargs="+", metavar="CHAPTER", help="execute only these toc entries")
+    parser.add_argument("--output", type=Path, help="output folder (default: book/)")
+    parser.add_argument("--fresh", action="store_true", help="drop the execution cache first")
+    args = parser.parse_args(argv)
+    result = build(args.output, args.only, args.fresh)
+    status = "OK" if result.ok else f"FAILED (exit status {result.returncode})"
+    print(f"book build {status}: open {result.html / 'index.html'}")
+    return result.returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())
