@@ -394,7 +394,10 @@ class Model:
             body.coordinates, body.speeds = [q], [u]
             if isinstance(j, Revolute):
                 if d == 3:
-                    body.axis = unit_axis(j.axis, f"{where}, revolute joint {name!r}")
+                    try:
+                        body.axis = unit_axis(j.axis, f"{where}, revolute joint {name!r}")
+                    except ValueError as exc:
+                        raise ModelError(str(exc)) from None
                     if len(body.axis) != 3:
                         raise ModelError(f"{where}, revolute joint {name!r}: a 3D axis needs 3 components")
             else:

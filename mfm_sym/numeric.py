@@ -214,7 +214,7 @@ class NumericModel:
             return f"model {self.model.name!r}: M* is not positive definite at t = {t_val} (eigenvalues {w})"
         names = sorted({self.speeds[j] for v in null for j in np.flatnonzero(np.abs(v) > 1e-6)})
         args, _ = self._full(t_val, q, None, p)
-        pv = dict(zip(self.parameters, self.parameter_vector(p, t_val)))
+        pv = dict(zip(self._param_syms, self.parameter_vector(p, t_val)))
         massless = []
         for b in self.model.bodies:
             mval = float(b.mass.subs(pv)) if b.mass.free_symbols else float(b.mass)
