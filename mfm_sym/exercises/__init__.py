@@ -1,0 +1,7 @@
+"""Auto-graded exercises: safe parsing of typed answers and checking them against the expected ones.
+
+* :mod:`mfm_sym.exercises.safe_parse` turns a student's text into sympy objects without ``eval``;
+* :mod:`mfm_sym.exercises.equivalence` decides whether an answer equals the expected expression or
+  matrix and says what is wrong, and exports expected values for the browser checker
+  (``mfm_sym/exercises/js/answer_check.js``).
+"""
