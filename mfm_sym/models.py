@@ -10,6 +10,7 @@ name                   dim    essential velocities {q̇}
 ``heavy_top``          3      ω^(1) (body) — symmetric top about a fixed point
 ``ship_crane``         3      ẋ^(1) (inertial), ω^(1) (ship frame), φ̇, ξ̇ (thesis Eq. 31)
 ``simplified_ship_crane`` 3   ω^(1) (ship frame); φ and ξ prescribed (thesis section 4)
+``ship_crane_at_sea``  3      ẋ^(1), ω^(1); φ, ξ prescribed; buoyancy, restoring, damping
 ``chain``              3      θ̇1 … θ̇n: n links, revolute about e2 and e1 in turn
 =====================  =====  ==========================================================
 """
@@ -30,6 +31,7 @@ __all__ = [
     "heavy_top",
     "ship_crane",
     "simplified_ship_crane",
+    "ship_crane_at_sea",
     "chain",
     "READY_MODELS",
     "ready_model",
@@ -149,6 +151,43 @@ def simplified_ship_crane(
     return m
 
 
+def ship_crane_at_sea(spherical_ship: bool = False) -> Model:
+    """The full ship–crane (Eq. 61) afloat: buoyancy, hydrostatic restoring, roll damping; crane
+    slewing at ``phi_rate`` and the boom angle ξ(t) = A sin(2π t / T_boom) prescribed.
+
+    Loads on the ship, as external loads of Eq. 54 written with R^(1) itself (no Euler angles):
+    the body components of the inertial vertical are n = (R^(1))ᵀ e3 = (R31, R32, R33), so the
+    small-angle righting moments are −hs·Δg·GMt·R32 (roll) and +hs·Δg·GMl·R31 (pitch), where
+    Δ = m1 + m2 + m3 is the displacement and ``hs`` switches restoring on (1) or off (0);
+    linear damping −c_roll ω1, −c_pitch ω2 and −c_yaw ω3; buoyancy Δg − k_heave x3 (inertial,
+    vertical). ``spherical_ship`` pins the ship's CM (the thesis's δx^(1) = 0, Eq. 62).
+    The motors' torques Mc and Mb are not inputs here: the inverse dynamics (``joint_forces``)
+    gives the torques the prescribed motions need.
+    """
+    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
+    m = Model("ship_crane_at_sea" + ("_pinned" if spherical_ship else ""), dim=3)
+    m.description = "Ship, crane and boom afloat: hydrostatic restoring, damping, prescribed slewing and luffing."
+    ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
+    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
+               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
+    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
+               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")), cm_offset=("c1", "c2", "c3"))
+    m.set_gravity("g")
+    g, hs = sym("g"), sym("hs")
+    Delta = sym("m1") + sym("m2") + sym("m3")
+    R = ship.R
+    w = sp.Matrix(ship.speeds[-3:])
+    restoring = sp.Matrix([-hs * Delta * g * sym("GMt") * R[2, 1], hs * Delta * g * sym("GMl") * R[2, 0], 0])
+    damping = sp.Matrix([-sym("c_roll") * w[0], -sym("c_pitch") * w[1], -sym("c_yaw") * w[2]])
+    m.add_moment("ship", list(restoring + damping), name="M^{(h)}")
+    if not spherical_ship:
+        x3 = ship.x[2]
+        m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * x3), name="F_b")
+    m.prescribe("phi", rate=sym("phi_rate"), initial=0)
+    m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+    return m
+
+
 def chain(n: int) -> Model:
     """n rigid links hanging from the origin, joints about e2 and e1 in turn (for benchmarks)."""
     if not isinstance(n, int) or n < 1:
@@ -174,6 +213,7 @@ READY_MODELS: dict[str, Callable[[], Model]] = {
     "heavy_top": heavy_top,
     "ship_crane": ship_crane,
     "simplified_ship_crane": simplified_ship_crane,
+    "ship_crane_at_sea": ship_crane_at_sea,
 }
 
 
