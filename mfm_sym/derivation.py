@@ -279,7 +279,7 @@ class DerivedModel:
                                   f"E^{{({rel})}}", lambda bk=bk: bk.E_rel, LD))
                 steps.append(Step(f"Frame connection of body {a} ({b.name})", "8",
                                   "Composition along the tree.",
-                                  f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, L))
+                                  f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, LD))
             steps.append(Step(f"Time rate of the frame connection of body {a}", "11",
                               "Ω = E⁻¹Ė: the angular velocity matrix and the velocity in body components.",
                               f"\\Omega^{{({a})}} = \\left(E^{{({a})}}\\right)^{{-1}} \\dot{{E}}^{{({a})}}",

@@ -388,9 +388,8 @@ class Model:
                 raise ModelError(f"{where}: duplicate coordinate name {name!r}")
             q = sp.Symbol(name, real=True)
             u = sp.Symbol(name + "_dot", real=True)
-            base = _latex_of_name(name)
-            self.latex_names[q] = base
-            self.latex_names[u] = f"\\dot{{{base}}}"
+            self.latex_names[q] = _latex_of_name(name)
+            self.latex_names[u] = _latex_of_name(name, dot=True)
             body.coordinates, body.speeds = [q], [u]
             if isinstance(j, Revolute):
                 if d == 3:
@@ -551,14 +550,16 @@ _GREEK = {
 }
 
 
-def _latex_of_name(name: str) -> str:
-    """``theta2`` → ``\\theta_{2}``, ``phi`` → ``\\phi``, ``s`` → ``s``."""
+def _latex_of_name(name: str, dot: bool = False) -> str:
+    """``theta2`` → ``\\theta_{2}``, ``phi`` → ``\\phi``; with ``dot``: ``\\dot{\\theta}_{2}``."""
     head = name.rstrip(string.digits)
     tail = name[len(head):]
     if "_" in head:
         head, _, sub = head.partition("_")
         tail = sub + tail
     core = f"\\{head}" if head in _GREEK else head
+    if dot:
+        core = f"\\dot{{{core}}}"
     return f"{core}_{{{tail}}}" if tail else core
 
 

@@ -35,8 +35,10 @@ def latex(expr, names: Mapping[sp.Symbol, str] | None = None) -> str:
 
 
 def latex_matrix(M: sp.MatrixBase, names: Mapping[sp.Symbol, str] | None = None) -> str:
-    """{·} for a column matrix, [·] otherwise."""
+    """{·} for a column matrix, [·] otherwise; a 1×1 matrix (a 2D angular velocity) as its entry."""
     names = {**PRINT_NAMES, **(names or {})}
+    if M.shape == (1, 1):
+        return sp.latex(M[0, 0], symbol_names=names)
     rows = [" & ".join(sp.latex(M[i, j], symbol_names=names) for j in range(M.shape[1])) for i in range(M.shape[0])]
     body = "\\\\".join(rows)
     if M.shape[1] == 1 and M.shape[0] > 1:
