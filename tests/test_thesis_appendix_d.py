@@ -9,11 +9,14 @@ from the thesis. They agree to the rounding of the printed coefficients.
 from __future__ import annotations
 
 import math
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
 
 from mfm_sym import models
+from mfm_sym.lie import numeric as lnum
 from mfm_sym.thesis import appendix_d as ad
 from mfm_sym.thesis import parameters as P
 
@@ -523,7 +526,7 @@ def test_parameters_values_and_names():
     }
     loads = {"Fw1", "Fw2", "Fw3", "Mw1", "Mw2", "Mw3", "Mc", "Mb"}
     assert set(p) == names - loads
-    kg = P.model_parameters(boom_inertia_unit="kg·m²")
+    kg = P.model_parameters(boom_inertia_unit="kg_m2")
     assert kg["J32"] == pytest.approx(J32 / 1000)
     corr = P.model_parameters(ship_axes="corrected")
     assert (corr["J11"], corr["J12"], corr["J13"]) == pytest.approx((J3, J1, J2))
@@ -541,3 +544,210 @@ def test_parameters_record_sources_and_the_js_digit_swap():
     assert P.THESIS["t_start"].value == 0.01
     for q in P.THESIS.values():
         assert q.unit and q.source
+
+
+# --------------------------------------------------------------------------- GNU Octave cross-check
+# The MATLAB of appendix D, run by Octave (whose element-wise broadcasting and assignment rules
+# match MATLAB's for numeric arrays). The expressions are the printed ones, whitespace removed,
+# with the transcription judgements of mfm_sym.thesis.appendix_d applied as explicit edits.
+_OCTAVE = shutil.which("octave")
+needs_octave = pytest.mark.skipif(
+    _OCTAVE is None, reason="GNU Octave is not installed; these tests only cross-check the MATLAB semantics"
+)
+
+_PRINTED_F1 = (
+    "(1.16e-16*(1.71e42*w2*w3+6.38e41*cos(0.15*t)*sin(0.314*t)-1.1e39*w2*cos(0.15*t)^2+3.09e4"
+    "3*w2*w3*cos((1.41*cos(0.314*t))/t))^2+1.07e41*w2*w3*cos(0.15*t)^2-1.53e41*cos((1.41*cos("
+    "0.314*t))/t)^2*cos(0.15*t)*sin(0.314*t)-1.08e41*w2*cos((1.41*cos(0.314*t))/t)^2*cos(0.15"
+    "*t)^2+1.1e39*w1*cos(0.15*t)*sin(0.15*t)+4.25e42*w3*cos(0.15*t)*sin(0.314*t)-7.22e41*w2*w"
+    "3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t))^2-1.82e41*w1*w3*cos(0.15*t)*sin(0.15*t)+1.08"
+    "e41*w1*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t)*sin(0.15*t)-1.02e42*w3*cos((1.41*cos(0.3"
+    "14*t))/t)^2*cos(0.15*t)*sin(0.314*t)+1.44e42*w1*w2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t"
+    ")^3*sin((1.41*cos(0.314*t))/t)+7.22e41*w1*w3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t))*s"
+    "in(0.15*t)+1.02e42*w1*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^2*sin((1.41*cos(0.314*t))/t"
+    ")*sin(0.314*t)-7.22e41*w1^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^2*sin((1.41*cos(0.314"
+    "*t))/t)*sin(0.15*t)+7.22e41*w2^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^2*sin((1.41*cos("
+    "0.314*t))/t)*sin(0.15*t)-7.22e41*w1*w2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)*sin((1.41*"
+    "cos(0.314*t))/t)+1.02e42*w2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)*sin((1.41*cos(0.314*t"
+    "))/t)*sin(0.15*t)*sin(0.314*t))/(3.7e27*cos((1.41*cos(0.314*t))/t)^2+8.75e24*cos(0.15*t)"
+    "^2+2.04e26)"
+)
+_PRINTED_F2 = (
+    "-(2.91e-15*(6.83e40*w1*w3-4.17e37*w1-2.43e40*sin(0.15*t)*sin(0.314*t)-4.12e39*w1*cos((1."
+    "41*cos(0.314*t))/t)^2+4.17e37*w1*cos(0.15*t)^2-1.62e41*w3*sin(0.15*t)*sin(0.314*t)+1.08e"
+    "42*w1*w3*cos((1.41*cos(0.314*t))/t)^2-4.29e39*w1*w3*cos(0.15*t)^2+5.82e39*cos((1.41*cos("
+    "0.314*t))/t)^2*sin(0.15*t)*sin(0.314*t)+4.12e39*w1*cos((1.41*cos(0.314*t))/t)^2*cos(0.15"
+    "*t)^2+4.17e37*w2*cos(0.15*t)*sin(0.15*t)+2.75e40*w1*w3*cos((1.41*cos(0.314*t))/t)^2*cos("
+    "0.15*t)^2-2.75e40*w1^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^3*sin((1.41*cos(0.314*t))/"
+    "t)+2.75e40*w2^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^3*sin((1.41*cos(0.314*t))/t)-1.29"
+    "e39*w2*w3*cos(0.15*t)*sin(0.15*t)-3.88e40*w2*cos((1.41*cos(0.314*t))/t)*sin((1.41*cos(0."
+    "314*t))/t)*sin(0.314*t)+2.75e40*w1^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)*sin((1.41*co"
+    "s(0.314*t))/t)-2.75e40*w2^2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)*sin((1.41*cos(0.314*t"
+    "))/t)+4.12e39*w2*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t)*sin(0.15*t)+3.88e40*w3*cos((1."
+    "41*cos(0.314*t))/t)^2*sin(0.15*t)*sin(0.314*t)+2.75e40*w2*w3*cos((1.41*cos(0.314*t))/t)^"
+    "2*cos(0.15*t)*sin(0.15*t)+3.88e40*w2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)^2*sin((1.41*"
+    "cos(0.314*t))/t)*sin(0.314*t)+2.75e40*w1*w2*cos((1.41*cos(0.314*t))/t)*sin((1.41*cos(0.3"
+    "14*t))/t)*sin(0.15*t)-3.88e40*w1*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)*sin((1.41*cos(0."
+    "314*t))/t)*sin(0.15*t)*sin(0.314*t)-5.49e40*w1*w2*cos((1.41*cos(0.314*t))/t)*cos(0.15*t)"
+    "^2*sin((1.41*cos(0.314*t))/t)*sin(0.15*t))/(3.7e27*cos((1.41*cos(0.314*t))/t)^2+8.75e24*"
+    "cos(0.15*t)^2+2.04e26)"
+)
+
+_JUDGEMENTS = {
+    "f1": [
+        ("3.09e43*w2*w3*cos((1.41*cos(0.314*t))/t))^2", "3.09e43*w2*w3*cos((1.41*cos(0.314*t))/t)^2"),
+        ("7.22e41*w2*w3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t))^2",
+         "7.22e41*w2*w3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t)^2"),
+        ("7.22e41*w1*w3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t))*sin(0.15*t)",
+         "7.22e41*w1*w3*cos((1.41*cos(0.314*t))/t)^2*cos(0.15*t)*sin(0.15*t)"),
+        ("*sin(0.314*t))/(3.7e27", "*sin(0.314*t)))/(3.7e27"),
+    ],
+    "f2": [("*sin(0.15*t))/(3.7e27", "*sin(0.15*t)))/(3.7e27")],
+}
+
+
+def _read(which: str) -> str:
+    text = _PRINTED_F1 if which == "f1" else _PRINTED_F2
+    for printed, read in _JUDGEMENTS[which]:
+        assert text.count(printed) == 1, printed
+        text = text.replace(printed, read)
+    return text
+
+
+def _octave(tmp_path, files: dict[str, str], script: str) -> str:
+    for name, body in files.items():
+        (tmp_path / name).write_text(body)
+    (tmp_path / "check_appendix_d.m").write_text(script)
+    run = subprocess.run(
+        [_OCTAVE, "--no-gui", "--quiet", "--norc", "--no-window-system", "check_appendix_d.m"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=120,
+    )
+    assert run.returncode == 0, run.stderr
+    return run.stdout
+
+
+def _function_file(name: str, expr: str) -> str:
+    return f"function r = {name}(t,w1,w2,w3)\n  r = {expr};\nend\n"
+
+
+@needs_octave
+def test_octave_the_printed_f1_does_not_parse_and_the_reading_does(tmp_path):
+    script = (
+        "try\n  f1raw(1, 0, 0, 0); disp('parsed');\ncatch err\n  disp('parse error');\nend\n"
+        "printf('%.17g\\n', f1(1.5, 0.02, 0.03, -0.01));\n"
+    )
+    out = _octave(tmp_path, {"f1raw.m": _function_file("f1raw", _PRINTED_F1), "f1.m": _function_file("f1", _read("f1"))},
+                  script).split("\n")
+    assert out[0] == "parse error"
+    assert float(out[1]) == pytest.approx(ad.f1(1.5, 0.02, 0.03, -0.01), rel=1e-13)
+
+
+@needs_octave
+def test_octave_f1_f2_and_the_rk4_loop_match(tmp_path):
+    rng = np.random.default_rng(9)
+    pts = [(float(rng.uniform(0.01, 150)), *(float(x) for x in rng.normal(size=3) * 0.1)) for _ in range(12)]
+    rows = ";".join(" ".join(repr(v) for v in p) for p in pts)
+    f3 = "function r = f3(t,w1,w2,w3)\n  r = -0.658*w1*w2;\nend\n"
+    script = f"""
+pts = [{rows}];
+for k = 1:rows(pts)
+  p = pts(k,:);
+  printf('%.17g %.17g %.17g\\n', f1(p(1),p(2),p(3),p(4)), f2(p(1),p(2),p(3),p(4)), f3(p(1),p(2),p(3),p(4)));
+end
+dt = 0.05;
+t = 0.01:dt:150;
+printf('%d %.17g\\n', numel(t), t(end));
+n = 40;
+w1 = zeros(1,n); w2 = zeros(1,n); w3 = zeros(1,n);
+for i = 2:n
+  K1 = f1( t(i-1), w1(i-1), w2(i-1), w3(i-1))*dt;
+  L1 = f2( t(i-1), w1(i-1), w2(i-1), w3(i-1))*dt;
+  M1 = f3( t(i-1), w1(i-1), w2(i-1), w3(i-1))*dt;
+  K2 = f1( t(i-1), (w1(i-1) + K1/2) ,(w2(i-1)+ L1/2), (w3(i-1)+ M1/2))*dt;
+  L2 = f2( t(i-1), (w1(i-1) + K1/2) ,(w2(i-1)+ L1/2), (w3(i-1)+ M1/2))*dt;
+  M2 = f3( t(i-1), (w1(i-1) + K1/2) ,(w2(i-1)+ L1/2), (w3(i-1)+ M1/2))*dt;
+  K3 = f1( t(i-1), (w1(i-1) + K2/2) ,(w2(i-1)+ L2/2), (w3(i-1)+ M2/2))*dt;
+  L3 = f2( t(i-1), (w1(i-1) + K2/2) ,(w2(i-1)+ L2/2), (w3(i-1)+ M2/2))*dt;
+  M3 = f3( t(i-1), (w1(i-1) + K2/2) ,(w2(i-1)+ L2/2), (w3(i-1)+ M2/2))*dt;
+  K4 = f1( t(i-1), (w1(i-1) + K3) ,(w2(i-1)+ L3), (w3(i-1)+ M3))*dt;
+  L4 = f2( t(i-1), (w1(i-1) + K3) ,(w2(i-1)+ L3), (w3(i-1)+ M3))*dt;
+  M4 = f3( t(i-1), (w1(i-1) + K3) ,(w2(i-1)+ L3), (w3(i-1)+ M3))*dt;
+  w1(i) = w1(i-1) + (K1 + 2*K2 + 2*K3 + K4)/6;
+  w2(i) = w2(i-1) + (L1 + 2*L2 + 2*L3 + L4)/6;
+  w3(i) = w3(i-1) + (M1 + 2*M2 + 2*M3 + M4)/6;
+end
+printf('%.17g %.17g %.17g\\n', [w1; w2; w3]);
+"""
+    files = {"f1.m": _function_file("f1", _read("f1")), "f2.m": _function_file("f2", _read("f2")), "f3.m": f3}
+    lines = _octave(tmp_path, files, script).strip().split("\n")
+    for p, line in zip(pts, lines[:12]):
+        o1, o2, o3 = (float(x) for x in line.split())
+        assert o1 == pytest.approx(ad.f1(*p), rel=1e-12, abs=1e-300)
+        assert o2 == pytest.approx(ad.f2(*p), rel=1e-12, abs=1e-300)
+        assert o3 == pytest.approx(ad.f3(*p), rel=1e-12, abs=1e-300)
+    count, last = lines[12].split()
+    ours = ad.time_vector()
+    assert int(count) == ours.size and float(last) == pytest.approx(ours[-1], rel=1e-15)
+    r = ad.get_omega_rk4()
+    octave_w = np.array([[float(x) for x in line.split()] for line in lines[13:]])
+    assert octave_w.shape == (40, 3)
+    assert np.allclose(octave_w, np.column_stack([r.w1[:40], r.w2[:40], r.w3[:40]]), rtol=1e-11, atol=1e-16)
+
+
+@needs_octave
+def test_octave_elementwise_statements_of_crane_on_ship(tmp_path):
+    """O2, O3, B(13:15,4:6) and the failing assignments, run by Octave and by appendix_d."""
+    phi, zeta, dphi, dzeta = 0.7, -0.4, 0.15, 0.9
+    w = np.array([[0.3], [-0.2], [0.5]])
+    h = np.array([[0.1], [0.2], [1.3]])
+    d = np.array([[0.4], [2.2], [1.7]])
+    R1 = lnum.exp_so3([0.2, -0.3, 0.5])
+
+    def mat(a):
+        return "[" + ";".join(" ".join(repr(float(x)) for x in row) for row in np.atleast_2d(a)) + "]"
+
+    script = f"""
+phi = {phi!r}; zeta = {zeta!r}; dphi = {dphi!r}; dzeta = {dzeta!r};
+w1b = {mat(w)}; h2_1 = {mat(h)}; d3_2 = {mat(d)}; R1 = {mat(R1)};
+e2 = [0;1;0]; e3 = [0;0;1];
+R21 = zeros(3); R21(1,1) = cos(phi); R21(1,2) = -sin(phi); R21(2,1) = sin(phi); R21(2,2) = cos(phi); R21(3,3) = 1;
+R32 = zeros(3); R32(1,1) = cos(zeta); R32(1,3) = sin(zeta); R32(2,2) = 1; R32(3,1) = -sin(zeta); R32(3,3) = cos(zeta);
+R31 = R21*R32;
+s21Skew = symSkew(h2_1); s32Skew = symSkew(d3_2);
+O2 = R21.*w1b+dphi*e3;
+O3 = R31.*w1b+R32.*dphi*e3+dzeta*e2;
+B = zeros(18, 8);
+B(13:15, 4:6) = R1*R31*s32Skew.*R31.' + R1*R21*s21Skew.*R21.' + R1*s21Skew.';
+printf('%.17g ', O2); printf('\\n'); printf('%.17g ', O3); printf('\\n');
+printf('%.17g ', B(13:15, 4:6)); printf('\\n'); printf('%.17g ', symSkew(O3)); printf('\\n');
+try
+  B(16:18, 7) = R32.*e3; disp('assigned');
+catch err
+  disp('size error');
+end
+try
+  B(13:15, 8) = R1*R31*s32Skew.*e2; disp('assigned');
+catch err
+  disp('size error');
+end
+"""
+    sym_skew = (
+        "function Mat = symSkew(vec)\n  Mat = zeros(3);\n  Mat(1,2) = -vec(3);\n  Mat(1,3) = vec(2);\n"
+        "  Mat(2,3) = -vec(1);\n  Mat(2,1) = -Mat(1,2);\n  Mat(3,1) = -Mat(1,3);\n  Mat(3,2) = -Mat(2,3);\nend\n"
+    )
+    out = _octave(tmp_path, {"symSkew.m": sym_skew}, script).strip().split("\n")
+
+    def col_major(line):
+        return np.array([float(x) for x in line.split()]).reshape(3, 3, order="F")
+
+    R21, R32 = ad.coded_R21(phi), ad.coded_R32(zeta)
+    R31 = R21 @ R32
+    assert np.allclose(col_major(out[0]), ad.coded_omega2(R21, w, dphi), rtol=1e-14)
+    O3 = ad.coded_omega3(R31, R32, w, dphi, dzeta)
+    assert np.allclose(col_major(out[1]), O3, rtol=1e-14)
+    b = ad.coded_B_13_15_cols_4_6(R1, R21, R31, ad.sym_skew_as_coded(h), ad.sym_skew_as_coded(d))
+    assert np.allclose(col_major(out[2]), b, rtol=1e-13, atol=1e-15)
+    assert np.allclose(col_major(out[3]), ad.sym_skew_as_coded(O3), rtol=1e-14)
+    assert out[4:6] == ["size error", "size error"]
+    with pytest.raises(ad.MatlabSizeError):
+        ad.assign(np.zeros((18, 8)), slice(15, 18), 6, ad.coded_B_16_18_col_7(R32))

@@ -21,7 +21,8 @@ Transcription judgements (the text comes from a PDF; line breaks split tokens)
    not valid MATLAB. They are read as ``cos(…)^2``, ``cos(0.15*t)^2`` and
    ``cos(0.15*t)*sin(0.15*t)``; the symbolic listing (appendix C, and Dynamics.js in
    appendix E) has exactly these monomials (w2 w3 cos²ξ, w2 w3 cos²φ cos²ξ,
-   w1 w3 cos φ sin φ cos²ξ), which confirms the reading.
+   w1 w3 cos φ sin φ cos²ξ), which confirms the reading. (GNU Octave rejects the literal
+   text with a syntax error and evaluates the reading to the same values as :func:`f1`.)
 2. ``f1`` and ``f2`` both lack one closing parenthesis at the end of the numerator: they
    print ``f = (c*(…)/(…);`` and ``f = -(c*(…)/(…);``. The missing parenthesis is restored
    right after the numerator, ``(c*(…))/(…)``; it has the same value wherever it is put.
@@ -52,15 +53,17 @@ MATLAB semantics implemented here
   otherwise MATLAB raises a size-mismatch error ("Subscripted assignment dimension mismatch";
   recent releases: "Unable to perform assignment because the size of the left side is 3-by-1
   and the size of the right side is 3-by-3").
-  These are MATLAB's documented rules for numeric arrays. The listing works on ``sym``
-  arrays; we have no Symbolic Math Toolbox of 2017 to confirm that it raised the same errors.
+  These are MATLAB's documented rules for numeric arrays, and GNU Octave behaves the same
+  (it reports "=: nonconformant arguments (op1 is 3x1, op2 is 3x3)"). The listing works on
+  ``sym`` arrays; without the Symbolic Math Toolbox of 2017 we cannot confirm that it raised
+  the same errors.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Literal
+from typing import Callable, Literal, Union
 
 import numpy as np
 
@@ -97,6 +100,9 @@ __all__ = [
     "coded_B_16_18_col_7",
 ]
 
+#: A time, a rate, … or an array of them (the functions below work element-wise).
+Real = Union[float, np.ndarray]
+
 #: ``A = 1.414`` (appendix D).
 A_CODED: float = THESIS["A"].value
 #: ``w = 2*3.1416*f`` (appendix D).
@@ -126,21 +132,21 @@ def time_vector(dt: float | None = None) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- boom motion
-def _nonzero_times(t, where: str) -> np.ndarray:
+def _nonzero_times(t: Real, where: str) -> np.ndarray:
     ta = np.asarray(t, dtype=float)
     if np.any(ta == 0):
         raise ValueError(f"{where}: t = 0 is not allowed; the coded boom angle -A*cos(w*t)/t is singular there")
     return ta
 
 
-def boom_angle_as_coded(t, A: float = A_CODED, w: float = W_CODED):
+def boom_angle_as_coded(t: Real, A: float = A_CODED, w: float = W_CODED) -> Real:
     """``zeta2(t) = -A*cos(w*t)/t`` of ``craneOnShip`` (singular at t = 0, which is refused)."""
     ta = _nonzero_times(t, "boom_angle_as_coded")
     out = -A * np.cos(w * ta) / ta
     return float(out) if out.ndim == 0 else out
 
 
-def boom_rate_as_coded(t, A: float = A_CODED, w: float = W_CODED):
+def boom_rate_as_coded(t: Real, A: float = A_CODED, w: float = W_CODED) -> Real:
     """``dzeta2(t) = A*sin(w*t)`` of ``craneOnShip`` and ``getOmegaRK4``."""
     out = A * np.sin(w * np.asarray(t, dtype=float))
     return float(out) if out.ndim == 0 else out
@@ -154,7 +160,7 @@ def _trig(*args) -> tuple[Callable, Callable]:
     return np.cos, np.sin
 
 
-def f1(t, w1, w2, w3):
+def f1(t: Real, w1: Real, w2: Real, w3: Real) -> Real:
     """dω1/dt as printed in ``getOmegaRK4`` (appendix D), transcription judgements 1–3."""
     cos, sin = _trig(t, w1, w2, w3)
     return (1.16e-16*(1.71e42*w2*w3
@@ -182,7 +188,7 @@ def f1(t, w1, w2, w3):
         + 2.04e26)
 
 
-def f2(t, w1, w2, w3):
+def f2(t: Real, w1: Real, w2: Real, w3: Real) -> Real:
     """dω2/dt as printed in ``getOmegaRK4`` (appendix D), transcription judgements 2–3."""
     cos, sin = _trig(t, w1, w2, w3)
     return -(2.91e-15*(6.83e40*w1*w3
@@ -215,7 +221,7 @@ def f2(t, w1, w2, w3):
         + 2.04e26)
 
 
-def f3(t, w1, w2, w3):
+def f3(t: Real, w1: Real, w2: Real, w3: Real) -> Real:
     """dω3/dt as printed in ``getOmegaRK4``: ``-0.658*w1*w2`` (t and w3 unused)."""
     return -0.658*w1*w2
 
@@ -264,6 +270,8 @@ def get_omega_rk4(
             raise ValueError("get_omega_rk4: t must not contain 0 (the coded boom angle is singular there)")
         if dt is not None:
             raise ValueError("get_omega_rk4: give dt or t, not both")
+    if len(w_initial) != 3:
+        raise ValueError(f"get_omega_rk4: w_initial needs 3 components (ω1, ω2, ω3), got {len(w_initial)}")
     h = float(tt[1] - tt[0])
     half, full = (0.0, 0.0) if stage_times == "as_printed" else (h / 2, h)
     n = tt.size
@@ -315,7 +323,7 @@ def _size(a: np.ndarray) -> str:
     return f"{a.shape[0]}-by-{a.shape[1]}"
 
 
-def mtimes(A, B) -> np.ndarray:
+def mtimes(A: Real, B: Real) -> np.ndarray:
     """MATLAB ``A*B``: the matrix product, or element-wise scaling when either is 1×1."""
     a, b = _arr(A, "mtimes"), _arr(B, "mtimes")
     if a.shape == (1, 1) or b.shape == (1, 1):
@@ -339,24 +347,24 @@ def _expand(a: np.ndarray, b: np.ndarray, op: str, implicit_expansion: bool) -> 
     return np.broadcast_to(a, shape), np.broadcast_to(b, shape)
 
 
-def times(A, B, implicit_expansion: bool = True) -> np.ndarray:
+def times(A: Real, B: Real, implicit_expansion: bool = True) -> np.ndarray:
     """MATLAB ``A.*B``: element-wise, with implicit expansion of size-1 dimensions (R2016b+)."""
     a, b = _expand(_arr(A, "times"), _arr(B, "times"), "times", implicit_expansion)
     return np.array(a * b)
 
 
-def plus(A, B, implicit_expansion: bool = True) -> np.ndarray:
+def plus(A: Real, B: Real, implicit_expansion: bool = True) -> np.ndarray:
     """MATLAB ``A+B``: element-wise, with implicit expansion of size-1 dimensions (R2016b+)."""
     a, b = _expand(_arr(A, "plus"), _arr(B, "plus"), "plus", implicit_expansion)
     return np.array(a + b)
 
 
-def transpose(A) -> np.ndarray:
+def transpose(A: Real) -> np.ndarray:
     """MATLAB ``A.'``."""
     return _arr(A, "transpose").T.copy()
 
 
-def linear_index(A, k: int) -> float:
+def linear_index(A: Real, k: int) -> float:
     """MATLAB ``A(k)`` with a single (1-based, column-major) index."""
     a = _arr(A, "linear_index")
     if not (isinstance(k, int) and 1 <= k <= a.size):
@@ -364,7 +372,7 @@ def linear_index(A, k: int) -> float:
     return float(a.flatten(order="F")[k - 1])
 
 
-def assign(target: np.ndarray, rows: slice, cols: slice | int, value) -> None:
+def assign(target: np.ndarray, rows: slice, cols: slice | int, value: Real) -> None:
     """MATLAB ``target(rows, cols) = value`` in place (0-based Python slices).
 
     The value must have the block's size, or be 1×1; otherwise :class:`MatlabSizeError`.
@@ -384,7 +392,7 @@ def assign(target: np.ndarray, rows: slice, cols: slice | int, value) -> None:
 
 
 # --------------------------------------------------------------------------- craneOnShip statements
-def sym_skew_as_coded(vec) -> np.ndarray:
+def sym_skew_as_coded(vec: np.ndarray) -> np.ndarray:
     """``symSkew(vec)`` of appendix D, with MATLAB's linear indexing of ``vec``.
 
     Mat(1,2) = −vec(3), Mat(1,3) = vec(2), Mat(2,3) = −vec(1) and the lower triangle their
@@ -427,35 +435,39 @@ _E2 = np.array([[0.0], [1.0], [0.0]])
 _E3 = np.array([[0.0], [0.0], [1.0]])
 
 
-def coded_omega2(R21, w1b, dphi: float) -> np.ndarray:
+def coded_omega2(R21: np.ndarray, w1b: np.ndarray, dphi: float) -> np.ndarray:
     """``O2 = R21.*w1b+dphi3(t)*e3`` exactly as MATLAB evaluates it (a 3×3 array)."""
     return plus(times(R21, w1b), mtimes(dphi, _E3))
 
 
-def coded_omega3(R31, R32, w1b, dphi: float, dzeta: float) -> np.ndarray:
+def coded_omega3(R31: np.ndarray, R32: np.ndarray, w1b: np.ndarray, dphi: float, dzeta: float) -> np.ndarray:
     """``O3 = R31.*w1b+R32.*dphi3(t)*e3+dzeta2(t)*e2`` as MATLAB evaluates it (a 3×3 array)."""
     return plus(plus(times(R31, w1b), mtimes(times(R32, dphi), _E3)), mtimes(dzeta, _E2))
 
 
-def coded_B_13_15_cols_4_6(R1, R21, R31, s21Skew, s32Skew) -> np.ndarray:
+def coded_B_13_15_cols_4_6(
+    R1: np.ndarray, R21: np.ndarray, R31: np.ndarray, s21Skew: np.ndarray, s32Skew: np.ndarray
+) -> np.ndarray:
     """RHS of ``B(13:15, 4:6) = R1*R31*s32Skew.*R31.' + R1*R21*s21Skew.*R21.' + R1*s21Skew.'``."""
     first = times(mtimes(mtimes(R1, R31), s32Skew), transpose(R31))
     second = times(mtimes(mtimes(R1, R21), s21Skew), transpose(R21))
     return plus(plus(first, second), mtimes(R1, transpose(s21Skew)))
 
 
-def coded_B_13_15_col_7(R1, R21, R31, R32, s21Skew, s32Skew) -> np.ndarray:
+def coded_B_13_15_col_7(
+    R1: np.ndarray, R21: np.ndarray, R31: np.ndarray, R32: np.ndarray, s21Skew: np.ndarray, s32Skew: np.ndarray
+) -> np.ndarray:
     """RHS of ``B(13:15, 7) = R1*R31*s32Skew.*R32.*e3 + R1*R21*s21Skew.*e3`` (3×3 with expansion)."""
     first = times(times(mtimes(mtimes(R1, R31), s32Skew), R32), _E3)
     second = times(mtimes(mtimes(R1, R21), s21Skew), _E3)
     return plus(first, second)
 
 
-def coded_B_13_15_col_8(R1, R31, s32Skew) -> np.ndarray:
+def coded_B_13_15_col_8(R1: np.ndarray, R31: np.ndarray, s32Skew: np.ndarray) -> np.ndarray:
     """RHS of ``B(13:15, 8) = R1*R31*s32Skew.*e2`` (3×3 with expansion)."""
     return times(mtimes(mtimes(R1, R31), s32Skew), _E2)
 
 
-def coded_B_16_18_col_7(R32) -> np.ndarray:
+def coded_B_16_18_col_7(R32: np.ndarray) -> np.ndarray:
     """RHS of ``B(16:18, 7) = R32.*e3`` (3×3 with expansion: only the third row survives)."""
     return times(R32, _E3)

@@ -32,8 +32,8 @@ Textual slips with nothing to compute (recorded here only): Eq. 14 writes ė^(1)
 [matrix], dropping e^(1) on the right, and Eq. 15 writes ω̃ where the column ω is meant;
 Eq. 58 lacks the transpose on the second {δX̃}; section 4 says "f is set to be 0.05 second"
 (f is a frequency, 0.05 Hz), "ξ̇ can be obtained from Eq. (60)" (Eq. 70 is meant), "Equation
-(59) will be solved" and "substituting … back into Eq. (54)" (Eq. 61 and 66 are what is
-solved); appendix C announces the rates "about the third, first and second axis,
+(59) will be solved" and "substituting … back into Eq. (54)" (what is solved is Eq. 66, the
+reduced Eq. 61); appendix C announces the rates "about the third, first and second axis,
 respectively" but lists them in the order 1, 2, 3, and refers to "Eqn. (62)" for the full
 equations (Eq. 61); Eq. 30 says the boom and crane centres of mass coincide while Eq. 24 and
 appendix F give the boom an offset; the appendix D comment "Boom from crane (x-axis)" sits over
@@ -46,8 +46,9 @@ What remains (needs the derivation engine; to be added with it)
    with Eq. 22, 28 and 33 (all offsets zero) solved with *zero joint torques*, i.e. with the
    crane and boom as free joints whose φ̈, ξ̈ come out of the 8×8 inverse of ``craneOnShip``
    (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards. With φ
-   and ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) the
-   equations differ, yaw included. The engine derivation should settle this symbolically.
+   and ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) a
+   quick numerical solve of the ω-rows gave different rates, yaw included; the engine
+   derivation should settle this symbolically.
 2. Figures 4–6 against the correct equations: the boom angle (A/ω)(1 − cos ωt) (item b),
    Eq. 63 with corrected axes (item d), the boom inertia in the kg·m² reading (item e),
    classical RK4 stage times (item g) and prescribed rather than free joints (item 1).
@@ -209,7 +210,7 @@ def sym_skew_appendix_d(n_states: int = 50, seed: int | np.random.Generator = 0)
 
 
 # =========================================================================== b
-def boom_angle_integrated(t, A: float = ad.A_CODED, w: float = ad.W_CODED):
+def boom_angle_integrated(t: ad.Real, A: float = ad.A_CODED, w: float = ad.W_CODED) -> ad.Real:
     """ξ(t) = (A/ω)(1 − cos ωt): the integral of ξ̇ = A sin ωt with ξ(0) = 0."""
     out = A / w * (1.0 - np.cos(w * np.asarray(t, dtype=float)))
     return float(out) if np.ndim(out) == 0 else out
@@ -653,7 +654,9 @@ def js_get_ship_angles(t: float, crane: float = 0.3, boom: float = _JS_BOOM, boo
     }
 
 
-def js_rk4(last_dq, dt: float, t: float, rate: Callable[[int, list[float], float], float]) -> list[float]:
+def js_rk4(
+    last_dq: list[float], dt: float, t: float, rate: Callable[[int, list[float], float], float]
+) -> list[float]:
     """Dynamics.js ``RK4``: classical stages at t, t + dt/2, t + dt/2, t + dt.
 
     ``rate(a, dq, t)`` plays ``matlabFunction(a, dq, t, q)``.
@@ -670,7 +673,7 @@ def js_rk4(last_dq, dt: float, t: float, rate: Callable[[int, list[float], float
     return [dq[i] + (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) / 6 for i in range(n)]
 
 
-def js_get_rot_mat(rot_mat, w, dt: float, in_place_helpers: bool = True) -> np.ndarray:
+def js_get_rot_mat(rot_mat: np.ndarray, w, dt: float, in_place_helpers: bool = True) -> np.ndarray:
     """Dynamics.js ``getRotMat``: R ← R exp(dt ω̃) by Rodrigues.
 
     The JS helpers ``constMatMult`` and ``MatMatAdd`` overwrite their first argument, so
@@ -695,7 +698,7 @@ def js_get_rot_mat(rot_mat, w, dt: float, in_place_helpers: bool = True) -> np.n
     return np.asarray(rot_mat, dtype=float) @ (np.eye(3) + term2 + term3)
 
 
-def js_rot_mat_to_angle(R) -> np.ndarray:
+def js_rot_mat_to_angle(R: np.ndarray) -> np.ndarray:
     """Dynamics.js ``rotMatToAngle`` (the angles given to three.js as rotation.x, .y, .z)."""
     R = np.asarray(R, dtype=float)
     rot1 = math.atan2(R[1, 2], R[2, 2])
@@ -805,7 +808,7 @@ def js_boom_period() -> Erratum:
     )
 
 
-def js_rotation_update(seconds: float = 150.0, w=(0.05, 0.1, 0.08)) -> Erratum:
+def js_rotation_update(seconds: float = 150.0, w: tuple[float, float, float] = (0.05, 0.1, 0.08)) -> Erratum:
     """g. ``getRotMat`` loses orthogonality: its in-place helpers turn c3 ω̃² into c3 c2² ω̃²."""
     if not seconds > 0:
         raise ValueError(f"js_rotation_update: seconds must be positive, got {seconds!r}")

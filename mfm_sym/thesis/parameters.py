@@ -122,7 +122,7 @@ def ship_inertia(axes: Literal["printed", "corrected"] = "printed") -> tuple[flo
 
 def model_parameters(
     ship_axes: Literal["printed", "corrected"] = "printed",
-    boom_inertia_unit: Literal["t·m²", "kg·m²"] = "t·m²",
+    boom_inertia_unit: Literal["tonne_m2", "kg_m2"] = "tonne_m2",
 ) -> dict[str, float]:
     """The thesis's values under the parameter names of :func:`mfm_sym.models.ship_crane`.
 
@@ -130,17 +130,19 @@ def model_parameters(
     h1, h2, h3, d1, d2, d3 (all zero, section 4), g, phi_rate, A, f. Units t, m, s.
 
     ``ship_axes`` chooses Eq. 63 as printed or with the axes corrected (:func:`ship_inertia`).
-    ``boom_inertia_unit`` reads the printed boom moments as t·m² (as the thesis labels them)
-    or as kg·m² (the unit hypothesis of :func:`mfm_sym.thesis.errata.boom_inertia_plausibility`,
+    ``boom_inertia_unit`` reads the printed boom moments as t·m² (``"tonne_m2"``, as the thesis
+    labels them) or as kg·m² (``"kg_m2"``, the unit hypothesis of :func:`mfm_sym.thesis.errata.boom_inertia_plausibility`,
     which divides them by 1000).
     """
     J11, J12, J13 = ship_inertia(ship_axes)
-    if boom_inertia_unit == "t·m²":
+    if boom_inertia_unit == "tonne_m2":
         scale = 1.0
-    elif boom_inertia_unit == "kg·m²":
+    elif boom_inertia_unit == "kg_m2":
         scale = 1e-3
     else:
-        raise ValueError(f"model_parameters: boom_inertia_unit must be 't·m²' or 'kg·m²', got {boom_inertia_unit!r}")
+        raise ValueError(
+            f"model_parameters: boom_inertia_unit must be 'tonne_m2' or 'kg_m2', got {boom_inertia_unit!r}"
+        )
     p: dict[str, float] = {
         "m1": THESIS["m1"].value,
         "J11": J11,
