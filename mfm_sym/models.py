@@ -225,3 +225,74 @@ def ready_model(name: str) -> Model:
         return READY_MODELS[name]()
     except KeyError:
         raise ModelError(f"no ready model {name!r}; choose one of {', '.join(READY_MODELS)} or chainN") from None
+
+
+# ------------------------------------------------------------------------------------ defaults
+
+
+def default_parameters(name: str) -> dict[str, float]:
+    """Sensible SI parameter values for the ready model ``name`` (``chainN`` included).
+
+    The ship–crane models use the thesis's numbers (:func:`mfm_sym.thesis.parameters.model_parameters`:
+    tonne, metre, second, so forces in kN) with no motor torques, no wave loads and, for the free
+    ship, a buoyancy Fw3 = (m1 + m2 + m3) g that balances the weight; ``ship_crane_at_sea`` takes
+    the defaults of :mod:`mfm_sym.webview` (restoring, damping and geometry assumptions listed there).
+    """
+    from .thesis.parameters import model_parameters
+
+    model = ready_model(name)
+    wanted = [s.name for s in model.parameters]
+    if name.startswith("chain") and name[5:].isdigit():
+        p = {"g": 9.81}
+        for k in range(1, int(name[5:]) + 1):
+            # uniform slender links of 1 kg and 1 m, CM at the middle
+            p.update({f"m{k}": 1.0, f"L{k}": 1.0, f"l{k}": 0.5,
+                      f"J{k}1": 1.0 / 12.0, f"J{k}2": 1.0 / 12.0, f"J{k}3": 1e-3})
+    elif name in ("planar_pendulum",):
+        p = {"m": 1.0, "J": 1.0 / 12.0, "l": 0.5, "g": 9.81}
+    elif name in ("double_pendulum", "two_link_arm"):
+        p = {"m1": 1.0, "m2": 1.0, "J1": 1.0 / 12.0, "J2": 1.0 / 12.0, "l1": 0.5, "l2": 0.5, "L1": 1.0,
+             "g": 9.81, "tau1": 0.0, "tau2": 0.0}
+    elif name == "rigid_body":
+        p = {"m": 1.0, "J1": 1.0, "J2": 2.0, "J3": 3.0}
+    elif name == "heavy_top":
+        # a 1 kg top, CM 0.1 m above the tip, A = 0.01 and C = 0.015 kg m² about the CM;
+        # it sleeps (stays upright) above C ω3 > 2 sqrt((A + m l²) m g l), i.e. ω3 > 18.7 rad/s
+        p = {"m": 1.0, "A": 0.01, "C": 0.015, "l": 0.1, "g": 9.81}
+    elif name in ("ship_crane", "simplified_ship_crane"):
+        p = model_parameters()
+        p.update({"Mc": 0.0, "Mb": 0.0, "Fw1": 0.0, "Fw2": 0.0, "Mw1": 0.0, "Mw2": 0.0, "Mw3": 0.0})
+        p["Fw3"] = (p["m1"] + p["m2"] + p["m3"]) * p["g"]
+    elif name == "ship_crane_at_sea":
+        try:
+            from .webview import default_parameters as at_sea
+        except ImportError:
+            raise ModelError("default_parameters: no defaults for 'ship_crane_at_sea' in this installation "
+                             "(mfm_sym.webview is missing); give every parameter") from None
+        p = at_sea()
+    else:
+        raise ModelError(f"default_parameters: no defaults for {name!r}")
+    missing = [n for n in wanted if n not in p]
+    if missing:
+        raise ModelError(f"default_parameters({name!r}): no value for {', '.join(missing)}")
+    return {n: float(p[n]) for n in wanted}
+
+
+def default_initial_state(name: str) -> dict[str, float]:
+    """An initial state worth watching for the ready model ``name`` (names as in
+    :func:`mfm_sym.simulation.initial_state`); unspecified values are zero and R = I."""
+    if name.startswith("chain") and name[5:].isdigit():
+        return {"theta1": 0.5}
+    return {
+        "planar_pendulum": {"theta": 1.0},
+        "double_pendulum": {"theta1": 1.0, "theta2": 0.5},
+        "two_link_arm": {"theta1": 1.0, "theta2": 0.5},
+        # close to the intermediate axis: the body tumbles (Dzhanibekov effect)
+        "rigid_body": {"omega1_1": 0.05, "omega1_2": 1.0, "omega1_3": 0.05},
+        # tilted 0.3 rad and spinning at 30 rad/s: precession and nutation
+        "heavy_top": {"roll1": 0.3, "omega1_3": 30.0},
+        # the crane turning at the thesis's rate at t = 0 (no motor torque after)
+        "ship_crane": {"phi_dot": 0.15},
+        "simplified_ship_crane": {},
+        "ship_crane_at_sea": {},
+    }.get(name, {})
