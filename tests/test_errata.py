@@ -196,6 +196,15 @@ def test_pi_as_3_1416_is_immaterial():
     assert 0 < e.evidence["max_rate_error_over_amplitude"] < 1e-3
 
 
+def test_harmonic_boom_rate_has_an_acceleration():
+    e = er.boom_acceleration_not_zero()
+    assert e.verdict == "confirmed"
+    A, w = 1.414, 2 * 3.1416 * 0.05
+    # d/dt A sin(wt) = A w cos(wt): its largest value on the grid is A w (cos = 1 near t = 0)
+    assert e.evidence["max_abs_boom_acceleration_rad_s2"] == pytest.approx(A * w, rel=1e-4)
+    assert e.evidence["stated_acceleration"] == 0.0
+
+
 def test_boom_outreach_along_the_pitch_axis_never_moves():
     e = er.boom_outreach_axis()
     assert e.verdict == "confirmed"
@@ -290,7 +299,7 @@ def test_js_restoring_moment_lever_arm():
 def test_all_errata_runs_and_names_are_unique():
     items = er.all_errata()
     names = [e.name for e in items]
-    assert len(names) == len(set(names)) >= 18
+    assert len(names) == len(set(names)) >= 19
     assert {e.verdict for e in items} <= {"confirmed", "refuted", "partly"}
     for e in items:
         assert e.claim and e.printed and e.corrected and e.where and e.evidence

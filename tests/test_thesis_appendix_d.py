@@ -344,6 +344,24 @@ def test_f1_f2_against_a_retyping_grouped_by_monomial(which):
             assert ours[m] == pytest.approx(again[m], rel=1e-9, abs=1e-12 * size), (t, m)
 
 
+def test_appendix_e_listing_is_eq61_with_free_crane_and_boom_joints():
+    """The symbolic listing equals Eq. 61 (offsets zero) solved for all accelerations with no
+    joint torques, i.e. craneOnShip's ddq = inv(M*)(-N* dq), at arbitrary states."""
+    from mfm_sym.thesis import errata as er
+
+    J = _printed_J()
+    rng = np.random.default_rng(21)
+    for _ in range(25):
+        w = rng.normal(size=3) * 0.3
+        phi, xi = rng.uniform(-3, 3, 2)
+        dphi, dxi = rng.normal(size=2)
+        ours = er._rates_with_free_joints(phi, xi, dphi, dxi, w, np.diag(J[:3]), np.diag(J[3:]))
+        roll = _js_rate(_js_roll_terms, *J, *w, phi, xi, dphi, dxi)
+        pitch = _js_rate(_js_pitch_terms, *J, *w, phi, xi, dphi, dxi)
+        yaw = (J[0] - J[1]) * w[0] * w[1] / J[2]
+        assert ours == pytest.approx([roll, pitch, yaw], rel=1e-9, abs=1e-12 * max(abs(roll), abs(pitch), abs(yaw)))
+
+
 def test_f3_is_the_printed_euler_yaw_coefficient():
     J1, J2, J3, *_ = _printed_J()
     rng = np.random.default_rng(5)

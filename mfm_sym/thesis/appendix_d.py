@@ -11,6 +11,15 @@ Contents
   (:func:`sym_skew_as_coded`, :func:`coded_omega2`, :func:`coded_omega3`, the ``coded_B_*``
   right-hand sides), so that what the listing does can be evaluated numerically.
 
+>>> from mfm_sym.thesis import appendix_d as ad
+>>> ad.time_vector().size            # 0.01:0.05:150 has floor(149.99/0.05) + 1 elements
+3000
+>>> round(ad.f3(1.0, 0.1, 0.2, 0.0), 12)   # -0.658*w1*w2
+-0.01316
+>>> ad.times([[1, 2], [3, 4]], [[10], [100]])   # MATLAB [1 2; 3 4].*[10; 100]
+array([[ 10.,  20.],
+       [300., 400.]])
+
 Transcription judgements (the text comes from a PDF; line breaks split tokens)
 ------------------------------------------------------------------------------
 1. ``f1`` as printed has 95 opening and 97 closing parentheses. Three closing parentheses

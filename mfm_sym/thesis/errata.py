@@ -5,6 +5,11 @@ is ``printed``, what is ``corrected``, the ``evidence`` (named numbers) and a ``
 ``"confirmed"`` (the printed item is wrong as claimed), ``"refuted"`` (it is right, or the
 effect is immaterial) or ``"partly"``. :func:`all_errata` runs them all.
 
+>>> from mfm_sym.thesis.errata import ship_inertia_axes
+>>> e = ship_inertia_axes()
+>>> e.verdict, round(e.evidence["corrected_J1"])      # 4100 t × (22² + 10²) m² / 12
+('confirmed', 199533)
+
 ======================================  =====================================================
 function                                item
 ======================================  =====================================================
@@ -18,6 +23,7 @@ function                                item
 :func:`duplicate_syms_declaration`      g. ``syms phi3(t) dphi3(t) dphi3(t)``
 :func:`rk4_stage_times`                 g. every RK4 stage at t(i−1)
 :func:`pi_as_3_1416`                    g. ``w = 2*3.1416*f``
+:func:`boom_acceleration_not_zero`      g. "harmonic rate and … no angular acceleration" (Eq. 65)
 :func:`boom_outreach_axis`              g. the outreach comment at ``d32`` (the pitch axis)
 :func:`js_crane_rate_constant`          g. Dynamics.js ``dphit: 0.3``
 :func:`js_velocity_damping`             g. Dynamics.js ``dq[i] = … * 0.99`` every frame
@@ -45,7 +51,9 @@ What remains (needs the derivation engine; to be added with it)
    included? A lead from :func:`elementwise_products`: f1–f3 agree, to the 3 printed digits,
    with Eq. 22, 28 and 33 (all offsets zero) solved with *zero joint torques*, i.e. with the
    crane and boom as free joints whose φ̈, ξ̈ come out of the 8×8 inverse of ``craneOnShip``
-   (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards. With φ
+   (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards (the
+   Dynamics.js listing, i.e. appendix C, matches this free-joint solve to 1e-9 at arbitrary
+   states: tests/test_thesis_appendix_d.py). With φ
    and ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) a
    quick numerical solve of the ω-rows gave different rates, yaw included; the engine
    derivation should settle this symbolically.
@@ -84,6 +92,7 @@ __all__ = [
     "duplicate_syms_declaration",
     "rk4_stage_times",
     "pi_as_3_1416",
+    "boom_acceleration_not_zero",
     "boom_outreach_axis",
     "js_get_ship_angles",
     "js_rk4",
@@ -609,6 +618,32 @@ def pi_as_3_1416() -> Erratum:
     )
 
 
+def boom_acceleration_not_zero() -> Erratum:
+    """g. A harmonic boom rate A sin ωt has the acceleration Aω cos ωt, not zero.
+
+    Section 4 (before Eq. 65) and the code (``ddzeta2(t) = 0``; Dynamics.js ``ddzetat: 0``) say
+    the boom has "no angular acceleration". In ``craneOnShip`` the value never enters the
+    equations (Ḃ depends on ξ, not on ξ̇, and ``ddq`` is overwritten by the solve), so the
+    slip is in the model statement, which matters once φ and ξ are truly prescribed.
+    """
+    t = ad.time_vector()
+    h = 1e-5
+    acc = (ad.boom_rate_as_coded(t + h) - ad.boom_rate_as_coded(t - h)) / (2 * h)
+    return Erratum(
+        name="boom_acceleration_not_zero",
+        where="section 4 (text before Eq. 65); appendix D ddzeta2(t) = 0; Dynamics.js ddzetat: 0",
+        claim="The boom is said to have no angular acceleration although its prescribed rate is harmonic.",
+        printed="ξ̇ = A sin ωt and ξ̈ = 0",
+        corrected="ξ̈ = Aω cos ωt",
+        evidence={
+            "max_abs_boom_acceleration_rad_s2": float(np.abs(acc).max()),
+            "A_times_omega": ad.A_CODED * ad.W_CODED,
+            "stated_acceleration": 0.0,
+        },
+        verdict="confirmed",
+    )
+
+
 def boom_outreach_axis() -> Erratum:
     """g. The boom outreach is written at ``d32`` (along e2), the axis the boom pitches about."""
     L = THESIS["boom_outreach"].value
@@ -953,6 +988,7 @@ def all_errata() -> list[Erratum]:
         duplicate_syms_declaration(),
         rk4_stage_times(),
         pi_as_3_1416(),
+        boom_acceleration_not_zero(),
         boom_outreach_axis(),
         js_crane_rate_constant(),
         js_velocity_damping(),
