@@ -11,8 +11,9 @@
    ``|s − e| ≤ rtol · max(|e|, max_kl |e_kl|)``;
 4. if the numbers are inconclusive (the answer is *close* but not within ``rtol``, or too few
    points could be drawn) the check goes on in a separate process that is killed at the deadline:
-   a 30-digit evaluation at the same points, or ``simplify`` of the difference.  A timeout gives
-   ``"undecided"``, never ``"correct"``.
+   the same comparison made exact with interval arithmetic (mpmath, 30 digits and up) at the
+   same points, or ``simplify`` of the difference.  A timeout gives ``"undecided"``, never
+   ``"correct"``.
 
 Feedback names the wrong entries (1-based row, column) and recognises a sign error
 (student ≈ −expected), a constant factor, an entry that should (not) be zero, an answer that is
@@ -73,8 +74,7 @@ EXPORT_FORMAT = "mfm-answer/1"
 _HUGE_NEXT_TO_OTHERS = 1e6  # a point whose expected scale is this far above the median is resampled
 _TINY_NEXT_TO_OTHERS = 1e-6  # ... or this far below it
 _CANDIDATES_PER_POINT = 20
-_HIGH_PRECISION_DIGITS = 30
-_HIGH_PRECISION_RTOL = 1e-20
+_INTERVAL_DIGITS = (30, 60, 120, 240, 480)
 _WORKER_MARGIN = 0.05  # seconds kept for starting and ending the worker
 
 
@@ -474,22 +474,118 @@ def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] |
 # --------------------------------------------------------------------------------------------
 
 
+def _interval_functions(iv) -> dict:
+    def atan(x):
+        return iv.atan2(x, iv.mpf(1))
+
+    def sinh(x):
+        return (iv.exp(x) - iv.exp(-x)) / 2
+
+    def cosh(x):
+        return (iv.exp(x) + iv.exp(-x)) / 2
+
+    return {
+        sp.sin: iv.sin, sp.cos: iv.cos, sp.tan: iv.tan, sp.cot: iv.cot, sp.sec: iv.sec, sp.csc: iv.csc,
+        sp.asin: lambda x: iv.atan2(x, iv.sqrt(1 - x**2)), sp.acos: lambda x: iv.atan2(iv.sqrt(1 - x**2), x),
+        sp.atan: atan, sp.atan2: iv.atan2, sp.sinh: sinh, sp.cosh: cosh, sp.tanh: lambda x: sinh(x) / cosh(x),
+        sp.exp: iv.exp, sp.log: iv.log, sp.Abs: abs,
+    }  # fmt: skip
+
+
+def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict):
+    """Rigorous enclosure of ``expr`` (mpmath interval arithmetic); _Unsupported if it cannot."""
+    if expr in memo:
+        return memo[expr]
+    if expr.is_Symbol:
+        value = env[expr]
+    elif expr.is_Integer:
+        value = iv.mpf(int(expr))
+    elif expr.is_Rational:
+        value = iv.mpf(int(expr.p)) / int(expr.q)
+    elif expr.is_Float:
+        value = iv.mpf(str(expr))
+    elif expr is sp.pi:
+        value = iv.pi
+    elif expr is sp.E:
+        value = iv.e
+    elif expr.is_Add or expr.is_Mul:
+        parts = [_walk_interval(a, env, memo, iv, functions) for a in expr.args]
+        value = parts[0]
+        for p in parts[1:]:
+            value = value + p if expr.is_Add else value * p
+    elif expr.is_Pow:
+        base = _walk_interval(expr.base, env, memo, iv, functions)
+        if expr.exp.is_Integer:
+            value = base ** int(expr.exp)
+        elif expr.exp == sp.S.Half:
+            value = iv.sqrt(base)
+        elif expr.exp == -sp.S.Half:
+            value = 1 / iv.sqrt(base)
+        else:
+            value = iv.exp(_walk_interval(expr.exp, env, memo, iv, functions) * iv.log(base))
+    elif expr.func in functions:
+        value = functions[expr.func](*(_walk_interval(a, env, memo, iv, functions) for a in expr.args))
+    else:
+        raise _Unsupported(expr.func)
+    if not isinstance(value, type(iv.mpf(0))):
+        raise _Unsupported("complex value")
+    memo[expr] = value
+    return value
+
+
+def _interval_verdict(student: list[sp.Expr], expected: list[sp.Expr], dummies: list[sp.Symbol],
+                      points: list[list[float]], rtol: float, digits: int) -> tuple[str, float]:  # fmt: skip
+    """Decide |s − e| ≤ rtol·max(|e|, scale) exactly, with intervals of ``digits`` digits:
+    "correct", "incorrect" or "unresolved" (the intervals are too wide at this precision)."""
+    import mpmath
+
+    iv = mpmath.iv
+    saved_digits, iv.dps = iv.dps, digits
+    try:
+        return _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath)
+    finally:
+        iv.dps = saved_digits
+
+
+def _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath) -> tuple[str, float]:
+    functions = _interval_functions(iv)
+
+    def bounds(interval) -> tuple:
+        return mpmath.mp.make_mpf(interval._mpi_[0]), mpmath.mp.make_mpf(interval._mpi_[1])
+
+    unresolved, worst = False, 0.0
+    for point in points:
+        env = {d: iv.mpf(v) for d, v in zip(dummies, point)}
+        memo: dict = {}
+        exact = [_walk_interval(e, env, memo, iv, functions) for e in expected]
+        differences = [bounds(_walk_interval(s, env, memo, iv, functions) - e) for s, e in zip(student, exact)]
+        magnitudes = [max(abs(lo), abs(hi)) for lo, hi in map(bounds, exact)]
+        scale = max(magnitudes) or mpmath.mpf(1)
+        for (d_lo, d_hi), magnitude in zip(differences, magnitudes):
+            threshold = rtol * max(magnitude, scale)
+            upper = max(abs(d_lo), abs(d_hi))
+            lower = 0 if d_lo <= 0 <= d_hi else min(abs(d_lo), abs(d_hi))
+            worst = max(worst, float((abs(d_lo + d_hi) / 2) / max(magnitude, scale)))
+            if lower > threshold:
+                return "incorrect", worst
+            if upper > threshold:
+                unresolved = True
+    return ("unresolved" if unresolved else "correct"), worst
+
+
 def _slow_check(student: list[sp.Expr], expected: list[sp.Expr], dummies: list[sp.Symbol],
-                points: list[list[float]], mode: str) -> tuple[str, float | None]:  # fmt: skip
-    """``mode`` "high_precision": 30-digit values at ``points``; "symbolic": simplify(s − e)."""
+                points: list[list[float]], mode: str, rtol: float = 1e-8) -> tuple[str, float | None]:  # fmt: skip
+    """``mode`` "high_precision": exact comparison at ``points`` with interval arithmetic, at
+    rising precision until decided; "symbolic": ``simplify(s − e) == 0`` for every entry."""
     if mode == "high_precision":
-        worst = 0.0
-        for point in points:
-            subs = {d: sp.Float(v, _HIGH_PRECISION_DIGITS) for d, v in zip(dummies, point)}
-            exact = [e.evalf(_HIGH_PRECISION_DIGITS, subs=subs) for e in expected]
-            scale = max([abs(v) for v in exact] + [sp.Float(0)])
-            scale = scale if scale != 0 else sp.Float(1)
-            for s, e, ev in zip(student, expected, exact):
-                difference = abs((s - e).evalf(_HIGH_PRECISION_DIGITS, subs=subs))
-                if not difference.is_Number:
-                    return "undecided", None
-                worst = max(worst, float(difference / max(abs(ev), scale)))
-        return ("correct" if worst <= _HIGH_PRECISION_RTOL else "incorrect"), worst
+        try:
+            for digits in _INTERVAL_DIGITS:
+                status, worst = _interval_verdict(student, expected, dummies, points, rtol, digits)
+                if status != "unresolved":
+                    return status, worst
+            return "undecided", None
+        except (_Unsupported, ArithmeticError, ValueError, TypeError):
+            mode = "symbolic"
     for s, e in zip(student, expected):
         if sp.simplify(s - e) != 0:
             return "undecided", None
@@ -611,7 +707,7 @@ def check_equivalent(
         if len(problem.points) >= n_points:
             return Verdict("correct", "the answer is correct")
         return _decide_symbolically(deadline, slow_args)
-    status, result = _run_until(deadline, (*slow_args, problem.points.tolist(), "high_precision"))
+    status, result = _run_until(deadline, (*slow_args, problem.points.tolist(), "high_precision", rtol))
     if status == "done" and result[0] == "correct":
         return Verdict("correct", "the answer is correct", method="high_precision")
     if status == "done" and result[0] == "incorrect":

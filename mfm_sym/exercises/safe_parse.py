@@ -22,8 +22,8 @@ Grammar
   number n ≥ 0.
 
 Implicit multiplication is allowed after a number, a name or a closing parenthesis, before a
-name or an opening parenthesis: ``2x``, ``m g l``, ``2 sin(x)``, ``3(a+b)``, ``(a+b)(a-b)``,
-``sin(x)cos(x)``.  Names must be apart (``xy`` is one unknown name: "did you mean x*y?").
+name or an opening parenthesis or bracket: ``2x``, ``m g l``, ``2 sin(x)``, ``3(a+b)``,
+``(a+b)(a-b)``, ``sin(x)cos(x)``, ``m [0, 0, g]``.  Names must be apart (``xy`` is one unknown name: "did you mean x*y?").
 ``m(g+a)`` is an error (``m`` is not a function), so are ``2 3`` and ``x 2`` (a missing
 operator), and so are the ambiguous ``1/2x`` and ``x^2y`` (write ``1/(2*x)`` or ``x/2``,
 ``x^2*y``).
@@ -578,7 +578,9 @@ def _suggestion(name: str, vocabulary: Vocabulary) -> str:
         d = _edit_distance(name, candidate)
         if d <= 2 and d < len(name) and (best is None or d < best[0]):
             best = (d, candidate)
-    return f" (did you mean '{best[1]}'?)" if best else ""
+    if best:
+        return f" (did you mean '{best[1]}'?)"
+    return " (Euler's number is written exp(1))" if name in ("e", "E") else ""
 
 
 @dataclass
@@ -663,7 +665,7 @@ class _Parser:
                 right = self.expression(binding - 1 if token.text == "^" else binding, depth + 1)
                 left = self.apply(token.text, left, right, token.pos)
                 last_operator = token.text
-            elif token.kind in ("name", "(") and self.previous().kind in ("num", "name", ")"):
+            elif token.kind in ("name", "(", "[") and self.previous().kind in ("num", "name", ")"):
                 if _MUL_BINDING <= min_binding:
                     break
                 if last_operator in ("/", "^"):
