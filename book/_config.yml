@@ -63,6 +63,8 @@ latex:
 
 sphinx:
   config:
+    html_context:
+      default_mode: auto     # without it the theme logs "invalid theme mode" on a first visit
     # Jupyter Book's default list without sphinx_thebe (it writes a CDN address into every
     # page) and intersphinx (no inventories from the network), plus sphinx_exercise.
     # sphinx_comments stays: with comments off (above) it adds nothing to a page.

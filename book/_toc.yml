@@ -3,6 +3,7 @@ format: jb-book
 root: intro
 parts:
   - caption: Foundations
+    numbered: true       # chapters 1, 2, …; exercises and figures are numbered per chapter
     chapters:
       - file: ch01_using_this_book
       - file: ch02_frames_and_notation

@@ -19,6 +19,7 @@ The exit status is 0 only if Sphinx reported no warning and no cell failed.
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import subprocess
 import sys
@@ -69,6 +70,16 @@ def _source_of(name: str, book: Path) -> Path:
     raise FileNotFoundError(f"_toc.yml names {name!r} but neither {name}.md nor {name}.ipynb exists in {book}")
 
 
+def _warm_up_matplotlib() -> None:
+    """Let matplotlib build its font cache now, not inside a cell.
+
+    On a fresh machine the first import logs "building the font cache" to stderr, which the
+    book's ``stderr_output: warn`` would turn into a build warning.
+    """
+    subprocess.run([sys.executable, "-c", "import matplotlib.pyplot"], stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, check=False)
+
+
 def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
     """The book's ``_config.yml``, with execution restricted to ``only`` when given."""
     config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
@@ -93,6 +104,7 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
                          "into every page; put assets in book/vendor instead")
     if fresh:
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
+    _warm_up_matplotlib()
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
     command = [str(jupyter_book) if jupyter_book.exists() else "jupyter-book"]
     with tempfile.TemporaryDirectory() as tmp:
@@ -105,6 +117,21 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
     if echo:
         print(proc.stdout)
     return BuildResult(proc.returncode, proc.stdout, output / "_build" / "html")
+
+
+def build_once(output: Path, book: Path = BOOK) -> BuildResult:
+    """A fresh full build into ``output``, or the recorded result of an earlier one there.
+
+    Lets several test modules share one build folder (``output/build-result.json``).
+    """
+    record = Path(output) / "build-result.json"
+    if record.is_file():
+        saved = json.loads(record.read_text(encoding="utf8"))
+        return BuildResult(saved["returncode"], saved["log"], Path(saved["html"]))
+    result = build(output, fresh=True, book=book, echo=False)
+    record.write_text(json.dumps({"returncode": result.returncode, "log": result.log, "html": str(result.html)}),
+                      encoding="utf8")
+    return result
 
 
 def main(argv: list[str] | None = None) -> int:

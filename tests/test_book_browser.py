@@ -1,0 +1,303 @@
+"""The built book, opened in headless Chromium: math typeset, nothing fetched from elsewhere.
+
+Chromium is driven through the DevTools protocol over a pipe (``--remote-debugging-pipe``), so
+no extra Python package is needed. Each page is loaded from ``file://`` with every host name
+mapped to nowhere; the test records every request the page makes, waits for MathJax to finish,
+and inspects the rendered DOM. Screenshots go to ``artifacts/screenshots/``.
+
+Needs Debian's ``chromium`` package (``apt-get install -y chromium``); skipped without it.
+"""
+
+from __future__ import annotations
+
+import base64
+import importlib.util
+import json
+import os
+import select
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+BOOK = REPO / "book"
+SCREENSHOTS = REPO / "artifacts" / "screenshots"
+CHAPTERS = ["ch01_using_this_book", "ch02_frames_and_notation", "ch03_rotations_2d"]
+
+
+def _find_chromium() -> str | None:
+    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
+        found = shutil.which(name)
+        if found:
+            return found
+    return None
+
+
+CHROMIUM = _find_chromium()
+pytestmark = pytest.mark.skipif(
+    CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install -y chromium)")
+pytest.importorskip("jupyter_book", reason="Jupyter Book 1 is in the book extra (pip install -e '.[book]')")
+
+
+def _load_builder():
+    name = "mfm_book_build"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, BOOK / "build.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
+# ------------------------------------------------------------------ a minimal DevTools client
+class Chromium:
+    """Headless Chromium speaking the DevTools protocol on file descriptors 3 (in) and 4 (out)."""
+
+    def __init__(self, executable: str):
+        self.profile = tempfile.mkdtemp(prefix="chromium-profile-")
+        to_browser_r, self._to_browser = os.pipe()
+        self._from_browser, from_browser_w = os.pipe()
+
+        def wire_pipes():  # runs in the child: its fd 3 reads our commands, fd 4 writes replies
+            r, w = os.dup(to_browser_r), os.dup(from_browser_w)
+            os.dup2(r, 3)
+            os.dup2(w, 4)
+
+        self.proc = subprocess.Popen(
+            [executable, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+             "--disable-background-networking", "--disable-component-update", "--disable-sync",
+             "--disable-extensions", "--host-resolver-rules=MAP * ~NOTFOUND",
+             f"--user-data-dir={self.profile}", "--remote-debugging-pipe", "about:blank"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            preexec_fn=wire_pipes, close_fds=False)
+        os.close(to_browser_r)
+        os.close(from_browser_w)
+        self._buffer = b""
+        self._next_id = 0
+        self.events: list[dict] = []
+
+    def _receive(self, timeout: float) -> dict:
+        deadline = time.monotonic() + timeout
+        while b"\0" not in self._buffer:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError("no message from Chromium")
+            ready, _, _ = select.select([self._from_browser], [], [], left)
+            if ready:
+                chunk = os.read(self._from_browser, 1 << 20)
+                if not chunk:
+                    raise EOFError("Chromium closed the DevTools pipe")
+                self._buffer += chunk
+        message, self._buffer = self._buffer.split(b"\0", 1)
+        return json.loads(message)
+
+    def send(self, method: str, params: dict | None = None, session: str | None = None,
+             timeout: float = 30) -> dict:
+        self._next_id += 1
+        message = {"id": self._next_id, "method": method, "params": params or {}}
+        if session:
+            message["sessionId"] = session
+        os.write(self._to_browser, json.dumps(message).encode() + b"\0")
+        while True:
+            reply = self._receive(timeout)
+            if reply.get("id") == self._next_id:
+                if "error" in reply:
+                    raise RuntimeError(f"{method}: {reply['error']}")
+                return reply.get("result", {})
+            self.events.append(reply)
+
+    def wait_for_event(self, method: str, timeout: float = 30) -> dict:
+        for i, event in enumerate(self.events):
+            if event.get("method") == method:
+                return self.events.pop(i)
+        deadline = time.monotonic() + timeout
+        while True:
+            event = self._receive(max(0.0, deadline - time.monotonic()))
+            if event.get("method") == method:
+                return event
+            self.events.append(event)
+
+    def drain(self, seconds: float) -> None:
+        try:
+            while True:
+                self.events.append(self._receive(seconds))
+        except TimeoutError:
+            pass
+
+    def evaluate(self, session: str, expression: str, timeout: float = 30):
+        result = self.send("Runtime.evaluate", {"expression": expression, "awaitPromise": True,
+                                                "returnByValue": True}, session, timeout)
+        if "exceptionDetails" in result:
+            raise RuntimeError(f"page script failed: {result['exceptionDetails']}")
+        return result["result"].get("value")
+
+    def close(self) -> None:
+        try:
+            self.send("Browser.close", timeout=10)
+            self.proc.wait(timeout=10)
+        except Exception:
+            self.proc.kill()
+            self.proc.wait(timeout=10)
+        finally:
+            os.close(self._to_browser)
+            os.close(self._from_browser)
+            shutil.rmtree(self.profile, ignore_errors=True)
+
+
+WAIT_FOR_MATHJAX = """new Promise(done => {
+  const start = Date.now();
+  const usesMathJax = [...document.scripts].some(s => /mathjax/i.test(s.src));
+  (function poll() {
+    if (!usesMathJax) return done('no-mathjax');
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise)
+      return MathJax.startup.promise.then(() => document.fonts.ready).then(() => done('typeset'));
+    if (Date.now() - start > 20000) return done('timeout');
+    setTimeout(poll, 100);
+  })();
+})"""
+
+INSPECT_PAGE = r"""(() => {
+  const math = [...document.querySelectorAll('.math')];
+  const visible = document.body.cloneNode(true);
+  visible.querySelectorAll('pre, code, script, style, textarea, mjx-container').forEach(e => e.remove());
+  const text = visible.textContent;
+  const solutions = [...document.querySelectorAll('div.solution')];
+  return {
+    math: math.length,
+    untypeset: math.filter(m => !m.querySelector('mjx-container')).length,
+    containers: document.querySelectorAll('mjx-container').length,
+    mathErrors: document.querySelectorAll('mjx-merror').length,
+    rawMath: ['\\(', '\\)', '\\[', '$$', '\\begin{', '\\frac', '\\left'].filter(s => text.includes(s)),
+    exercises: document.querySelectorAll('div.exercise').length,
+    solutions: solutions.length,
+    solutionsWithToggle: solutions.filter(s => s.querySelector('button.toggle-button')).length,
+    solutionsHidden: solutions.filter(s => s.classList.contains('toggle-hidden')).length,
+    solutionsWithOutput: solutions.filter(s => s.querySelector('.cell_output')).length,
+    images: [...document.images].filter(i => i.complete && i.naturalWidth > 0).length,
+    brokenImages: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src),
+  };
+})()"""
+
+
+@pytest.fixture(scope="module")
+def html(tmp_path_factory) -> Path:
+    result = _load_builder().build_once(tmp_path_factory.getbasetemp() / "book")
+    assert result.ok, "book build failed:\n" + result.log[-6000:]
+    return result.html
+
+
+@pytest.fixture(scope="module")
+def browser():
+    chromium = Chromium(CHROMIUM)
+    yield chromium
+    chromium.close()
+
+
+@pytest.fixture(scope="module")
+def rendered(html, browser) -> dict[str, dict]:
+    """Load every page once; record its requests, failures, errors and DOM inspection."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    pages = {}
+    for name in _load_builder().toc_files():
+        target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        session = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Page", "Network", "Runtime", "Log"):
+            browser.send(f"{domain}.enable", session=session)
+        browser.send("Emulation.setDeviceMetricsOverride",
+                     {"width": 1280, "height": 1000, "deviceScaleFactor": 1, "mobile": False}, session)
+        browser.events.clear()
+        browser.send("Page.navigate", {"url": (html / f"{name}.html").as_uri()}, session)
+        browser.wait_for_event("Page.loadEventFired")
+        state = browser.evaluate(session, WAIT_FOR_MATHJAX)
+        browser.drain(0.5)
+        events = [e for e in browser.events if e.get("sessionId") == session]
+        report = browser.evaluate(session, INSPECT_PAGE)
+        report["mathjax"] = state
+        report["requests"] = [e["params"]["request"]["url"] for e in events
+                              if e.get("method") == "Network.requestWillBeSent"]
+        report["failed"] = [e["params"] for e in events if e.get("method") == "Network.loadingFailed"]
+        report["exceptions"] = [e["params"]["exceptionDetails"] for e in events
+                                if e.get("method") == "Runtime.exceptionThrown"]
+        report["console_errors"] = [e["params"] for e in events if e.get("method") == "Runtime.consoleAPICalled"
+                                    and e["params"].get("type") == "error"]
+        report["log_errors"] = [e["params"]["entry"] for e in events
+                                if e.get("method") == "Log.entryAdded" and e["params"]["entry"]["level"] == "error"]
+        shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)
+        (SCREENSHOTS / f"{name}.png").write_bytes(base64.b64decode(shot["data"]))
+        if report["solutions"]:
+            _screenshot_open_solution(browser, session, SCREENSHOTS / f"{name}-solution.png")
+        browser.send("Target.closeTarget", {"targetId": target})
+        pages[name] = report
+    return pages
+
+
+def _screenshot_open_solution(browser: Chromium, session: str, path: Path) -> None:
+    """Open the first solution dropdown, scroll its exercise into view and take a screenshot."""
+    browser.evaluate(session, """(() => {
+      const sol = document.querySelector('div.solution');
+      sol.querySelector('button.toggle-button').click();
+      const ex = document.getElementById(sol.querySelector('p.admonition-title a').hash.slice(1));
+      (ex || sol).scrollIntoView();
+      return true;
+    })()""")
+    browser.drain(0.5)
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)
+    path.write_bytes(base64.b64decode(shot["data"]))
+
+
+def test_every_page_loads_only_local_files(rendered):
+    for name, page in rendered.items():
+        assert page["requests"], f"{name}: no request recorded (was the page loaded?)"
+        external = [u for u in page["requests"] if not u.startswith(("file://", "data:", "blob:", "about:"))]
+        assert external == [], f"{name} requested {external}"
+        assert page["failed"] == [], f"{name}: failed loads {page['failed']}"
+        assert page["brokenImages"] == [], f"{name}: broken images {page['brokenImages']}"
+
+
+def test_no_script_error_on_any_page(rendered):
+    for name, page in rendered.items():
+        assert page["exceptions"] == [], f"{name}: {page['exceptions']}"
+        assert page["console_errors"] == [], f"{name}: {page['console_errors']}"
+        assert page["log_errors"] == [], f"{name}: {page['log_errors']}"
+
+
+def test_math_is_typeset_everywhere(rendered):
+    for name, page in rendered.items():
+        if page["math"] == 0:
+            continue
+        assert page["mathjax"] == "typeset", f"{name}: MathJax state {page['mathjax']}"
+        assert page["untypeset"] == 0, f"{name}: {page['untypeset']} of {page['math']} formulas not typeset"
+        assert page["containers"] >= page["math"], name
+        assert page["mathErrors"] == 0, f"{name}: {page['mathErrors']} MathJax errors (unknown macro?)"
+        assert page["rawMath"] == [], f"{name}: raw TeX left in the page text: {page['rawMath']}"
+    for chapter in CHAPTERS:
+        assert rendered[chapter]["math"] >= 20, f"{chapter}: only {rendered[chapter]['math']} formulas"
+
+
+def test_the_mathjax_fonts_come_from_the_book(rendered):
+    requests = rendered["ch03_rotations_2d"]["requests"]
+    fonts = [u for u in requests if "/_static/mathjax/output/chtml/fonts/woff-v2/" in u]
+    assert fonts and all(u.endswith(".woff") for u in fonts), requests
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_exercises_and_hidden_computed_solutions_are_shown(rendered, chapter):
+    page = rendered[chapter]
+    assert page["exercises"] >= 3, page
+    assert page["solutions"] >= 3, page
+    assert page["solutionsWithToggle"] == page["solutions"], "every solution needs a dropdown button"
+    assert page["solutionsHidden"] == page["solutions"], "solutions must start hidden"
+    assert page["solutionsWithOutput"] == page["solutions"], "every solution is computed by a code cell"
+    assert page["images"] >= 1, f"{chapter}: no plot rendered"
+
+
+def test_screenshots_were_saved(rendered):
+    for name in rendered:
+        shot = SCREENSHOTS / f"{name}.png"
+        assert shot.is_file() and shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", shot
+        assert shot.stat().st_size > 10_000, f"{shot} looks blank"
