@@ -51,12 +51,12 @@ What remains (needs the derivation engine; to be added with it)
    included? A lead from :func:`elementwise_products`: f1–f3 agree, to the 3 printed digits,
    with Eq. 22, 28 and 33 (all offsets zero) solved with *zero joint torques*, i.e. with the
    crane and boom as free joints whose φ̈, ξ̈ come out of the 8×8 inverse of ``craneOnShip``
-   (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards (the
-   Dynamics.js listing, i.e. appendix C, matches this free-joint solve to 1e-9 at arbitrary
-   states: tests/test_thesis_appendix_d.py). With φ
-   and ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) a
-   quick numerical solve of the ω-rows gave different rates, yaw included; the engine
-   derivation should settle this symbolically.
+   (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards. The
+   symbolic Dynamics.js listing (appendix C's expressions in JavaScript) matches this
+   free-joint solve to 1e-9 at arbitrary states (tests/test_thesis_appendix_d.py). With φ and
+   ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) a quick
+   numerical solve of the ω-rows gave different rates, yaw included; the engine derivation
+   should settle this symbolically.
 2. Figures 4–6 against the correct equations: the boom angle (A/ω)(1 − cos ωt) (item b),
    Eq. 63 with corrected axes (item d), the boom inertia in the kg·m² reading (item e),
    classical RK4 stage times (item g) and prescribed rather than free joints (item 1).
