@@ -256,6 +256,7 @@ PYTHON_KEYWORDS = frozenset(
 )
 
 _DIGITS = frozenset(string.digits)
+_ASCII_LETTERS = frozenset(string.ascii_letters)
 _NAME_START = frozenset(string.ascii_letters + "_")
 _NAME_CHARS = frozenset(string.ascii_letters + string.digits + "_")
 _WHITESPACE = frozenset(" \t\n\r\u00a0")
@@ -278,6 +279,7 @@ _CHARACTER_HINTS = {
     "\\": "a backslash may only start a name such as \\theta",
 }
 
+_MAX_SUGGESTED_LENGTH = 40  # no suggestions for longer names
 _BINDING = {"+": 10, "-": 10, "*": 20, "/": 20, "^": 40}
 _UNARY_BINDING = 30
 _MUL_BINDING = 20
@@ -327,7 +329,7 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
             push(_Token("num", text[i:j], i, text[i:j]))
             i = j
         elif ch in _NAME_START or ch in GREEK_LETTERS or ch in _DOTTED_LETTERS or (
-            ch == "\\" and nxt in string.ascii_letters
+            ch == "\\" and nxt in _ASCII_LETTERS
         ):
             j, name = _scan_name(text, i)
             raw = text[i:j]
@@ -568,6 +570,8 @@ def _split_into_names(name: str, names: Sequence[str], parts_left: int = 3) -> l
 
 
 def _suggestion(name: str, vocabulary: Vocabulary) -> str:
+    if len(name) > _MAX_SUGGESTED_LENGTH:
+        return ""
     value_names = sorted([*vocabulary.symbols, *vocabulary.constants])
     split = _split_into_names(name, value_names)
     if split and len(split) > 1:

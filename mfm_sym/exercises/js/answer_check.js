@@ -119,6 +119,7 @@
     "!": "factorials are not supported",
     "\\": "a backslash may only start a name such as \\theta"
   };
+  var MAX_SUGGESTED_LENGTH = 40;
   var BINDING = { "+": 10, "-": 10, "*": 20, "/": 20, "^": 40 };
   var UNARY_BINDING = 30;
   var MUL_BINDING = 20;
@@ -323,6 +324,7 @@
   }
 
   function suggestion(name, vocabulary) {
+    if (name.length > MAX_SUGGESTED_LENGTH) { return ""; }
     var valueNames = Object.keys(vocabulary.aliases).concat(Object.keys(vocabulary.constants)).sort(byCodePoint);
     var split = splitIntoNames(name, valueNames, 3);
     if (split && split.length > 1) { return " (did you mean " + split.join("*") + "?)"; }
