@@ -86,9 +86,10 @@ class Step:
 class Derivation:
     """The ordered steps of a model's derivation, renderable as LaTeX, ``.tex`` or Markdown."""
 
-    def __init__(self, title: str, steps: list[Step]):
+    def __init__(self, title: str, steps: list[Step], names: dict | None = None):
         self.title = title
         self.steps = steps
+        self.names = names or {}
 
     def __iter__(self):
         return iter(self.steps)
@@ -111,14 +112,18 @@ class Derivation:
         """The whole derivation as Markdown with display math."""
         return f"## {self.title}\n\n" + "\n".join(s.to_markdown() for s in self.steps)
 
-    def to_tex_document(self) -> str:
-        """A compilable LaTeX document (amsmath; long equations broken over lines with dmath-free
-        ``\\begin{dmath*}``-less ``multline`` is avoided: each step is an ``equation*`` in a
-        ``\\resizebox`` when wide)."""
+    def to_tex_document(self, names: dict | None = None) -> str:
+        """A compilable LaTeX document (amsmath, graphicx, geometry).
+
+        A step whose equation fits is one ``equation*`` (shrunk to the line width when wide); a
+        larger matrix is printed entry by entry, each long entry broken after its terms over the
+        lines of a ``multline*``.
+        """
         out = [
             "\\documentclass[10pt]{article}",
             "\\usepackage[margin=1.5cm,landscape]{geometry}",
             "\\usepackage{amsmath,amssymb,graphicx}",
+            "\\setcounter{MaxMatrixCols}{64}",
             "\\allowdisplaybreaks",
             f"\\title{{{_tex_escape(self.title)}}}",
             "\\date{}",
@@ -129,8 +134,7 @@ class Derivation:
             eq = f" (Eq.~{s.eq})" if s.eq else ""
             out.append(f"\\subsection*{{{_tex_escape(s.title)}{eq}}}")
             out.append(_tex_escape(s.explanation))
-            out.append("\\begin{equation*}\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}{$\\displaystyle "
-                       + s.latex + "$}\\end{equation*}")
+            out.extend(_tex_step(s, {**self.names, **(names or {})}))
         out.append("\\end{document}")
         return "\n".join(out) + "\n"
 
@@ -138,11 +142,59 @@ class Derivation:
         return self.to_markdown()
 
 
-def _tex_escape(text: str) -> str:
-    out = text
-    for a, b in (("&", "\\&"), ("%", "\\%"), ("#", "\\#"), ("_", "\\_")):
-        out = out.replace(a, b)
+_TEX_FIT = 3000  # characters of LaTeX that still fit on a landscape line once shrunk
+_TEX_LINE = 350  # characters of LaTeX per line of a broken entry
+
+
+def _shrink(body: str) -> str:
+    return ("\\begin{equation*}\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}"
+            "{$\\displaystyle " + body + "$}\\end{equation*}")
+
+
+def _tex_step(step: Step, names: dict) -> list[str]:
+    """LaTeX blocks of one step for the ``.tex`` document."""
+    if len(step.latex) <= _TEX_FIT:
+        return [_shrink(step.latex)]
+    obj = step.obj
+    if isinstance(obj, list) and obj and isinstance(obj[0], list):
+        obj = sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in obj])
+    if not isinstance(obj, sp.MatrixBase):
+        return [_shrink(step.latex)]
+    lhs = step.lhs or "X"
+    out = [f"Entries of ${lhs}$ that are not zero:"]
+    for i in range(obj.shape[0]):
+        for j in range(obj.shape[1]):
+            e = obj[i, j]
+            if e == 0:
+                continue
+            sub = f"{i + 1}" if obj.shape[1] == 1 else f"{i + 1},{j + 1}"
+            e = _display(e)
+            terms = sp.Add.make_args(sp.expand(e)) if sp.count_ops(e) < 4000 else (e,)
+            lines, cur = [], ""
+            for k, term in enumerate(terms):
+                tl = printing.latex(term, names)
+                piece = tl if k == 0 else (f"- {tl[1:].lstrip()}" if tl.startswith("-") else f"+ {tl}")
+                if cur and len(cur) + len(piece) > _TEX_LINE:
+                    lines.append(cur)
+                    cur = piece
+                else:
+                    cur = f"{cur} {piece}".strip()
+            lines.append(cur)
+            head = f"\\left({lhs}\\right)_{{{sub}}} = "
+            if len(lines) == 1 and len(lines[0]) <= _TEX_FIT:
+                out.append(_shrink(head + lines[0]))
+            else:
+                out.append("\\begin{multline*}" + head + " \\\\\n".join(lines) + "\\end{multline*}")
     return out
+
+
+def _tex_escape(text: str) -> str:
+    """Explanations are text with $-delimited LaTeX math: escape text specials outside math."""
+    parts = text.split("$")
+    for i in range(0, len(parts), 2):
+        for a, b in (("&", "\\&"), ("%", "\\%"), ("#", "\\#"), ("_", "\\_"), ("^", "\\^{}")):
+            parts[i] = parts[i].replace(a, b)
+    return "$".join(parts)
 
 
 class DerivedModel:
@@ -256,7 +308,7 @@ class DerivedModel:
     @cached_property
     def derivation(self) -> Derivation:
         """The ordered steps (see the module docstring)."""
-        return Derivation(f"Derivation of the equations of motion: {self.model.name}", self._steps())
+        return Derivation(f"Derivation of the equations of motion: {self.model.name}", self._steps(), self.names)
 
     def _steps(self) -> list[Step]:
         kin, kn, m, names = self.kinematics, self.kinetics, self.model, self.names
@@ -274,14 +326,14 @@ class DerivedModel:
                                   f"E^{{({a})}}", lambda bk=bk: bk.E, LD))
             else:
                 steps.append(Step(f"Relative frame connection of body {a} ({b.name})", "7",
-                                  f"The {type(b.joint).__name__.lower()} joint: rotation R^({rel}) and position s^({rel}) "
+                                  f"The {type(b.joint).__name__.lower()} joint: rotation $R^{{({rel})}}$ and position $s^{{({rel})}}$ "
                                   f"of body {a}'s centre of mass in the frame of body {p}.",
                                   f"E^{{({rel})}}", lambda bk=bk: bk.E_rel, LD))
                 steps.append(Step(f"Frame connection of body {a} ({b.name})", "8",
                                   "Composition along the tree.",
                                   f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, LD))
             steps.append(Step(f"Time rate of the frame connection of body {a}", "11",
-                              "Ω = E⁻¹Ė: the angular velocity matrix and the velocity in body components.",
+                              r"$\Omega = E^{-1}\dot{E}$: the angular velocity matrix $\tilde{\omega}$ and the velocity in body components.",
                               f"\\Omega^{{({a})}} = \\left(E^{{({a})}}\\right)^{{-1}} \\dot{{E}}^{{({a})}}",
                               lambda bk=bk: bk.Omega, LD))
             steps.append(Step(f"Angular velocity of body {a}", "22" if p else "15",
@@ -293,50 +345,50 @@ class DerivedModel:
                           "The independent velocities of the model, in order.", "\\{\\dot{q}\\}",
                           lambda: kin.qdot, L))
         steps.append(Step("The B matrix", "32",
-                          "{Ẋ} = [B]{q̇}: B is the Jacobian of the velocity list in the essential velocities, "
-                          "shown by blocks (rows: ẋ^(α), ω^(α); columns: the joints).",
+                          r"$\{\dot{X}\} = [B]\{\dot{q}\}$: $B$ is the Jacobian of the velocity list in the essential velocities, "
+                          r"shown by blocks (rows: $\dot{x}^{(\alpha)}$, $\omega^{(\alpha)}$; columns: the joints).",
                           "[B]", lambda: kin.B_blocks(), lambda blocks: printing.latex_blocks(
                               [[_display(x) for x in row] for row in blocks], names)))
-        steps.append(Step("Time derivative of B", "61",
-                          "Ḃ by the chain rule, with Ṙ = R ω̃ for a free base and joint rates for joint angles.",
+        steps.append(Step("Time derivative of B", "",
+                          r"$\dot{B}$ (used in Eq. 61) by the chain rule, with $\dot{R} = R\tilde{\omega}$ for a free base and joint rates for joint angles.",
                           "[\\dot{B}]", lambda: kin.B_dot, lambda e: printing.latex(_display(e), names)))
         steps.append(Step("The mass matrix", "40",
                           "Masses for the translations, inertia about the centre of mass in body axes.",
                           "[M]", lambda: kn.M, L))
         steps.append(Step("Variation of the frame connection", "42",
-                          "δΠ^(α) = (E^(α))⁻¹ δE^(α): the virtual rotation δπ̃ and the virtual displacement.",
+                          r"$\delta\Pi^{(\alpha)} = (E^{(\alpha)})^{-1}\delta E^{(\alpha)}$: the virtual rotation $\delta\tilde{\pi}$ and the virtual displacement.",
                           "\\delta\\Pi^{(\\alpha)}", lambda: sp.Matrix([[sp.Symbol("\\delta\\tilde{\\pi}^{(\\alpha)}"),
                                                                          sp.Symbol("R^{(\\alpha)T}\\delta x^{(\\alpha)}")],
                                                                         [0, 0]]), L))
         restr = derive_restriction(m.dim)
         for i, (label, expr) in enumerate(restr.lines):
             steps.append(Step(f"Restricted variation, line {i + 1}", "46",
-                              "Commuting δ and d/dt on R(t, ε) and using RᵀR = I.", label,
+                              r"Commuting $\delta$ and $d/dt$ on a family $R(t, \epsilon)$ and using $R^T R = I$.", label,
                               lambda expr=expr: expr, lambda e: printing.latex(e, names)))
         steps.append(Step("Restricted variation, result", "46",
-                          "δω − d/dt δπ = A δπ, with A read off by sympy.",
+                          r"$\delta\omega - \frac{d}{dt}\delta\pi = A\,\delta\pi$, with $A$ read off by sympy.",
                           "A", lambda: restr.A, L))
         steps.append(Step("The D matrix", "49",
-                          "Block-diagonal, with A = ω̃^(α) on the rotational blocks.",
+                          r"Block-diagonal, with $A = \tilde{\omega}^{(\alpha)}$ on the rotational blocks.",
                           "[D]", lambda: kn.D, L))
         steps.append(Step("Applied forces and moments", "54",
                           "Forces in inertial components, moments in body components, actuator pairs.",
                           "\\{Q\\}", lambda: kn.Q, LD))
-        steps.append(Step("Generalized forces", "57", "F* = BᵀQ.", "\\{F^{*}\\}", lambda: kn.F_star, LD))
+        steps.append(Step("Generalized forces", "57", r"$\{F^*\} = [B]^T\{Q\}$.", "\\{F^{*}\\}", lambda: kn.F_star, LD))
         steps.append(Step("Hamilton's principle", "59",
-                          "Integrating δ∫(K − U)dt + ∫δW dt = 0 by parts with the restriction (Eq. 46):",
+                          r"Integrating $\delta\int (K - U)\,dt + \int \delta W\,dt = 0$ by parts with the restriction (Eq. 46):",
                           "", lambda: None,
                           lambda _: "\\{\\delta\\tilde{X}\\}^{T}\\left(\\{\\dot{H}\\} + [D]\\{H\\} - \\{Q\\}\\right) = 0,"
                                     "\\quad \\{H\\} = [M][B]\\{\\dot{q}\\}"))
-        steps.append(Step("Reduced mass matrix", "61", "M* = BᵀMB.", "[M^{*}]", lambda: kn.M_star, LD))
-        steps.append(Step("Velocity term", "61", "N* q̇ = Bᵀ(MḂ + DMB) q̇.", "[N^{*}]\\{\\dot{q}\\}",
+        steps.append(Step("Reduced mass matrix", "61", r"$[M^*] = [B]^T[M][B]$.", "[M^{*}]", lambda: kn.M_star, LD))
+        steps.append(Step("Velocity term", "61", r"$[N^*]\{\dot{q}\} = [B]^T([M][\dot{B}] + [D][M][B])\{\dot{q}\}$.", "[N^{*}]\\{\\dot{q}\\}",
                           lambda: kn.N_star_qdot, LD))
-        steps.append(Step("Equations of motion", "61", "M* q̈ + N* q̇ = F*.", "", lambda: None,
+        steps.append(Step("Equations of motion", "61", r"$[M^*]\{\ddot{q}\} + [N^*]\{\dot{q}\} = \{F^*\}$.", "", lambda: None,
                           lambda _: "[M^{*}]\\{\\ddot{q}\\} + [N^{*}]\\{\\dot{q}\\} = \\{F^{*}\\}"))
         if m.prescriptions:
             steps.append(Step("Prescribed motions", "64",
                               "Coordinates given as functions of time: their rows give the joint torques needed.",
-                              "", lambda: sp.Matrix([[sp.Eq(q, pr.angle)] for q, pr in m.prescriptions.items()]),
+                              "", lambda: [sp.Eq(q, pr.angle) for q, pr in m.prescriptions.items()],
                               lambda e: ",\\quad ".join(printing.latex(x, names) for x in e)))
         return steps
 

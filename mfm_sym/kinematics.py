@@ -201,12 +201,15 @@ class Kinematics:
         return slice(k * i, k * (i + 1))
 
     def B_blocks(self) -> list[list[sp.Matrix]]:
-        """B by blocks: rows (ẋ^(α), ω^(α)) of each body × columns (the speeds of each joint)."""
+        """B by blocks: rows (ẋ^(α), ω^(α)) of each body × columns (the speeds of each joint; a free
+        base gives two column groups, ẋ^(α) and ω^(α)), as in Eq. 33."""
         cols = []
         c0 = 0
         for b in self.model.bodies:
-            cols.append(slice(c0, c0 + len(b.speeds)))
-            c0 += len(b.speeds)
+            groups = [self.dim, len(b.speeds) - self.dim] if isinstance(b.joint, Free) else [len(b.speeds)]
+            for n in groups:
+                cols.append(slice(c0, c0 + n))
+                c0 += n
         d, r = self.dim, self.model.rot_dim
         out = []
         for i in range(len(self.bodies)):
