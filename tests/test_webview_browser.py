@@ -1,0 +1,420 @@
+"""The 3D web view in headless Chromium: loads cleanly, renders, and integrates like Python.
+
+Chromium is driven through the DevTools protocol over a pipe (``--remote-debugging-pipe``), so
+no extra Python package is needed. The page is opened from ``file://`` (and once over a local
+http server on 127.0.0.1) with every host name mapped to nowhere; the test records console
+messages, exceptions and every request the page makes. WebGL in headless Chromium runs on the
+SwiftShader software renderer (``--use-angle=swiftshader --enable-unsafe-swiftshader``).
+A screenshot is kept in ``artifacts/screenshots/``.
+
+Needs Debian's ``chromium`` package (``apt-get install -y chromium``) and Node.js with npm to
+build the page (``apt-get install -y nodejs npm``); skipped only when one of them is absent.
+"""
+
+from __future__ import annotations
+
+import base64
+import functools
+import http.server
+import io
+import json
+import math
+import os
+import select
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mfm_sym import webview
+
+REPO = Path(__file__).resolve().parents[1]
+SCREENSHOTS = REPO / "artifacts" / "screenshots"
+
+
+def _find_chromium() -> str | None:
+    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
+        found = shutil.which(name)
+        if found:
+            return found
+    return None
+
+
+CHROMIUM = _find_chromium()
+pytestmark = [
+    pytest.mark.skipif(CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install -y chromium)"),
+    pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None,
+                       reason="building the page needs Node.js and npm (Debian: apt-get install -y nodejs npm)"),
+]
+
+WINDOW = (1280, 800)
+PANEL_WIDTH = 330  # px, web/src/style.css #panel
+
+
+# ------------------------------------------------------------------ a minimal DevTools client
+class Chromium:
+    """Headless Chromium speaking the DevTools protocol on file descriptors 3 (in) and 4 (out)."""
+
+    def __init__(self, executable: str):
+        self.profile = tempfile.mkdtemp(prefix="chromium-profile-")
+        to_browser_r, self._to_browser = os.pipe()
+        self._from_browser, from_browser_w = os.pipe()
+
+        def wire_pipes():  # in the child: fd 3 reads our commands, fd 4 writes replies
+            r, w = os.dup(to_browser_r), os.dup(from_browser_w)
+            os.dup2(r, 3)
+            os.dup2(w, 4)
+
+        self.proc = subprocess.Popen(
+            [executable, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+             "--disable-background-networking", "--disable-component-update", "--disable-sync",
+             "--disable-extensions", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+             "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+             f"--window-size={WINDOW[0]},{WINDOW[1]}", f"--user-data-dir={self.profile}",
+             "--remote-debugging-pipe", "about:blank"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            preexec_fn=wire_pipes, close_fds=False)
+        os.close(to_browser_r)
+        os.close(from_browser_w)
+        self._buffer = b""
+        self._next_id = 0
+        self.events: list[dict] = []
+        self.tabs: list[str] = []
+
+    def close_tabs(self) -> None:
+        """Close every tab opened by :meth:`open` (each one renders continuously while open)."""
+        while self.tabs:
+            self.send("Target.closeTarget", {"targetId": self.tabs.pop()})
+        self.events.clear()
+
+    def _receive(self, timeout: float) -> dict:
+        deadline = time.monotonic() + timeout
+        while b"\0" not in self._buffer:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError("no message from Chromium")
+            ready, _, _ = select.select([self._from_browser], [], [], left)
+            if ready:
+                chunk = os.read(self._from_browser, 1 << 20)
+                if not chunk:
+                    raise EOFError("Chromium closed the DevTools pipe")
+                self._buffer += chunk
+        message, self._buffer = self._buffer.split(b"\0", 1)
+        return json.loads(message)
+
+    def send(self, method: str, params: dict | None = None, session: str | None = None, timeout: float = 60) -> dict:
+        self._next_id += 1
+        message = {"id": self._next_id, "method": method, "params": params or {}}
+        if session:
+            message["sessionId"] = session
+        os.write(self._to_browser, json.dumps(message).encode() + b"\0")
+        while True:
+            reply = self._receive(timeout)
+            if reply.get("id") == self._next_id:
+                if "error" in reply:
+                    raise RuntimeError(f"{method}: {reply['error']}")
+                return reply.get("result", {})
+            self.events.append(reply)
+
+    def wait_for_event(self, method: str, timeout: float = 60) -> dict:
+        for i, event in enumerate(self.events):
+            if event.get("method") == method:
+                return self.events.pop(i)
+        deadline = time.monotonic() + timeout
+        while True:
+            event = self._receive(max(0.0, deadline - time.monotonic()))
+            if event.get("method") == method:
+                return event
+            self.events.append(event)
+
+    def evaluate(self, session: str, expression: str, timeout: float = 120):
+        result = self.send("Runtime.evaluate", {"expression": expression, "awaitPromise": True,
+                                                "returnByValue": True}, session, timeout)
+        if "exceptionDetails" in result:
+            details = result["exceptionDetails"]
+            text = details.get("exception", {}).get("description") or details.get("text")
+            raise PageScriptError(text)
+        return result["result"].get("value")
+
+    def open(self, url: str) -> str:
+        """A new tab with console, log and network recording on, at ``url`` once loaded; returns its session."""
+        target = self.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        self.tabs.append(target)
+        session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Page", "Runtime", "Log", "Network"):
+            self.send(f"{domain}.enable", {}, session)
+        self.send("Page.navigate", {"url": url}, session)
+        self.wait_for_event("Page.loadEventFired")
+        return session
+
+    def wait_until(self, session: str, expression: str, timeout: float = 60, what: str = "") -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.evaluate(session, expression):
+                return
+            time.sleep(0.2)
+        raise TimeoutError(f"page never satisfied {what or expression}")
+
+    def problems(self, session: str) -> list[str]:
+        """Console errors and warnings, uncaught exceptions and log errors of one tab."""
+        out = []
+        for e in self.events:
+            if e.get("sessionId") != session:
+                continue
+            m, p = e.get("method"), e.get("params", {})
+            if m == "Runtime.exceptionThrown":
+                d = p["exceptionDetails"]
+                out.append("exception: " + (d.get("exception", {}).get("description") or d.get("text", "")))
+            elif m == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
+                out.append(f"console.{p['type']}: " + " ".join(str(a.get("value", a.get("description")))
+                                                            for a in p.get("args", [])))
+            elif m == "Log.entryAdded" and p["entry"].get("level") == "error":
+                out.append(f"log ({p['entry'].get('source')}): {p['entry'].get('text')}")
+        return out
+
+    def requests(self, session: str) -> list[str]:
+        return [e["params"]["request"]["url"] for e in self.events
+                if e.get("sessionId") == session and e.get("method") == "Network.requestWillBeSent"]
+
+    def close(self) -> None:
+        try:
+            self.send("Browser.close", timeout=10)
+            self.proc.wait(timeout=10)
+        except Exception:
+            self.proc.kill()
+            self.proc.wait(timeout=10)
+        finally:
+            os.close(self._to_browser)
+            os.close(self._from_browser)
+            shutil.rmtree(self.profile, ignore_errors=True)
+
+
+class PageScriptError(RuntimeError):
+    """A script evaluated in the page threw."""
+
+
+# ------------------------------------------------------------------ fixtures
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """The page without and with an embedded Python trajectory, and that trajectory."""
+    root = tmp_path_factory.mktemp("webview")
+    traj_path = webview.export_trajectory(root / "trajectory.json", t_end=6.0, dt=0.01, method="lie-rk4",
+                                          record_every=5)
+    plain = webview.build_page(root / "plain")
+    embedded = webview.build_page(root / "embedded", trajectory=traj_path)
+    return {"plain": plain, "embedded": embedded, "trajectory": traj_path}
+
+
+@pytest.fixture(scope="module")
+def browser():
+    b = Chromium(CHROMIUM)
+    yield b
+    b.close()
+
+
+@pytest.fixture(autouse=True)
+def _close_tabs(request):
+    yield
+    if "browser" in request.fixturenames:
+        request.getfixturevalue("browser").close_tabs()
+
+
+def _open_ready(browser: Chromium, url: str) -> str:
+    session = browser.open(url)
+    browser.wait_until(session, "!!(window.mfmTest && window.mfmTest.framesRendered > 10)", what="10 frames rendered")
+    return session
+
+
+def _png_pixels(png: bytes) -> np.ndarray:
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float)
+
+
+# ------------------------------------------------------------------ tests
+def test_page_loads_renders_and_fetches_nothing(browser, built):
+    session = _open_ready(browser, built["plain"].as_uri())
+    t0 = browser.evaluate(session, "window.mfmTest.time")
+    time.sleep(1.0)
+    assert browser.evaluate(session, "window.mfmTest.time") > t0, "the simulation does not advance while playing"
+    frames = browser.evaluate(session, "window.mfmTest.framesRendered")
+    assert frames > 10
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    png = base64.b64decode(shot)
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / "webview_ship_crane.png").write_bytes(png)
+    pixels = _png_pixels(png)
+    scene = pixels[:, : pixels.shape[1] - PANEL_WIDTH - 10]  # the 3D view only, not the control panel
+    colours = len(np.unique(scene.reshape(-1, 3), axis=0))
+    assert scene.std() > 10 and colours > 200, f"the 3D view looks blank (std {scene.std():.1f}, {colours} colours)"
+    # the WebGL canvas itself has content (not only the page around it)
+    spread = browser.evaluate(session, """(() => {
+        const c = document.querySelector('#view canvas');
+        const g = c.getContext('webgl2') || c.getContext('webgl');
+        const w = g.drawingBufferWidth, h = g.drawingBufferHeight, px = new Uint8Array(w * h * 4);
+        g.readPixels(0, 0, w, h, g.RGBA, g.UNSIGNED_BYTE, px);
+        let lo = 255, hi = 0;
+        for (let i = 0; i < px.length; i += 4) { const v = px[i] + px[i + 1] + px[i + 2]; lo = Math.min(lo, v); hi = Math.max(hi, v); }
+        return [w, h, hi - lo];
+    })()""")
+    assert spread[0] > 300 and spread[1] > 300 and spread[2] > 200, spread
+    assert browser.problems(session) == []
+    urls = browser.requests(session)
+    assert urls and all(u.startswith(("file://", "data:", "blob:")) for u in urls), urls
+
+
+def test_page_over_local_http_server(browser, built):
+    directory = built["plain"].parent
+    handler = functools.partial(_QuietHandler, directory=str(directory))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        base = f"http://127.0.0.1:{server.server_address[1]}/"
+        session = _open_ready(browser, base + built["plain"].name)
+        assert browser.problems(session) == []
+        urls = browser.requests(session)
+        assert urls == [base + built["plain"].name], urls  # one request: the page itself
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):  # keep pytest output clean
+        pass
+
+
+def test_generated_integrator_matches_python_simulation(browser, built):
+    """After 20 s the page's RK4 + SO(3) step (dt = 0.01 s) agrees with a tight adaptive Python run to 1e-6 rad."""
+    session = _open_ready(browser, built["plain"].as_uri())
+    js = browser.evaluate(session, "window.mfmTest.simulate(20, 0.01)")
+    assert js["steps"] == 2000 and abs(js["t"] - 20) < 1e-9
+    from mfm_sym.simulation import simulate
+
+    ref = simulate(webview.derived_model(), t_end=20.0, dt=None, method="solve_ivp", parameters=webview.page_parameters(),
+                   rtol=1e-11, atol=1e-13, energy=False)
+    expected = ref.roll_pitch_yaw("ship")[-1]
+    got = np.array([js["roll"], js["pitch"], js["yaw"]])
+    assert np.max(np.abs(expected)) > 5e-3, "the reference run barely moves; the comparison would be weak"
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(js["x"], ref.q[-1, :3], rtol=0, atol=1e-6)
+    R = np.array(js["R"]).reshape(3, 3)
+    assert np.max(np.abs(R.T @ R - np.eye(3))) < 1e-12  # R stays on SO(3)
+
+
+def test_generated_step_is_the_scheme_it_says(browser, built):
+    """The page's step equals RK4 on [q, u] followed by R ← R exp(dt ω̄~), ω̄ the mean of ω(t), ω(t + dt)
+    (thesis Eq. 68–69), written here with the package's lambdified equations: agreement to round-off."""
+    from mfm_sym.lie.numeric import exp_so3
+
+    session = _open_ready(browser, built["plain"].as_uri())
+    params = {"phi_rate": 0.4, "A": 0.6, "T_boom": 9.0, "hs": 0.0}
+    dt, seconds = 0.05, 4.0
+    js = browser.evaluate(session, f"window.mfmTest.simulate({seconds}, {dt}, {json.dumps(params)})")
+    numeric = webview.derived_model().numeric
+    p = webview.page_parameters(params)
+    y = np.concatenate([numeric.initial_configuration(), np.zeros(len(numeric.speeds))])
+    f = lambda t, y: numeric.rhs(t, y, p)  # noqa: E731
+    for k in range(int(round(seconds / dt))):
+        t = k * dt
+        k1 = f(t, y)
+        k2 = f(t + dt / 2, y + dt / 2 * k1)
+        k3 = f(t + dt / 2, y + dt / 2 * k2)
+        k4 = f(t + dt, y + dt * k3)
+        new = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        w = 0.5 * (y[15:18] + new[15:18])
+        new[3:12] = (y[3:12].reshape(3, 3) @ exp_so3(w, dt)).reshape(-1)
+        y = new
+    np.testing.assert_allclose(js["state"], y, rtol=0, atol=1e-10)
+
+
+def test_static_trim_under_a_still_boom(browser, built):
+    """Boom still along the bow (A = 0, φ̇ = 0): the ship settles at the trim where the restoring moment
+    Δ g GMl sin θ balances the boom's weight, tan θ = m3 c1 / (Δ GMl − m3 z_b), z_b = h3 + d3 + c3;
+    no roll and no yaw (closed form, independent of the derivation)."""
+    session = _open_ready(browser, built["plain"].as_uri())
+    js = browser.evaluate(session, 'window.mfmTest.simulate(80, 0.02, {"A": 0, "phi_rate": 0})')
+    p = webview.page_parameters()
+    delta = p["m1"] + p["m2"] + p["m3"]
+    z_b = p["h3"] + p["d3"] + p["c3"]
+    theta = math.atan(p["m3"] * p["c1"] / (delta * p["GMl"] - p["m3"] * z_b))
+    assert theta > 1e-3
+    assert abs(js["pitch"] - theta) < 1e-3 * theta, (js["pitch"], theta)
+    assert abs(js["roll"]) < 1e-12 and abs(js["yaw"]) < 1e-12
+
+
+def test_python_trajectory_played_side_by_side(browser, built):
+    """The embedded Python trajectory is shown next to the page's own run; at the samples they agree to 1e-6 rad."""
+    session = _open_ready(browser, built["embedded"].as_uri())
+    assert browser.problems(session) == []
+    traj = json.loads(built["trajectory"].read_text())
+    for t in (1.0, 3.5, 6.0):
+        c = browser.evaluate(session, f"window.mfmTest.seek({t})")
+        k = int(np.argmin(np.abs(np.array(traj["t"]) - t)))
+        assert abs(traj["t"][k] - t) < 1e-9
+        expected = [traj["roll"][k], traj["pitch"][k], traj["yaw"][k]]
+        np.testing.assert_allclose(c["python"], expected, rtol=0, atol=1e-12)  # the page reads the file right
+        np.testing.assert_allclose(c["browser"], expected, rtol=0, atol=1e-6)  # and its own run agrees
+        # the prescribed motions the page draws: φ = φ̇ t, ξ = A sin(2π t / T)
+        p = traj["parameters"]
+        assert abs(c["joints"]["phi"] - p["phi_rate"] * t) < 1e-12
+        assert abs(c["joints"]["xi"] - p["A"] * math.sin(2 * math.pi * t / p["T_boom"])) < 1e-12
+    readouts = browser.evaluate(session, "window.mfmTest.readouts()")
+    assert readouts["roll"]["python"] not in ("", "–") and readouts["t"]["python"] == "6.00"
+    assert abs(float(readouts["roll"]["browser"]) - float(readouts["roll"]["python"])) < 1e-3  # degrees, 4 decimals
+    assert browser.evaluate(session, "window.mfmTest.framesRendered") > 10
+    assert browser.problems(session) == []
+
+
+def test_trajectory_file_input_and_bad_files(browser, built, tmp_path):
+    session = _open_ready(browser, built["plain"].as_uri())
+    doc = browser.send("DOM.getDocument", {}, session)["root"]["nodeId"]
+    node = browser.send("DOM.querySelector", {"nodeId": doc, "selector": "#traj-file"}, session)["nodeId"]
+    browser.send("DOM.setFileInputFiles", {"files": [str(built["trajectory"])], "nodeId": node}, session)
+    browser.wait_until(session, "document.getElementById('traj-info').textContent.includes('samples')",
+                       what="the chosen trajectory file to load")
+    assert browser.evaluate(session, "window.mfmTest.comparison().python !== null")
+    assert browser.problems(session) == []
+    # a file that is not a trajectory: a clear message on the page, nothing run
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"format": webview.TRAJECTORY_FORMAT, "version": 1, "model": "ship_crane_at_sea",
+                               "t": [0, 1], "x": [[0, 0, 0]], "R": [], "roll": [], "pitch": [], "yaw": [],
+                               "phi": [], "xi": [], "parameters": {}}))
+    browser.send("DOM.setFileInputFiles", {"files": [str(bad)], "nodeId": node}, session)
+    browser.wait_until(session, "!document.getElementById('error').hidden", what="an error message for a bad file")
+    message = browser.evaluate(session, "document.getElementById('error').textContent")
+    assert "'x' must be a list of 2 entries" in message
+    for data, words in [({"format": "other"}, "'format' must be"),
+                        ({**json.loads(built["trajectory"].read_text()), "model": "heavy_top"}, 'model "heavy_top"'),
+                        ("window.pwned = 1", "not a JSON object")]:
+        with pytest.raises(PageScriptError, match=words):
+            browser.evaluate(session, f"window.mfmTest.loadTrajectory({json.dumps(data)})")
+    assert browser.evaluate(session, "window.pwned === undefined")
+
+
+def test_control_panel_restarts_with_new_parameters(browser, built):
+    session = _open_ready(browser, built["plain"].as_uri())
+    browser.evaluate(session, """(() => {
+        const set = (id, v) => { const e = document.getElementById(id); e.value = v; e.dispatchEvent(new Event('change')); };
+        set('phi_rate', '0.3'); set('A_deg', '20'); set('T_boom', '12');
+        const hs = document.getElementById('hs'); hs.checked = false; hs.dispatchEvent(new Event('change'));
+    })()""")
+    p = browser.evaluate(session, "window.mfmTest.parameters()")
+    assert p["phi_rate"] == 0.3 and abs(p["A"] - math.radians(20)) < 1e-15 and p["T_boom"] == 12 and p["hs"] == 0
+    browser.evaluate(session, "window.mfmTest.pause()")
+    t_paused = browser.evaluate(session, "window.mfmTest.time")
+    time.sleep(0.5)
+    assert browser.evaluate(session, "window.mfmTest.time") == t_paused
+    browser.evaluate(session, "document.getElementById('reset').click()")
+    assert browser.evaluate(session, "window.mfmTest.time") == 0
+    # an out-of-range entry is refused with a message naming the field; the run keeps its parameters
+    browser.evaluate(session, """(() => { const e = document.getElementById('A_deg'); e.value = '500';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    assert "boom amplitude" in browser.evaluate(session, "document.getElementById('error').textContent")
+    assert abs(browser.evaluate(session, "window.mfmTest.parameters()")["A"] - math.radians(20)) < 1e-15

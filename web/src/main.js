@@ -1,0 +1,205 @@
+// The page: scene, control panel, read-outs, plot, Python trajectory playback and the test hook.
+
+import { createScene, buildShip, poseShip, resize } from "./scene.js";
+import { AnglePlot } from "./plot.js";
+import { adaptModel, Simulation, simulateHeadless } from "./engine.js";
+import { checkTrajectory, sampleTrajectory } from "./trajectory.js";
+
+const DEG = 180 / Math.PI;
+const $ = (id) => document.getElementById(id);
+
+function showError(err) {
+  const box = $("error");
+  box.hidden = false;
+  box.textContent = String(err && err.message ? err.message : err);
+  console.error(err);
+}
+
+function start() {
+  const config = JSON.parse($("mfm-config").textContent);
+  const api = adaptModel(window[config.modelGlobal], config.model);
+  const defaults = { ...config.parameters };
+  const sim = new Simulation(api, defaults, config.dt);
+  const view = createScene($("view"), { ...config.geometry, h: [defaults.h1, defaults.h2, defaults.h3],
+    d: [defaults.d1, defaults.d2, defaults.d3], c: [defaults.c1, defaults.c2, defaults.c3] });
+  const plot = new AnglePlot($("plot"));
+  let trajectory = null;
+  let playing = true;
+  let simTarget = 0;
+  let lastFrame = null;
+  let frames = 0;
+
+  // ---------------------------------------------------------------- controls
+  const inputs = {
+    phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), hs: $("hs"),
+  };
+  function showParameters(p) {
+    inputs.phi_rate.value = +p.phi_rate.toFixed(4);
+    inputs.A_deg.value = +(p.A * DEG).toFixed(3);
+    inputs.T_boom.value = +p.T_boom.toFixed(3);
+    inputs.hs.checked = p.hs === 1;
+  }
+  function readNumber(input, name, lo, hi) {
+    const v = Number(input.value);
+    if (input.value === "" || !Number.isFinite(v) || v < lo || v > hi) {
+      throw new Error(`${name}: enter a number from ${lo} to ${hi} (got "${input.value}")`);
+    }
+    return v;
+  }
+  function parametersFromInputs() {
+    return {
+      ...sim.params,
+      phi_rate: readNumber(inputs.phi_rate, "crane slew rate", -1, 1),
+      A: readNumber(inputs.A_deg, "boom amplitude", 0, 81) / DEG,
+      T_boom: readNumber(inputs.T_boom, "boom period", 2, 120),
+      hs: inputs.hs.checked ? 1 : 0,
+    };
+  }
+  function restart(params) {
+    sim.setParameters(params);
+    simTarget = 0;
+    plot.clear();
+    plot.setReference(trajectory);
+    $("error").hidden = true;
+    update();
+  }
+  for (const el of Object.values(inputs)) {
+    el.addEventListener("change", () => {
+      try {
+        restart(parametersFromInputs());
+        if (trajectory) setTrajectory(null, "parameters changed: the Python trajectory no longer applies");
+      } catch (e) { showError(e); }
+    });
+  }
+  $("play").addEventListener("click", () => { playing = true; });
+  $("pause").addEventListener("click", () => { playing = false; });
+  $("reset").addEventListener("click", () => restart(sim.params));
+
+  // ---------------------------------------------------------------- Python trajectory
+  function setTrajectory(tr, note) {
+    trajectory = tr;
+    if (view.ghost) { view.scene.remove(view.ghost.root); view.ghost = null; }
+    if (tr) {
+      view.ghost = buildShip(view.geometry, true);
+      view.scene.add(view.ghost.root);
+      $("traj-info").textContent = `${tr.t.length} samples to t = ${tr.t[tr.t.length - 1].toFixed(2)} s, `
+        + `method ${tr.method}, dt ${tr.dt} s`;
+    } else {
+      $("traj-info").textContent = note || "";
+    }
+    $("py-head").style.opacity = tr ? 1 : 0.4;
+    plot.setReference(tr);
+  }
+  function loadTrajectory(data) {
+    const tr = checkTrajectory(data, config.model, api.parameters);
+    setTrajectory(tr);
+    showParameters(tr.parameters);
+    restart({ ...tr.parameters });
+    return { samples: tr.t.length, tEnd: tr.t[tr.t.length - 1] };
+  }
+  $("traj-file").addEventListener("change", (ev) => {
+    const file = ev.target.files && ev.target.files[0];
+    if (!file) return;
+    const reader = new FileReader();
+    reader.onload = () => {
+      try { loadTrajectory(JSON.parse(String(reader.result))); } catch (e) { showError(e); }
+    };
+    reader.onerror = () => showError(new Error(`cannot read ${file.name}`));
+    reader.readAsText(file);
+  });
+  $("traj-clear").addEventListener("click", () => setTrajectory(null));
+
+  // ---------------------------------------------------------------- drawing
+  const fmt = (v) => (v * DEG).toFixed(4);
+  function update() {
+    const angles = sim.angles();
+    const j = sim.joints();
+    poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi);
+    $("t-js").textContent = sim.t.toFixed(2);
+    ["roll", "pitch", "yaw"].forEach((n, i) => { $(`${n}-js`).textContent = fmt(angles[i]); });
+    plot.push(sim.t, angles);
+    const py = trajectory ? sampleTrajectory(trajectory, sim.t) : null;
+    if (view.ghost) {
+      view.ghost.root.visible = !!py;
+      if (py) poseShip(view.ghost, py.x, py.R, py.phi, py.xi);
+    }
+    $("t-py").textContent = py ? py.t.toFixed(2) : "–";
+    ["roll", "pitch", "yaw"].forEach((n, i) => {
+      $(`${n}-py`).textContent = py ? fmt(py[n]) : "–";
+      $(`${n}-diff`).textContent = py ? (angles[i] - py[n]).toExponential(1) + " rad" : "–";
+    });
+    return angles;
+  }
+
+  function onResize() { resize(view, $("view")); }
+  window.addEventListener("resize", onResize);
+  onResize();
+
+  function frame(now) {
+    requestAnimationFrame(frame);
+    const dtWall = lastFrame === null ? 0 : Math.min((now - lastFrame) / 1000, 0.1);
+    lastFrame = now;
+    if (playing) {
+      simTarget += dtWall * Number($("speed").value);
+      try {
+        sim.advanceTo(simTarget);
+        if (simTarget > sim.t + 1) simTarget = sim.t; // the browser cannot keep up: slow down
+      } catch (e) {
+        playing = false;
+        showError(e);
+      }
+    }
+    update();
+    plot.draw();
+    view.controls.update();
+    view.renderer.render(view.scene, view.camera);
+    frames += 1;
+  }
+
+  showParameters(defaults);
+  if (config.trajectory) loadTrajectory(config.trajectory);
+  requestAnimationFrame(frame);
+
+  // ---------------------------------------------------------------- test hook
+  window.mfmTest = {
+    get framesRendered() { return frames; },
+    get time() { return sim.t; },
+    parameterNames: api.parameters.slice(),
+    parameters: () => ({ ...sim.params }),
+    /** Run the generated integrator headlessly from rest for `seconds` with step `dt` (default: the page's). */
+    simulate(seconds, dt, overrides) {
+      return simulateHeadless(api, { ...sim.params, ...(overrides || {}) }, seconds, dt === undefined ? config.dt : dt);
+    },
+    loadTrajectory,
+    /** Pause, restart from rest and step the page's own simulation to time t; returns comparison(). */
+    seek(t) {
+      playing = false;
+      restart(sim.params);
+      sim.advanceTo(t, Number.MAX_SAFE_INTEGER);
+      simTarget = sim.t;
+      update();
+      return this.comparison();
+    },
+    /** The page's state now and the loaded Python trajectory at the same time (null if none). */
+    comparison() {
+      const py = trajectory ? sampleTrajectory(trajectory, sim.t) : null;
+      return { t: sim.t, browser: sim.angles(), joints: sim.joints(), x: sim.x(),
+               python: py ? [py.roll, py.pitch, py.yaw] : null };
+    },
+    pause() { playing = false; },
+    play() { playing = true; },
+    readouts() {
+      const out = {};
+      for (const id of ["t", "roll", "pitch", "yaw"]) {
+        out[id] = { browser: $(`${id}-js`).textContent, python: $(`${id}-py`).textContent };
+      }
+      return out;
+    },
+  };
+}
+
+try {
+  start();
+} catch (e) {
+  showError(e);
+}

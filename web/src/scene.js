@@ -1,0 +1,184 @@
+// The 3D scene: ocean, ship hull, crane tower and boom with their body frames.
+//
+// three.js is used with Z up, so the inertial frame e^I = (e1, e2, e3) of the thesis maps onto
+// three's (x, y, z) directly: e1 toward the bow, e2 to port, e3 up (thesis Fig. 2, appendix F).
+// The frames follow Fig. 2: a red frame at the ship's centre of mass, a black frame on the
+// crane, a yellow frame on the boom; the crane tower is yellow and the boom blue.
+
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+
+const FRAME_COLOURS = { ship: 0xd01010, crane: 0x111111, boom: 0xe8c000 };
+
+function label(text, colour) {
+  const canvas = document.createElement("canvas");
+  canvas.width = 64;
+  canvas.height = 64;
+  const ctx = canvas.getContext("2d");
+  ctx.font = "bold 44px sans-serif";
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  ctx.lineWidth = 6;
+  ctx.strokeStyle = "rgba(255,255,255,0.9)";
+  ctx.strokeText(text, 32, 34);
+  ctx.fillStyle = colour;
+  ctx.fillText(text, 32, 34);
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), depthTest: false }));
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** An axes triad of one colour, axes labelled 1, 2, 3 (a frame e^(α) of the thesis). */
+export function triad(colour, length, labelPrefix = "") {
+  const group = new THREE.Group();
+  const css = "#" + new THREE.Color(colour).getHexString();
+  const dirs = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
+  dirs.forEach((d, i) => {
+    const arrow = new THREE.ArrowHelper(d, new THREE.Vector3(), length, colour, 0.18 * length, 0.09 * length);
+    arrow.line.material.depthTest = false;
+    arrow.cone.material.depthTest = false;
+    arrow.renderOrder = 9;
+    group.add(arrow);
+    const s = label(labelPrefix + (i + 1), css);
+    s.position.copy(d).multiplyScalar(length * 1.15);
+    s.scale.setScalar(0.22 * length);
+    group.add(s);
+  });
+  return group;
+}
+
+function hullGeometry(length, width, height) {
+  // deck outline in the (e1, e2) plane: a pointed bow, a square stern, extruded along e3
+  const L = length / 2, B = width / 2;
+  const shape = new THREE.Shape();
+  shape.moveTo(-L, -B);
+  shape.lineTo(L - 0.18 * length, -B);
+  shape.quadraticCurveTo(L - 0.03 * length, -0.7 * B, L, 0);
+  shape.quadraticCurveTo(L - 0.03 * length, 0.7 * B, L - 0.18 * length, B);
+  shape.lineTo(-L, B);
+  shape.lineTo(-L, -B);
+  const geo = new THREE.ExtrudeGeometry(shape, { depth: height, bevelEnabled: false });
+  geo.translate(0, 0, -height / 2);
+  return geo;
+}
+
+/**
+ * Build the scene inside `container`. `geometry` holds the ship's dimensions and the joint
+ * offsets h (ship frame), d (crane frame) and c (boom frame), in metres.
+ * Returns the handles the animation needs.
+ */
+export function createScene(container, geometry) {
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.setClearColor(0xeef4f8, 1);
+  container.appendChild(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  scene.fog = new THREE.Fog(0xeef4f8, 400, 2500);
+  const camera = new THREE.PerspectiveCamera(45, 1, 1, 6000);
+  camera.up.set(0, 0, 1);
+  camera.position.set(95, -120, 60);
+
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.set(0, 0, 8);
+  controls.enableDamping = true;
+  controls.update();
+
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x334455, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(80, -60, 120);
+  scene.add(sun);
+
+  // ocean: the still-water plane x3 = 0 (the ship's centre of mass floats on it at equilibrium)
+  const ocean = new THREE.Mesh(
+    new THREE.PlaneGeometry(8000, 8000),
+    new THREE.MeshLambertMaterial({ color: 0x1c7fb8, transparent: true, opacity: 0.55, side: THREE.DoubleSide, depthWrite: false }),
+  );
+  ocean.renderOrder = 5;
+  scene.add(ocean);
+  const grid = new THREE.GridHelper(1200, 60, 0x6fb1d6, 0x6fb1d6);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.z = 0.01;
+  grid.material.transparent = true;
+  grid.material.opacity = 0.35;
+  scene.add(grid);
+
+  scene.add(triad(0x2266cc, 12, "I"));
+
+  const g = geometry;
+  const ship = buildShip(g, false);
+  scene.add(ship.root);
+  return { renderer, scene, camera, controls, ship, ghost: null, geometry: g, THREE };
+}
+
+/** Hull, crane tower and boom as nested groups: ship ⊃ crane (at h, about e3) ⊃ boom (at d, about e2). */
+export function buildShip(g, ghost) {
+  const mat = (colour, extra = {}) => ghost
+    ? new THREE.MeshBasicMaterial({ color: 0x7a2fa0, wireframe: true, transparent: true, opacity: 0.45 })
+    : new THREE.MeshStandardMaterial({ color: colour, roughness: 0.7, metalness: 0.1, ...extra });
+
+  const root = new THREE.Group(); // the ship frame e^(1), at the ship's centre of mass
+  const hull = new THREE.Mesh(hullGeometry(g.ship_length, g.ship_width, g.ship_height), mat(0xdfe3e6));
+  root.add(hull);
+  if (!ghost) {
+    const deck = new THREE.Mesh(new THREE.BoxGeometry(0.78 * g.ship_length, 0.86 * g.ship_width, 0.1), mat(0x8c6a44));
+    deck.position.set(-0.07 * g.ship_length, 0, g.ship_height / 2 + 0.05);
+    root.add(deck);
+    const bridge = new THREE.Mesh(new THREE.BoxGeometry(10, 0.7 * g.ship_width, 7), mat(0xf5f5f5));
+    bridge.position.set(-0.38 * g.ship_length, 0, g.ship_height / 2 + 3.5);
+    root.add(bridge);
+    root.add(triad(FRAME_COLOURS.ship, 9));
+  }
+
+  // crane frame e^(2): its centre of mass sits at the joint, h from the ship's centre of mass
+  const crane = new THREE.Group();
+  crane.position.set(g.h[0], g.h[1], g.h[2]);
+  root.add(crane);
+  const deckZ = g.ship_height / 2 - g.h[2]; // the deck, in crane coordinates
+  const hingeZ = g.d[2];
+  const towerHeight = Math.max(hingeZ - deckZ, 0.5);
+  const tower = new THREE.Mesh(new THREE.CylinderGeometry(1.4, 1.8, towerHeight, 24), mat(0xf2c200));
+  tower.rotation.x = Math.PI / 2; // the cylinder's axis along e3
+  tower.position.set(g.d[0], g.d[1], deckZ + towerHeight / 2);
+  crane.add(tower);
+  const house = new THREE.Mesh(new THREE.BoxGeometry(5, 3.6, 3), mat(0xf2c200));
+  house.position.set(g.d[0] - 1.5, g.d[1], hingeZ - 1.2);
+  crane.add(house);
+  if (!ghost) crane.add(triad(FRAME_COLOURS.crane, 6));
+
+  // boom: the hinge at d in the crane frame, luffing by ξ about e2; its frame e^(3) at its CM c
+  const hinge = new THREE.Group();
+  hinge.position.set(g.d[0], g.d[1], g.d[2]);
+  crane.add(hinge);
+  const len = g.boom_length;
+  const boomMesh = new THREE.Mesh(new THREE.BoxGeometry(len, 1.0, 1.2), mat(0x1f4fbf));
+  boomMesh.position.set(len / 2, 0, 0);
+  hinge.add(boomMesh);
+  const cm = new THREE.Group();
+  cm.position.set(g.c[0], g.c[1], g.c[2]);
+  hinge.add(cm);
+  if (!ghost) cm.add(triad(FRAME_COLOURS.boom, 5));
+  return { root, crane, hinge };
+}
+
+/** Place a ship: position x^(1), rotation R^(1) (row-major, body → inertial), crane angle φ, boom angle ξ. */
+export function poseShip(ship, x, R, phi, xi) {
+  const m = new THREE.Matrix4().set(
+    R[0], R[1], R[2], x[0],
+    R[3], R[4], R[5], x[1],
+    R[6], R[7], R[8], x[2],
+    0, 0, 0, 1,
+  );
+  ship.root.matrixAutoUpdate = false;
+  ship.root.matrix.copy(m);
+  ship.root.matrixWorldNeedsUpdate = true;
+  ship.crane.rotation.set(0, 0, phi);
+  ship.hinge.rotation.set(0, xi, 0);
+}
+
+export function resize(view, container) {
+  const w = Math.max(container.clientWidth, 1), h = Math.max(container.clientHeight, 1);
+  view.renderer.setSize(w, h, false);
+  view.camera.aspect = w / h;
+  view.camera.updateProjectionMatrix();
+}
