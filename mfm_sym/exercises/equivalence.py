@@ -49,13 +49,12 @@ import math
 import multiprocessing
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Callable, Iterable, Mapping
+from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 import sympy as sp
-from sympy.core.function import AppliedUndef
 
-from .safe_parse import Answer, AnswerError, Limits, Vocabulary, canonical_name, parse_answer
+from .safe_parse import Answer, AnswerError, Limits, Vocabulary, canonical_name, free_quantities, parse_answer
 
 __all__ = [
     "EntryFeedback",
@@ -188,7 +187,7 @@ def _number(value: sp.Expr) -> float:
 def _walk(expr: sp.Expr, env: Mapping[sp.Symbol, np.ndarray], memo: dict) -> np.ndarray | float:
     if expr in memo:
         return memo[expr]
-    if expr.is_Symbol:
+    if expr in env:
         value = env[expr]
     elif expr.is_Number or isinstance(expr, sp.NumberSymbol):
         value = _number(expr)
@@ -215,11 +214,11 @@ def _walk(expr: sp.Expr, env: Mapping[sp.Symbol, np.ndarray], memo: dict) -> np.
     return value
 
 
-def _evaluate(entries: list[sp.Expr], dummies: list[sp.Symbol], columns: np.ndarray) -> np.ndarray:
+def _evaluate(entries: list[sp.Expr], quantities: Sequence[sp.Basic], columns: np.ndarray) -> np.ndarray:
     """Values of ``entries`` (columns of the result) at the points whose coordinates are the
     columns of ``columns``; non-real values become NaN."""
     n = columns.shape[0]
-    env = {d: columns[:, k] for k, d in enumerate(dummies)}
+    env = {q: columns[:, k] for k, q in enumerate(quantities)}
     out = np.empty((n, len(entries)))
     memo: dict = {}
     with np.errstate(all="ignore"):
@@ -227,7 +226,8 @@ def _evaluate(entries: list[sp.Expr], dummies: list[sp.Symbol], columns: np.ndar
             try:
                 value = _walk(entry, env, memo)
             except _Unsupported:
-                value = sp.lambdify(dummies, entry, modules="numpy")(*(columns[:, j] for j in range(len(dummies))))
+                function = sp.lambdify(list(quantities), entry, modules="numpy")
+                value = function(*(columns[:, j] for j in range(len(quantities))))
             value = np.asarray(value)
             if np.iscomplexobj(value):
                 value = np.where(np.abs(value.imag) <= 1e-12 * np.abs(value.real), value.real, np.nan)
@@ -274,15 +274,6 @@ def _draw(quantity: sp.Basic, rng: np.random.Generator, n: int, ranges: Mapping)
     return sign * magnitude
 
 
-def _quantities_of(expr: sp.Basic) -> set[sp.Basic]:
-    """The symbols, undefined functions θ(t) and their derivatives that ``expr`` depends on."""
-    derivatives = {d for d in expr.atoms(sp.Derivative) if isinstance(d.expr, AppliedUndef)}
-    rest = expr.xreplace({d: sp.Dummy() for d in derivatives})
-    functions = rest.atoms(AppliedUndef)
-    rest = rest.xreplace({f: sp.Dummy() for f in functions})
-    return derivatives | functions | {s for s in rest.free_symbols if not isinstance(s, sp.Dummy)}
-
-
 def _expected_answer(expected: object, vocabulary: Vocabulary) -> Answer:
     if isinstance(expected, str):
         raise TypeError("the expected answer must be a sympy expression or matrix, not text")
@@ -294,11 +285,11 @@ def _expected_answer(expected: object, vocabulary: Vocabulary) -> Answer:
         expected = sp.Float(expected) if isinstance(expected, float) else sp.Integer(expected)
     elif not isinstance(expected, sp.Expr):
         raise TypeError(f"the expected answer must be a sympy expression or matrix, not {type(expected).__name__}")
-    dummies = {q: sp.Dummy() for q in vocabulary.quantities}
+    allowed = set(vocabulary.quantities)
     entries, _ = _entries_and_shape(expected)
     strangers = set()
     for entry in entries:
-        strangers |= _quantities_of(entry.xreplace(dummies)) - set(dummies.values())
+        strangers |= free_quantities(entry) - allowed
     if strangers:
         names = ", ".join(sorted(map(str, strangers)))
         raise ValueError(f"the expected answer depends on {names}, which are not among the exercise's symbols")
@@ -307,30 +298,28 @@ def _expected_answer(expected: object, vocabulary: Vocabulary) -> Answer:
 
 @dataclass
 class _Problem:
-    """The expected answer made ready for numbers: dummies for the quantities and sample points."""
+    """The expected answer made ready for numbers: its entries and the sample points."""
 
     vocabulary: Vocabulary
     expected: Answer
     n_points: int
     seed: int
     ranges: Mapping
-    dummies: list[sp.Symbol] = field(init=False)
+    quantities: tuple[sp.Basic, ...] = field(init=False)
     expected_entries: list[sp.Expr] = field(init=False)
     shape: tuple[int, int] | None = field(init=False)
     points: np.ndarray = field(init=False)
     values: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
-        quantities = self.vocabulary.quantities
-        self.dummies = [sp.Dummy(self.vocabulary.name_of(q)) for q in quantities]
-        entries, self.shape = _entries_and_shape(self.expected)
-        self.expected_entries = [self.dummify(e) for e in entries]
+        quantities = self.quantities = self.vocabulary.quantities
+        self.expected_entries, self.shape = _entries_and_shape(self.expected)
         rng = np.random.default_rng(self.seed)
         n_candidates = max(_CANDIDATES_PER_POINT * self.n_points, 20)
         ranges = {self._quantity_key(k): v for k, v in self.ranges.items()}
         columns = np.column_stack([_draw(q, rng, n_candidates, ranges) for q in quantities]) if quantities else np.zeros(
             (n_candidates, 0))  # fmt: skip
-        values = _evaluate(self.expected_entries, self.dummies, columns)
+        values = _evaluate(self.expected_entries, quantities, columns)
         finite = np.isfinite(values).all(axis=1)
         scale = np.abs(values).max(axis=1, initial=0.0)
         valid = finite.copy()
@@ -350,12 +339,9 @@ class _Problem:
                 raise ValueError(f"ranges names {key!r}, which is not one of the exercise's symbols") from None
         return key
 
-    def dummify(self, expr: sp.Expr) -> sp.Expr:
-        return expr.xreplace(dict(zip(self.vocabulary.quantities, self.dummies)))
-
     def names_in(self, entries: Iterable[sp.Expr]) -> list[str]:
-        present = set().union(*(e.free_symbols for e in entries))
-        return [self.vocabulary.name_of(q) for q, d in zip(self.vocabulary.quantities, self.dummies) if d in present]
+        present = set().union(*(free_quantities(e) for e in entries))
+        return [self.vocabulary.name_of(q) for q in self.quantities if q in present]
 
 
 # --------------------------------------------------------------------------------------------
@@ -399,6 +385,7 @@ class _NumericOutcome:
     entries: tuple[EntryFeedback, ...] = ()
     factor: float | None = None
     message: str = ""
+    unsure_points: tuple[int, ...] = ()  # for "close": the points where some entry is not within rtol
 
 
 def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] | None, rtol: float) -> _NumericOutcome:
@@ -427,7 +414,8 @@ def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] |
     wrong = [int(k) for k in np.flatnonzero(~entry_ok)]
     if (difference[:, wrong] <= math.sqrt(rtol) * reference[:, wrong]).all():
         entries = tuple(EntryFeedback(*position(k), "close", _entry_message("close", None)) for k in wrong)
-        return _NumericOutcome("close", "close", entries)
+        unsure = tuple(int(p) for p in np.flatnonzero(~ok.all(axis=1)))
+        return _NumericOutcome("close", "close", entries, unsure_points=unsure)
     ratio_tol = max(1e-6, 100 * rtol)
     zero_expected = (np.abs(expected) <= rtol * scale[:, None]).all(axis=0)
     zero_student = (np.abs(student) <= rtol * scale[:, None]).all(axis=0)
@@ -496,7 +484,7 @@ def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict)
     """Rigorous enclosure of ``expr`` (mpmath interval arithmetic); _Unsupported if it cannot."""
     if expr in memo:
         return memo[expr]
-    if expr.is_Symbol:
+    if expr in env:
         value = env[expr]
     elif expr.is_Integer:
         value = iv.mpf(int(expr))
@@ -533,7 +521,7 @@ def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict)
     return value
 
 
-def _interval_verdict(student: list[sp.Expr], expected: list[sp.Expr], dummies: list[sp.Symbol],
+def _interval_verdict(student: list[sp.Expr], expected: list[sp.Expr], quantities: Sequence[sp.Basic],
                       points: list[list[float]], rtol: float, digits: int) -> tuple[str, float]:  # fmt: skip
     """Decide |s − e| ≤ rtol·max(|e|, scale) exactly, with intervals of ``digits`` digits:
     "correct", "incorrect" or "unresolved" (the intervals are too wide at this precision)."""
@@ -542,12 +530,12 @@ def _interval_verdict(student: list[sp.Expr], expected: list[sp.Expr], dummies: 
     iv = mpmath.iv
     saved_digits, iv.dps = iv.dps, digits
     try:
-        return _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath)
+        return _interval_comparison(student, expected, quantities, points, rtol, iv, mpmath)
     finally:
         iv.dps = saved_digits
 
 
-def _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath) -> tuple[str, float]:
+def _interval_comparison(student, expected, quantities, points, rtol, iv, mpmath) -> tuple[str, float]:
     functions = _interval_functions(iv)
 
     def bounds(interval) -> tuple:
@@ -555,7 +543,7 @@ def _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath) -
 
     unresolved, worst = False, 0.0
     for point in points:
-        env = {d: iv.mpf(v) for d, v in zip(dummies, point)}
+        env = {q: iv.mpf(v) for q, v in zip(quantities, point)}
         memo: dict = {}
         exact = [_walk_interval(e, env, memo, iv, functions) for e in expected]
         differences = [bounds(_walk_interval(s, env, memo, iv, functions) - e) for s, e in zip(student, exact)]
@@ -573,14 +561,14 @@ def _interval_comparison(student, expected, dummies, points, rtol, iv, mpmath) -
     return ("unresolved" if unresolved else "correct"), worst
 
 
-def _slow_check(student: list[sp.Expr], expected: list[sp.Expr], dummies: list[sp.Symbol],
+def _slow_check(student: list[sp.Expr], expected: list[sp.Expr], quantities: Sequence[sp.Basic],
                 points: list[list[float]], mode: str, rtol: float = 1e-8) -> tuple[str, float | None]:  # fmt: skip
     """``mode`` "high_precision": exact comparison at ``points`` with interval arithmetic, at
     rising precision until decided; "symbolic": ``simplify(s − e) == 0`` for every entry."""
     if mode == "high_precision":
         try:
             for digits in _INTERVAL_DIGITS:
-                status, worst = _interval_verdict(student, expected, dummies, points, rtol, digits)
+                status, worst = _interval_verdict(student, expected, quantities, points, rtol, digits)
                 if status != "unresolved":
                     return status, worst
             return "undecided", None
@@ -688,17 +676,16 @@ def check_equivalent(
         student_answer = parse_answer(student, vocabulary)
     except AnswerError as err:
         return _invalid(err)
-    student_raw, student_shape = _entries_and_shape(student_answer)
+    student_entries, student_shape = _entries_and_shape(student_answer)
     expected_raw, expected_shape = _entries_and_shape(expected_answer)
     if not _same_shape(student_shape, expected_shape):
         return Verdict("incorrect", f"expected {_shape_text(expected_shape)}, got {_shape_text(student_shape)}",
                        kind="shape", method="shape")  # fmt: skip
     problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges or {})
-    student_entries = [problem.dummify(e) for e in student_raw]
-    slow_args = (student_entries, problem.expected_entries, problem.dummies)
+    slow_args = (student_entries, problem.expected_entries, problem.quantities)
     if method == "symbolic" or len(problem.points) == 0:
         return _decide_symbolically(deadline, slow_args)
-    student_values = _evaluate(student_entries, problem.dummies, problem.points)
+    student_values = _evaluate(student_entries, problem.quantities, problem.points)
     outcome = _compare(problem.values, student_values, expected_shape, rtol)
     if outcome.status == "incorrect":
         return Verdict("incorrect", outcome.message, outcome.kind, outcome.entries,
@@ -707,7 +694,8 @@ def check_equivalent(
         if len(problem.points) >= n_points:
             return Verdict("correct", "the answer is correct")
         return _decide_symbolically(deadline, slow_args)
-    status, result = _run_until(deadline, (*slow_args, problem.points.tolist(), "high_precision", rtol))
+    unsure = problem.points[list(outcome.unsure_points)].tolist()  # the other points already agree
+    status, result = _run_until(deadline, (*slow_args, unsure, "high_precision", rtol))
     if status == "done" and result[0] == "correct":
         return Verdict("correct", "the answer is correct", method="high_precision")
     if status == "done" and result[0] == "incorrect":
@@ -782,7 +770,7 @@ def _matrix_at_points(M, symbols, n_points: int, seed: int, ranges: Mapping | No
         return M[None].astype(float), ""
     matrix = sp.ImmutableMatrix(M)
     if symbols is None:
-        symbols = sorted(set().union(*(_quantities_of(e) for e in matrix)), key=str)
+        symbols = sorted(set().union(*(free_quantities(e) for e in matrix)), key=str)
     vocabulary = Vocabulary.build(symbols)
     problem = _Problem(vocabulary, matrix, n_points, seed, ranges or {})
     if len(problem.points) == 0:

@@ -87,6 +87,7 @@ __all__ = [
     "ERROR_CODES",
     "Vocabulary",
     "canonical_name",
+    "free_quantities",
     "parse_answer",
 ]
 
@@ -452,6 +453,26 @@ def _quantity_name(quantity: sp.Basic) -> str:
     if isinstance(quantity, sp.Derivative) and isinstance(quantity.expr, AppliedUndef):
         return quantity.expr.func.__name__ + "_" + "d" * quantity.derivative_count + "ot"
     raise ValueError(f"cannot name {quantity!r}: pass a mapping name -> quantity")
+
+
+def free_quantities(expr: sp.Basic) -> set[sp.Basic]:
+    """The symbols, undefined functions θ(t) and their derivatives θ'(t) that ``expr`` depends on
+    (a function's argument t counts only where it appears outside those).
+
+    >>> import sympy as sp
+    >>> t, m = sp.symbols("t m")
+    >>> q = sp.Function("q")(t)
+    >>> sorted(map(str, free_quantities(m * q.diff(t) + q)))
+    ['Derivative(q(t), t)', 'm', 'q(t)']
+    """
+    derivatives = {d for d in expr.atoms(sp.Derivative) if isinstance(d.expr, AppliedUndef)}
+    functions = expr.atoms(AppliedUndef)
+    if not derivatives and not functions:
+        return set(expr.free_symbols)
+    rest = expr.xreplace({d: sp.Dummy() for d in derivatives})
+    functions = rest.atoms(AppliedUndef)
+    rest = rest.xreplace({f: sp.Dummy() for f in functions})
+    return derivatives | functions | {s for s in rest.free_symbols if not isinstance(s, sp.Dummy)}
 
 
 def _check_quantity(name: str, quantity: object) -> None:
@@ -1010,16 +1031,15 @@ def _as_sympy_answer(answer: object, vocabulary: Vocabulary) -> Answer:
         entries = [answer]
     else:
         raise AnswerError("not_allowed", f"an answer must be text or a sympy expression/matrix, not {type(answer).__name__}")
-    dummies = {q: sp.Dummy() for q in vocabulary.quantities}
+    allowed = set(vocabulary.quantities)
     for entry in entries:
-        rest = entry.xreplace(dummies)
-        strangers = rest.atoms(AppliedUndef, sp.Derivative) | {s for s in rest.free_symbols if s not in dummies.values()}
+        strangers = free_quantities(entry) - allowed
         if strangers:
             names = ", ".join(sorted(str(s) for s in strangers))
             raise AnswerError("unknown_name", f"the answer uses {names}, which the exercise does not allow")
-        if rest.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        if entry.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
             raise AnswerError("undefined", "the answer contains an infinite or undefined value")
-        if rest.has(sp.I):
+        if entry.has(sp.I):
             raise AnswerError("undefined", "the answer is not real (it contains I)")
     return answer
 
