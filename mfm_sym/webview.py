@@ -270,8 +270,11 @@ def _check_trajectory(data: Any, where: str) -> dict[str, Any]:
         raise WebViewError(f"{where}: empty time list 't'")
     widths = {"t": None, "x": 3, "R": 9, "roll": None, "pitch": None, "yaw": None, "phi": None, "xi": None}
     for key, width in widths.items():
-        arr = np.asarray(data.get(key), dtype=float) if isinstance(data.get(key), list) else None
         shape = (n,) if width is None else (n, width)
+        try:
+            arr = np.asarray(data[key], dtype=float) if isinstance(data.get(key), list) else None
+        except (TypeError, ValueError):  # ragged rows or entries that are not numbers
+            arr = None
         if arr is None or arr.shape != shape:
             raise WebViewError(f"{where}: '{key}' must be a list of shape {shape}")
         if not np.all(np.isfinite(arr)):

@@ -1,0 +1,228 @@
+"""The Python side of the web view: default parameters, trajectory export and the page build.
+
+Closed forms and independent integrations only: the prescribed crane and boom angles against
+φ = φ̇ t and ξ = A sin(2π t / T), the exported angles against R by atan2, the exported run against
+``solve_ivp`` on the lambdified equations, the defaults against the thesis's printed numbers.
+The browser itself is tested in ``test_webview_browser.py``.
+"""
+
+from __future__ import annotations
+
+import html.parser
+import json
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from mfm_sym import webview
+from mfm_sym.webview import WebViewError
+
+NEEDS_NODE = pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None,
+                                reason="building the page needs Node.js and npm (Debian: apt-get install -y nodejs npm)")
+
+
+# ------------------------------------------------------------------ defaults
+def test_defaults_name_every_parameter_of_the_model():
+    names = set(webview.derived_model().parameters)
+    assert set(webview.DEFAULT_PARAMETERS) == names
+    assert set(webview.PARAMETER_NOTES) == names
+    assert all(webview.PARAMETER_NOTES[n].strip() for n in names)
+
+
+def test_defaults_are_the_thesis_numbers():
+    p = webview.DEFAULT_PARAMETERS
+    # ship: 4100 t, an 85 x 22 x 10 m cuboid (section 4), e1 along the length
+    assert p["m1"] == 4100
+    assert p["J11"] == pytest.approx(4100 * (22**2 + 10**2) / 12, rel=1e-14)
+    assert p["J12"] == pytest.approx(4100 * (85**2 + 10**2) / 12, rel=1e-14)
+    assert p["J13"] == pytest.approx(4100 * (85**2 + 22**2) / 12, rel=1e-14)
+    # massless crane (Eq. 64); boom 78 + 3.8 + 3.4 t with the printed moments read as kg·m²
+    assert p["m2"] == 0 and p["J21"] == p["J22"] == p["J23"] == 0
+    assert p["m3"] == pytest.approx(85.2, rel=1e-14)
+    assert (p["J31"], p["J32"], p["J33"]) == pytest.approx((117.63498, 11800.369, 11739.636), rel=1e-12)
+    # appendix D comments: crane CM 13.208 m up, top of the crane 17.012 m, outreach 23.899 m
+    assert (p["h1"], p["h2"], p["h3"]) == (0, 0, pytest.approx(13.208))
+    assert (p["d1"], p["d2"], p["d3"]) == (0, 0, pytest.approx(17.012 - 13.208))
+    assert (p["c1"], p["c2"], p["c3"]) == (pytest.approx(23.899 / 2), 0, 0)
+    # excitation: φ̇ = 0.15 rad/s, f = 0.05 Hz, amplitude 81°/2 (Dynamics.js)
+    assert p["phi_rate"] == 0.15 and p["T_boom"] == pytest.approx(20) and p["A"] == pytest.approx(40.5 * math.pi / 180)
+    assert p["g"] == 9.81 and p["hs"] == 1
+
+
+def test_defaults_give_a_plausible_ship():
+    p = webview.DEFAULT_PARAMETERS
+    delta = p["m1"] + p["m2"] + p["m3"]
+    k_roll = delta * p["g"] * p["GMt"]
+    roll_period = 2 * math.pi * math.sqrt(p["J11"] / k_roll)
+    assert 8 < roll_period < 20  # seconds, typical of an 85 m vessel
+    assert p["c_roll"] / (2 * math.sqrt(k_roll * p["J11"])) == pytest.approx(0.05)
+    heave_period = 2 * math.pi * math.sqrt(delta / p["k_heave"])
+    assert 2 < heave_period < 10
+
+
+@pytest.mark.parametrize("params, words", [
+    ({"nope": 1.0}, "unknown parameter 'nope'"),
+    ({"GMt": "1.5"}, "parameter 'GMt': '1.5' is not a number"),
+    ({"GMt": True}, "parameter 'GMt': True is not a number"),
+    ({"A": float("nan")}, "parameter 'A': nan is not finite"),
+    ({"m1": 0.0}, "parameter 'm1' must be positive"),
+    ({"T_boom": -20.0}, "parameter 'T_boom' must be positive"),
+    ({"hs": 0.5}, "parameter 'hs' switches restoring off (0) or on (1)"),
+])
+def test_page_parameters_refuse_bad_values(params, words):
+    with pytest.raises(WebViewError) as err:
+        webview.page_parameters(params)
+    assert words in str(err.value)
+
+
+def test_page_parameters_override_defaults():
+    p = webview.page_parameters({"hs": 0, "GMt": 2})
+    assert p["hs"] == 0.0 and p["GMt"] == 2.0 and p["m1"] == 4100
+    assert webview.DEFAULT_PARAMETERS["hs"] == 1  # the defaults are not changed
+
+
+# ------------------------------------------------------------------ trajectory export
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    path = tmp_path_factory.mktemp("traj") / "run.json"
+    params = {"phi_rate": 0.3, "A": 0.5, "T_boom": 8.0}
+    webview.export_trajectory(path, params, t_end=3.0, dt=0.02, method="lie-rk4", record_every=5)
+    return path, params
+
+
+def test_exported_trajectory_closed_forms(exported):
+    path, params = exported
+    data = webview.load_trajectory(path)
+    t = np.array(data["t"])
+    np.testing.assert_allclose(t, np.arange(31) * 0.1, atol=1e-12)  # every 5th step of 0.02 s, to 3 s
+    p = data["parameters"]
+    assert p == webview.page_parameters(params)
+    np.testing.assert_allclose(data["phi"], p["phi_rate"] * t, atol=1e-12)
+    np.testing.assert_allclose(data["xi"], p["A"] * np.sin(2 * np.pi * t / p["T_boom"]), atol=1e-12)
+    R = np.array(data["R"]).reshape(-1, 3, 3)
+    np.testing.assert_allclose(np.einsum("nji,njk->nik", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+    np.testing.assert_allclose(data["roll"], np.arctan2(R[:, 2, 1], R[:, 2, 2]), atol=1e-14)
+    np.testing.assert_allclose(data["pitch"], np.arcsin(-R[:, 2, 0]), atol=1e-12)
+    np.testing.assert_allclose(data["yaw"], np.arctan2(R[:, 1, 0], R[:, 0, 0]), atol=1e-14)
+    assert np.max(np.abs(data["roll"])) > 1e-3  # the boom and crane really rock the ship
+    assert data["method"] == "lie-rk4" and data["dt"] == 0.02 and data["model"] == "ship_crane_at_sea"
+
+
+def test_exported_trajectory_matches_an_independent_integration(exported):
+    from scipy.integrate import solve_ivp
+
+    path, params = exported
+    data = webview.load_trajectory(path)
+    numeric = webview.derived_model().numeric
+    p = webview.page_parameters(params)
+    y0 = np.concatenate([numeric.initial_configuration(), np.zeros(len(numeric.speeds))])
+    sol = solve_ivp(lambda t, y: numeric.rhs(t, y, p), (0.0, 3.0), y0, method="DOP853", rtol=1e-11, atol=1e-13,
+                    t_eval=data["t"])
+    R = sol.y[3:12].T.reshape(-1, 3, 3)
+    np.testing.assert_allclose(data["roll"], np.arctan2(R[:, 2, 1], R[:, 2, 2]), atol=1e-8)
+    np.testing.assert_allclose(data["yaw"], np.arctan2(R[:, 1, 0], R[:, 0, 0]), atol=1e-8)
+    np.testing.assert_allclose(data["x"], sol.y[0:3].T, atol=1e-8)
+
+
+def _valid(exported) -> dict:
+    return json.loads(exported[0].read_text())
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda d: d.update(format="csv"), "not a mfm_sym.webview.trajectory file"),
+    (lambda d: d.update(version=2), "version 2"),
+    (lambda d: d.update(model="heavy_top"), "model 'heavy_top'"),
+    (lambda d: d.update(t=[]), "empty time list"),
+    (lambda d: d["x"].pop(), "'x' must be a list of shape (31, 3)"),
+    (lambda d: d["R"][3].pop(), "'R' must be a list of shape (31, 9)"),
+    (lambda d: d["roll"].__setitem__(2, float("nan")), "'roll' has non-finite values"),
+    (lambda d: d["t"].__setitem__(5, 0.0), "times 't' must increase"),
+    (lambda d: d["parameters"].update(wave=1.0), "unknown parameter 'wave'"),
+    (lambda d: d.update(yaw="__import__('os').system('true')"), "'yaw' must be a list"),
+])
+def test_load_trajectory_refuses_bad_files(exported, tmp_path, change, words):
+    data = _valid(exported)
+    change(data)
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    with pytest.raises(WebViewError) as err:
+        webview.load_trajectory(bad)
+    assert words in str(err.value)
+
+
+def test_load_trajectory_refuses_non_json(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{'t': [0.0]}  # python, not JSON")
+    with pytest.raises(WebViewError, match="cannot read JSON"):
+        webview.load_trajectory(bad)
+
+
+def test_trajectory_of_another_model_is_refused():
+    from mfm_sym import derive, models
+    from mfm_sym.simulation import simulate
+
+    res = simulate(derive(models.planar_pendulum()), t_end=0.1, dt=0.05, method="rk4",
+                   parameters={"m": 1.0, "J": 0.1, "l": 1.0, "g": 9.81}, initial={"theta": 0.1})
+    with pytest.raises(WebViewError, match="not 'planar_pendulum'"):
+        webview.trajectory_dict(res)
+
+
+# ------------------------------------------------------------------ the page build
+class _Tags(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.tags: list[tuple[str, dict]] = []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+
+
+@NEEDS_NODE
+def test_build_page_is_one_self_contained_file(exported, tmp_path):
+    path, _ = exported
+    out = webview.build_page(tmp_path / "site", {"GMt": 1.2, "hs": 0}, trajectory=path, dt=0.02)
+    assert out == tmp_path / "site" / "index.html" and sorted(p.name for p in out.parent.iterdir()) == ["index.html"]
+    text = out.read_text(encoding="utf-8")
+    parser = _Tags()
+    parser.feed(text)
+    scripts = [a for t, a in parser.tags if t == "script"]
+    assert len(scripts) == 3 and not any("src" in a for a in scripts)
+    for tag, attrs in parser.tags:
+        for key in ("src", "href", "action", "data"):
+            assert key not in attrs, f"<{tag} {key}=...> would load something"
+    assert not [t for t, _ in parser.tags if t in ("link", "iframe", "img", "object", "embed")]
+    csp = [a["content"] for t, a in parser.tags if t == "meta" and a.get("http-equiv") == "Content-Security-Policy"]
+    assert csp and "default-src 'none'" in csp[0] and "connect-src 'none'" in csp[0]
+    start = text.index('<script type="application/json" id="mfm-config">') + len('<script type="application/json" id="mfm-config">')
+    config = json.loads(text[start:text.index("</script>", start)])
+    assert config["parameters"] == webview.page_parameters({"GMt": 1.2, "hs": 0})
+    assert config["dt"] == 0.02 and config["modelGlobal"] == "MFM_ship_crane_at_sea"
+    assert config["trajectory"] == json.loads(path.read_text())
+    # the equations come from the code generator, not from the page's own sources
+    assert "generated by mfm_sym" in text and "window.MFM_ship_crane_at_sea" in text
+    # the same inputs give the same bytes
+    again = webview.build_page(tmp_path / "again", {"GMt": 1.2, "hs": 0}, trajectory=path, dt=0.02)
+    assert again.read_bytes() == out.read_bytes()
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"dt": 0.0}, "dt must be a number in (0, 0.1]"),
+    ({"dt": float("nan")}, "dt must be a number"),
+    ({"filename": "../page.html"}, "filename must be a plain *.html name"),
+    ({"filename": "page.htm"}, "filename must be a plain *.html name"),
+    ({"params": {"GMt": -float("inf")}}, "parameter 'GMt': -inf is not finite"),
+    ({"trajectory": {"format": "x"}}, "not a mfm_sym.webview.trajectory file"),
+])
+def test_build_page_refuses_bad_arguments(tmp_path, kwargs, words):
+    with pytest.raises(WebViewError) as err:
+        webview.build_page(tmp_path / "out", **kwargs)
+    assert words in str(err.value)
+    assert not (tmp_path / "out").exists()
+
+
+def test_build_page_says_when_node_is_missing(tmp_path, monkeypatch):
+    monkeypatch.setattr(webview.shutil, "which", lambda name: None)
+    with pytest.raises(WebViewError, match="needs Node.js"):
+        webview.build_page(tmp_path / "out")
