@@ -125,6 +125,8 @@ def test_numbers_are_read_exactly(text, expected):
         ("2pi", 2 * sp.pi),
         ("2e3x", 2000 * x),
         ("m [0, 0, g]", sp.ImmutableMatrix([0, 0, m * g])),
+        ("m l (1 - cos(theta))", m * l * (1 - sp.cos(theta))),  # a space: not a call
+        ("sin (x)", sp.sin(x)),  # a function is called with or without the space
     ],
 )
 def test_implicit_multiplication(text, expected):

@@ -23,10 +23,11 @@ Grammar
 
 Implicit multiplication is allowed after a number, a name or a closing parenthesis, before a
 name or an opening parenthesis or bracket: ``2x``, ``m g l``, ``2 sin(x)``, ``3(a+b)``,
-``(a+b)(a-b)``, ``sin(x)cos(x)``, ``m [0, 0, g]``.  Names must be apart (``xy`` is one unknown name: "did you mean x*y?").
-``m(g+a)`` is an error (``m`` is not a function), so are ``2 3`` and ``x 2`` (a missing
-operator), and so are the ambiguous ``1/2x`` and ``x^2y`` (write ``1/(2*x)`` or ``x/2``,
-``x^2*y``).
+``m l (1 - cos(θ))``, ``(a+b)(a-b)``, ``sin(x)cos(x)``, ``m [0, 0, g]``.  Names must be apart
+(``xy`` is one unknown name: "did you mean x*y?").  A name directly followed by ``(`` is a call,
+so ``m(g+a)`` is an error (``m`` is not a function: write ``m*(g+a)`` or ``m (g+a)``); so are
+``2 3`` and ``x 2`` (a missing operator), and the ambiguous ``1/2x`` and ``x^2y`` (write
+``1/(2*x)`` or ``x/2``, ``x^2*y``).
 
 Unicode: Greek letters stand for their names (``θ`` is ``theta``, ``ω`` is ``omega``, ``π`` is
 ``pi``), a combining dot or diaeresis above a name adds ``_dot``/``_ddot`` (``θ̇`` is
@@ -292,6 +293,7 @@ class _Token:
     text: str  # canonical text: operator, canonical name, number literal
     pos: int
     raw: str  # as typed
+    spaced: bool = False  # whitespace right before it
 
 
 def _character_error(ch: str, pos: int) -> AnswerError:
@@ -317,6 +319,8 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
     def push(token: _Token) -> None:
         if len(tokens) >= limits.max_tokens:
             raise AnswerError("too_many_tokens", f"the answer has too many parts (at most {limits.max_tokens})", token.pos)
+        if token.pos > 0 and text[token.pos - 1] in _WHITESPACE:
+            token = _Token(token.kind, token.text, token.pos, token.raw, True)
         tokens.append(token)
 
     i = 0
@@ -717,7 +721,8 @@ class _Parser:
         if token.kind == "num":
             return self.number(token)
         if token.kind == "name":
-            if self.peek().kind == "(":
+            following = self.peek()
+            if following.kind == "(" and (not following.spaced or self.vocabulary.resolve_function(token.text)):
                 return self.call(token, depth)
             return self.name(token)
         if token.kind == "(":
@@ -894,16 +899,14 @@ class _Parser:
             return self.matrix_operation(op, a, b, pos)
         size = a.size + b.size + 1
         self.check_size(size, pos)
+        if op == "/" and ((b.const and b.approx == 0) or b.expr == 0):
+            raise self.error("undefined", "division by zero", pos)
         const = a.const and b.const
         approx = None
         if const:
             x, y = a.approx, b.approx
-            if op == "/" and y == 0:
-                raise self.error("undefined", "division by zero", pos)
             approx = x + y if op == "+" else x - y if op == "-" else x * y if op == "*" else x / y
             self.check_magnitude(approx, pos)
-        if op == "/" and b.expr == 0:
-            raise self.error("undefined", "division by zero", pos)
         ea, eb = a.expr, b.expr
         expr = ea + eb if op == "+" else ea - eb if op == "-" else ea * eb if op == "*" else ea / eb
         if const:

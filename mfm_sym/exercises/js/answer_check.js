@@ -179,7 +179,7 @@
       if (tokens.length >= limits.max_tokens) {
         throw new AnswerError("too_many_tokens", "the answer has too many parts (at most " + limits.max_tokens + ")", pos);
       }
-      tokens.push({ kind: kind, text: tokenText, pos: pos, raw: raw });
+      tokens.push({ kind: kind, text: tokenText, pos: pos, raw: raw, spaced: pos > 0 && WHITESPACE.indexOf(cs[pos - 1]) >= 0 });
     }
     var i = 0;
     while (i < n) {
@@ -227,7 +227,7 @@
         throw characterError(ch, i);
       }
     }
-    tokens.push({ kind: "end", text: "", pos: n, raw: "" });
+    tokens.push({ kind: "end", text: "", pos: n, raw: "", spaced: false });
     return tokens;
   }
 
@@ -415,7 +415,8 @@
     var token = this.advance();
     if (token.kind === "num") { return this.number(token); }
     if (token.kind === "name") {
-      if (this.peek().kind === "(") { return this.call(token, depth); }
+      var following = this.peek();
+      if (following.kind === "(" && (!following.spaced || this.resolveFunction(token.text))) { return this.call(token, depth); }
       return this.name(token);
     }
     if (token.kind === "(") {
@@ -616,12 +617,12 @@
     if (a.shape !== null || b.shape !== null) { return this.matrixOperation(op, a, b, pos); }
     var size = a.size + b.size + 1;
     this.checkSize(size, pos);
+    if (op === "/" && b.isConst && b.approx === 0) { throw new AnswerError("undefined", "division by zero", pos); }
     var isConst = a.isConst && b.isConst;
     var approx = null;
     if (isConst) {
       var x = a.approx;
       var y = b.approx;
-      if (op === "/" && y === 0) { throw new AnswerError("undefined", "division by zero", pos); }
       approx = op === "+" ? x + y : op === "-" ? x - y : op === "*" ? x * y : x / y;
       this.checkMagnitude(approx, pos);
     }
