@@ -33,6 +33,7 @@ def _load_hostile_inputs():
     spec.loader.exec_module(module)
     return module.load_hostile_inputs()
 
+
 NODE = shutil.which("node")
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is not installed: the browser checker runs in node here")
 
@@ -124,9 +125,14 @@ PARITY_CORPUS = {
 
 def run_node(cases: list[dict]) -> dict:
     completed = subprocess.run(
-        [NODE, str(RUNNER)], input=json.dumps({"cases": cases}), capture_output=True, text=True, timeout=300,
-        cwd=JS_DIR, check=True,
-    )  # fmt: skip
+        [NODE, str(RUNNER)],
+        input=json.dumps({"cases": cases}),
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=JS_DIR,
+        check=True,
+    )
     return json.loads(completed.stdout)
 
 
@@ -187,7 +193,10 @@ def test_js_is_undecided_where_python_needs_the_exact_stage():
     texts = ["x*(1 + 3*10^-7)", "10^9*(cos(x)^2 + sin(x)^2) - 10^9 + x"]
     node = run_node([{"text": t, "expected": exported} for t in texts])
     assert [v["status"] for v in node["verdicts"]] == ["undecided", "undecided"]
-    assert [check_equivalent(t, x, NAMES, n_points=N_POINTS, seed=SEED).status for t in texts] == ["incorrect", "correct"]
+    assert [check_equivalent(t, x, NAMES, n_points=N_POINTS, seed=SEED).status for t in texts] == [
+        "incorrect",
+        "correct",
+    ]
 
 
 def test_js_tables_equal_python_tables():
@@ -203,8 +212,17 @@ def test_js_tables_equal_python_tables():
 def test_js_source_never_evaluates_code():
     source = CHECKER.read_text(encoding="utf-8")
     code = re.sub(r"/\*.*?\*/|//[^\n]*", "", source, flags=re.S)  # comments may mention the words
-    for pattern in (r"\beval\s*\(", r"\bFunction\s*\(", r"new\s+Function", r"setTimeout", r"setInterval",
-                    r"\bimport\s*\(", r"\brequire\s*\(", r"innerHTML", r"document\."):  # fmt: skip
+    for pattern in (
+        r"\beval\s*\(",
+        r"\bFunction\s*\(",
+        r"new\s+Function",
+        r"setTimeout",
+        r"setInterval",
+        r"\bimport\s*\(",
+        r"\brequire\s*\(",
+        r"innerHTML",
+        r"document\.",
+    ):
         assert not re.search(pattern, code), pattern
 
 

@@ -26,8 +26,19 @@ x, y = sp.symbols("x y", real=True)
 m, l, g, J = sp.symbols("m l g J", positive=True)
 theta, theta_dot = sp.symbols("theta theta_dot", real=True)
 w1, w2, w3 = sp.symbols("omega_1 omega_2 omega_3", real=True)
-NAMES = {"x": x, "y": y, "m": m, "l": l, "g": g, "J": J, "theta": theta, "theta_dot": theta_dot,
-         "omega_1": w1, "omega_2": w2, "omega_3": w3}  # fmt: skip
+NAMES = {
+    "x": x,
+    "y": y,
+    "m": m,
+    "l": l,
+    "g": g,
+    "J": J,
+    "theta": theta,
+    "theta_dot": theta_dot,
+    "omega_1": w1,
+    "omega_2": w2,
+    "omega_3": w3,
+}
 R2 = sp.Matrix([[sp.cos(theta), -sp.sin(theta)], [sp.sin(theta), sp.cos(theta)]])
 OMEGA_TILDE = sp.Matrix([[0, -w3, w2], [w3, 0, -w1], [-w2, w1, 0]])  # Eq. 14 (errata sign)
 
@@ -227,8 +238,13 @@ def test_verdict_text_and_dict():
     text = str(v)
     assert text.startswith("incorrect: ") and "entry (1,2): looks like a sign error" in text
     d = v.as_dict()
-    assert json.loads(json.dumps(d))["entries"][0] == {"row": 1, "col": 2, "kind": "sign_error",
-                                                        "message": "looks like a sign error", "factor": None}  # fmt: skip
+    assert json.loads(json.dumps(d))["entries"][0] == {
+        "row": 1,
+        "col": 2,
+        "kind": "sign_error",
+        "message": "looks like a sign error",
+        "factor": None,
+    }
 
 
 # ------------------------------------------------------------------------------------------------

@@ -193,8 +193,17 @@ def test_shape_errors_say_what_and_where(text, position, words):
 
 
 def test_unicode_and_latex_spellings():
-    names = {"theta": theta, "theta_dot": theta_dot, "omega": omega, "phi": phi, "xi": xi, "x": x,
-             "x_dot": sp.Symbol("x_dot"), "theta_1": sp.Symbol("theta_1"), "theta_12": sp.Symbol("theta_12")}  # fmt: skip
+    names = {
+        "theta": theta,
+        "theta_dot": theta_dot,
+        "omega": omega,
+        "phi": phi,
+        "xi": xi,
+        "x": x,
+        "x_dot": sp.Symbol("x_dot"),
+        "theta_1": sp.Symbol("theta_1"),
+        "theta_12": sp.Symbol("theta_12"),
+    }
     assert parse("θ + ω + φ + ϕ + ξ", names) == theta + omega + 2 * phi + xi
     assert parse("θ̇", names) == theta_dot  # combining dot above
     assert parse("ẋ", names) == sp.Symbol("x_dot")  # precomposed x with dot
@@ -443,9 +452,9 @@ def test_hostile_inputs_are_refused_quickly_and_never_run(monkeypatch, code, tex
     assert position is None or 0 <= position <= len(text)
     assert elapsed < 3.0
     assert tripwire.calls == []
-    assert all(name.split(".")[0] in ("sympy", "mpmath", "math", "fractions", "numbers") for name in tripwire.imports), (
-        tripwire.imports
-    )
+    assert all(
+        name.split(".")[0] in ("sympy", "mpmath", "math", "fractions", "numbers") for name in tripwire.imports
+    ), tripwire.imports
 
 
 def test_the_tripwire_fires_on_string_sympify(monkeypatch):
@@ -468,8 +477,19 @@ def _calls_in(source: str) -> set[str]:
 def test_parser_source_calls_nothing_that_evaluates_text():
     for module in ("safe_parse.py", "equivalence.py"):
         source = (Path(safe_parse.__file__).parent / module).read_text(encoding="utf-8")
-        forbidden = {"eval", "exec", "compile", "sympify", "parse_expr", "S", "__import__", "getattr", "Symbol",
-                     "symbols", "Function"}  # fmt: skip
+        forbidden = {
+            "eval",
+            "exec",
+            "compile",
+            "sympify",
+            "parse_expr",
+            "S",
+            "__import__",
+            "getattr",
+            "Symbol",
+            "symbols",
+            "Function",
+        }
         assert not (_calls_in(source) & forbidden), module
 
 

@@ -317,8 +317,11 @@ class _Problem:
         rng = np.random.default_rng(self.seed)
         n_candidates = max(_CANDIDATES_PER_POINT * self.n_points, 20)
         ranges = {self._quantity_key(k): v for k, v in self.ranges.items()}
-        columns = np.column_stack([_draw(q, rng, n_candidates, ranges) for q in quantities]) if quantities else np.zeros(
-            (n_candidates, 0))  # fmt: skip
+        columns = (
+            np.column_stack([_draw(q, rng, n_candidates, ranges) for q in quantities])
+            if quantities
+            else np.zeros((n_candidates, 0))
+        )
         values = _evaluate(self.expected_entries, quantities, columns)
         finite = np.isfinite(values).all(axis=1)
         scale = np.abs(values).max(axis=1, initial=0.0)
@@ -356,8 +359,13 @@ def _format_factor(k: float) -> str:
             if num != 0 and abs(num / d * scale - k) <= 1e-9 * abs(k):
                 text = f"{num}" if d == 1 else f"{num}/{d}"
                 if suffix:
-                    text = suffix if num == 1 and d == 1 else f"-{suffix}" if num == -1 and d == 1 else (
-                        f"{num}{suffix}" if d == 1 else f"{num}{suffix}/{d}")  # fmt: skip
+                    text = (
+                        suffix
+                        if num == 1 and d == 1
+                        else f"-{suffix}"
+                        if num == -1 and d == 1
+                        else (f"{num}{suffix}" if d == 1 else f"{num}{suffix}/{d}")
+                    )
                 return text
     return f"{k:.6g}"
 
@@ -374,7 +382,8 @@ _ENTRY_MESSAGES = {
 
 def _entry_message(kind: str, factor: float | None) -> str:
     if kind == "constant_factor":
-        return f"differs by a constant factor {_format_factor(factor)} (yours is {_format_factor(factor)} times the expected)"
+        k = _format_factor(factor)
+        return f"differs by a constant factor {k} (yours is {k} times the expected)"
     return _ENTRY_MESSAGES[kind]
 
 
@@ -400,10 +409,14 @@ def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] |
     scale[scale == 0] = 1.0
     undefined = ~np.isfinite(student).all(axis=0)
     if undefined.any():
-        entries = tuple(EntryFeedback(*position(k), "undefined", _entry_message("undefined", None))
-                        for k in np.flatnonzero(undefined))  # fmt: skip
-        message = ("the answer is undefined (a division by zero, a root or log of a negative number?) at some "
-                   "values of the symbols where the expected answer is defined")  # fmt: skip
+        entries = tuple(
+            EntryFeedback(*position(k), "undefined", _entry_message("undefined", None))
+            for k in np.flatnonzero(undefined)
+        )
+        message = (
+            "the answer is undefined (a division by zero, a root or log of a negative number?) at some "
+            "values of the symbols where the expected answer is defined"
+        )
         return _NumericOutcome("incorrect", "undefined", entries, None, message)
     reference = np.maximum(np.abs(expected), scale[:, None])
     difference = np.abs(student - expected)
@@ -440,18 +453,33 @@ def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] |
         feedback.append(EntryFeedback(*position(k), kind, _entry_message(kind, factor), factor))
     if shape is None or shape == (1, 1):
         e = feedback[0]
-        return _NumericOutcome("incorrect", e.kind, tuple(feedback), e.factor,
-                               f"the answer is not equal to the expected one{': it ' + e.message if e.kind != 'wrong' else ''}")  # fmt: skip
+        return _NumericOutcome(
+            "incorrect",
+            e.kind,
+            tuple(feedback),
+            e.factor,
+            f"the answer is not equal to the expected one{': it ' + e.message if e.kind != 'wrong' else ''}",
+        )
     nonzero_entries = {int(k) for k in np.flatnonzero(~zero_expected)}
     kinds = {e.kind for e in feedback}
     if set(wrong) == nonzero_entries and kinds == {"sign_error"}:
-        return _NumericOutcome("incorrect", "sign_error", tuple(feedback), None,
-                               "every non-zero entry has the wrong sign: it looks like a sign error")  # fmt: skip
+        return _NumericOutcome(
+            "incorrect",
+            "sign_error",
+            tuple(feedback),
+            None,
+            "every non-zero entry has the wrong sign: it looks like a sign error",
+        )
     if set(wrong) == nonzero_entries and kinds == {"constant_factor"}:
         k0 = feedback[0].factor
         if all(abs(e.factor - k0) <= ratio_tol * abs(k0) for e in feedback):
-            return _NumericOutcome("incorrect", "constant_factor", tuple(feedback), k0,
-                                   f"the whole answer differs by a constant factor {_format_factor(k0)}")  # fmt: skip
+            return _NumericOutcome(
+                "incorrect",
+                "constant_factor",
+                tuple(feedback),
+                k0,
+                f"the whole answer differs by a constant factor {_format_factor(k0)}",
+            )
     listed = ", ".join(f"({e.row},{e.col}) {e.message}" for e in feedback)
     noun = "entry" if len(feedback) == 1 else "entries"
     return _NumericOutcome("incorrect", "wrong_entries", tuple(feedback), None, f"wrong {noun}: {listed}")
@@ -473,11 +501,23 @@ def _interval_functions(iv) -> dict:
         return (iv.exp(x) + iv.exp(-x)) / 2
 
     return {
-        sp.sin: iv.sin, sp.cos: iv.cos, sp.tan: iv.tan, sp.cot: iv.cot, sp.sec: iv.sec, sp.csc: iv.csc,
-        sp.asin: lambda x: iv.atan2(x, iv.sqrt(1 - x**2)), sp.acos: lambda x: iv.atan2(iv.sqrt(1 - x**2), x),
-        sp.atan: atan, sp.atan2: iv.atan2, sp.sinh: sinh, sp.cosh: cosh, sp.tanh: lambda x: sinh(x) / cosh(x),
-        sp.exp: iv.exp, sp.log: iv.log, sp.Abs: abs,
-    }  # fmt: skip
+        sp.sin: iv.sin,
+        sp.cos: iv.cos,
+        sp.tan: iv.tan,
+        sp.cot: iv.cot,
+        sp.sec: iv.sec,
+        sp.csc: iv.csc,
+        sp.asin: lambda x: iv.atan2(x, iv.sqrt(1 - x**2)),
+        sp.acos: lambda x: iv.atan2(iv.sqrt(1 - x**2), x),
+        sp.atan: atan,
+        sp.atan2: iv.atan2,
+        sp.sinh: sinh,
+        sp.cosh: cosh,
+        sp.tanh: lambda x: sinh(x) / cosh(x),
+        sp.exp: iv.exp,
+        sp.log: iv.log,
+        sp.Abs: abs,
+    }
 
 
 def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict):
@@ -521,8 +561,14 @@ def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict)
     return value
 
 
-def _interval_verdict(student: list[sp.Expr], expected: list[sp.Expr], quantities: Sequence[sp.Basic],
-                      points: list[list[float]], rtol: float, digits: int) -> tuple[str, float]:  # fmt: skip
+def _interval_verdict(
+    student: list[sp.Expr],
+    expected: list[sp.Expr],
+    quantities: Sequence[sp.Basic],
+    points: list[list[float]],
+    rtol: float,
+    digits: int,
+) -> tuple[str, float]:
     """Decide |s − e| ≤ rtol·max(|e|, scale) exactly, with intervals of ``digits`` digits:
     "correct", "incorrect" or "unresolved" (the intervals are too wide at this precision)."""
     import mpmath
@@ -561,8 +607,14 @@ def _interval_comparison(student, expected, quantities, points, rtol, iv, mpmath
     return ("unresolved" if unresolved else "correct"), worst
 
 
-def _slow_check(student: list[sp.Expr], expected: list[sp.Expr], quantities: Sequence[sp.Basic],
-                points: list[list[float]], mode: str, rtol: float = 1e-8) -> tuple[str, float | None]:  # fmt: skip
+def _slow_check(
+    student: list[sp.Expr],
+    expected: list[sp.Expr],
+    quantities: Sequence[sp.Basic],
+    points: list[list[float]],
+    mode: str,
+    rtol: float = 1e-8,
+) -> tuple[str, float | None]:
     """``mode`` "high_precision": exact comparison at ``points`` with interval arithmetic, at
     rising precision until decided; "symbolic": ``simplify(s − e) == 0`` for every entry."""
     if mode == "high_precision":
@@ -622,10 +674,16 @@ def _run_until(deadline: float, args: tuple) -> tuple[str, object]:
 def _symbol_hints(problem: _Problem, student_entries: list[sp.Expr]) -> tuple[str, ...]:
     student_names = problem.names_in(student_entries)
     expected_names = problem.names_in(problem.expected_entries)
-    hints = [f"your answer contains {n}, which the expected answer does not depend on"
-             for n in student_names if n not in expected_names]  # fmt: skip
-    hints += [f"the expected answer depends on {n}, which your answer does not contain"
-              for n in expected_names if n not in student_names]  # fmt: skip
+    hints = [
+        f"your answer contains {n}, which the expected answer does not depend on"
+        for n in student_names
+        if n not in expected_names
+    ]
+    hints += [
+        f"the expected answer depends on {n}, which your answer does not contain"
+        for n in expected_names
+        if n not in student_names
+    ]
     return tuple(hints)
 
 
@@ -679,8 +737,12 @@ def check_equivalent(
     student_entries, student_shape = _entries_and_shape(student_answer)
     expected_raw, expected_shape = _entries_and_shape(expected_answer)
     if not _same_shape(student_shape, expected_shape):
-        return Verdict("incorrect", f"expected {_shape_text(expected_shape)}, got {_shape_text(student_shape)}",
-                       kind="shape", method="shape")  # fmt: skip
+        return Verdict(
+            "incorrect",
+            f"expected {_shape_text(expected_shape)}, got {_shape_text(student_shape)}",
+            kind="shape",
+            method="shape",
+        )
     problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges or {})
     slow_args = (student_entries, problem.expected_entries, problem.quantities)
     if method == "symbolic" or len(problem.points) == 0:
@@ -688,8 +750,14 @@ def check_equivalent(
     student_values = _evaluate(student_entries, problem.quantities, problem.points)
     outcome = _compare(problem.values, student_values, expected_shape, rtol)
     if outcome.status == "incorrect":
-        return Verdict("incorrect", outcome.message, outcome.kind, outcome.entries,
-                       _symbol_hints(problem, student_entries), outcome.factor)  # fmt: skip
+        return Verdict(
+            "incorrect",
+            outcome.message,
+            outcome.kind,
+            outcome.entries,
+            _symbol_hints(problem, student_entries),
+            outcome.factor,
+        )
     if outcome.status == "correct":
         if len(problem.points) >= n_points:
             return Verdict("correct", "the answer is correct")
@@ -699,8 +767,10 @@ def check_equivalent(
     if status == "done" and result[0] == "correct":
         return Verdict("correct", "the answer is correct", method="high_precision")
     if status == "done" and result[0] == "incorrect":
-        message = (f"the answer is close to, but not equal to, the expected one (relative difference "
-                   f"{result[1]:.1e}): did you round a constant?")  # fmt: skip
+        message = (
+            f"the answer is close to, but not equal to, the expected one (relative difference "
+            f"{result[1]:.1e}): did you round a constant?"
+        )
         return Verdict("incorrect", message, "close", outcome.entries, method="high_precision")
     return _undecided("the answer is close to the expected one, but could not be decided in time", "high_precision")
 
@@ -776,7 +846,9 @@ def _matrix_at_points(M, symbols, n_points: int, seed: int, ranges: Mapping | No
     if len(problem.points) == 0:
         raise ValueError("the matrix is undefined at every sampled point: pass ranges for its symbols")
     values = problem.values.reshape(len(problem.points), *matrix.shape)
-    return values, ", ".join(f"{n} = {v:.3g}" for n, v in zip(problem.names_in(problem.expected_entries), problem.points[0]))
+    return values, ", ".join(
+        f"{n} = {v:.3g}" for n, v in zip(problem.names_in(problem.expected_entries), problem.points[0])
+    )
 
 
 def _structure_verdict(ok: bool, message: str) -> Verdict:
@@ -827,8 +899,9 @@ def is_skew(W, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int
     return _structure_verdict(True, "W is skew-symmetric")
 
 
-def is_symmetric_positive_definite(M, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0,
-                                   ranges=None) -> Verdict:  # fmt: skip
+def is_symmetric_positive_definite(
+    M, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None
+) -> Verdict:
     """Is M symmetric positive definite, as a mass matrix [M] (Eq. 40) or B ᵀ M B (Eq. 61) is?
 
     Checked at random values of its symbols, drawn by their assumptions (declare masses and
@@ -852,6 +925,7 @@ def is_symmetric_positive_definite(M, symbols=None, *, tol: float = 1e-9, n_poin
         eigenvalues = np.linalg.eigvalsh(values[p])
         if eigenvalues.min() <= tol * max(abs(eigenvalues).max(), 1e-300):
             at = f" (e.g. at {where})" if where and p == 0 else ""
-            return _structure_verdict(False, f"the matrix is not positive definite{at}: smallest eigenvalue "
-                                             f"{eigenvalues.min():.3g}")  # fmt: skip
+            return _structure_verdict(
+                False, f"the matrix is not positive definite{at}: smallest eigenvalue {eigenvalues.min():.3g}"
+            )
     return _structure_verdict(True, "the matrix is symmetric positive definite")

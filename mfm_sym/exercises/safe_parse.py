@@ -62,7 +62,7 @@ mfm_sym.exercises.safe_parse.AnswerError: unknown name 'thetta' (did you mean 't
 >>> parse_answer("x.__class__", {"x": sp.Symbol("x")})
 Traceback (most recent call last):
     ...
-mfm_sym.exercises.safe_parse.AnswerError: '.' is allowed only inside a number such as 0.5 (there is no attribute access) at character 2
+mfm_sym.exercises.safe_parse.AnswerError: '.' is allowed only inside a number such as 0.5 ... at character 2
 """
 
 from __future__ import annotations
@@ -241,14 +241,46 @@ DEFAULT_CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi}
 
 #: Greek letters read as their names (capitals that look like Latin letters are left out).
 GREEK_LETTERS: dict[str, str] = {
-    "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "ε": "epsilon", "ϵ": "epsilon",
-    "ζ": "zeta", "η": "eta", "θ": "theta", "ϑ": "theta", "ι": "iota", "κ": "kappa",
-    "λ": "lambda", "μ": "mu", "µ": "mu", "ν": "nu", "ξ": "xi", "π": "pi", "ρ": "rho", "ϱ": "rho",
-    "σ": "sigma", "ς": "sigma", "τ": "tau", "υ": "upsilon", "φ": "phi", "ϕ": "phi", "χ": "chi",
-    "ψ": "psi", "ω": "omega",
-    "Γ": "Gamma", "Δ": "Delta", "Θ": "Theta", "Λ": "Lambda", "Ξ": "Xi", "Π": "Pi", "Σ": "Sigma",
-    "Φ": "Phi", "Ψ": "Psi", "Ω": "Omega",
-}  # fmt: skip
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "epsilon",
+    "ϵ": "epsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ϑ": "theta",
+    "ι": "iota",
+    "κ": "kappa",
+    "λ": "lambda",
+    "μ": "mu",
+    "µ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "ϱ": "rho",
+    "σ": "sigma",
+    "ς": "sigma",
+    "τ": "tau",
+    "υ": "upsilon",
+    "φ": "phi",
+    "ϕ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Γ": "Gamma",
+    "Δ": "Delta",
+    "Θ": "Theta",
+    "Λ": "Lambda",
+    "Ξ": "Xi",
+    "Π": "Pi",
+    "Σ": "Sigma",
+    "Φ": "Phi",
+    "Ψ": "Psi",
+    "Ω": "Omega",
+}
 
 #: Python's keywords: typed as a name (and not allowed by the exercise) they are refused outright.
 PYTHON_KEYWORDS = frozenset(
@@ -262,14 +294,22 @@ _ASCII_LETTERS = frozenset(string.ascii_letters)
 _NAME_START = frozenset(string.ascii_letters + "_")
 _NAME_CHARS = frozenset(string.ascii_letters + string.digits + "_")
 _WHITESPACE = frozenset(" \t\n\r\u00a0")
-_OPERATORS = {"+": "+", "-": "-", "*": "*", "/": "/", "^": "^", "\u2212": "-", "\u2013": "-",
-              "\u00b7": "*", "\u22c5": "*"}  # fmt: skip
+_OPERATORS = {
+    "+": "+",
+    "-": "-",
+    "*": "*",
+    "/": "/",
+    "^": "^",
+    "\u2212": "-",
+    "\u2013": "-",
+    "\u00b7": "*",
+    "\u22c5": "*",
+}
 _PUNCTUATION = frozenset("()[],")
 _SUPERSCRIPTS = {"\u00b9": "1", "\u00b2": "2", "\u00b3": "3"}
 _SUBSCRIPTS = {chr(0x2080 + d): str(d) for d in range(10)}
 _COMBINING = {"\u0307": "_dot", "\u0308": "_ddot"}
-_DOTTED_LETTERS = {"\u1e8b": "x_dot", "\u1e8d": "x_ddot", "\u1e8f": "y_dot", "\u017c": "z_dot",
-                   "\u1e59": "r_dot"}  # fmt: skip
+_DOTTED_LETTERS = {"\u1e8b": "x_dot", "\u1e8d": "x_ddot", "\u1e8f": "y_dot", "\u017c": "z_dot", "\u1e59": "r_dot"}
 _QUOTES = frozenset("'\"`\u2018\u2019\u201c\u201d")
 _CHARACTER_HINTS = {
     "=": "an answer is an expression: leave out '=' and what stands before it",
@@ -318,7 +358,9 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
 
     def push(token: _Token) -> None:
         if len(tokens) >= limits.max_tokens:
-            raise AnswerError("too_many_tokens", f"the answer has too many parts (at most {limits.max_tokens})", token.pos)
+            raise AnswerError(
+                "too_many_tokens", f"the answer has too many parts (at most {limits.max_tokens})", token.pos
+            )
         if token.pos > 0 and text[token.pos - 1] in _WHITESPACE:
             token = _Token(token.kind, token.text, token.pos, token.raw, True)
         tokens.append(token)
@@ -333,8 +375,8 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
             j = _scan_number(text, i, limits)
             push(_Token("num", text[i:j], i, text[i:j]))
             i = j
-        elif ch in _NAME_START or ch in GREEK_LETTERS or ch in _DOTTED_LETTERS or (
-            ch == "\\" and nxt in _ASCII_LETTERS
+        elif (
+            ch in _NAME_START or ch in GREEK_LETTERS or ch in _DOTTED_LETTERS or (ch == "\\" and nxt in _ASCII_LETTERS)
         ):
             j, name = _scan_name(text, i)
             raw = text[i:j]
@@ -680,8 +722,9 @@ class _Parser:
 
     def expression(self, min_binding: int, depth: int) -> _Node:
         if depth > self.limits.max_depth:
-            raise self.error("too_deep", f"the answer is nested too deeply (at most {self.limits.max_depth} levels)",
-                             self.peek().pos)  # fmt: skip
+            raise self.error(
+                "too_deep", f"the answer is nested too deeply (at most {self.limits.max_depth} levels)", self.peek().pos
+            )
         left = self.prefix(depth)
         last_operator = None
         while True:
@@ -765,11 +808,13 @@ class _Parser:
             value = vocabulary.constants[name]
             return _Node(value, None, 1, True, float(value), False)
         if vocabulary.resolve_function(name):
-            raise self.error("needs_parentheses", f"the function '{token.raw}' needs parentheses: {name}(...)",
-                             token.pos)  # fmt: skip
+            raise self.error(
+                "needs_parentheses", f"the function '{token.raw}' needs parentheses: {name}(...)", token.pos
+            )
         if token.raw in PYTHON_KEYWORDS:
-            raise self.error("not_allowed", f"'{token.raw}' is a Python keyword and has no meaning in an answer",
-                             token.pos)  # fmt: skip
+            raise self.error(
+                "not_allowed", f"'{token.raw}' is a Python keyword and has no meaning in an answer", token.pos
+            )
         raise self.error("unknown_name", f"unknown name '{token.raw}'{_suggestion(name, vocabulary)}", token.pos)
 
     def call(self, token: _Token, depth: int) -> _Node:
@@ -777,13 +822,16 @@ class _Parser:
         function = vocabulary.resolve_function(name)
         if function is None:
             if name in vocabulary.symbols or name in vocabulary.constants:
-                raise self.error("not_a_function", f"'{token.raw}' is not a function: write {token.raw}*(...) to multiply",
-                                 token.pos)  # fmt: skip
+                raise self.error(
+                    "not_a_function", f"'{token.raw}' is not a function: write {token.raw}*(...) to multiply", token.pos
+                )
             if token.raw in PYTHON_KEYWORDS:
-                raise self.error("not_allowed", f"'{token.raw}' is a Python keyword and has no meaning in an answer",
-                                 token.pos)  # fmt: skip
-            raise self.error("unknown_function", f"unknown function '{token.raw}'{_suggestion(name, vocabulary)}",
-                             token.pos)  # fmt: skip
+                raise self.error(
+                    "not_allowed", f"'{token.raw}' is a Python keyword and has no meaning in an answer", token.pos
+                )
+            raise self.error(
+                "unknown_function", f"unknown function '{token.raw}'{_suggestion(name, vocabulary)}", token.pos
+            )
         spec = _FUNCTIONS[function]
         opening = self.advance()
         args: list[_Node] = []
@@ -836,8 +884,9 @@ class _Parser:
                 break
             for k, row in enumerate(rows[1:], 2):
                 if len(row) != len(rows[0]):
-                    raise self.error("shape", f"row {k} has {len(row)} entries but row 1 has {len(rows[0])}",
-                                     row_starts[k - 1])  # fmt: skip
+                    raise self.error(
+                        "shape", f"row {k} has {len(row)} entries but row 1 has {len(rows[0])}", row_starts[k - 1]
+                    )
         else:
             rows = [[entry] for entry in self.entries(opening, depth)]
         entries = [e for row in rows for e in row]
@@ -857,8 +906,9 @@ class _Parser:
         while True:
             start = self.peek()
             if len(entries) >= self.limits.max_matrix_dim:
-                raise self.error("too_large", f"a matrix may have at most {self.limits.max_matrix_dim} columns",
-                                 start.pos)  # fmt: skip
+                raise self.error(
+                    "too_large", f"a matrix may have at most {self.limits.max_matrix_dim} columns", start.pos
+                )
             entry = self.expression(0, depth + 1)
             if entry.shape:
                 raise self.error("shape", "matrix entries must be scalars, not matrices", start.pos)
@@ -1023,8 +1073,12 @@ def _as_sympy_answer(answer: object, vocabulary: Vocabulary) -> Answer:
                     raise AnswerError("not_allowed", f"matrix entries must be sympy expressions or numbers, not {e!r}")
         if not rows or not rows[0] or any(len(r) != len(rows[0]) for r in rows):
             raise AnswerError("shape", "a matrix needs rows of equal, non-zero length")
-        answer = sp.ImmutableMatrix([[sp.Integer(e) if isinstance(e, int) else sp.Float(e) if isinstance(e, float)
-                                      else e for e in row] for row in rows])  # fmt: skip
+        answer = sp.ImmutableMatrix(
+            [
+                [sp.Integer(e) if isinstance(e, int) else sp.Float(e) if isinstance(e, float) else e for e in row]
+                for row in rows
+            ]
+        )
     if isinstance(answer, sp.MatrixBase):
         answer = sp.ImmutableMatrix(answer)
         if answer.rows == 0 or answer.cols == 0:
@@ -1033,7 +1087,9 @@ def _as_sympy_answer(answer: object, vocabulary: Vocabulary) -> Answer:
     elif isinstance(answer, sp.Expr):
         entries = [answer]
     else:
-        raise AnswerError("not_allowed", f"an answer must be text or a sympy expression/matrix, not {type(answer).__name__}")
+        raise AnswerError(
+            "not_allowed", f"an answer must be text or a sympy expression/matrix, not {type(answer).__name__}"
+        )
     allowed = set(vocabulary.quantities)
     for entry in entries:
         strangers = free_quantities(entry) - allowed
@@ -1069,7 +1125,7 @@ def parse_answer(
     >>> parse_answer("1/2x", {"x": x})
     Traceback (most recent call last):
         ...
-    mfm_sym.exercises.safe_parse.AnswerError: ambiguous implicit multiplication after '/': add parentheses and '*' at character 4
+    mfm_sym.exercises.safe_parse.AnswerError: ambiguous implicit multiplication after '/': ... at character 4
     """
     vocabulary = Vocabulary.build(allowed_symbols, functions, constants, limits)
     if not isinstance(answer, str):
