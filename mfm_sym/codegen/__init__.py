@@ -13,12 +13,13 @@ it depends on the time or the machine, so the same model always gives the same b
 
 from __future__ import annotations
 
+import weakref
 from pathlib import Path
 from typing import Callable
 
 from .system import CodegenError, System
 
-__all__ = ["generate", "generate_source", "LANGUAGES", "CodegenError", "System"]
+__all__ = ["generate", "generate_source", "system_of", "LANGUAGES", "CodegenError", "System"]
 
 
 def _python(system: System) -> dict[str, str]:
@@ -65,10 +66,26 @@ def _language(lang: str) -> str:
     return key
 
 
+_SYSTEMS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def system_of(derived_model) -> System:
+    """The cse'd :class:`System` of a derived model, built once per DerivedModel object."""
+    if isinstance(derived_model, System):
+        return derived_model
+    try:
+        return _SYSTEMS[derived_model]
+    except (KeyError, TypeError):
+        pass
+    system = System(derived_model)
+    _SYSTEMS[derived_model] = system
+    return system
+
+
 def generate_source(derived_model, lang: str) -> dict[str, str]:
     """The generated files of ``derived_model`` in ``lang``: {file name: text}, sorted by name."""
     key = _language(lang)
-    system = derived_model if isinstance(derived_model, System) else System(derived_model)
+    system = system_of(derived_model)
     files = LANGUAGES[key](system)
     return {name: files[name] for name in sorted(files)}
 

@@ -20,11 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from .. import models
 from ..lie.numeric import exp_so3
-from ..model import Free, Model, Spherical
+from ..model import Free, Model, Spherical, t
 
 __all__ = ["Sample", "sample_inputs", "random_parameters", "reference_outputs", "relative_error",
-           "OUTPUTS", "rk4_step_reference", "so3_step_reference"]
+           "OUTPUTS", "rk4_step_reference", "so3_step_reference", "CHECK_MODELS", "compare_with_reference"]
 
 #: The outputs compared for every sample, by the generated functions' (Python) names.
 OUTPUTS = ("prescribed", "mass_matrix", "forcing", "qdot", "rhs", "rk4_step", "so3_step")
@@ -187,3 +188,71 @@ def relative_error(a, b, floor: float = 1e-4) -> float:
     rows = np.linalg.norm(b2, axis=1)
     diff = np.linalg.norm(a2 - b2, axis=1)
     return float(np.max(diff / np.maximum(rows, floor * whole)))
+
+
+def _boom_rate_model() -> Model:
+    A, f = sp.symbols("A f", real=True)
+    m = models.simplified_ship_crane(boom_rate=A * sp.sin(2 * sp.pi * f * t))
+    m.name = "simplified_ship_crane_boom_rate"
+    return m
+
+
+def _offset_model() -> Model:
+    m = models.ship_crane(boom_cm_offset=True)
+    m.name = "ship_crane_offset"
+    return m
+
+
+#: The models generated code is checked on: the six the project requires (planar and double
+#: pendulum, heavy top, ship–crane, the prescribed simplified ship–crane, a 3-link chain) and
+#: variants that exercise loads, offsets and a Piecewise prescription.
+CHECK_MODELS = {
+    "planar_pendulum": models.planar_pendulum,
+    "double_pendulum": models.double_pendulum,
+    "heavy_top": models.heavy_top,
+    "ship_crane": models.ship_crane,
+    "simplified_ship_crane": models.simplified_ship_crane,
+    "chain3": lambda: models.chain(3),
+    "two_link_arm": models.two_link_arm,
+    "rigid_body": models.rigid_body,
+    "ship_crane_offset": _offset_model,
+    "simplified_ship_crane_boom_rate": _boom_rate_model,
+}
+
+
+_SOLVED = {"rhs", "rk4_step", "so3_step", "step"}
+
+
+def compare_with_reference(derived, samples, results, tolerance: float) -> dict[str, float]:
+    """Compare ``results`` (one dict of output name → array-like per sample, names from
+    :data:`OUTPUTS`; ``step`` is compared with ``so3_step``) with :func:`reference_outputs`.
+
+    Raises ``AssertionError`` naming the model, the sample, the output and the error when an
+    output is missing, has the wrong size, or differs by more than ``tolerance``; returns the
+    worst error of each output. Direct evaluations (M*, forcing, q̇, prescribed motion) are
+    measured row by row (:func:`relative_error`); outputs that go through the solve for u̇
+    (rhs and the steps) are measured against the norm of the whole vector, since a linear
+    solve's round-off is relative to the norm of its solution, not to each entry.
+    """
+    name = derived.model.name
+    if len(results) != len(samples):
+        raise AssertionError(f"{name}: {len(results)} results for {len(samples)} samples")
+    worst: dict[str, float] = {}
+    for i, (s, got) in enumerate(zip(samples, results)):
+        ref = reference_outputs(derived, s)
+        for key in got:
+            if key not in ref and key != "step":
+                raise AssertionError(f"{name}: unexpected output {key!r}")
+        for key in OUTPUTS + (("step",) if "step" in got else ()):
+            if key not in got:
+                raise AssertionError(f"{name}, sample {i}: output {key!r} is missing")
+            want = ref["so3_step" if key == "step" else key]
+            have = np.asarray(got[key], dtype=float)
+            if have.size != want.size:
+                raise AssertionError(f"{name}, sample {i}: {key} has {have.size} numbers, expected {want.size}")
+            err = relative_error(have.reshape(want.shape), want, floor=1.0 if key in _SOLVED else 1e-4)
+            if not err <= tolerance:
+                raise AssertionError(f"{name}, sample {i} (t = {s.t}): {key} differs from the engine by {err:.2e} "
+                                     f"(tolerance {tolerance:.0e})\n got {have.reshape(want.shape)}\n want {want}")
+            worst[key] = max(worst.get(key, 0.0), err)
+    return worst

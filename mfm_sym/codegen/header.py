@@ -40,14 +40,14 @@ def header_lines(system: System, *, title: str, language: str, index: Callable[[
         "Units: as the parameters you pass. The code converts nothing: use one consistent set of units",
         "(angles in radians, t in the time unit of the parameters).",
         "",
-        f"State y = [q, u]: {s.nq + s.nu} numbers.",
-        f"q, the configuration ({s.nq} numbers):",
+        f"State y = [q, u]: {_count(s.nq + s.nu)}.",
+        f"q, the configuration ({_count(s.nq)}):",
     ]
     lines += _table([index("q", i) for i in range(s.nq)], s.coordinates)
-    lines += [f"u, the essential velocities ({s.nu} numbers):"]
+    lines += [f"u, the essential velocities ({_count(s.nu)}):"]
     lines += _table([index("u", i) for i in range(s.nu)], s.speeds)
     if s.parameters:
-        lines += [f"p, the parameters ({s.np} numbers), in this order:"]
+        lines += [f"p, the parameters ({_count(s.np)}), in this order:"]
         lines += _table([index("p", i) for i in range(s.np)], s.parameters)
     else:
         lines += ["p, the parameters: none (pass an empty array)."]
@@ -63,6 +63,10 @@ def header_lines(system: System, *, title: str, language: str, index: Callable[[
     lines += [""] + list(STEPPERS) + ["", "Functions:"]
     lines += ["   " + f for f in functions]
     return lines
+
+
+def _count(n: int) -> str:
+    return f"{n} number" + ("" if n == 1 else "s")
 
 
 def _table(indices: list[str], entries) -> list[str]:

@@ -34,6 +34,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from ..model import Free, Model, Prismatic, Revolute, Spherical, t
+from .naming import ascii_text
 
 __all__ = ["CodegenError", "Entry", "Prescribed", "RotationRoot", "Definition", "Block", "System", "GROUPS"]
 
@@ -344,16 +345,33 @@ def _parameter_roles(model: Model) -> dict[sp.Symbol, str]:
     for b in model.bodies:
         who = f"body {b.index} ({b.name})"
         note(b.mass, f"mass of {who}")
-        note(b.inertia, f"inertia of {who} about its centre of mass, body axes")
-        note(b.location, f"joint location of {who} in its parent's frame")
-        note(b.cm_offset, f"centre-of-mass offset of {who} from its joint, body frame")
+        n = b.inertia.shape[0]
+        for i in range(n):
+            for k in range(n):
+                if n == 1:
+                    note(b.inertia[i, k], f"moment of inertia of {who} about its centre of mass")
+                elif i == k:
+                    note(b.inertia[i, k], f"moment of inertia of {who} about its body axis {i + 1} through its centre of mass")
+                else:
+                    note(b.inertia[i, k], f"product of inertia ({i + 1}, {k + 1}) of {who} about its centre of mass")
+        parent = f"body {model.body(b.parent).index} ({b.parent})'s frame" if b.parent else "the inertial frame"
+        for i, c in enumerate(b.location):
+            note(c, f"joint location of {who}, component {i + 1} in {parent}")
+        for i, c in enumerate(b.cm_offset):
+            note(c, f"centre-of-mass offset of {who} from its joint, component {i + 1} in its own frame")
     if model.gravity is not None:
-        note(model.gravity, "gravitational acceleration")
+        note(model.gravity, "magnitude of the gravitational acceleration")
     for ld in model.loads:
-        what = "force (inertial components)" if ld.kind == "force" else "moment (body components)"
-        note(ld.vector, f"applied {what} {ld.name} on body {model.body(ld.body).index} ({ld.body})".replace("  ", " "))
+        where = f"body {model.body(ld.body).index} ({ld.body})"
+        label = f" {ascii_text(ld.name)}" if ld.name else ""
+        for i, c in enumerate(ld.vector):
+            if ld.kind == "force":
+                note(c, f"applied force{label} on {where}, inertial component {i + 1}")
+            else:
+                note(c, f"applied moment{label} on {where}, body component {i + 1}")
         if ld.point is not None:
-            note(ld.point, f"point of application of a force on body {model.body(ld.body).index} ({ld.body})")
+            for i, c in enumerate(ld.point):
+                note(c, f"point of application of a force on {where}, body component {i + 1}")
     for act in model.actuators:
         b = model.body(act.body)
         note(act.symbol, f"motor {'torque' if isinstance(b.joint, Revolute) else 'force'} at the joint of body {b.index} ({b.name})")
