@@ -251,6 +251,34 @@ class DerivedModel:
         """LaTeX of any expression of this model, in the thesis's notation."""
         return printing.latex(expr, self.names)
 
+    def free_equations(self) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+        """(M*_ff, rhs_f, q̈_f) with M*_ff q̈_f = rhs_f for the free coordinates.
+
+        rhs_f = (F* − N* q̇)_f − M*_fp q̈_p, where the prescribed accelerations q̈_p appear as the
+        symbols ``<name>_ddot`` (their values are the prescriptions' second derivatives).
+        """
+        m = self.model
+        speeds = m.speeds
+        free = [speeds.index(u) for u in m.free_speeds]
+        pres = [speeds.index(u) for u in m.prescribed_speeds]
+        Ms, h = self.M_star, self.F_star - self.N_star_qdot
+        qdd_p = sp.Matrix([sp.Symbol(speeds[i].name.replace("_dot", "_ddot"), real=True) for i in pres])
+        rhs = h.extract(free, [0])
+        if pres:
+            rhs -= Ms.extract(free, pres) * qdd_p
+        qdd_f = sp.Matrix([sp.Symbol(speeds[i].name.replace("_dot", "_ddot") if speeds[i].name.endswith("_dot")
+                                     else f"{speeds[i].name}_dot", real=True) for i in free])
+        return Ms.extract(free, free), rhs, qdd_f
+
+    def _repr_markdown_(self) -> str:
+        m = self.model
+        lines = [f"**{m.name}** ({m.dim}D, {len(m.bodies)} bodies): {m.description}", "",
+                 "| α | body | parent | joint |", "|---|---|---|---|"]
+        for b in m.bodies:
+            lines.append(f"| {b.index} | {b.name} | {b.parent or 'inertial'} | {type(b.joint).__name__} |")
+        lines += ["", "Essential velocities: $" + self.latex(self.kinematics.qdot.T) + "^T$"]
+        return "\n".join(lines)
+
     # ------------------------------------------------------------------ numeric interface
     @cached_property
     def numeric(self) -> NumericModel:

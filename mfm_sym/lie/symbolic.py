@@ -3,7 +3,7 @@
 Conventions (thesis section 3):
 
 * ``tilde(w)`` is the skew matrix ω̃ with ω̃ a = ω × a (Eq. 14, with the sign of the
-  (3,1) and (3,2) entries corrected: see the errata);
+  (3,1) entry corrected: the thesis prints ω2 there, the skew matrix has −ω2);
 * ``E = [[R, x], [0ᵀ, 1]]`` maps frame coordinates to inertial ones (Eq. 6);
 * in 2D a rotation is one angle θ, ω is a scalar and ω̃ = [[0, −ω], [ω, 0]].
 
