@@ -188,9 +188,8 @@ class _Reader:
     def check_keys(self, table: Mapping, allowed: tuple, path: tuple, where: str) -> None:
         for key in table:
             if key not in allowed:
-                close = difflib.get_close_matches(key, allowed, n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                raise self.error((*path, key), where, key, f"unknown key{hint}; allowed: {', '.join(allowed)}")
+                raise self.error((*path, key), where, key, f"unknown key{_hint(key, allowed)}; allowed: "
+                                                           f"{', '.join(allowed)}")
 
     def table(self, value, path: tuple, where: str, key: str | None = None) -> dict:
         if not isinstance(value, dict):
@@ -340,10 +339,16 @@ class _Reader:
             path = ("body", k)
             where = f"[[body]] #{k}"
             b = self.table(b, path, where)
-            self.check_keys(b, ("name", "parent", "mass", "inertia", "cm_offset", "joint"), path, where)
             name = self.identifier(b, "name", path, where)
             where = f"[[body]] #{k} '{name}'"
+            self.check_keys(b, ("name", "parent", "mass", "inertia", "cm_offset", "joint"), path, where)
             parent = self.identifier(b, "parent", path, where, required=False)
+            known = [x.name for x in model.bodies]
+            if parent is not None and parent not in known:
+                later = " (a parent must come before its children)" if any(
+                    isinstance(x, dict) and x.get("name") == parent for x in bodies) else _hint(parent, known)
+                raise self.error((*path, "parent"), where, "parent",
+                                 f"unknown parent '{parent}'{later}; bodies before it: {', '.join(known) or 'none'}")
             if "mass" not in b:
                 raise self.error(path, where, "mass", "missing (required)")
             mass = self.expr(b["mass"], symbols, (*path, "mass"), where, "mass")
@@ -355,7 +360,7 @@ class _Reader:
                 cm = self.vector(b["cm_offset"], d, symbols, (*path, "cm_offset"), where, "cm_offset")
             if "joint" not in b:
                 raise self.error(path, where, "joint", "missing (required)")
-            joint = self.joint(b["joint"], d, symbols, (*path, "joint"), where)
+            joint = self.joint(b["joint"], model, symbols, (*path, "joint"), where)
             try:
                 model.add_body(name, mass=mass, inertia=inertia, joint=joint, parent=parent, cm_offset=cm)
             except (ModelError, ValueError) as exc:
@@ -376,7 +381,8 @@ class _Reader:
             return tuple(self.expr(v, symbols, path, where, key) for v in value)
         raise self.error(path, where, key, "in 3D give three principal moments [J1, J2, J3] or a 3x3 array")
 
-    def joint(self, value, d: int, symbols, path, where):
+    def joint(self, value, model: Model, symbols, path, where):
+        d = model.dim
         j = self.table(value, path, where, "joint")
         jt = self.string(j, "type", path, where + ", joint")
         if jt not in _JOINT_TYPES:
@@ -388,6 +394,13 @@ class _Reader:
             loc = self.vector(j["location"], d, symbols, (*path, "location"), where, "joint.location")
         if jt in ("revolute", "prismatic"):
             coord = self.identifier(j, "coordinate", path, where + ", joint")
+            taken = {c.name for c in model.coordinates + model.speeds}
+            if coord in taken or coord + "_dot" in taken:
+                raise self.error((*path, "coordinate"), where, "joint.coordinate",
+                                 f"'{coord}' is already a coordinate or speed of the model")
+            if coord in symbols:
+                raise self.error((*path, "coordinate"), where, "joint.coordinate",
+                                 f"'{coord}' is already a parameter")
             default = (0, 0, 1) if jt == "revolute" else ((1, 0, 0) if d == 3 else (1, 0))
             axis = default
             if "axis" in j:
@@ -500,10 +513,8 @@ class _Reader:
         out = {}
         for n, v in table.items():
             if n not in allowed:
-                close = difflib.get_close_matches(n, allowed, n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                raise self.error((*path, n), where, n,
-                                 f"not a free coordinate, speed or angle of the model{hint}; known: {', '.join(allowed)}")
+                raise self.error((*path, n), where, n, f"not a free coordinate, speed or angle of the model"
+                                                       f"{_hint(n, allowed)}; known: {', '.join(allowed)}")
             out[n] = self.number(v, (*path, n), where, n)
         return out
 
@@ -527,6 +538,12 @@ class _Reader:
                 raise self.error((*path, "method"), where, "method", f"{m!r}: choose one of {', '.join(METHODS)}")
             out["method"] = m
         return out
+
+
+def _hint(name: str, choices) -> str:
+    choices = list(choices)
+    close = difflib.get_close_matches(name, choices, n=1) or [c for c in choices if c.startswith(name)][:1]
+    return f" (did you mean '{close[0]}'?)" if close else ""
 
 
 def _state(model: Model) -> set[str]:
