@@ -67,7 +67,7 @@ def _defaults() -> tuple[dict[str, float], dict[str, str]]:
     length, width = THESIS["ship_length"].value, THESIS["ship_width"].value
     J11, J12, J13 = ship_inertia("corrected")
     displacement = m1 + m3  # t (the crane is massless, Eq. 64)
-    GMt, GMl = 1.5, 100.0  # m
+    GMt, GMl = 2.0, 100.0  # m
     rho, waterplane_coefficient = 1.025, 0.8  # t/m³ (sea water), C_wp of a full hull
     roll_stiffness = displacement * g * GMt  # kN·m/rad
     pitch_stiffness = displacement * g * GMl
@@ -75,6 +75,7 @@ def _defaults() -> tuple[dict[str, float], dict[str, str]]:
     crane_cm_height = THESIS["crane_cm_height"].value
     crane_top = THESIS["crane_top_height"].value
     outreach = THESIS["boom_outreach"].value
+    boom_elevation = math.radians(81 / 2)  # the boom's centre line in its own frame, above e1
     p = {
         "m1": m1, "J11": J11, "J12": J12, "J13": J13,
         "m2": 0.0, "J21": 0.0, "J22": 0.0, "J23": 0.0,
@@ -82,7 +83,7 @@ def _defaults() -> tuple[dict[str, float], dict[str, str]]:
         "J31": THESIS["J31"].value * 1e-3, "J32": THESIS["J32"].value * 1e-3, "J33": THESIS["J33"].value * 1e-3,
         "h1": 0.0, "h2": 0.0, "h3": crane_cm_height,
         "d1": 0.0, "d2": 0.0, "d3": crane_top - crane_cm_height,
-        "c1": outreach / 2, "c2": 0.0, "c3": 0.0,
+        "c1": outreach / 2 * math.cos(boom_elevation), "c2": 0.0, "c3": outreach / 2 * math.sin(boom_elevation),
         "g": g,
         "phi_rate": THESIS["phi_rate"].value,
         "A": math.radians(81 / 2),
@@ -111,12 +112,15 @@ def _defaults() -> tuple[dict[str, float], dict[str, str]]:
         "d1": "m; boom hinge from the crane's CM, crane frame (appendix D d31)",
         "d2": "m; (appendix D d32; the outreach comment there belongs along e1, erratum g)",
         "d3": "m; top of the crane 17.012 m above the ship's CM (appendix D comment at d33) minus 13.208 m",
-        "c1": "m; boom CM half the 23.899 m outreach along the boom's e1 (assumed uniform boom)",
-        "c2": "m", "c3": "m",
+        "c1": "m; boom CM from the hinge, boom frame: half the 23.899 m outreach (a uniform boom) along the boom's "
+              "centre line, which is set 40.5° above e1 so that ξ = ±A (A = 40.5°) luffs the boom between "
+              "horizontal and 81° as in Dynamics.js; the thesis's J^(3) is diagonal in this frame",
+        "c2": "m; boom CM, boom frame (in the luffing plane)",
+        "c3": "m; boom CM above e1 of the boom frame, (23.899/2) sin 40.5°",
         "g": "m/s²; 9.81 as in Dynamics.js (appendix E)",
         "phi_rate": "rad/s; crane slewing rate 0.15 (section 4; appendix D dphi3)",
-        "A": "rad; boom amplitude 81°/2, the default of Dynamics.js (appendix E gui 'Amplitude'); the text's 1.414 rad "
-             "swings the boom through the crane",
+        "A": "rad; boom amplitude 81°/2 about the mean elevation 40.5°, the default of Dynamics.js (appendix E gui "
+             "'Amplitude'); the text's 1.414 rad swings the boom through the crane",
         "T_boom": "s; boom period 1/f = 20 s (f = 0.05 Hz, section 4; Dynamics.js 'Period' 20)",
         "hs": "1 = hydrostatic restoring on, 0 = off (the thesis has none)",
         "GMt": "m; transverse metacentric height (assumed; not in the thesis)",

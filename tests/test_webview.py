@@ -45,7 +45,9 @@ def test_defaults_are_the_thesis_numbers():
     # appendix D comments: crane CM 13.208 m up, top of the crane 17.012 m, outreach 23.899 m
     assert (p["h1"], p["h2"], p["h3"]) == (0, 0, pytest.approx(13.208))
     assert (p["d1"], p["d2"], p["d3"]) == (0, 0, pytest.approx(17.012 - 13.208))
-    assert (p["c1"], p["c2"], p["c3"]) == (pytest.approx(23.899 / 2), 0, 0)
+    # boom CM half the outreach along its centre line, 40.5° above e1 of the boom frame
+    assert math.hypot(p["c1"], p["c3"]) == pytest.approx(23.899 / 2) and p["c2"] == 0
+    assert math.degrees(math.atan2(p["c3"], p["c1"])) == pytest.approx(40.5)
     # excitation: φ̇ = 0.15 rad/s, f = 0.05 Hz, amplitude 81°/2 (Dynamics.js)
     assert p["phi_rate"] == 0.15 and p["T_boom"] == pytest.approx(20) and p["A"] == pytest.approx(40.5 * math.pi / 180)
     assert p["g"] == 9.81 and p["hs"] == 1

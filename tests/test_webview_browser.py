@@ -53,7 +53,7 @@ pytestmark = [
 ]
 
 WINDOW = (1280, 800)
-PANEL_WIDTH = 330  # px, web/src/style.css #panel
+PANEL_WIDTH = 350  # px, web/src/style.css #panel
 
 
 # ------------------------------------------------------------------ a minimal DevTools client
@@ -361,6 +361,9 @@ def test_python_trajectory_played_side_by_side(browser, built):
         expected = [traj["roll"][k], traj["pitch"][k], traj["yaw"][k]]
         np.testing.assert_allclose(c["python"], expected, rtol=0, atol=1e-12)  # the page reads the file right
         np.testing.assert_allclose(c["browser"], expected, rtol=0, atol=1e-6)  # and its own run agrees
+        assert abs(c["lastSample"]["t"] - t) < 1e-12  # the difference shown is taken at this very sample
+        np.testing.assert_allclose(c["lastSample"]["browser"], c["browser"], rtol=0, atol=0)
+        np.testing.assert_allclose(c["lastSample"]["python"], expected, rtol=0, atol=0)
         # the prescribed motions the page draws: φ = φ̇ t, ξ = A sin(2π t / T)
         p = traj["parameters"]
         assert abs(c["joints"]["phi"] - p["phi_rate"] * t) < 1e-12
@@ -368,6 +371,7 @@ def test_python_trajectory_played_side_by_side(browser, built):
     readouts = browser.evaluate(session, "window.mfmTest.readouts()")
     assert readouts["roll"]["python"] not in ("", "–") and readouts["t"]["python"] == "6.00"
     assert abs(float(readouts["roll"]["browser"]) - float(readouts["roll"]["python"])) < 1e-3  # degrees, 4 decimals
+    assert abs(float(readouts["roll"]["difference"])) < 1e-6 and readouts["t"]["difference"] == "at 6.00"
     assert browser.evaluate(session, "window.mfmTest.framesRendered") > 10
     assert browser.problems(session) == []
 

@@ -91,6 +91,7 @@ export class Simulation {
     }
     this.state = Array.from(next);
     this.k += 1;
+    if (this.onStep) this.onStep(this);
   }
 
   /** Step until t reaches tTarget (at most maxSteps steps); returns the number of steps taken. */

@@ -28,6 +28,28 @@ function start() {
   let simTarget = 0;
   let lastFrame = null;
   let frames = 0;
+  // the page's angles at the trajectory's own sample times (no interpolation in the comparison)
+  let nextSample = 0;
+  let lastMatch = null;
+  function resetMatching() {
+    lastMatch = null;
+    nextSample = 0;
+    if (trajectory) {
+      while (nextSample < trajectory.t.length && trajectory.t[nextSample] < sim.t - 1e-9) nextSample++;
+      matchSample(sim);
+    }
+  }
+  function matchSample(s) {
+    if (!trajectory) return;
+    while (nextSample < trajectory.t.length && trajectory.t[nextSample] < s.t - 1e-9) nextSample++;
+    if (nextSample < trajectory.t.length && Math.abs(trajectory.t[nextSample] - s.t) <= 1e-9) {
+      const k = nextSample;
+      lastMatch = { t: trajectory.t[k], browser: s.angles(),
+                    python: [trajectory.roll[k], trajectory.pitch[k], trajectory.yaw[k]] };
+      nextSample++;
+    }
+  }
+  sim.onStep = matchSample;
 
   // ---------------------------------------------------------------- controls
   const inputs = {
@@ -60,6 +82,7 @@ function start() {
     simTarget = 0;
     plot.clear();
     plot.setReference(trajectory);
+    resetMatching();
     $("error").hidden = true;
     update();
   }
@@ -89,6 +112,7 @@ function start() {
     }
     $("py-head").style.opacity = tr ? 1 : 0.4;
     plot.setReference(tr);
+    resetMatching();
   }
   function loadTrajectory(data) {
     const tr = checkTrajectory(data, config.model, api.parameters);
@@ -124,9 +148,10 @@ function start() {
       if (py) poseShip(view.ghost, py.x, py.R, py.phi, py.xi);
     }
     $("t-py").textContent = py ? py.t.toFixed(2) : "–";
+    $("t-diff").textContent = lastMatch ? `at ${lastMatch.t.toFixed(2)}` : "";
     ["roll", "pitch", "yaw"].forEach((n, i) => {
       $(`${n}-py`).textContent = py ? fmt(py[n]) : "–";
-      $(`${n}-diff`).textContent = py ? (angles[i] - py[n]).toExponential(1) + " rad" : "–";
+      $(`${n}-diff`).textContent = lastMatch ? (lastMatch.browser[i] - lastMatch.python[i]).toExponential(1) : "–";
     });
     return angles;
   }
@@ -184,14 +209,15 @@ function start() {
     comparison() {
       const py = trajectory ? sampleTrajectory(trajectory, sim.t) : null;
       return { t: sim.t, browser: sim.angles(), joints: sim.joints(), x: sim.x(),
-               python: py ? [py.roll, py.pitch, py.yaw] : null };
+               python: py ? [py.roll, py.pitch, py.yaw] : null, lastSample: lastMatch };
     },
     pause() { playing = false; },
     play() { playing = true; },
     readouts() {
       const out = {};
       for (const id of ["t", "roll", "pitch", "yaw"]) {
-        out[id] = { browser: $(`${id}-js`).textContent, python: $(`${id}-py`).textContent };
+        out[id] = { browser: $(`${id}-js`).textContent, python: $(`${id}-py`).textContent,
+                    difference: $(`${id}-diff`).textContent };
       }
       return out;
     },

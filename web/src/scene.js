@@ -74,13 +74,13 @@ export function createScene(container, geometry) {
   container.appendChild(renderer.domElement);
 
   const scene = new THREE.Scene();
-  scene.fog = new THREE.Fog(0xeef4f8, 400, 2500);
+  scene.fog = new THREE.Fog(0xeef4f8, 250, 1500);
   const camera = new THREE.PerspectiveCamera(45, 1, 1, 6000);
   camera.up.set(0, 0, 1);
-  camera.position.set(95, -120, 60);
+  camera.position.set(62, -78, 40);
 
   const controls = new OrbitControls(camera, renderer.domElement);
-  controls.target.set(0, 0, 8);
+  controls.target.set(0, 0, 6);
   controls.enableDamping = true;
   controls.update();
 
@@ -96,14 +96,16 @@ export function createScene(container, geometry) {
   );
   ocean.renderOrder = 5;
   scene.add(ocean);
-  const grid = new THREE.GridHelper(1200, 60, 0x6fb1d6, 0x6fb1d6);
+  const grid = new THREE.GridHelper(400, 40, 0x6fb1d6, 0x6fb1d6);
   grid.rotation.x = Math.PI / 2;
   grid.position.z = 0.01;
   grid.material.transparent = true;
   grid.material.opacity = 0.35;
   scene.add(grid);
 
-  scene.add(triad(0x2266cc, 12, "I"));
+  const inertial = triad(0x2266cc, 10, "I");
+  inertial.position.set(-60, 0, 0); // drawn astern of the ship (its origin is the ship's start point)
+  scene.add(inertial);
 
   const g = geometry;
   const ship = buildShip(g, false);
@@ -113,18 +115,20 @@ export function createScene(container, geometry) {
 
 /** Hull, crane tower and boom as nested groups: ship ⊃ crane (at h, about e3) ⊃ boom (at d, about e2). */
 export function buildShip(g, ghost) {
-  const mat = (colour, extra = {}) => ghost
-    ? new THREE.MeshBasicMaterial({ color: 0x7a2fa0, wireframe: true, transparent: true, opacity: 0.45 })
-    : new THREE.MeshStandardMaterial({ color: colour, roughness: 0.7, metalness: 0.1, ...extra });
+  // the ghost (a Python trajectory) is drawn by its edges only, in purple
+  const ghostLines = new THREE.LineBasicMaterial({ color: 0x8a2be2, transparent: true, opacity: 0.8 });
+  const solid = (geo, colour) => ghost
+    ? new THREE.LineSegments(new THREE.EdgesGeometry(geo, 25), ghostLines)
+    : new THREE.Mesh(geo, new THREE.MeshStandardMaterial({ color: colour, roughness: 0.7, metalness: 0.1 }));
 
   const root = new THREE.Group(); // the ship frame e^(1), at the ship's centre of mass
-  const hull = new THREE.Mesh(hullGeometry(g.ship_length, g.ship_width, g.ship_height), mat(0xdfe3e6));
+  const hull = solid(hullGeometry(g.ship_length, g.ship_width, g.ship_height), 0xdfe3e6);
   root.add(hull);
   if (!ghost) {
-    const deck = new THREE.Mesh(new THREE.BoxGeometry(0.78 * g.ship_length, 0.86 * g.ship_width, 0.1), mat(0x8c6a44));
+    const deck = solid(new THREE.BoxGeometry(0.78 * g.ship_length, 0.86 * g.ship_width, 0.1), 0x8c6a44);
     deck.position.set(-0.07 * g.ship_length, 0, g.ship_height / 2 + 0.05);
     root.add(deck);
-    const bridge = new THREE.Mesh(new THREE.BoxGeometry(10, 0.7 * g.ship_width, 7), mat(0xf5f5f5));
+    const bridge = solid(new THREE.BoxGeometry(10, 0.7 * g.ship_width, 7), 0xf5f5f5);
     bridge.position.set(-0.38 * g.ship_length, 0, g.ship_height / 2 + 3.5);
     root.add(bridge);
     root.add(triad(FRAME_COLOURS.ship, 9));
@@ -137,11 +141,11 @@ export function buildShip(g, ghost) {
   const deckZ = g.ship_height / 2 - g.h[2]; // the deck, in crane coordinates
   const hingeZ = g.d[2];
   const towerHeight = Math.max(hingeZ - deckZ, 0.5);
-  const tower = new THREE.Mesh(new THREE.CylinderGeometry(1.4, 1.8, towerHeight, 24), mat(0xf2c200));
+  const tower = solid(new THREE.CylinderGeometry(1.4, 1.8, towerHeight, 24), 0xf2c200);
   tower.rotation.x = Math.PI / 2; // the cylinder's axis along e3
   tower.position.set(g.d[0], g.d[1], deckZ + towerHeight / 2);
   crane.add(tower);
-  const house = new THREE.Mesh(new THREE.BoxGeometry(5, 3.6, 3), mat(0xf2c200));
+  const house = solid(new THREE.BoxGeometry(5, 3.6, 3), 0xf2c200);
   house.position.set(g.d[0] - 1.5, g.d[1], hingeZ - 1.2);
   crane.add(house);
   if (!ghost) crane.add(triad(FRAME_COLOURS.crane, 6));
@@ -150,9 +154,14 @@ export function buildShip(g, ghost) {
   const hinge = new THREE.Group();
   hinge.position.set(g.d[0], g.d[1], g.d[2]);
   crane.add(hinge);
+  // drawn from the hinge through its centre of mass c (along e1 if c = 0)
   const len = g.boom_length;
-  const boomMesh = new THREE.Mesh(new THREE.BoxGeometry(len, 1.0, 1.2), mat(0x1f4fbf));
-  boomMesh.position.set(len / 2, 0, 0);
+  const along = new THREE.Vector3(g.c[0], g.c[1], g.c[2]);
+  if (along.length() < 1e-9) along.set(1, 0, 0);
+  along.normalize();
+  const boomMesh = solid(new THREE.BoxGeometry(len, 1.0, 1.2), 0x1f4fbf);
+  boomMesh.quaternion.setFromUnitVectors(new THREE.Vector3(1, 0, 0), along);
+  boomMesh.position.copy(along).multiplyScalar(len / 2);
   hinge.add(boomMesh);
   const cm = new THREE.Group();
   cm.position.set(g.c[0], g.c[1], g.c[2]);
