@@ -292,7 +292,8 @@ def test_functions_can_be_narrowed():
         ("1.", "syntax", 1, "decimal point"),
         ("", "empty", 0, "empty"),
         ("x = 1", "bad_character", 2, "leave out '='"),
-        ("θ'", "not_allowed", 1, "quotes"),
+        ("θ'", "not_allowed", 1, "write a rate as a name such as θ_dot"),
+        ("'θ'", "not_allowed", 0, "quotes"),
         ("x.y", "not_allowed", 1, "attribute"),
         ("x\u200b", "bad_character", 1, "U+200B ZERO WIDTH SPACE"),
         ("1/(x-x)", "undefined", 1, "division by zero"),  # x - x is exactly 0
@@ -495,3 +496,11 @@ def test_parser_source_calls_nothing_that_evaluates_text():
 
 def test_python_keywords_table_covers_the_language():
     assert set(keyword.kwlist) <= safe_parse.PYTHON_KEYWORDS
+
+
+def test_reading_time_has_a_safety_net():
+    slow = "+".join(f"sqrt({k})" for k in range(2, 150))
+    assert error_of(slow, limits=Limits(max_seconds=0.0)).code == "too_large"
+    start = time.monotonic()
+    parse(slow)
+    assert time.monotonic() - start < 1.0

@@ -69,6 +69,7 @@ from __future__ import annotations
 
 import math
 import string
+import time
 import unicodedata
 from dataclasses import asdict, dataclass
 from typing import Callable, Iterable, Mapping, Sequence, Union
@@ -158,6 +159,7 @@ class Limits:
     max_magnitude: float = 1e300  #: largest |value| of a constant part of the answer
     max_size: int = 20000  #: estimated size of the expression (nodes), matrix products included
     max_matrix_dim: int = 20  #: rows and columns of a matrix
+    max_seconds: float = 1.0  #: time to read the answer (a safety net: the limits above keep it far lower)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -210,6 +212,13 @@ class _FunctionSpec:
     sympy_function: Callable
     arity: int
     approx: Callable  # float implementation used on constant arguments (same as the browser's)
+    # sympy's search for special values of trigonometric functions (sin(5π/12) = …) takes up to
+    # 0.2 s a call, so they are evaluated only at integers (sin(0) = 0); numbers need no more
+    evaluate: bool = False
+
+    def build(self, *args: sp.Expr) -> sp.Expr:
+        evaluate = self.evaluate or all(isinstance(a, sp.Integer) for a in args)
+        return self.sympy_function(*args, evaluate=evaluate)
 
 
 _FUNCTIONS: dict[str, _FunctionSpec] = {
@@ -226,10 +235,10 @@ _FUNCTIONS: dict[str, _FunctionSpec] = {
     "sinh": _FunctionSpec(sp.sinh, 1, _finite_or_inf(math.sinh)),
     "cosh": _FunctionSpec(sp.cosh, 1, _finite_or_inf(math.cosh)),
     "tanh": _FunctionSpec(sp.tanh, 1, math.tanh),
-    "exp": _FunctionSpec(sp.exp, 1, _finite_or_inf(math.exp)),
-    "log": _FunctionSpec(sp.log, 1, _domain(math.log, lambda x: x > 0)),
-    "sqrt": _FunctionSpec(sp.sqrt, 1, _domain(math.sqrt, lambda x: x >= 0)),
-    "abs": _FunctionSpec(sp.Abs, 1, abs),
+    "exp": _FunctionSpec(sp.exp, 1, _finite_or_inf(math.exp), evaluate=True),
+    "log": _FunctionSpec(sp.log, 1, _domain(math.log, lambda x: x > 0), evaluate=True),
+    "sqrt": _FunctionSpec(sp.sqrt, 1, _domain(math.sqrt, lambda x: x >= 0), evaluate=True),
+    "abs": _FunctionSpec(sp.Abs, 1, abs, evaluate=True),
 }
 
 #: The functions a student may call unless the exercise narrows them.
@@ -405,6 +414,10 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
                 "not_allowed", "'.' is allowed only inside a number such as 0.5 (there is no attribute access)", i
             )
         elif ch in _QUOTES:
+            if ch in "'\u2019" and tokens and tokens[-1].kind == "name" and tokens[-1].pos + len(tokens[-1].raw) == i:
+                raise AnswerError(
+                    "not_allowed", f"primes are not supported: write a rate as a name such as {tokens[-1].raw}_dot", i
+                )
             raise AnswerError("not_allowed", "quotes are not allowed: an answer contains no strings", i)
         elif ch in _COMBINING or ch in _SUBSCRIPTS:
             raise AnswerError("bad_character", f"character U+{ord(ch):04X} may only follow a letter of a name", i)
@@ -656,19 +669,39 @@ def _suggestion(name: str, vocabulary: Vocabulary) -> str:
 
 @dataclass
 class _Node:
-    expr: object  # a sympy expression, or a list of rows of sympy expressions for a matrix
+    built: object  # a sympy expression, or a list of rows of sympy expressions for a matrix
     shape: tuple[int, int] | None  # None for a scalar
     size: int
     const: bool  # no symbol in it
     approx: float | None  # its float value when const and scalar (checked like the browser does)
     has_pow: bool
+    # A chain a + b - c … (or a * b / c …) is built as one sympy Add (Mul) when first needed:
+    # adding terms one by one would cost time quadratic in their number.
+    chain: str | None = None  # "add" or "mul"
+    operands: list | None = None
+
+    @property
+    def expr(self):
+        if self.operands is not None:
+            self.built = (sp.Add if self.chain == "add" else sp.Mul)(*self.operands)
+            self.operands = None
+        return self.built
+
+    def extended(self, chain: str, operand: sp.Expr) -> list:
+        """The operands of this node's chain (taken over: this node is used up) plus one more."""
+        if self.chain == chain and self.operands is not None:
+            operands, self.operands = self.operands, None
+        else:
+            operands = [self.expr]
+        operands.append(operand)
+        return operands
 
 
 def _shape_text(shape: tuple[int, int] | None) -> str:
     return "a scalar" if shape is None else f"a {shape[0]}×{shape[1]} matrix"
 
 
-_BIG_EXACT = 2**100
+_BIG_EXACT = 10**15
 
 
 def _tame(expr: sp.Expr) -> sp.Expr:
@@ -684,6 +717,7 @@ class _Parser:
         self.text = text
         self.vocabulary = vocabulary
         self.limits = vocabulary.limits
+        self.deadline = time.monotonic() + self.limits.max_seconds
         self.tokens = _tokenize(text, self.limits)
         self.index = 0
 
@@ -729,6 +763,8 @@ class _Parser:
         last_operator = None
         while True:
             token = self.peek()
+            if time.monotonic() > self.deadline:
+                raise self.error("too_large", "the answer takes too long to read (simplify it first)", token.pos)
             if token.kind == "op":
                 binding = _BINDING[token.text]
                 if binding <= min_binding:
@@ -858,7 +894,7 @@ class _Parser:
             except (_Undefined, ValueError, ZeroDivisionError):
                 raise self.error("undefined", f"{name}(...) is undefined here", token.pos) from None
             self.check_magnitude(approx, token.pos)
-        expr = spec.sympy_function(*(_tame(a.expr) if const else a.expr for a in args))
+        expr = spec.build(*(_tame(a.expr) if const else a.expr for a in args))
         if const:
             self.check_exact(expr, token.pos)
         return _Node(expr, None, size, const, approx, any(a.has_pow for a in args))
@@ -957,11 +993,10 @@ class _Parser:
             x, y = a.approx, b.approx
             approx = x + y if op == "+" else x - y if op == "-" else x * y if op == "*" else x / y
             self.check_magnitude(approx, pos)
-        ea, eb = a.expr, b.expr
-        expr = ea + eb if op == "+" else ea - eb if op == "-" else ea * eb if op == "*" else ea / eb
-        if const:
-            self.check_exact(expr, pos)
-        return _Node(expr, None, size, const, approx, a.has_pow or b.has_pow)
+        eb = b.expr
+        chain = "add" if op in "+-" else "mul"
+        operand = eb if op in "+*" else -eb if op == "-" else sp.Pow(eb, -1)
+        return _Node(None, None, size, const, approx, a.has_pow or b.has_pow, chain, a.extended(chain, operand))
 
     def matrix_operation(self, op: str, a: _Node, b: _Node, pos: int) -> _Node:
         has_pow, const = a.has_pow or b.has_pow, a.const and b.const

@@ -44,7 +44,7 @@
 
   var DEFAULT_LIMITS = {
     max_length: 2000, max_tokens: 1000, max_depth: 50, max_exponent: 100.0, max_digits: 40,
-    max_literal_exponent: 300, max_magnitude: 1e300, max_size: 20000, max_matrix_dim: 20
+    max_literal_exponent: 300, max_magnitude: 1e300, max_size: 20000, max_matrix_dim: 20, max_seconds: 1.0
   };
 
   var GREEK_LETTERS = {
@@ -220,6 +220,10 @@
       } else if (ch === ".") {
         throw new AnswerError("not_allowed", "'.' is allowed only inside a number such as 0.5 (there is no attribute access)", i);
       } else if (QUOTES.indexOf(ch) >= 0) {
+        var last = tokens.length ? tokens[tokens.length - 1] : null;
+        if ((ch === "'" || ch === "\u2019") && last && last.kind === "name" && last.pos + Array.from(last.raw).length === i) {
+          throw new AnswerError("not_allowed", "primes are not supported: write a rate as a name such as " + last.raw + "_dot", i);
+        }
         throw new AnswerError("not_allowed", "quotes are not allowed: an answer contains no strings", i);
       } else if (has(COMBINING, ch) || isSubscript(ch)) {
         throw new AnswerError("bad_character", "character " + codePointLabel(ch) + " may only follow a letter of a name", i);
@@ -350,6 +354,7 @@
   function Parser(text, vocabulary) {
     this.vocabulary = vocabulary;
     this.limits = vocabulary.limits;
+    this.deadline = Date.now() + 1000 * this.limits.max_seconds;
     this.tokens = tokenize(text, this.limits);
     this.index = 0;
   }
@@ -386,6 +391,9 @@
     for (;;) {
       var token = this.peek();
       var previousKind = this.previous().kind;
+      if (Date.now() > this.deadline) {
+        throw new AnswerError("too_large", "the answer takes too long to read (simplify it first)", token.pos);
+      }
       if (token.kind === "op") {
         var binding = BINDING[token.text];
         if (binding <= minBinding) { break; }
