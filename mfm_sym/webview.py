@@ -349,7 +349,8 @@ def build_page(
     ``params`` override :data:`DEFAULT_PARAMETERS` (they are the page's initial values; the
     slew rate, boom amplitude and period and the restoring switch can be changed in the page).
     ``trajectory``: a JSON file from :func:`export_trajectory` (or its dict) embedded in the
-    page, to compare with the page's own integration. ``dt`` is the page's integration step (s).
+    page, to compare with the page's own integration; the page then starts with the
+    trajectory's parameters (``params`` that contradict them are refused). ``dt`` is the page's integration step (s).
     Needs Node.js and npm (see the module docstring).
     """
     if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= 0.1):
@@ -361,6 +362,10 @@ def build_page(
     if trajectory is not None:
         traj = (_check_trajectory(dict(trajectory), "trajectory") if isinstance(trajectory, Mapping)
                 else load_trajectory(trajectory))
+        clash = sorted(n for n in (params or {}) if p[n] != traj["parameters"].get(n, DEFAULT_PARAMETERS[n]))
+        if clash:
+            raise WebViewError(f"params {', '.join(clash)} differ from the trajectory's; the page runs with the "
+                               "trajectory's parameters, so give only the trajectory")
     web = web_source_dir()
     if not (web / "build.mjs").exists():
         raise WebViewError(f"the page sources are not at {web} (build_page needs a checkout of the repository)")
@@ -388,3 +393,57 @@ def build_page(
         _run([node, str(web / "build.mjs"), "--model", str(tmp_path / "model.js"),
               "--config", str(tmp_path / "config.json"), "--out", str(target)], web, "bundling the page", 300)
     return target
+
+
+# ------------------------------------------------------------------------------ command line
+
+
+def _parse_assignments(items: list[str]) -> dict[str, float]:
+    """``name=value`` pairs; values are read with ``float`` only (nothing is evaluated)."""
+    out: dict[str, float] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise WebViewError(f"--set {item!r}: write name=value, e.g. --set GMt=1.5")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise WebViewError(f"--set {item!r}: {value!r} is not a number") from None
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m mfm_sym.webview build OUT_DIR [--trajectory FILE] [--set name=value ...]`` or
+    ``python -m mfm_sym.webview export FILE.json [--t-end S] [--dt S] [--set name=value ...]``."""
+    import argparse
+    import sys
+
+    ap = argparse.ArgumentParser(prog="python -m mfm_sym.webview", description="3D web view of the ship-crane at sea")
+    sub = ap.add_subparsers(dest="command", required=True)
+    b = sub.add_parser("build", help="build the standalone page (needs Node.js and npm)")
+    b.add_argument("out_dir")
+    b.add_argument("--trajectory", help="a JSON file from 'export' to embed and compare with")
+    b.add_argument("--dt", type=float, default=0.01, help="the page's integration step, s (default 0.01)")
+    e = sub.add_parser("export", help="simulate in Python and write the trajectory JSON the page plays")
+    e.add_argument("path")
+    e.add_argument("--t-end", type=float, default=60.0, help="s (default 60)")
+    e.add_argument("--dt", type=float, default=0.01, help="s (default 0.01)")
+    e.add_argument("--method", default="lie-rk4", help="a method of mfm_sym.simulation.simulate (default lie-rk4)")
+    for parser in (b, e):
+        parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                            help="override a parameter of DEFAULT_PARAMETERS (repeatable)")
+    args = ap.parse_args(argv)
+    try:
+        params = _parse_assignments(args.set)
+        if args.command == "build":
+            print(build_page(args.out_dir, params, trajectory=args.trajectory, dt=args.dt))
+        else:
+            print(export_trajectory(args.path, params, t_end=args.t_end, dt=args.dt, method=args.method))
+    except WebViewError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
