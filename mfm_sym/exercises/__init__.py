@@ -5,3 +5,8 @@
   matrix and says what is wrong, and exports expected values for the browser checker
   (``mfm_sym/exercises/js/answer_check.js``).
 """
+
+# The exercise bank (templates, variants, checking by part) and its browser widgets.
+from .bank import Exercise, Grade, answer_text, exercise, list_exercises  # noqa: E402
+
+__all__ = ["exercise", "list_exercises", "Exercise", "Grade", "answer_text"]

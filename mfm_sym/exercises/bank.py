@@ -1,0 +1,516 @@
+"""The exercise bank: parametrised templates whose expected answers mfm_sym computes.
+
+A *template* (one per exercise id, such as ``ch04.pendulum.B``) draws its parameters (geometry,
+axes, which body, prescribed motions, numbers) from a seeded generator and builds the expected
+answer with mfm_sym (``derive``, the kinematics, the Lie layer); no answer is stored by hand.
+:func:`exercise` gives one *variant* (an :class:`Exercise`) for an id and a seed; the same
+(id, seed) always gives the same variant, on any machine (the seed is hashed with SHA-256,
+never with Python's ``hash()``).
+
+Templates live in :mod:`mfm_sym.exercises.templates` (one module per book chapter) and are
+registered with :func:`template`.
+
+>>> from mfm_sym.exercises import exercise, list_exercises
+>>> ex = exercise("ch04.pendulum.B", seed=1)
+>>> ex.parts
+['B']
+>>> ex.check(ex.answer_text()).status            # the key, typed as text
+'correct'
+>>> ex.check("[0, 0, 1]").status
+'incorrect'
+>>> "ch04.pendulum.B" in list_exercises(prefix="ch04.")
+True
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+from typing import Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+from sympy.printing.str import StrPrinter
+
+from .equivalence import (
+    Verdict,
+    check_equivalent,
+    export_for_browser,
+    is_rotation,
+    is_skew,
+    is_symmetric_positive_definite,
+)
+from .safe_parse import AnswerError, Vocabulary, canonical_name, parse_answer
+
+__all__ = [
+    "Part",
+    "SymbolInfo",
+    "Spec",
+    "Draw",
+    "Exercise",
+    "Grade",
+    "ExerciseTemplate",
+    "template",
+    "exercise",
+    "list_exercises",
+    "get_template",
+    "answer_text",
+    "variant_seed",
+    "BankError",
+    "STRUCTURES",
+]
+
+#: Structural checks a part may declare (run on the expected answer in the tests, and on a wrong
+#: student answer to explain what is wrong with it).
+STRUCTURES = ("rotation", "skew", "spd", "frame_connection", "omega_matrix")
+
+_ID_PATTERN = re.compile(r"^ch(0[1-9]|1[0-9])\.[a-z][a-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+$")
+_N_POINTS = 10
+_POSITIVE_RANGE = (0.5, 2.0)
+
+
+class BankError(ValueError):
+    """An unknown exercise id or part, or a malformed template (the message names it)."""
+
+
+# ------------------------------------------------------------------------------------ printing
+
+
+class _AnswerPrinter(StrPrinter):
+    """sympy's str printer, with the spellings the safe parser accepts (``abs``, ``exp(1)``,
+    matrices as ``[[a, b], [c, d]]`` and column vectors as ``[a, b, c]``)."""
+
+    def _print_Abs(self, expr):
+        return f"abs({self._print(expr.args[0])})"
+
+    def _print_Exp1(self, expr):
+        return "exp(1)"
+
+    def _print_MatrixBase(self, M):
+        if M.cols == 1:
+            return "[" + ", ".join(self._print(e) for e in M) + "]"
+        rows = ("[" + ", ".join(self._print(M[i, j]) for j in range(M.cols)) + "]" for i in range(M.rows))
+        return "[" + ", ".join(rows) + "]"
+
+    _print_ImmutableDenseMatrix = _print_MatrixBase
+    _print_MutableDenseMatrix = _print_MatrixBase
+    _print_ImmutableMatrix = _print_MatrixBase
+    _print_Matrix = _print_MatrixBase
+
+
+def answer_text(expr: "sp.Expr | sp.MatrixBase", order: str | None = None) -> str:
+    """``expr`` as text that :func:`~mfm_sym.exercises.safe_parse.parse_answer` reads back to the
+    same value (``order`` is a sympy term order such as ``"rev-lex"``).
+
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> answer_text(sp.Matrix([[abs(x), sp.E], [x**2 / 2, 1]]))
+    '[[abs(x), exp(1)], [x**2/2, 1]]'
+    >>> answer_text(sp.Matrix([x, 1]))
+    '[x, 1]'
+    """
+    settings = {"order": order} if order else {}
+    return _AnswerPrinter(settings).doprint(expr)
+
+
+# ------------------------------------------------------------------------------------ the parts
+
+
+@dataclass(frozen=True)
+class Part:
+    """One graded answer of an exercise: its ``name`` (such as ``"B"``), what to give
+    (Markdown), the expected sympy answer and the checks that apply to it."""
+
+    name: str
+    expected: "sp.Expr | sp.ImmutableMatrix"
+    ask: str = ""
+    structure: str | None = None
+    rtol: float = 1e-8
+    points: float = 1.0
+
+
+@dataclass(frozen=True)
+class SymbolInfo:
+    """A name the student may type, the quantity it stands for and what it means."""
+
+    name: str
+    quantity: sp.Symbol
+    meaning: str
+    positive: bool = False
+    range: tuple[float, float] | None = None
+    aliases: tuple[str, ...] = ()
+
+
+@dataclass
+class Spec:
+    """What a template builds for one variant."""
+
+    prompt: str
+    parts: list[Part]
+    symbols: list[SymbolInfo]
+    params: dict = field(default_factory=dict)
+    title: str = ""
+
+
+class Draw:
+    """The seeded random choices of one variant (numpy's PCG64 from a SHA-256 of id and seed)."""
+
+    def __init__(self, exercise_id: str, seed: int):
+        digest = hashlib.sha256(f"mfm-exercise|{exercise_id}|{int(seed)}".encode()).digest()
+        self.rng = np.random.default_rng(int.from_bytes(digest[:8], "little"))
+
+    def choice(self, options: Sequence):
+        """One of ``options`` (any objects)."""
+        return options[int(self.rng.integers(len(options)))]
+
+    def sample(self, options: Sequence, k: int) -> list:
+        """``k`` distinct elements of ``options``, in random order."""
+        idx = self.rng.choice(len(options), size=k, replace=False)
+        return [options[int(i)] for i in idx]
+
+    def integer(self, lo: int, hi: int, nonzero: bool = False) -> int:
+        """An integer in [lo, hi] (not 0 when ``nonzero``)."""
+        while True:
+            v = int(self.rng.integers(lo, hi + 1))
+            if v or not nonzero:
+                return v
+
+    def decimal(self, lo: float, hi: float, digits: int = 1) -> sp.Rational:
+        """A number with ``digits`` decimals in [lo, hi], as an exact rational."""
+        scale = 10**digits
+        return sp.Rational(int(self.rng.integers(round(lo * scale), round(hi * scale) + 1)), scale)
+
+
+# ------------------------------------------------------------------------------------ templates
+
+
+@dataclass(frozen=True)
+class ExerciseTemplate:
+    """A registered template: its id, title, a one-line summary and the builder."""
+
+    id: str
+    title: str
+    summary: str
+    build: Callable[[Draw], Spec]
+
+    @property
+    def chapter(self) -> str:
+        """``"ch04"`` for ``ch04.pendulum.B``."""
+        return self.id.split(".", 1)[0]
+
+
+_REGISTRY: dict[str, ExerciseTemplate] = {}
+
+
+def template(exercise_id: str, title: str, summary: str = "") -> Callable:
+    """Register the decorated ``build(draw) -> Spec`` as exercise ``exercise_id``."""
+    if not _ID_PATTERN.match(exercise_id):
+        raise BankError(f"exercise id {exercise_id!r} must look like 'ch04.topic.name' (chapter 01-19)")
+
+    def register(build: Callable[[Draw], Spec]) -> Callable[[Draw], Spec]:
+        if exercise_id in _REGISTRY and _REGISTRY[exercise_id].build is not build:
+            raise BankError(f"exercise id {exercise_id!r} is registered twice")
+        _REGISTRY[exercise_id] = ExerciseTemplate(exercise_id, title, summary or title, build)
+        return build
+
+    return register
+
+
+def _load_templates() -> None:
+    from . import templates  # noqa: F401 - registers every template
+
+
+def list_exercises(prefix: str = "") -> list[str]:
+    """The ids of every exercise whose id starts with ``prefix``, in book order."""
+    _load_templates()
+    return sorted(i for i in _REGISTRY if i.startswith(prefix))
+
+
+def get_template(exercise_id: str) -> ExerciseTemplate:
+    """The template of ``exercise_id``; :class:`BankError` with suggestions if there is none."""
+    _load_templates()
+    if not isinstance(exercise_id, str):
+        raise BankError(f"an exercise id is a string such as 'ch04.pendulum.B', not {exercise_id!r}")
+    try:
+        return _REGISTRY[exercise_id]
+    except KeyError:
+        near = [i for i in _REGISTRY if i.split(".")[:2] == exercise_id.split(".")[:2]] or [
+            i for i in _REGISTRY if i.startswith(exercise_id.split(".")[0] + ".")
+        ]
+        hint = f"; in that chapter: {', '.join(sorted(near))}" if near else "; see list_exercises()"
+        raise BankError(f"no exercise {exercise_id!r}{hint}") from None
+
+
+def variant_seed(seed: int, student: str, exercise_id: str) -> int:
+    """The variant of ``exercise_id`` for ``student`` in an assignment generated with ``seed``:
+    a 32-bit number from SHA-256 (stable across machines and Python versions).
+
+    >>> variant_seed(7, "s001", "ch04.pendulum.B") == variant_seed(7, "s001", "ch04.pendulum.B")
+    True
+    """
+    digest = hashlib.sha256(f"mfm-assignment|{int(seed)}|{student}|{exercise_id}".encode()).digest()
+    return int.from_bytes(digest[:4], "little")
+
+
+# ------------------------------------------------------------------------------------ verdicts
+
+
+@dataclass(frozen=True)
+class Grade:
+    """The verdicts of every part of one exercise, and the score."""
+
+    exercise_id: str
+    seed: int
+    verdicts: dict[str, Verdict]
+    points: dict[str, float]
+
+    @property
+    def score(self) -> float:
+        """Points earned: a part's points when it is correct, else 0."""
+        return sum(self.points[p] for p, v in self.verdicts.items() if v.status == "correct")
+
+    @property
+    def max_score(self) -> float:
+        return sum(self.points.values())
+
+
+def _combined(verdicts: Mapping[str, Verdict]) -> Verdict:
+    wrong = [p for p, v in verdicts.items() if v.status != "correct"]
+    if not wrong:
+        return Verdict("correct", f"all {len(verdicts)} parts are correct", method="parts")
+    status = "invalid" if all(verdicts[p].status == "invalid" for p in wrong) else "incorrect"
+    if any(verdicts[p].status == "undecided" for p in wrong) and status != "invalid":
+        status = "undecided" if all(verdicts[p].status in ("undecided", "correct") for p in verdicts) else status
+    listed = "; ".join(f"{p}: {verdicts[p].message}" for p in wrong)
+    right = len(verdicts) - len(wrong)
+    return Verdict(status, f"{right} of {len(verdicts)} parts correct ({listed})", kind="parts", method="parts")
+
+
+# ------------------------------------------------------------------------------------ exercises
+
+
+class Exercise:
+    """One variant of an exercise: prompt, parts, allowed symbols, and the checker.
+
+    ``prompt`` is Markdown with LaTeX math; ``parts`` the part names; ``symbols`` maps each name
+    the student may type to its meaning; ``params`` holds the variant's random choices.
+    """
+
+    def __init__(self, tmpl: ExerciseTemplate, seed: int):
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise BankError(f"exercise {tmpl.id!r}: the seed must be a whole number >= 0, not {seed!r}")
+        self.id = tmpl.id
+        self.seed = int(seed)
+        self.template = tmpl
+        spec = tmpl.build(Draw(tmpl.id, self.seed))
+        self.title = spec.title or tmpl.title
+        self.params = dict(spec.params)
+        self._parts = {p.name: p for p in spec.parts}
+        if len(self._parts) != len(spec.parts) or not spec.parts:
+            raise BankError(f"exercise {tmpl.id!r}: parts must be named uniquely, got {[p.name for p in spec.parts]}")
+        self._symbol_info = list(spec.symbols)
+        mapping: dict[str, sp.Basic] = {}
+        for info in spec.symbols:
+            for name in (info.name, *info.aliases):
+                mapping.setdefault(canonical_name(name), info.quantity)
+        self.vocabulary = Vocabulary.build(mapping)
+        self.ranges = {
+            info.quantity: info.range or _POSITIVE_RANGE
+            for info in spec.symbols
+            if info.positive or info.range is not None
+        }
+        for part in spec.parts:
+            if part.structure is not None and part.structure not in STRUCTURES:
+                raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
+            # the expected answer uses only allowed symbols (raises ValueError naming the others)
+            export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges)
+        self.prompt = self._full_prompt(spec.prompt)
+
+    # ------------------------------------------------------------------ description
+    @property
+    def chapter(self) -> str:
+        return self.template.chapter
+
+    @property
+    def parts(self) -> list[str]:
+        """Names of the parts, in order."""
+        return list(self._parts)
+
+    @property
+    def symbols(self) -> dict[str, str]:
+        """The names the student may type → their meaning (aliases listed in the meaning)."""
+        out = {}
+        for info in self._symbol_info:
+            extra = f" (also {', '.join(info.aliases)})" if info.aliases else ""
+            out[info.name] = info.meaning + extra
+        return out
+
+    def part(self, name: str | None = None) -> Part:
+        """The :class:`Part` called ``name`` (the only one when ``None``)."""
+        if name is None:
+            if len(self._parts) > 1:
+                raise BankError(f"exercise {self.id!r} has parts {self.parts}: name one (part=...)")
+            return next(iter(self._parts.values()))
+        try:
+            return self._parts[name]
+        except (KeyError, TypeError):
+            raise BankError(f"exercise {self.id!r} has no part {name!r}; its parts are {self.parts}") from None
+
+    def expected(self, part: str | None = None):
+        """The expected answer (sympy) of ``part``."""
+        return self.part(part).expected
+
+    def answer_text(self, part: str | None = None) -> str:
+        """The expected answer of ``part`` as text the checker accepts (for answer keys)."""
+        return answer_text(self.part(part).expected)
+
+    def _full_prompt(self, body: str) -> str:
+        lines = [f"**{self.title}** (`{self.id}`, variant {self.seed})", "", body.strip(), ""]
+        if len(self._parts) > 1:
+            lines.append("Give each part:")
+            lines.append("")
+            lines += [f"* **{p.name}**: {p.ask}" for p in self._parts.values()]
+            lines.append("")
+        elif next(iter(self._parts.values())).ask:
+            lines += [f"Give {next(iter(self._parts.values())).ask}", ""]
+        if self._symbol_info:
+            names = ", ".join(f"`{i.name}` ({i.meaning})" for i in self._symbol_info)
+            lines.append(f"Names you may use: {names}.")
+        else:
+            lines.append("The answer is a number: no names are needed.")
+        lines.append("")
+        lines.append(
+            "Write products with `*` or a space, powers with `^`, matrices as `[[a, b], [c, d]]` "
+            "and column vectors as `[a, b, c]`."
+        )
+        return "\n".join(lines)
+
+    def _repr_markdown_(self) -> str:
+        return self.prompt
+
+    def __repr__(self) -> str:
+        return f"Exercise({self.id!r}, seed={self.seed}, parts={self.parts})"
+
+    # ------------------------------------------------------------------ checking
+    def check_seed(self, part: str | None = None) -> int:
+        """The seed of the sample points of ``part`` (the browser export uses the same)."""
+        name = self.part(part).name
+        digest = hashlib.sha256(f"mfm-points|{self.id}|{self.seed}|{name}".encode()).digest()
+        return int.from_bytes(digest[:4], "little")
+
+    def check(self, answer, part: str | None = None, *, timeout: float = 3.0) -> Verdict:
+        """Check ``answer`` (untrusted text or a sympy object) against ``part``.
+
+        For an exercise with several parts and ``part=None``, ``answer`` must map part names to
+        answers; the verdict is then correct only when every part is (see :meth:`grade` for the
+        per-part verdicts).  Text is parsed by the safe parser, never evaluated.
+        """
+        if part is None and len(self._parts) > 1:
+            if isinstance(answer, Mapping):
+                return _combined(self.grade(answer, timeout=timeout).verdicts)
+            raise BankError(
+                f"exercise {self.id!r} has parts {self.parts}: pass part=... or a mapping part -> answer"
+            )
+        p = self.part(part)
+        verdict = check_equivalent(
+            answer,
+            p.expected,
+            self.vocabulary,
+            rtol=p.rtol,
+            n_points=_N_POINTS,
+            seed=self.check_seed(p.name),
+            ranges=self.ranges,
+            timeout=timeout,
+        )
+        if verdict.status == "incorrect" and p.structure and verdict.kind != "shape":
+            hint = self._structure_hint(answer, p)
+            if hint:
+                verdict = replace(verdict, hints=verdict.hints + (hint,))
+        return verdict
+
+    def _structure_hint(self, answer, p: Part) -> str | None:
+        try:
+            student = parse_answer(answer, self.vocabulary)
+        except AnswerError:
+            return None
+        if not isinstance(student, sp.MatrixBase):
+            return None
+        try:
+            ok, what = structure_check(student, p.structure, self.vocabulary, self.ranges)
+        except (ValueError, TypeError, ArithmeticError):
+            return None
+        return None if ok else f"your answer is not {what}"
+
+    def grade(self, answers: Mapping[str, object], *, timeout: float = 3.0) -> Grade:
+        """Check every part; a missing part is an invalid answer."""
+        if not isinstance(answers, Mapping):
+            raise BankError(f"exercise {self.id!r}: grade() needs a mapping part -> answer")
+        unknown = [k for k in answers if k not in self._parts]
+        if unknown:
+            raise BankError(f"exercise {self.id!r} has no part(s) {unknown}; its parts are {self.parts}")
+        verdicts = {}
+        for name in self._parts:
+            if name not in answers or answers[name] is None or (
+                isinstance(answers[name], str) and not answers[name].strip()
+            ):
+                verdicts[name] = Verdict("invalid", "no answer was given", code="empty", method="parse")
+            else:
+                verdicts[name] = self.check(answers[name], name, timeout=timeout)
+        return Grade(self.id, self.seed, verdicts, {n: p.points for n, p in self._parts.items()})
+
+    def export(self, part: str | None = None) -> dict:
+        """The JSON-able data the browser checker needs for ``part`` (expected values at the
+        same points as :meth:`check` uses; never the formula)."""
+        p = self.part(part)
+        return export_for_browser(
+            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges
+        )
+
+
+def structure_check(M, structure: str, symbols, ranges: Mapping | None = None) -> tuple[bool, str]:
+    """(ok, description) of a structural property of the matrix ``M``, checked at random values."""
+    M = sp.ImmutableMatrix(M)
+    if structure == "rotation":
+        return bool(is_rotation(M, symbols, ranges=ranges)), "a rotation matrix (RᵀR = I, det R = 1)"
+    if structure == "skew":
+        return bool(is_skew(M, symbols, ranges=ranges)), "skew-symmetric"
+    if structure == "spd":
+        return bool(is_symmetric_positive_definite(M, symbols, ranges=ranges)), "symmetric positive definite"
+    n = M.rows - 1
+    if M.rows != M.cols or n not in (2, 3):
+        return False, "a 3×3 or 4×4 matrix"
+    bottom = list(M[n, :])
+    if structure == "frame_connection":
+        ok = all(sp.simplify(e) == 0 for e in bottom[:n]) and sp.simplify(bottom[n] - 1) == 0
+        return ok and bool(is_rotation(M[:n, :n], symbols, ranges=ranges)), "of the form [[R, x], [0ᵀ, 1]] with R a rotation"
+    if structure == "omega_matrix":
+        ok = all(sp.simplify(e) == 0 for e in bottom)
+        return ok and bool(is_skew(M[:n, :n], symbols, ranges=ranges)), "of the form [[ω̃, v], [0ᵀ, 0]] with ω̃ skew"
+    raise BankError(f"unknown structure {structure!r}; choose from {STRUCTURES}")
+
+
+@lru_cache(maxsize=512)
+def _exercise(exercise_id: str, seed: int) -> Exercise:
+    return Exercise(get_template(exercise_id), seed)
+
+
+def exercise(exercise_id: str, seed: int = 0) -> Exercise:
+    """The variant ``seed`` of exercise ``exercise_id`` (cached: the same object for the same pair)."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise BankError(f"exercise {exercise_id!r}: the seed must be a whole number >= 0, not {seed!r}")
+    return _exercise(exercise_id, int(seed))
+
+
+# ------------------------------------------------------------------------------------ helpers for templates
+
+
+def symbol(name: str) -> sp.Symbol:
+    """The real symbol ``name`` (the same object mfm_sym's models use)."""
+    return sp.Symbol(name, real=True)
+
+
+def info(name: str, meaning: str, positive: bool = False, aliases: Iterable[str] = (), range=None) -> SymbolInfo:
+    """A :class:`SymbolInfo` for the real symbol ``name`` (``aliases`` such as ``theta_1`` for ``theta1``)."""
+    return SymbolInfo(name, symbol(name), meaning, positive, range, tuple(aliases))

@@ -1,0 +1,32 @@
+"""The exercise templates, one module per book chapter; importing this package registers them.
+
+Each template is a function ``build(draw) -> Spec`` decorated with
+:func:`mfm_sym.exercises.bank.template`: it draws the variant's parameters with ``draw`` and
+computes every expected answer with mfm_sym.
+"""
+
+from importlib import import_module
+
+CHAPTER_MODULES = (
+    "ch01_tools",
+    "ch02_notation",
+    "ch03_planar",
+    "ch04_pendulum",
+    "ch05_planar_multibody",
+    "ch06_rotations",
+    "ch07_chains",
+    "ch08_variations",
+    "ch09_rigid_body",
+    "ch10_heavy_top",
+    "ch11_ship_crane",
+    "ch12_simplified",
+    "ch13_beyond",
+    "ch14_codegen",
+)
+
+for _name in CHAPTER_MODULES:
+    try:
+        import_module(f"{__name__}.{_name}")
+    except ModuleNotFoundError as _exc:  # a chapter not written yet
+        if _exc.name != f"{__name__}.{_name}":
+            raise
