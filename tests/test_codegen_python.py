@@ -327,3 +327,28 @@ def test_python_header_documents_the_arguments():
     assert [n for n in re.findall(r"^#    q\[\d+\]\s+(\w+)", head, flags=re.M)] == dm.coordinates
     assert [n for n in re.findall(r"^#    u\[\d+\]\s+(\w+)", head, flags=re.M)] == dm.speeds
     assert not re.search(r"\d{4}-\d{2}-\d{2}|\d\d:\d\d:\d\d|/tmp/|/work/|/home/", text)
+
+
+def test_the_looped_cholesky_for_many_speeds_matches_too(tmp_path, monkeypatch):
+    """Past python._UNROLL_MAX speeds the solve is a loop instead of straight-line code."""
+    import importlib.util
+
+    from mfm_sym.codegen import python as python_target
+
+    monkeypatch.setattr(python_target, "_UNROLL_MAX", 0)
+    dm = derive(CHECK_MODELS["chain3"]())
+    [path] = generate(dm, "python", tmp_path)
+    assert "for j in range(n):" in path.read_text()
+    spec = importlib.util.spec_from_file_location("looped", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    samples = sample_inputs(dm, 5, seed=12)
+    results = [{"prescribed": mod.prescribed(s.t, s.p), "mass_matrix": mod.mass_matrix(s.t, s.q, s.p),
+                "forcing": mod.forcing(s.t, s.q, s.u, s.p), "qdot": mod.qdot(s.t, s.q, s.u, s.p),
+                "rhs": mod.rhs(s.t, s.y, s.p), "rk4_step": mod.rk4_step(s.t, s.y, s.dt, s.p),
+                "so3_step": mod.so3_step(s.t, s.y, s.dt, s.p)} for s in samples]
+    compare_with_reference(dm, samples, results, TOLERANCE)
+    p = {"J11": 1, "J12": 1, "J13": 1, "J21": 1, "J22": 1, "J23": 1, "J31": 0, "J32": 0, "J33": 0,
+         "L1": 1, "L2": 1, "g": 9.81, "l1": 0.5, "l2": 0.5, "l3": 0.5, "m1": 1, "m2": 1, "m3": 0}
+    with pytest.raises(mod.SingularMassMatrixError, match="theta3_dot"):
+        mod.rhs(0.0, [0.1, 0.2, 0.3, 0, 0, 0], p)

@@ -186,7 +186,8 @@ def generate_c(system: System) -> dict[str, str]:
     C += [f"    f[{k}] = {w.expr(e)};" for k, e in enumerate(b.outputs["forcing"])]
     C += [f"    qd[{k}] = {w.expr(e)};" for k, e in enumerate(b.outputs["qdot"])]
     C += ["}", ""]
-    C += _SOLVER.replace("PREFIX", pre).splitlines()
+    C += (_unrolled_solve(n) if n <= _UNROLL_MAX else _LOOP_SOLVE).splitlines()
+    C += _STEPPERS.replace("PREFIX", pre).splitlines()
     if s.rotations:
         rot = ", ".join(f"{{{r.q_offset}, {r.u_offset}}}" for r in s.rotations)
         C += _SO3.replace("PREFIX", pre).replace("NROT", str(len(s.rotations))).replace("ROTLIST", rot).splitlines()
@@ -196,7 +197,34 @@ def generate_c(system: System) -> dict[str, str]:
     return {f"{pre}.h": "\n".join(H) + "\n", f"{pre}.c": "\n".join(C).rstrip("\n") + "\n"}
 
 
-_SOLVER = r"""/* Solve M* ud = f by Cholesky on the packed lower triangle m (overwritten). */
+_UNROLL_MAX = 16  # up to this many speeds the Cholesky solve is written out line by line
+
+
+def _unrolled_solve(n: int) -> str:
+    """Cholesky M* = L Lᵀ and the two triangular solves as straight-line code (reciprocal pivots)."""
+    def m(i, j):
+        return f"m[{i * (i + 1) // 2 + j}]"
+
+    out = ["/* Solve M* ud = f by Cholesky on the packed lower triangle m (written out). */",
+           "static int solve(const double *m, const double *f, double *ud)", "{", "    double d;"]
+    for j in range(n):
+        d = m(j, j) + "".join(f" - L{j}_{k}*L{j}_{k}" for k in range(j))
+        out += [f"    d = {d};", f"    if (!(d > 0.0)) return {j + 1};",
+                f"    const double L{j}_{j} = sqrt(d), r{j} = 1.0 / L{j}_{j};"]
+        for i in range(j + 1, n):
+            s_ = m(i, j) + "".join(f" - L{i}_{k}*L{j}_{k}" for k in range(j))
+            out.append(f"    const double L{i}_{j} = ({s_}) * r{j};")
+    for i in range(n):
+        s_ = f"f[{i}]" + "".join(f" - L{i}_{k}*z{k}" for k in range(i))
+        out.append(f"    const double z{i} = ({s_}) * r{i};")
+    for i in range(n - 1, -1, -1):
+        s_ = f"z{i}" + "".join(f" - L{k}_{i}*ud[{k}]" for k in range(i + 1, n))
+        out.append(f"    ud[{i}] = ({s_}) * r{i};")
+    out += ["    return 0;", "}", ""]
+    return "\n".join(out)
+
+
+_LOOP_SOLVE = r"""/* Solve M* ud = f by Cholesky on the packed lower triangle m (overwritten). */
 static int solve(double *m, const double *f, double *ud)
 {
     int i, j, k;
@@ -227,8 +255,9 @@ static int solve(double *m, const double *f, double *ud)
     }
     return 0;
 }
+"""
 
-int PREFIX_rhs(double t, const double *y, const double *p, double *ydot)
+_STEPPERS = r"""int PREFIX_rhs(double t, const double *y, const double *p, double *ydot)
 {
     double m[NU * (NU + 1) / 2], f[NU];
     dynamics(t, y, y + NQ, p, m, f, ydot);

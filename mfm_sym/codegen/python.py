@@ -154,7 +154,10 @@ def generate_python(system: System) -> dict[str, str]:
         "        raise TypeError(f'{MODEL} {where}: {what} must be a sequence of {n} numbers, got {values!r}') from None",
         "    if len(out) != n:",
         "        raise ValueError(f'{MODEL} {where}: {what} needs {n} values ({\", \".join(names)}), got {len(out)}')",
-        "    return [_number(v, f'{what}[{i}] ({names[i]})') for i, v in enumerate(out)]",
+        "    try:",
+        "        return [float(v) for v in out]",
+        "    except (TypeError, ValueError):",
+        "        return [_number(v, f'{what}[{i}] ({names[i]})') for i, v in enumerate(out)]",
         "",
         "",
         "def _params(p, where):",
@@ -184,7 +187,8 @@ def generate_python(system: System) -> dict[str, str]:
           f"    return ({w.list_of(b.outputs['mass'])},",
           f"            {w.list_of(b.outputs['forcing'])},",
           f"            {w.list_of(b.outputs['qdot'])})", "", ""]
-    L += _SOLVE.format(n=n).splitlines()
+    L += (_unrolled_solve(n) if n <= _UNROLL_MAX else _SOLVE).splitlines()
+    L += _STEPPERS.splitlines()
     L += _PUBLIC.splitlines()
     if s.rotations:
         L += _SO3_STEP.splitlines()
@@ -202,9 +206,46 @@ def _tuple(items) -> str:
     return "(" + ", ".join(repr(i) for i in items) + ("," if len(items) == 1 else "") + ")"
 
 
-_SOLVE = '''def _solve(t, m, f):
+_UNROLL_MAX = 16  # up to this many speeds the Cholesky solve is written out line by line
+
+_SINGULAR = '''def _singular(t, j, d):
+    return SingularMassMatrixError(
+        f"{MODEL}: the mass matrix M* is not positive definite at t = {t} (pivot {d!r} for "
+        f"{SPEEDS[j]}): an essential velocity that moves only massless bodies has no inertia; "
+        f"prescribe it, give the bodies mass, or check the parameter values")
+'''
+
+
+def _unrolled_solve(n: int) -> str:
+    """du/dt from M* du/dt = f: Cholesky M* = L Lᵀ and two triangular solves, written out."""
+    def m(i, j):
+        return f"m{i * (i + 1) // 2 + j}"
+
+    out = [_SINGULAR, "", "def _solve(t, m, f):",
+           '    """du/dt from M* du/dt = f by a Cholesky factorisation of the packed lower triangle m."""',
+           f"    {', '.join(f'm{k}' for k in range(n * (n + 1) // 2))}{',' if n == 1 else ''} = m",
+           f"    {', '.join(f'f{k}' for k in range(n))}{',' if n == 1 else ''} = f"]
+    for j in range(n):
+        d = m(j, j) + "".join(f" - L{j}_{k}*L{j}_{k}" for k in range(j))
+        out += [f"    d = {d}", "    if not d > 0.0:", f"        raise _singular(t, {j}, d)", f"    L{j}_{j} = math.sqrt(d)"]
+        for i in range(j + 1, n):
+            s = m(i, j) + "".join(f" - L{i}_{k}*L{j}_{k}" for k in range(j))
+            out.append(f"    L{i}_{j} = ({s})/L{j}_{j}")
+    for i in range(n):
+        s = f"f{i}" + "".join(f" - L{i}_{k}*z{k}" for k in range(i))
+        out.append(f"    z{i} = ({s})/L{i}_{i}")
+    for i in range(n - 1, -1, -1):
+        s = f"z{i}" + "".join(f" - L{k}_{i}*x{k}" for k in range(i + 1, n))
+        out.append(f"    x{i} = ({s})/L{i}_{i}")
+    out += [f"    return [{', '.join(f'x{i}' for i in range(n))}]", "", ""]
+    return "\n".join(out)
+
+
+_SOLVE = _SINGULAR + '''
+
+def _solve(t, m, f):
     """du/dt from M* du/dt = f by a Cholesky factorisation of the packed lower triangle m."""
-    n = {n}
+    n = NU
     L = list(m)
     for j in range(n):
         jj = j * (j + 1) // 2
@@ -212,10 +253,7 @@ _SOLVE = '''def _solve(t, m, f):
         for k in range(j):
             d -= L[jj + k] * L[jj + k]
         if not d > 0.0:
-            raise SingularMassMatrixError(
-                f"{{MODEL}}: the mass matrix M* is not positive definite at t = {{t}} (pivot {{d!r}} for "
-                f"{{SPEEDS[j]}}): an essential velocity that moves only massless bodies has no inertia; "
-                f"prescribe it, give the bodies mass, or check the parameter values")
+            raise _singular(t, j, d)
         d = math.sqrt(d)
         L[jj + j] = d
         for i in range(j + 1, n):
@@ -237,9 +275,9 @@ _SOLVE = '''def _solve(t, m, f):
             s -= L[k * (k + 1) // 2 + i] * z[k]
         z[i] = s / L[i * (i + 1) // 2 + i]
     return z
+'''
 
-
-def _rhs(t, y, p):
+_STEPPERS = '''def _rhs(t, y, p):
     m, f, qd = _dynamics(t, y[:NQ], y[NQ:], p)
     return qd + _solve(t, m, f)
 
