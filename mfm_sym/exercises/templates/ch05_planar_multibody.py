@@ -1,0 +1,114 @@
+"""Chapter 5, planar multibody systems: the double pendulum's [B] and M*, a cart carrying a
+pendulum (partial credit per step), and the joint torques of a two-link arm for a prescribed
+motion (Eq. 32, 54, 57, 61 in 2D)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...derivation import derive
+from ...model import Model, Prismatic, Revolute, t
+from ... import models
+from ..bank import Draw, Part, Spec, info, symbol, template
+from ._shared import coordinate_info, tex, vec
+
+_DOUBLE = ("A double pendulum in a vertical plane: link 1 turns by $\\theta_1$ about a pivot at the inertial origin, "
+           "link 2 by $\\theta_2$ *relative to link 1* about a joint on link 1. In each link's frame the centre of mass "
+           "$C_k$ is at $(0, -l_k)^T$ from its joint, and joint 2 is at $(0, -L_1)^T$ from joint 1 (so at "
+           "$(0, l_1 - L_1)^T$ from $C_1$). Masses $m_1, m_2$, moments of inertia $J_1, J_2$ about the centres of mass, "
+           "gravity $g$ along $-\\mathbf{e}^I_2$.")
+
+
+def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
+    m = models.double_pendulum()
+    syms = coordinate_info(m) if with_speeds else coordinate_info(m)[:2]
+    syms += [info(n, meaning, positive=True) for n, meaning in
+             (("m1", "m₁"), ("m2", "m₂"), ("J1", "J₁"), ("J2", "J₂"), ("l1", "l₁"), ("l2", "l₂"), ("L1", "L₁"))]
+    if gravity:
+        syms.append(info("g", "gravity g", positive=True))
+    return syms
+
+
+@template("ch05.double.M_star_entry", "An entry of the double pendulum's M*", "one entry of BᵀMB of a double pendulum")
+def double_M_star_entry(d: Draw) -> Spec:
+    i, j = d.choice([(1, 1), (1, 2), (2, 1), (2, 2)])
+    dm = derive(models.double_pendulum())
+    entry = sp.trigsimp(sp.expand(dm.M_star[i - 1, j - 1]))
+    prompt = _DOUBLE + f"\n\nWith $\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$, give the entry $({i},{j})$ of $[M^*] = [B]^T[M][B]$ (Eq. 61)."
+    syms = [s for s in _double_symbols(gravity=False) if not s.name.endswith("_dot")]
+    return Spec(prompt, [Part(f"M_star_{i}{j}", entry, f"$M^*_{{{i}{j}}}$")], syms, {"entry": [i, j]})
+
+
+@template("ch05.double.B", "The B matrix of a double pendulum", "the 6×2 [B] of a double pendulum (Eq. 32-33)")
+def double_B(d: Draw) -> Spec:
+    body = d.choice([1, 2])
+    dm = derive(models.double_pendulum())
+    rows = dm.kinematics.body_rows(f"link{body}")
+    B = sp.ImmutableMatrix(sp.trigsimp(dm.B[rows, :]))
+    prompt = _DOUBLE + (f"\n\n$\\{{\\dot X\\}} = [B]\\{{\\dot q\\}}$ with $\\{{\\dot X\\}} = (\\dot x_{{C_1}}, \\omega^{{(1)}}, "
+                        f"\\dot x_{{C_2}}, \\omega^{{(2)}})$ (inertial velocity components, then the angular velocity) and "
+                        f"$\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$. Give the three rows of $[B]$ that belong to "
+                        f"body {body} ($\\dot x_{{C_{body}}}$ and $\\omega^{{({body})}}$).")
+    syms = [s for s in _double_symbols(gravity=False) if s.name in ("theta1", "theta2", "l1", "l2", "L1")]
+    return Spec(prompt, [Part(f"B{body}", B, f"the 3×2 block of rows of body {body}")], syms, {"body": body})
+
+
+def cart_pendulum(offset_sign: int) -> Model:
+    m = Model("cart_pendulum", dim=2)
+    m.add_body("cart", mass="M", inertia="J0", joint=Prismatic("x", axis=(1, 0)))
+    m.add_body("rod", mass="m", inertia="J", parent="cart", joint=Revolute("theta"),
+               cm_offset=(0, offset_sign * symbol("l")))
+    m.set_gravity("g")
+    return m
+
+
+@template("ch05.cart.derivation", "A cart carrying a pendulum, step by step",
+          "[B], M*, N*q̇ and F* of a cart-pendulum (partial credit per step)")
+def cart_derivation(d: Draw) -> Spec:
+    sign = d.choice([-1, 1])
+    dm = derive(cart_pendulum(sign))
+    where = "below" if sign < 0 else "above"
+    prompt = ("A cart (body 1, mass $M$, moment of inertia $J_0$) slides by $x$ along $\\mathbf{e}^I_1$; a rod (body 2, "
+              "mass $m$, moment of inertia $J$ about its centre of mass) turns by $\\theta$ about a pin at the cart's "
+              f"centre of mass, with its own centre of mass at $(0, {sign}\\,l)^T$ in the rod's frame ({where} the pin when "
+              "$\\theta = 0$). Gravity $g$ acts along $-\\mathbf{e}^I_2$. Take $\\{\\dot q\\} = (\\dot x, \\dot\\theta)^T$ "
+              "and $\\{\\dot X\\} = (\\dot x_{C_1}, \\omega^{(1)}, \\dot x_{C_2}, \\omega^{(2)})$ (6 rows).")
+    parts = [
+        Part("B", sp.ImmutableMatrix(dm.B), "$[B]$ (6×2)"),
+        Part("M_star", sp.ImmutableMatrix(sp.trigsimp(dm.M_star)), "$[M^*] = [B]^T[M][B]$ (2×2)", "spd"),
+        Part("N_star_qdot", sp.ImmutableMatrix(sp.trigsimp(dm.N_star_qdot)), "$[N^*]\\{\\dot q\\}$ (2×1, Eq. 61)"),
+        Part("F_star", sp.ImmutableMatrix(dm.F_star), "$\\{F^*\\} = [B]^T\\{Q\\}$ (2×1, Eq. 57)"),
+    ]
+    syms = [info("x", "the cart position x"), info("theta", "the rod angle θ"), info("x_dot", "ẋ"),
+            info("theta_dot", "θ̇")] + [info(n, s, positive=True) for n, s in
+                                       (("M", "the cart's mass"), ("J0", "the cart's moment of inertia"),
+                                        ("m", "the rod's mass"), ("J", "the rod's moment of inertia"),
+                                        ("l", "the rod's offset l"), ("g", "gravity"))]
+    return Spec(prompt, parts, syms, {"offset_sign": sign})
+
+
+@template("ch05.arm.joint_torque", "The motor torque of a two-link arm for a prescribed motion",
+          "τ of a two-link arm moving along a prescribed path (inverse dynamics, Eq. 54, 61)")
+def arm_joint_torque(d: Draw) -> Spec:
+    moving = d.choice([1, 2])
+    asked = d.choice([1, 2])
+    w, beta = symbol("Omega_0"), symbol("beta")
+    law = {moving: (w * t, w, 0), 3 - moving: (beta, 0, 0)}
+    dm = derive(models.two_link_arm())
+    Ms, N, F = dm.M_star, dm.N_star_qdot, dm.F_star
+    taus = sp.Matrix([symbol("tau1"), symbol("tau2")])
+    qdd = sp.Matrix([law[1][2], law[2][2]])
+    subs = {symbol("theta1"): law[1][0], symbol("theta2"): law[2][0],
+            symbol("theta1_dot"): law[1][1], symbol("theta2_dot"): law[2][1]}
+    residual = (Ms * qdd + N - F).subs(subs)
+    solution = sp.solve(list(residual), list(taus), dict=True)[0]
+    tau = sp.trigsimp(sp.expand(solution[taus[asked - 1]]))
+    law_text = {k: (f"\\theta_{k}(t) = \\Omega_0 t" if k == moving else f"\\theta_{k}(t) = \\beta") for k in (1, 2)}
+    prompt = _DOUBLE.replace("A double pendulum", "A two-link arm (the double pendulum)") + (
+        "\n\nMotor 1 applies $\\tau_1$ to link 1 (and $-\\tau_1$ to the ground); motor 2 applies $\\tau_2$ to link 2 and "
+        f"$-\\tau_2$ to link 1 (Eq. 54). The motors make the arm follow ${law_text[1]}$, ${law_text[2]}$ "
+        "(constant $\\Omega_0$ and $\\beta$).")
+    syms = [info("t", "time", positive=True, range=(0.2, 3.0)), info("Omega_0", "the rate Ω₀"), info("beta", "the angle β")]
+    syms += [s for s in _double_symbols() if s.name not in ("theta1", "theta2", "theta1_dot", "theta2_dot")]
+    return Spec(prompt, [Part(f"tau{asked}", tau, f"the torque $\\tau_{asked}(t)$ the motor must apply")], syms,
+                {"moving": moving, "asked": asked})

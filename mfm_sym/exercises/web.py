@@ -1,0 +1,286 @@
+"""Browser widgets for the book: an exercise checked in the page, with no server.
+
+:func:`browser_widget` shows an exercise's prompt, one answer box per part, a *Check* button and
+the feedback.  The widget carries a few precomputed variants; for each part only the expected
+*values* at the sample points are embedded (as JSON, from
+:meth:`~mfm_sym.exercises.bank.Exercise.export`), never the formula, and the browser checker
+``js/answer_check.js`` parses the student's text with the same grammar as Python and compares it
+at those points, so a given answer gets the same verdict in the page and in Python.
+
+The checker script is inlined once per page: :func:`checker_script` returns it (with the small
+widget controller and its CSS), and ``browser_widget(..., include_script="auto")`` inlines it in
+the first widget shown by this Python process.  In a notebook whose first widget cell is run
+again later, show :func:`checker_script` once in its own cell (or pass ``include_script=True``);
+a widget that finds no checker on the page says so.  Nothing is fetched from the network.
+
+>>> html = widget_html("ch04.pendulum.B", seed=1, variants=1, include_script=False)
+>>> "mfm-exercise" in html and "answer_check" not in html
+True
+"""
+
+from __future__ import annotations
+
+import hashlib
+import html as html_lib
+import json
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Iterable
+
+from .bank import exercise
+
+__all__ = ["browser_widget", "widget_html", "checker_script", "checker_script_html", "standalone_page",
+           "markdown_to_html", "widget_data"]
+
+_JS_DIR = Path(__file__).resolve().parent / "js"
+_SCRIPT_SHOWN = False
+
+_CSS = """
+.mfm-exercise { border: 1px solid #c8ccd0; border-radius: 6px; padding: 0.8em 1em; margin: 1em 0; }
+.mfm-exercise .mfm-part { margin: 0.6em 0; }
+.mfm-exercise textarea { width: 100%; box-sizing: border-box; font-family: monospace; font-size: 0.95em; }
+.mfm-exercise button { margin: 0.3em 0.4em 0.3em 0; }
+.mfm-exercise .mfm-feedback { white-space: pre-wrap; font-size: 0.92em; margin-top: 0.2em; }
+.mfm-exercise .mfm-feedback[data-status="correct"] { color: #1a7f37; }
+.mfm-exercise .mfm-feedback[data-status="incorrect"] { color: #b35900; }
+.mfm-exercise .mfm-feedback[data-status="invalid"] { color: #cf222e; }
+.mfm-exercise .mfm-feedback[data-status="undecided"] { color: #6e7781; }
+.mfm-exercise .mfm-variant-label { color: #6e7781; font-size: 0.85em; }
+"""
+
+# The widget controller: builds the answer boxes from the embedded JSON and calls MFMAnswer.check.
+# Student text only ever reaches MFMAnswer.check and textContent (never innerHTML, eval or Function).
+_CONTROLLER = r"""
+(function (root) {
+  "use strict";
+  if (root.MFMExerciseWidget) { return; }
+  function describe(v) {
+    var lines = [v.status + ": " + v.message];
+    (v.entries || []).forEach(function (e) {
+      if ((v.entries || []).length > 1) { lines.push("  entry (" + e.row + "," + e.col + "): " + e.message); }
+    });
+    (v.hints || []).forEach(function (h) { lines.push("  hint: " + h); });
+    return lines.join("\n");
+  }
+  function typeset(el) {
+    var mj = root.MathJax;
+    if (mj && typeof mj.typesetPromise === "function") { mj.typesetPromise([el]).catch(function () {}); }
+  }
+  function check(container, partName, text) {
+    var state = container.mfmState;
+    var variant = state.data.variants[state.index];
+    var part = variant.parts.filter(function (p) { return p.name === partName; })[0];
+    if (!part) { throw new Error("no part " + partName); }
+    if (!root.MFMAnswer) { return { status: "undecided", message: "the answer checker is not loaded on this page", entries: [], hints: [] }; }
+    return root.MFMAnswer.check(text, part.expected);
+  }
+  function bind(container, box) {
+    var name = box.getAttribute("data-part");
+    var input = box.querySelector("textarea");
+    var feedback = box.querySelector(".mfm-feedback");
+    box.querySelector("button.mfm-check").addEventListener("click", function () {
+      var v;
+      try { v = check(container, name, input.value); }
+      catch (err) { v = { status: "undecided", message: "the checker failed: " + err, entries: [], hints: [] }; }
+      feedback.setAttribute("data-status", v.status);
+      feedback.setAttribute("data-kind", v.kind || "");
+      feedback.textContent = describe(v);
+    });
+  }
+  function label(container) {
+    var state = container.mfmState;
+    var variant = state.data.variants[state.index];
+    container.querySelector(".mfm-variant-label").textContent =
+      " variant " + variant.seed + " (" + (state.index + 1) + " of " + state.data.variants.length + ")";
+  }
+  function render(container) {
+    // rebuild prompt and answer boxes for another variant (the first one is in the page already)
+    var state = container.mfmState;
+    var variant = state.data.variants[state.index];
+    container.querySelector(".mfm-prompt").innerHTML = variant.prompt_html;   // generated by mfm_sym
+    var parts = container.querySelector(".mfm-parts");
+    while (parts.firstChild) { parts.removeChild(parts.firstChild); }
+    variant.parts.forEach(function (p) {
+      var box = document.createElement("div");
+      box.className = "mfm-part";
+      box.setAttribute("data-part", p.name);
+      box.innerHTML = p.box_html;                                               // generated by mfm_sym
+      parts.appendChild(box);
+      bind(container, box);
+    });
+    label(container);
+    typeset(container);
+  }
+  function wire(container) {
+    if (!container || container.mfmState) { return; }
+    var data = JSON.parse(container.querySelector("script.mfm-data").textContent);
+    container.mfmState = { data: data, index: 0 };
+    Array.prototype.forEach.call(container.querySelectorAll(".mfm-part"), function (box) { bind(container, box); });
+    var next = container.querySelector(".mfm-next");
+    if (data.variants.length < 2) { next.style.display = "none"; }
+    next.addEventListener("click", function () {
+      container.mfmState.index = (container.mfmState.index + 1) % data.variants.length;
+      render(container);
+    });
+    label(container);
+    var missing = container.querySelector(".mfm-missing");
+    if (missing) { missing.style.display = root.MFMAnswer ? "none" : "block"; }
+  }
+  function wireAll() {
+    Array.prototype.forEach.call(document.querySelectorAll(".mfm-exercise"), wire);
+  }
+  root.MFMExerciseWidget = { wire: wire, wireAll: wireAll, check: check, describe: describe, render: render };
+  if (document.readyState === "loading") { document.addEventListener("DOMContentLoaded", wireAll); } else { wireAll(); }
+})(typeof window !== "undefined" ? window : this);
+"""
+
+
+@lru_cache(maxsize=1)
+def checker_script() -> str:
+    """The JavaScript to inline once per page: the answer checker and the widget controller."""
+    checker = (_JS_DIR / "answer_check.js").read_text(encoding="utf-8")
+    return checker + "\n" + _CONTROLLER
+
+
+def checker_script_html() -> str:
+    """``<style>`` and ``<script>`` elements with :func:`checker_script` (no external file)."""
+    script = checker_script().replace("</script", "<\\/script")
+    return f"<style>{_CSS}</style>\n<script>\n{script}\n</script>\n"
+
+
+# ------------------------------------------------------------------------------------ Markdown
+
+
+_MATH = re.compile(r"\$\$(.+?)\$\$|\$(.+?)\$", re.S)
+
+
+def _inline(text: str) -> str:
+    stash: list[str] = []
+
+    def keep(match: re.Match) -> str:
+        display, inline = match.group(1), match.group(2)
+        body = html_lib.escape(display if display is not None else inline, quote=False)
+        stash.append(f"\\[{body}\\]" if display is not None else f"\\({body}\\)")
+        return f"\x00{len(stash) - 1}\x00"
+
+    text = _MATH.sub(keep, text)
+    text = html_lib.escape(text, quote=False)
+    text = re.sub(r"`([^`]+)`", r"<code>\1</code>", text)
+    text = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", text)
+    return re.sub("\x00(\\d+)\x00", lambda m: stash[int(m.group(1))], text)
+
+
+def markdown_to_html(text: str) -> str:
+    """The small Markdown subset of exercise prompts (paragraphs, ``*`` lists, ``**bold**``,
+    ``code``, ``$math$`` and ``$$math$$``) as HTML; math is left for MathJax as ``\\(…\\)``.
+
+    >>> markdown_to_html("Give **B** for $x < 1$:\\n\\n* `m`: mass")
+    '<p>Give <strong>B</strong> for \\\\(x &lt; 1\\\\):</p>\\n<ul><li><code>m</code>: mass</li></ul>'
+    """
+    blocks = [b.strip() for b in re.split(r"\n\s*\n", text.strip()) if b.strip()]
+    out = []
+    for block in blocks:
+        lines = block.splitlines()
+        if all(re.match(r"^[*-] ", ln) for ln in lines):
+            items = "".join(f"<li>{_inline(ln[2:].strip())}</li>" for ln in lines)
+            out.append(f"<ul>{items}</ul>")
+        else:
+            out.append(f"<p>{_inline(' '.join(ln.strip() for ln in lines))}</p>")
+    return "\n".join(out)
+
+
+# ------------------------------------------------------------------------------------ widgets
+
+
+def widget_data(exercise_id: str, seed: int = 0, variants: int = 3) -> dict:
+    """The JSON embedded in a widget: for each variant its prompt (HTML) and, per part, the
+    browser checker's data (expected values at the sample points)."""
+    if not isinstance(variants, int) or isinstance(variants, bool) or not 1 <= variants <= 20:
+        raise ValueError(f"browser_widget: variants must be a whole number from 1 to 20, not {variants!r}")
+    out = []
+    for s in range(seed, seed + variants):
+        ex = exercise(exercise_id, s)
+        parts = []
+        for name in ex.parts:
+            part = ex.part(name)
+            label = f"**{name}**: {part.ask}" if part.ask else f"**{name}**"
+            parts.append({"name": name, "box_html": _box_html(name, markdown_to_html(label)), "expected": ex.export(name)})
+        out.append({"seed": s, "prompt_html": markdown_to_html(ex.prompt), "parts": parts})
+    return {"exercise": exercise_id, "variants": out}
+
+
+def _box_html(name: str, label_html: str) -> str:
+    """The inside of one part's box: label, answer box, Check button, feedback."""
+    return (
+        f'<div class="mfm-label">{label_html}</div>'
+        f'<textarea rows="2" spellcheck="false" aria-label="answer for part {html_lib.escape(name)}"></textarea>'
+        '<button type="button" class="mfm-check">Check</button>'
+        '<div class="mfm-feedback" aria-live="polite"></div>'
+    )
+
+
+def _json_for_script(data: dict) -> str:
+    text = json.dumps(data, ensure_ascii=False, separators=(",", ":"), allow_nan=False)
+    return text.replace("&", "\\u0026").replace("<", "\\u003c").replace(">", "\\u003e")
+
+
+def widget_html(exercise_id: str, seed: int = 0, variants: int = 3, include_script: bool = True) -> str:
+    """The widget as an HTML fragment (with the checker script inlined when ``include_script``)."""
+    data = widget_data(exercise_id, seed, variants)
+    first = data["variants"][0]
+    uid = "mfm-ex-" + hashlib.sha256(f"{exercise_id}|{seed}|{variants}".encode()).hexdigest()[:12]
+    parts = [
+        checker_script_html() if include_script else "",
+        f'<div class="mfm-exercise" id="{uid}" data-exercise="{html_lib.escape(exercise_id)}" data-seed="{seed}">',
+        f'<script type="application/json" class="mfm-data">{_json_for_script(data)}</script>',
+        f'<div class="mfm-prompt mathjax_process">{first["prompt_html"]}</div>',
+        '<div class="mfm-parts mathjax_process">'
+        + "".join(f'<div class="mfm-part" data-part="{html_lib.escape(p["name"])}">{p["box_html"]}</div>'
+                  for p in first["parts"])
+        + "</div>",
+        '<div><button type="button" class="mfm-next">Another variant</button>'
+        '<span class="mfm-variant-label"></span></div>',
+        '<div class="mfm-missing" style="display:none">The answer checker is not loaded on this page: '
+        "show <code>mfm_sym.exercises.web.checker_script_html()</code> once, or pass include_script=True.</div>",
+        "<noscript>This exercise is checked by JavaScript in the page.</noscript>",
+        "</div>",
+        f'<script>(function () {{ var el = document.getElementById("{uid}"); '
+        "if (window.MFMExerciseWidget) { window.MFMExerciseWidget.wire(el); } "
+        'else { el.querySelector(".mfm-missing").style.display = "block"; } })();</script>',
+    ]
+    return "\n".join(p for p in parts if p)
+
+
+def browser_widget(exercise_id: str, seed: int = 0, *, variants: int = 3, include_script: "bool | str" = "auto"):
+    """The exercise as an ``IPython.display.HTML`` widget checked in the browser.
+
+    ``include_script``: ``True`` inlines the checker, ``False`` relies on an earlier one on the
+    page, ``"auto"`` inlines it the first time in this Python process.
+    """
+    global _SCRIPT_SHOWN
+    try:
+        from IPython.display import HTML
+    except ImportError as exc:  # pragma: no cover - IPython comes with Jupyter
+        raise ImportError("browser_widget needs IPython (pip install ipython); widget_html gives the HTML") from exc
+    if include_script not in (True, False, "auto"):
+        raise ValueError(f"include_script must be True, False or 'auto', not {include_script!r}")
+    inline = (not _SCRIPT_SHOWN) if include_script == "auto" else bool(include_script)
+    fragment = widget_html(exercise_id, seed, variants, include_script=inline)
+    if inline:
+        _SCRIPT_SHOWN = True
+    return HTML(fragment)
+
+
+def standalone_page(exercise_ids: Iterable[str], seed: int = 0, variants: int = 1, title: str = "Exercises") -> str:
+    """A complete HTML page with one widget per exercise and the checker inlined once (for
+    handing out as a file; math shows as LaTeX source unless MathJax is added)."""
+    body = [checker_script_html()]
+    for i in exercise_ids:
+        body.append(widget_html(i, seed, variants, include_script=False))
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>{html_lib.escape(title)}</title></head><body>\n<h1>{html_lib.escape(title)}</h1>\n"
+        + "\n".join(body)
+        + "\n</body></html>\n"
+    )
