@@ -998,3 +998,359 @@ def all_errata() -> list[Erratum]:
         js_euler_angles(),
         js_restoring_moment(),
     ]
+
+
+# =========================================================================== h–l (need the engine)
+# Errata that need mfm_sym's derivation (the items the module docstring lists as remaining):
+# h. the yaw equation, i. free versus prescribed joints, j. Figures 4–6 against the correct
+# equations, k. Eq. 30 and [B] against appendix F with offsets, l. the zero offsets of section 4.
+# :func:`engine_errata` runs them all.
+
+
+def _rate_reading_motion(t: float, A: float = THESIS["A"].value, f: float = THESIS["f"].value,
+                         dphi: float = THESIS["phi_rate"].value) -> tuple[float, ...]:
+    """(φ, φ̇, φ̈, ξ, ξ̇, ξ̈) for φ̇ constant and ξ̇ = A sin ωt, ξ(0) = 0 (appendix D's rates)."""
+    w = 2 * math.pi * f
+    return dphi * t, dphi, 0.0, A / w * (1 - math.cos(w * t)), A * math.sin(w * t), A * w * math.cos(w * t)
+
+
+def omega_dot_from_momentum_balance(w, J1, J3, phi: float, dphi: float, ddphi: float,
+                                    xi: float, dxi: float, ddxi: float) -> np.ndarray:
+    """ω̇^(1) of section 4's model from the angular momentum balance alone (no Eq. 61).
+
+    All centres of mass sit at the ship's fixed CM and the motors act between the bodies, so no
+    external moment acts and H = R^(1) h is constant, h = J^(1) ω + R^(3/1) J^(3) ω^(3) with
+    ω^(3) = (R^(3/1))ᵀ ω + v, v = (R^(3/2))ᵀ e3 φ̇ + e2 ξ̇ (Eq. 28; the crane is massless). Hence
+    ḣ + ω × h = 0, solved for ω̇ with Ṙ^(3/1) = R^(3/1) ṽ and d/dt (R^(3/2))ᵀ = −ẽ2 ξ̇ (R^(3/2))ᵀ.
+    """
+    w = np.asarray(w, dtype=float)
+    J1, J3 = np.asarray(J1, dtype=float), np.asarray(J3, dtype=float)
+    R32 = lnum.rot2(xi)
+    R31 = lnum.rot3(phi) @ R32
+    a = R32.T @ _E3
+    v = a * dphi + _E2 * dxi
+    vdot = -lnum.tilde(_E2 * dxi) @ a * dphi + a * ddphi + _E2 * ddxi
+    K = R31 @ J3 @ R31.T
+    R31dot = R31 @ lnum.tilde(v)
+    Kdot = R31dot @ J3 @ R31.T + R31 @ J3 @ R31dot.T
+    h = (J1 + K) @ w + R31 @ J3 @ v
+    rhs = -(Kdot @ w + R31dot @ J3 @ v + R31 @ J3 @ vdot + np.cross(w, h))
+    return np.linalg.solve(J1 + K, rhs)
+
+
+_YAW_ROW: dict[str, sp.Expr] = {}
+
+
+def yaw_row_missing_terms() -> sp.Expr:
+    """The terms the printed yaw equation J13 ω̇3 − (J11 − J12) ω1 ω2 = 0 lacks: the third row of
+    Eq. 61 for section 4's model (crane and boom prescribed, ξ̇ = A sin 2πft) minus the printed
+    row, expanded. They are linear in J31, J32, J33 and vanish without the boom."""
+    if "missing" not in _YAW_ROW:
+        from ..derivation import derive
+        from .reproduction import simplified_model
+
+        M_ff, rhs, qdd = derive(simplified_model("rate")).free_equations()
+        row3 = (M_ff[2, :] * qdd)[0] - rhs[2]
+        J11, J12, J13 = (sp.Symbol(n, real=True) for n in ("J11", "J12", "J13"))
+        w1, w2 = (sp.Symbol(f"omega1_{k}", real=True) for k in (1, 2))
+        _YAW_ROW["missing"] = sp.expand(row3 - (J13 * qdd[2] - (J11 - J12) * w1 * w2))
+    return _YAW_ROW["missing"]
+
+
+def yaw_equation_with_boom(n_states: int = 30, seed: int | np.random.Generator = 0) -> Erratum:
+    """h. The printed ω̇3 = (J11 − J12) ω1 ω2 / J13 (appendix C; f3 = −0.658 w1 w2) is Euler's
+    equation of the ship alone: the boom does not appear in it.
+
+    The third row of Eq. 61 is derived with mfm_sym for section 4's model (crane and boom
+    prescribed, ξ̇ = A sin ωt, inertias as printed) and compared at random (t, ω) with the printed
+    formula; both are checked against the angular momentum balance
+    (:func:`omega_dot_from_momentum_balance`). The same row with the crane and boom joints free
+    (the thesis's solve) is also computed: there the printed formula is exact, because a free
+    joint of a massless crane passes no moment about e3 to the ship.
+    """
+    _check_count(n_states, "yaw_equation_with_boom")
+    from . import reproduction as rp
+    from .parameters import model_parameters
+
+    rng = _rng(seed)
+    ev: dict[str, float] = {}
+    for tag, case in (("printed_inertia", rp.Case()),
+                      ("corrected_inertia", rp.Case(ship_axes="corrected", boom_inertia_unit="kg_m2"))):
+        p = model_parameters(case.ship_axes, case.boom_inertia_unit)
+        J1 = np.diag([p["J11"], p["J12"], p["J13"]])
+        J3 = np.diag([p["J31"], p["J32"], p["J33"]])
+        k_printed = (p["J11"] - p["J12"]) / p["J13"]
+        eqs = rp.compiled("rate")
+        pv = eqs.parameter_vector(case.parameters())
+        correct, printed, free3, balance, at_rest = [], [], [], [], []
+        for _ in range(n_states):
+            tk = float(rng.uniform(1.0, 150.0))
+            w = rng.normal(size=3) * 0.1
+            correct.append(eqs.accelerations(tk, np.eye(3).reshape(-1), w, pv))
+            printed.append(k_printed * w[0] * w[1])
+            free3.append(rp.thesis_equation_rates(tk, w, "integrated", case)[2])
+            balance.append(omega_dot_from_momentum_balance(w, J1, J3, *_rate_reading_motion(tk)))
+            at_rest.append(eqs.accelerations(tk, np.eye(3).reshape(-1), np.zeros(3), pv)[2])
+        correct, printed, free3, balance = map(np.array, (correct, printed, free3, balance))
+        rms = lambda x: float(np.sqrt(np.mean(np.square(x))))  # noqa: E731
+        ev[f"{tag}_free_joints_yaw_minus_printed_max_rel"] = float(np.abs(free3 - printed).max() / np.abs(printed).max())
+        ev[f"{tag}_prescribed_yaw_minus_printed_rms_over_printed_rms"] = rms(correct[:, 2] - printed) / rms(printed)
+        ev[f"{tag}_prescribed_yaw_at_rest_max_abs"] = float(np.abs(at_rest).max())
+        ev[f"{tag}_prescribed_vs_momentum_balance_max_rel"] = float(np.abs(correct - balance).max() / np.abs(balance).max())
+        ev[f"{tag}_printed_yaw_vs_momentum_balance_rms_rel"] = rms(printed - balance[:, 2]) / rms(balance[:, 2])
+    missing = yaw_row_missing_terms()
+    J3_syms = {sp.Symbol(n, real=True): 0 for n in ("J31", "J32", "J33")}
+    ev["missing_terms_count"] = len(sp.Add.make_args(missing))
+    ev["missing_terms_vanish_without_boom"] = float(sp.expand(missing.xreplace(J3_syms)) == 0)
+    ev["missing_terms_are_linear_in_J3"] = float(all(sp.degree(missing, s) == 1 for s in J3_syms))
+    ev["n_states"] = n_states
+    return Erratum(
+        name="yaw_equation_with_boom",
+        where="appendix C (ω̇3 = ω1 ω2 (J11 − J12)/J13); appendix D f3 = -0.658*w1*w2; Eq. 66(c)",
+        claim=(
+            "The printed yaw equation has no boom terms: it is the ship's Euler equation alone. It is "
+            "exact for the thesis's free-joint solve (a free joint on a massless crane passes no yaw "
+            "moment), but not for the model the text describes, whose crane and boom are driven on a "
+            "prescribed path: the third row of Eq. 61 then has terms in J31, J32, J33, φ̇, ξ̇, ξ̈ and "
+            "ω̇1, ω̇2, and the boom turns the ship about e3 even from rest."
+        ),
+        printed="J13 ω̇3 = (J11 − J12) ω1 ω2",
+        corrected=(
+            "row 3 of M*_ff ω̇ = (F* − N* q̇)_f − M*_fc q̈_c for the prescribed model "
+            "(yaw_row_missing_terms() gives the missing terms)"
+        ),
+        evidence=ev,
+        verdict="confirmed",
+    )
+
+
+def free_versus_prescribed_joints(n_states: int = 30, seed: int | np.random.Generator = 0) -> Erratum:
+    """i. The thesis's ω̇ equations are those of a crane and boom that swing freely, not ones driven
+    on their prescribed path.
+
+    With mfm_sym: (1) Eq. 61 with free crane and boom joints (:func:`mfm_sym.thesis.reproduction.free_joint_model`),
+    all five accelerations solved and the prescribed rates substituted, reproduces the printed
+    f1–f3; (2) the same matrices solved for ω̇ with φ̈, ξ̈ prescribed (the motors supplying
+    whatever torque that takes) give the simplified model's equations and differ from f1–f3;
+    (3) along the prescribed path the free joints would accelerate (φ̈, ξ̈ ≠ prescribed);
+    (4) over the thesis's run (ξ̇ = A sin ωt, printed inertias, thesis grid) the two readings
+    differ, the motors need large torques, and only the prescribed reading keeps the total
+    angular momentum constant.
+    """
+    _check_count(n_states, "free_versus_prescribed_joints")
+    from . import reproduction as rp
+
+    rng = _rng(seed)
+    case = rp.Case()
+    free = rp.compiled("free")
+    pv_free = free.parameter_vector(rp._free_parameters(case))
+    simp = rp.compiled("rate")
+    pv = simp.parameter_vector(case.parameters())
+    f_vals, free_vals, pres_vals, simp_vals, acc_err = [], [], [], [], []
+    for _ in range(n_states):
+        tk = float(rng.uniform(1.0, 150.0))
+        w = rng.normal(size=3) * 0.1
+        f_vals.append([ad.f1(tk, *w), ad.f2(tk, *w), ad.f3(tk, *w)])
+        free_vals.append(rp.thesis_equation_rates(tk, w, "printed", case))
+        phi, dphi, ddphi, xi, dxi, ddxi = _rate_reading_motion(tk)
+        q = np.concatenate([np.eye(3).reshape(-1), [phi, xi]])
+        u = np.concatenate([w, [dphi, dxi]])
+        M, h = free.mass_and_forcing(tk, q, u, pv_free)
+        pres = np.linalg.solve(M[:3, :3], h[:3] - M[:3, 3:] @ np.array([ddphi, ddxi]))
+        pres_vals.append(pres)
+        simp_vals.append(simp.accelerations(tk, np.eye(3).reshape(-1), w, pv))
+        all_free = np.linalg.solve(M, h)
+        acc_err.append([abs(all_free[3] - ddphi), abs(all_free[4] - ddxi)])
+    f_arr, fr, pr, si, ae = map(np.array, (f_vals, free_vals, pres_vals, simp_vals, acc_err))
+    ev: dict[str, float] = {
+        "f123_vs_engine_free_joints_rel": float(np.linalg.norm(f_arr - fr) / np.linalg.norm(fr)),
+        "f123_vs_engine_prescribed_rel": float(np.linalg.norm(f_arr - pr) / np.linalg.norm(pr)),
+        "prescribed_from_free_model_vs_simplified_model_max_rel": float(np.abs(pr - si).max() / np.abs(si).max()),
+        "free_joint_phi_ddot_on_prescribed_path_max_abs": float(ae[:, 0].max()),
+        "free_joint_xi_ddot_error_on_prescribed_path_max_abs": float(ae[:, 1].max()),
+    }
+    base = rp._thesis_grid_case(boom_motion="rate")
+    run_free, run_pres = rp.free_joint_run(base), rp.simplified_run(base)
+    diffs = rp.compare_runs(run_pres, run_free, ("omega1", "omega2", "omega3"))
+    for k, d in diffs.items():
+        ev[f"run_{k}_max_abs_diff"] = d.max_abs
+        ev[f"run_{k}_rms_diff"] = d.rms
+    H_pres = rp.total_angular_momentum(run_pres, base)
+    H_free = rp.total_angular_momentum(run_free, base)
+    scale = float(np.abs(H_pres).max())
+    ev["run_prescribed_angular_momentum_drift_rel"] = float(np.abs(H_pres - H_pres[0]).max() / scale)
+    ev["run_free_reading_angular_momentum_drift_rel"] = float(np.abs(H_free - H_free[0]).max() / scale)
+    ev["run_peak_crane_torque_kNm"] = float(np.abs(run_pres.torques["phi"]).max())
+    ev["run_peak_boom_torque_kNm"] = float(np.abs(run_pres.torques["xi"]).max())
+    corr = rp.simplified_run(_replace_case(base, ship_axes="corrected", boom_inertia_unit="kg_m2"))
+    ev["corrected_inertia_peak_crane_torque_kNm"] = float(np.abs(corr.torques["phi"]).max())
+    ev["corrected_inertia_peak_boom_torque_kNm"] = float(np.abs(corr.torques["xi"]).max())
+    ev["n_states"] = n_states
+    return Erratum(
+        name="free_versus_prescribed_joints",
+        where="appendix D craneOnShip (ddq = invMstar*(-Nstar*dq), {F*} dropped); appendix C; section 4 (Eq. 64–65)",
+        claim=(
+            "The thesis solves Eq. 61 for all eight accelerations with no joint torques, i.e. with a "
+            "crane and boom that swing freely, and then substitutes the prescribed φ̇, ξ̇ into the ω̇ "
+            "rows. The text prescribes their motion instead; then φ̈, ξ̈ are known, the motor torques "
+            "are unknown, and the ω̇ rows differ."
+        ),
+        printed="ddq = inv(M*)(−N* q̇), rows 4–6, with dphi3 = 0.15 and dzeta2 = A sin ωt substituted",
+        corrected=(
+            "M*_ff ω̇ = (F* − N* q̇)_f − M*_fc (φ̈, ξ̈) over the ω rows; the φ, ξ rows then give the motor "
+            "torques M_m^(c), M_m^(b) (mfm_sym.models.simplified_ship_crane, DerivedModel.joint_forces)"
+        ),
+        evidence=ev,
+        verdict="confirmed",
+    )
+
+
+def _replace_case(case, **changes):
+    """A copy of a :class:`mfm_sym.thesis.reproduction.Case` with some fields changed."""
+    from dataclasses import replace
+
+    return replace(case, **changes)
+
+
+def figures_4_to_6_versus_correct() -> Erratum:
+    """j. Figures 4–6 (``getOmegaRK4``'s ω1, ω2, ω3) against the correct solution.
+
+    Correct means Eq. 61 for section 4's model with the crane and boom driven on their path,
+    classical RK4 with Δt = 0.05 s and R^(1) by Eq. 68, on the thesis's grid: first with the
+    thesis's own inputs (ξ̇ = A sin ωt, A = 1.414, inertias as printed), then also with the
+    inertias corrected (Eq. 63 axes, J^(3) read as kg·m²). The thesis's ω is also checked for
+    conservation of the total angular momentum, which no external moment changes.
+    """
+    from . import reproduction as rp
+
+    cmp_ = rp.thesis_comparison()
+    ev: dict[str, float] = {}
+    for k, d in cmp_.differences.items():
+        unit = "rad_s" if k.startswith("omega") else "rad"
+        ev[f"same_inputs_{k}_max_abs_diff_{unit}"] = d.max_abs
+        ev[f"same_inputs_{k}_rms_diff_{unit}"] = d.rms
+        ev[f"same_inputs_{k}_peak_correct_{unit}"] = d.reference_peak
+        ev[f"same_inputs_{k}_peak_thesis_{unit}"] = d.other_peak
+    base = rp._thesis_grid_case(boom_motion="rate", ship_axes="corrected", boom_inertia_unit="kg_m2")
+    corr = rp.simplified_run(base)
+    for k, d in rp.compare_runs(corr, cmp_.thesis, ("omega1", "omega2", "omega3")).items():
+        ev[f"corrected_inertia_{k}_max_abs_diff_rad_s"] = d.max_abs
+        ev[f"corrected_inertia_{k}_peak_correct_rad_s"] = d.reference_peak
+    H_th = rp.total_angular_momentum(cmp_.thesis, rp.Case())
+    H_ok = rp.total_angular_momentum(cmp_.correct, rp.Case())
+    scale = float(np.abs(H_ok).max())
+    ev["thesis_angular_momentum_drift_rel"] = float(np.abs(H_th - H_th[0]).max() / scale)
+    ev["correct_angular_momentum_drift_rel"] = float(np.abs(H_ok - H_ok[0]).max() / scale)
+    # the correct run's drift is the O(Δt²) error of Eq. 68; a fourth-order SO(3) scheme shrinks it
+    lie = rp.simplified_run(rp._thesis_grid_case(boom_motion="rate"), method="lie-rk4", torques=False)
+    H_lie = rp.total_angular_momentum(lie, rp.Case())
+    ev["correct_lie_rk4_angular_momentum_drift_rel"] = float(np.abs(H_lie - H_lie[0]).max() / scale)
+    return Erratum(
+        name="figures_4_to_6_versus_correct",
+        where="section 4, Figures 4–6; appendix D getOmegaRK4",
+        claim=(
+            "Figures 4–6 do not show the motion of the model the text describes: with the same inputs "
+            "the correct ω^(1) is an order of magnitude larger in every component, and the plotted ω "
+            "does not conserve the total angular momentum."
+        ),
+        printed="ω1, ω2, ω3 of getOmegaRK4 (free joints, coded boom angle, stages at t(i−1))",
+        corrected="mfm_sym.thesis.reproduction.thesis_comparison() (and write_figures for the plots)",
+        evidence=ev,
+        verdict="confirmed",
+    )
+
+
+def boom_velocity_eq30(n_states: int = 4, seed: int | np.random.Generator = 0) -> Erratum:
+    """k. Eq. 30 (ẋ^(3)) and the boom rows of [B] (Eq. 33) against the geometry they claim, with
+    offsets not zero.
+
+    mfm_sym derives [B] for two readings of the boom's position (random offsets h, d and a random
+    state): Eq. 24's, the boom CM at s^(3/2) = e^(2) d fixed in the crane frame; and appendix F's,
+    the boom hinged s^(2/1) = h above the crane's CM (the tower's "rest of the way to the top" is h
+    again) with its CM at d along the boom, in the boom frame. The ẋ^(3) rows of each are
+    compared with Eq. 33's B51…B54 (Eq. 30 written with the ω^(α) of Eq. 22, 28).
+    """
+    _check_count(n_states, "boom_velocity_eq30")
+    from .. import models
+    from ..derivation import derive
+
+    rng = _rng(seed)
+    dm_f = derive(models.ship_crane(boom_cm_offset=True))
+    dm_24 = derive(models.ship_crane(boom_cm_offset=False))
+    err_f = err_24 = err_crane = 0.0
+    for _ in range(n_states):
+        R1 = _random_rotation(rng)
+        phi, xi = rng.uniform(-math.pi, math.pi, 2)
+        h, d = rng.normal(size=3), rng.normal(size=3)
+        R21, R32 = lnum.rot3(phi), lnum.rot2(xi)
+        R31 = R21 @ R32
+        S21, S32 = lnum.tilde(h), lnum.tilde(d)
+        eq33 = np.hstack([
+            np.eye(3),
+            _intended_B52(R1, R21, R31, h, d),
+            (R1 @ R31 @ S32.T @ R32.T @ _E3 + R1 @ R21 @ S21.T @ _E3)[:, None],
+            (R1 @ R31 @ S32.T @ _E2)[:, None],
+        ])
+        crane_eq33 = np.hstack([np.eye(3), R1 @ S21.T, np.zeros((3, 2))])
+        state = {f"R1_{i + 1}{j + 1}": R1[i, j] for i in range(3) for j in range(3)}
+        state.update(phi=phi, xi=xi)
+        geo_f = {**{f"h{k + 1}": h[k] for k in range(3)}, **{f"d{k + 1}": h[k] for k in range(3)},
+                 **{f"c{k + 1}": d[k] for k in range(3)}}
+        geo_24 = {**{f"h{k + 1}": h[k] for k in range(3)}, **{f"d{k + 1}": d[k] for k in range(3)}}
+        for dm, geo, which in ((dm_f, geo_f, "F"), (dm_24, geo_24, "24")):
+            subs = {s: state.get(s.name, geo.get(s.name)) for s in dm.B.free_symbols}
+            B = np.array(dm.B.xreplace(subs).tolist(), dtype=float)
+            e = float(np.abs(B[12:15] - eq33).max() / np.abs(eq33).max())
+            if which == "F":
+                err_f = max(err_f, e)
+                err_crane = max(err_crane, float(np.abs(B[6:9] - crane_eq33).max() / np.abs(crane_eq33).max()))
+            else:
+                err_24 = max(err_24, e)
+    top = THESIS["crane_top_height"].value
+    hc = THESIS["crane_cm_height"].value
+    return Erratum(
+        name="boom_velocity_eq30",
+        where="section 3, Eq. 24, 30 and 33 (B51–B54); appendix F (boom frame connection)",
+        claim=(
+            "Eq. 30 (and the boom rows of [B], Eq. 33) is not the velocity of the boom CM that Eq. 24 "
+            "describes; it is the velocity in appendix F's construction, whose hinge sits h above the "
+            "crane's CM (twice the CM height above the ship's CM, against the 17.012 m crane top of "
+            "appendix D) and whose CM is offset along the boom."
+        ),
+        printed="ẋ^(3) = R^(1)R^(2/1)R^(3/2) s̃^(3/2)ᵀ ω^(3) + R^(1)R^(2/1) s̃^(2/1)ᵀ ω^(2) + R^(1) s̃^(2/1)ᵀ ω^(1) + ẋ^(1)",
+        corrected=(
+            "for a hinge at p^(3/2) from the crane CM (crane frame) and the boom CM at c along the boom: "
+            "ẋ^(3) = ẋ^(1) + R^(1) s̃^(2/1)ᵀ ω^(1) + R^(2) p̃^(3/2)ᵀ ω^(2) + R^(3) c̃ᵀ ω^(3); with "
+            "p = (0, 0, 17.012 − 13.208) m (mfm_sym.models.ship_crane(boom_cm_offset=True))"
+        ),
+        evidence={
+            "eq33_boom_rows_vs_appendix_F_model_max_rel": err_f,
+            "eq33_boom_rows_vs_eq24_model_max_rel": err_24,
+            "eq33_crane_rows_vs_engine_max_rel": err_crane,
+            "appendix_F_hinge_height_above_ship_cm_m": 2 * hc,
+            "appendix_D_crane_top_height_m": top,
+            "n_states": n_states,
+        },
+        verdict="partly",
+    )
+
+
+def engine_errata() -> list[Erratum]:
+    """Run every erratum that needs the derivation engine (h–l) with its defaults."""
+    return [
+        yaw_equation_with_boom(),
+        free_versus_prescribed_joints(),
+        figures_4_to_6_versus_correct(),
+        boom_velocity_eq30(),
+    ]
+
+
+__all__ += [
+    "omega_dot_from_momentum_balance",
+    "yaw_row_missing_terms",
+    "yaw_equation_with_boom",
+    "free_versus_prescribed_joints",
+    "figures_4_to_6_versus_correct",
+    "boom_velocity_eq30",
+    "engine_errata",
+]
