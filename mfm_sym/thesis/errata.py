@@ -1335,6 +1335,57 @@ def boom_velocity_eq30(n_states: int = 4, seed: int | np.random.Generator = 0) -
     )
 
 
+
+
+
+def zero_offsets_justification(t_end: float = 60.0) -> Erratum:
+    """l. Section 4 sets every offset to zero, "justified due to its small contribution to the
+    linear momentum, Eq. (39)".
+
+    Tested on the full model afloat (:mod:`mfm_sym.thesis.beyond`: box-hull restoring, damping,
+    the crane CM 13.208 m and the boom hinge 17.012 m above the ship's CM, the boom CM 11.95 m
+    out along the boom): the peak roll and the motor torques with the offsets and without. For
+    comparison, pinning the ship's CM (Eq. 62) is also measured.
+    """
+    if not (isinstance(t_end, (int, float)) and t_end > 0):
+        raise ValueError(f"zero_offsets_justification: t_end must be positive, got {t_end!r}")
+    from . import beyond as by
+
+    rows = {r["key"]: r for r in by.simplification_table(t_end=t_end, keys=["full", "no_offsets", "pinned"])}
+    p = by.afloat_parameters()
+    full, flat = rows["full"], rows["no_offsets"]
+    run = by.at_sea_run(t_end=t_end)
+    boom_speed = p["c1"] * p["phi_rate"]
+    return Erratum(
+        name="zero_offsets_justification",
+        where="section 4 (text after Eq. 66: 'the distance between the center of masses … assumed to be zero'); appendix D h21…d33 = 0",
+        claim=(
+            "Setting the offsets to zero is not a small simplification: offsets put the boom's weight "
+            "out over the side, and on a floating ship that weight, not the boom's linear momentum, "
+            "is what rolls the ship. Without offsets the peak roll falls by over 90 % and the boom "
+            "motor's torque by an order of magnitude."
+        ),
+        printed="h = d = 0, ẋ^(2) = ẋ^(3) = 0 'due to its small contribution to the linear momentum'",
+        corrected="keep the offsets (mfm_sym.models.ship_crane_at_sea; mfm_sym.thesis.beyond.afloat_parameters)",
+        evidence={
+            "t_end_s": float(t_end),
+            "peak_roll_deg_with_offsets": full["peak_roll_deg"],
+            "peak_roll_deg_without_offsets": flat["peak_roll_deg"],
+            "peak_roll_ratio_without_over_with": flat["peak_roll_deg"] / full["peak_roll_deg"],
+            "quasi_static_heel_boom_abeam_deg": float(abs(np.degrees(by.static_heel(math.pi / 2, p)))),
+            "peak_boom_torque_kNm_with_offsets": full["peak_boom_torque_kNm"],
+            "peak_boom_torque_kNm_without_offsets": flat["peak_boom_torque_kNm"],
+            "peak_crane_torque_kNm_with_offsets": full["peak_crane_torque_kNm"],
+            "peak_crane_torque_kNm_without_offsets": flat["peak_crane_torque_kNm"],
+            "boom_weight_moment_kNm": p["m3"] * p["g"] * p["c1"],
+            "boom_linear_momentum_from_slewing_t_m_s": p["m3"] * boom_speed,
+            "pinned_cm_peak_roll_change_rel": rows["pinned"]["roll_change_vs_full"],
+            "peak_ship_sway_m": float(np.abs(run.x[:, 1]).max()),
+        },
+        verdict="confirmed",
+    )
+
+
 def engine_errata() -> list[Erratum]:
     """Run every erratum that needs the derivation engine (h–l) with its defaults."""
     return [
@@ -1342,6 +1393,7 @@ def engine_errata() -> list[Erratum]:
         free_versus_prescribed_joints(),
         figures_4_to_6_versus_correct(),
         boom_velocity_eq30(),
+        zero_offsets_justification(),
     ]
 
 
@@ -1352,5 +1404,6 @@ __all__ += [
     "free_versus_prescribed_joints",
     "figures_4_to_6_versus_correct",
     "boom_velocity_eq30",
+    "zero_offsets_justification",
     "engine_errata",
 ]

@@ -1,0 +1,535 @@
+"""Beyond the thesis: the full ship–crane (Eq. 61) afloat, the motor torques, what each of
+section 4's simplifications changes, and a parameter study.
+
+The model is :func:`mfm_sym.models.ship_crane_at_sea`: a free ship (or one pinned at its CM,
+Eq. 62) with buoyancy, hydrostatic restoring written with R^(1) (−Δ g GMt R32 in roll,
++Δ g GMl R31 in pitch), linear damping in roll, pitch and yaw, a heave spring, a crane slewing at
+``phi_rate`` and a boom luffing as ξ = A sin(2π t / T_boom). Both are prescribed; the torques
+the crane and boom motors need come from the inverse dynamics (``joint_forces``).
+
+Values chosen here (:data:`AFLOAT_NOTES` gives each one's source):
+
+* hull: the thesis's solid cuboid, 85 × 22 × 10 m, 4100 t, CM at mid-height (Eq. 63), with
+  Eq. 63's axes corrected; floating as a box in sea water (ρ = 1.025 t/m³), the displacement
+  Δ = m1 + m2 + m3 gives the draft T = Δ/(ρ L B) ≈ 2.2 m, KB = T/2, BM = B²/(12 T) (roll) and
+  L²/(12 T) (pitch). The restoring moments act about the ship's own CM, so GMt = KB + BM − h/2
+  ≈ 14.6 m and GMl ≈ 274 m (:func:`box_hydrostatics`); the raised crane and boom then lower the
+  system's stability by themselves, through their weights. A box with this shallow draft is
+  far stiffer than a working vessel (GMt of order 1–3 m), so :func:`simplification_table`
+  also shows GMt = 1.5 m;
+* damping: 5 % of critical in roll and 20 % in pitch (typical at zero speed without
+  bilge keels; pitch is damped strongly by wave radiation), and a 30 s decay of yaw rate
+  (no restoring); heave: the box's waterplane stiffness ρ g L B, undamped;
+* crane tower (massless in the thesis, Eq. 64): 50 t, a thin-walled tube of radius 1.5 m
+  from the deck (5 m above the ship's CM) to the crane top, its CM at the 13.208 m of appendix D;
+* boom: 85.2 t, the printed J^(3) read as kg·m² (:func:`mfm_sym.thesis.errata.boom_inertia_plausibility`),
+  hinge at the crane top 17.012 m above the ship's CM, CM at half the 23.899 m outreach along
+  the boom (the same geometry as :mod:`mfm_sym.webview`); φ̇ = 0.15 rad/s; A = 81°/2 and
+  T_boom = 20 s (Dynamics.js's luffing, 1/f of section 4).
+
+Runs start from rest, upright, at x^(1) = 0 and use the fourth-order SO(3) scheme ``lie-rk4``
+of :mod:`mfm_sym.simulation` with Δt = 0.05 s. Units: tonne, metre, second (kN, kN·m).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from ..simulation.angles import roll_pitch_yaw
+from ..simulation.integrators import integrate_fixed
+from .parameters import THESIS, ship_inertia
+from .reproduction import CompiledEquations, CompiledSystem, ReproductionError
+
+__all__ = [
+    "RHO_SEA",
+    "BoxHydrostatics",
+    "box_hydrostatics",
+    "afloat_parameters",
+    "AFLOAT_NOTES",
+    "compiled_at_sea",
+    "AtSeaRun",
+    "at_sea_run",
+    "static_heel",
+    "Variant",
+    "SIMPLIFICATIONS",
+    "simplification_table",
+    "torque_summary",
+    "ParameterStudy",
+    "parameter_study",
+    "DEFAULT_SLEW_RATES",
+    "DEFAULT_AMPLITUDES",
+    "plot_torques",
+    "plot_simplifications",
+    "plot_parameter_study",
+    "write_figures",
+]
+
+#: Density of sea water, t/m³.
+RHO_SEA = 1.025
+
+_CRANE_MASS = 50.0  # t (assumed)
+_CRANE_RADIUS = 1.5  # m (assumed)
+_ZETA_ROLL, _ZETA_PITCH, _YAW_DECAY = 0.05, 0.20, 30.0
+
+
+@dataclass(frozen=True)
+class BoxHydrostatics:
+    """A wall-sided box hull floating upright: draft, centre of buoyancy, metacentric radii and heights.
+
+    Heights are above the keel (K); ``GM_t``, ``GM_l`` are measured from the ship's own CM (G1),
+    as the restoring moments of :func:`mfm_sym.models.ship_crane_at_sea` act about it.
+    """
+
+    length: float
+    beam: float
+    depth: float
+    displacement: float  #: t
+    rho: float  #: t/m³
+    draft: float  #: T = Δ/(ρ L B), m
+    KB: float  #: T/2
+    BM_t: float  #: B²/(12 T)
+    BM_l: float  #: L²/(12 T)
+    KG_ship: float  #: the ship's CM above the keel (solid cuboid: depth/2)
+    GM_t: float  #: KB + BM_t − KG_ship
+    GM_l: float  #: KB + BM_l − KG_ship
+    heave_stiffness: float  #: ρ g L B, kN/m
+
+    def natural_period(self, inertia: float, GM: float, displacement: float | None = None, g: float = 9.81) -> float:
+        """2π √(J / (Δ g GM)) for a moment of inertia J about the axis (no added mass)."""
+        D = self.displacement if displacement is None else displacement
+        if not (inertia > 0 and GM > 0 and D > 0):
+            raise ReproductionError(f"natural_period needs positive inertia, GM and displacement, got {inertia}, {GM}, {D}")
+        return 2 * math.pi * math.sqrt(inertia / (D * g * GM))
+
+
+def box_hydrostatics(displacement: float | None = None, *, length: float | None = None, beam: float | None = None,
+                     depth: float | None = None, rho: float = RHO_SEA, g: float = THESIS["g"].value) -> BoxHydrostatics:
+    """Hydrostatics of the thesis's 85 × 22 × 10 m box (defaults) carrying ``displacement`` tonnes
+    (default: ship + crane + boom of :func:`afloat_parameters`)."""
+    L = THESIS["ship_length"].value if length is None else float(length)
+    B = THESIS["ship_width"].value if beam is None else float(beam)
+    D = THESIS["ship_height"].value if depth is None else float(depth)
+    Delta = THESIS["m1"].value + _CRANE_MASS + THESIS["m3"].value if displacement is None else float(displacement)
+    for name, v in (("length", L), ("beam", B), ("depth", D), ("displacement", Delta), ("rho", rho), ("g", g)):
+        if not (math.isfinite(v) and v > 0):
+            raise ReproductionError(f"box_hydrostatics: {name} must be a positive number, got {v!r}")
+    T = Delta / (rho * L * B)
+    if T >= D:
+        raise ReproductionError(f"box_hydrostatics: a draft of {T:.3g} m exceeds the depth {D} m (the box sinks)")
+    KB, BMt, BMl, KG = T / 2, B**2 / (12 * T), L**2 / (12 * T), D / 2
+    return BoxHydrostatics(L, B, D, Delta, rho, T, KB, BMt, BMl, KG, KB + BMt - KG, KB + BMl - KG, rho * g * L * B)
+
+
+def _defaults() -> tuple[dict[str, float], dict[str, str]]:
+    g = THESIS["g"].value
+    m1, m2, m3 = THESIS["m1"].value, _CRANE_MASS, THESIS["m3"].value
+    J11, J12, J13 = ship_inertia("corrected")
+    hyd = box_hydrostatics(m1 + m2 + m3)
+    deck = THESIS["ship_height"].value / 2
+    top = THESIS["crane_top_height"].value
+    tower = top - deck
+    J2_axial = m2 * _CRANE_RADIUS**2
+    J2_transverse = m2 * (_CRANE_RADIUS**2 / 2 + tower**2 / 12)
+    Delta = m1 + m2 + m3
+    p = {
+        "m1": m1, "J11": J11, "J12": J12, "J13": J13,
+        "m2": m2, "J21": J2_transverse, "J22": J2_transverse, "J23": J2_axial,
+        "m3": m3,
+        "J31": THESIS["J31"].value * 1e-3, "J32": THESIS["J32"].value * 1e-3, "J33": THESIS["J33"].value * 1e-3,
+        "h1": 0.0, "h2": 0.0, "h3": THESIS["crane_cm_height"].value,
+        "d1": 0.0, "d2": 0.0, "d3": top - THESIS["crane_cm_height"].value,
+        "c1": THESIS["boom_outreach"].value / 2, "c2": 0.0, "c3": 0.0,
+        "g": g,
+        "phi_rate": THESIS["phi_rate"].value,
+        "A": math.radians(81 / 2),
+        "T_boom": 1.0 / THESIS["f"].value,
+        "hs": 1.0, "GMt": hyd.GM_t, "GMl": hyd.GM_l,
+        "c_roll": 2 * _ZETA_ROLL * math.sqrt(Delta * g * hyd.GM_t * J11),
+        "c_pitch": 2 * _ZETA_PITCH * math.sqrt(Delta * g * hyd.GM_l * J12),
+        "c_yaw": J13 / _YAW_DECAY,
+        "k_heave": hyd.heave_stiffness,
+    }
+    notes = {
+        "m1": "t; ship (section 4)",
+        "J11": "t·m²; m(w² + h²)/12, Eq. 63 with its axes corrected (errata.ship_inertia_axes)",
+        "J12": "t·m²; m(d² + h²)/12 (Eq. 63, corrected)",
+        "J13": "t·m²; m(d² + w²)/12 (Eq. 63, corrected)",
+        "m2": "t; crane tower, assumed (the thesis makes it massless, Eq. 64)",
+        "J21": f"t·m²; thin-walled tube r = {_CRANE_RADIUS} m, {tower:.3f} m from deck to crane top: m(r²/2 + H²/12)",
+        "J22": "t·m²; as J21", "J23": "t·m²; m r² (tube about its axis)",
+        "m3": "t; boom 78 + 3.8 + 3.4 (appendix D)",
+        "J31": "t·m²; printed 1.1763498e5 read as kg·m² (errata.boom_inertia_plausibility)",
+        "J32": "t·m²; printed 1.1800369e7 read as kg·m²", "J33": "t·m²; printed 1.1739636e7 read as kg·m²",
+        "h1": "m", "h2": "m", "h3": "m; crane CM 13.208 m above the ship's CM (appendix D comment at h23)",
+        "d1": "m", "d2": "m", "d3": "m; boom hinge at the crane top, 17.012 m above the ship's CM (comment at d33)",
+        "c1": "m; boom CM at half the 23.899 m outreach, along the boom (uniform boom, as mfm_sym.webview)",
+        "c2": "m", "c3": "m",
+        "g": "m/s²; 9.81 (Dynamics.js)",
+        "phi_rate": "rad/s; 0.15 (section 4)",
+        "A": "rad; 81°/2, Dynamics.js's luffing amplitude (the text's 1.414 rad swings the boom through the deck)",
+        "T_boom": "s; 20 = 1/f, f = 0.05 Hz (section 4)",
+        "hs": "restoring on (1) / off (0)",
+        "GMt": f"m; {hyd.GM_t:.3f} = KB + BM − KG of the box hull about the ship's CM (box_hydrostatics)",
+        "GMl": f"m; {hyd.GM_l:.2f}, the same in pitch",
+        "c_roll": f"kN·m·s/rad; {_ZETA_ROLL:.0%} of critical, 2ζ√(Δ g GMt J11)",
+        "c_pitch": f"kN·m·s/rad; {_ZETA_PITCH:.0%} of critical, 2ζ√(Δ g GMl J12)",
+        "c_yaw": f"kN·m·s/rad; J13/{_YAW_DECAY:g} s, a {_YAW_DECAY:g} s decay of yaw rate",
+        "k_heave": "kN/m; ρ g L B of the box's waterplane, ρ = 1.025 t/m³",
+    }
+    return p, notes
+
+
+_DEFAULTS, AFLOAT_NOTES = _defaults()
+
+
+def afloat_parameters(**overrides: float) -> dict[str, float]:
+    """The parameters of :func:`mfm_sym.models.ship_crane_at_sea` chosen here (see the module
+    docstring and :data:`AFLOAT_NOTES`), with ``overrides`` by name; unknown names raise."""
+    p = dict(_DEFAULTS)
+    for k, v in overrides.items():
+        if k not in p:
+            raise ReproductionError(f"afloat_parameters: unknown parameter {k!r}; known: {', '.join(sorted(p))}")
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or not math.isfinite(v):
+            raise ReproductionError(f"afloat_parameters: {k} must be a finite number, got {v!r}")
+        p[k] = float(v)
+    return p
+
+
+@lru_cache(maxsize=None)
+def compiled_at_sea(pinned: bool = False) -> CompiledEquations:
+    """:func:`mfm_sym.models.ship_crane_at_sea` (``pinned``: the ship's CM fixed, Eq. 62), derived
+    and compiled once per process."""
+    from .. import models
+    from ..derivation import derive
+
+    return CompiledEquations(derive(models.ship_crane_at_sea(spherical_ship=bool(pinned))))
+
+
+@dataclass(frozen=True)
+class AtSeaRun:
+    """One run of the model afloat: ship motion, crane and boom motion and the motor torques."""
+
+    label: str
+    t: np.ndarray
+    x: np.ndarray  #: (N, 3) x^(1), inertial (zeros when pinned)
+    R: np.ndarray  #: (N, 3, 3) R^(1)
+    omega: np.ndarray  #: (N, 3) ω^(1), ship components
+    crane_angle: np.ndarray
+    boom_angle: np.ndarray
+    torques: dict[str, np.ndarray]  #: 'phi' → M_m^(c) (crane motor), 'xi' → M_m^(b) (boom motor), kN·m
+    parameters: dict[str, float]
+    pinned: bool
+    method: str
+    wall_time_s: float = float("nan")
+
+    @property
+    def angles(self) -> np.ndarray:
+        """(roll, pitch, yaw)(t) from R^(1), Z-Y-X, unwrapped, rad."""
+        return np.unwrap(roll_pitch_yaw(self.R), axis=0)
+
+    def peak(self, which: str = "roll", t_from: float = 0.0) -> float:
+        """max |roll|, |pitch| or |yaw| (deg) for t ≥ ``t_from``."""
+        names = ("roll", "pitch", "yaw")
+        if which not in names:
+            raise ReproductionError(f"AtSeaRun.peak: which must be one of {names}, got {which!r}")
+        sel = self.t >= t_from
+        return float(np.degrees(np.abs(self.angles[sel, names.index(which)])).max())
+
+
+def _param_key(p: Mapping[str, float]) -> tuple:
+    return tuple(sorted((k, float(v)) for k, v in p.items()))
+
+
+def at_sea_run(parameters: Mapping[str, float] | None = None, *, pinned: bool = False, t_end: float = 150.0,
+               dt: float = 0.05, method: str = "lie-rk4", torques: bool = True, label: str = "") -> AtSeaRun:
+    """Run the model afloat from rest (upright, x^(1) = 0) to ``t_end``.
+
+    ``parameters`` default to :func:`afloat_parameters`; names the pinned model lacks
+    (``k_heave``) are dropped when ``pinned``. Runs are cached; their arrays are read-only.
+    """
+    p = afloat_parameters() if parameters is None else dict(parameters)
+    if not (isinstance(t_end, (int, float)) and math.isfinite(t_end) and t_end > 0):
+        raise ReproductionError(f"at_sea_run: t_end must be a positive number of seconds, got {t_end!r}")
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= t_end):
+        raise ReproductionError(f"at_sea_run: dt must be positive and at most t_end, got {dt!r}")
+    if method not in ("lie-rk4", "midpoint", "rk4"):
+        raise ReproductionError(f"at_sea_run: method must be 'lie-rk4', 'midpoint' or 'rk4', got {method!r}")
+    if pinned:
+        p.pop("k_heave", None)
+    return _at_sea_run(_param_key(p), bool(pinned), float(t_end), float(dt), method, bool(torques), label)
+
+
+@lru_cache(maxsize=128)
+def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str, torques: bool, label: str) -> AtSeaRun:
+    p = dict(pkey)
+    eqs = compiled_at_sea(pinned)
+    system = CompiledSystem(eqs, p)
+    nq = len(eqs.coordinates)
+    q0 = np.zeros(nq)
+    r0 = 0 if pinned else 3
+    q0[r0:r0 + 9] = np.eye(3).reshape(-1)
+    z0 = np.concatenate([q0, np.zeros(len(eqs.speeds))])
+    start = time.perf_counter()
+    ts, zs, _ = integrate_fixed(system, method, 0.0, t_end, dt, z0)
+    pres = np.array([eqs.prescribed_values(tk, system.pv) for tk in ts])
+    idx = {n: i for i, n in enumerate(eqs.prescribed)}
+    tq: dict[str, np.ndarray] = {}
+    if torques:
+        forces = [eqs.joint_forces(tk, z[:nq], z[nq:], system.pv) for tk, z in zip(ts, zs)]
+        tq = {n: np.array([fk[n] for fk in forces]) for n in eqs.prescribed}
+    x = np.zeros((ts.size, 3)) if pinned else zs[:, 0:3].copy()
+    run = AtSeaRun(label=label or ("pinned" if pinned else "afloat"), t=ts, x=x,
+                   R=zs[:, r0:r0 + 9].reshape(-1, 3, 3).copy(), omega=zs[:, nq + (0 if pinned else 3):][:, :3].copy(),
+                   crane_angle=pres[:, idx["phi"], 0], boom_angle=pres[:, idx["xi"], 0], torques=tq,
+                   parameters=p, pinned=pinned, method=method, wall_time_s=time.perf_counter() - start)
+    for a in (run.t, run.x, run.R, run.omega, run.crane_angle, run.boom_angle, *tq.values()):
+        a.setflags(write=False)
+    return run
+
+
+def static_heel(phi, p: Mapping[str, float] | None = None, boom_angle: float = 0.0) -> np.ndarray:
+    """Quasi-static roll (rad) with the boom slewed to φ and luffed to ξ, for small angles:
+
+    θ = −m3 g r sin φ / (Δ g GMt − g Σ m_i z_i), r = c1 cos ξ + c3 sin ξ the boom CM's horizontal
+    reach, z_i the heights of the crane and boom CMs above the ship's CM (their weights heel the
+    ship further as it rolls). Negative roll: port side down.
+    """
+    p = afloat_parameters() if p is None else p
+    xi = float(boom_angle)
+    reach = p["c1"] * math.cos(xi) + p["c3"] * math.sin(xi)
+    z2 = p["h3"]
+    z3 = p["h3"] + p["d3"] - p["c1"] * math.sin(xi) + p["c3"] * math.cos(xi)
+    Delta = p["m1"] + p["m2"] + p["m3"]
+    stiffness = Delta * p["GMt"] * p["hs"] - p["m2"] * z2 - p["m3"] * z3
+    if stiffness <= 0:
+        raise ReproductionError(f"static_heel: the ship has no positive roll stiffness (Δ GMt − Σ m z = {stiffness:.4g} t·m)")
+    return -p["m3"] * reach * np.sin(np.asarray(phi, dtype=float)) / stiffness
+
+
+# ====================================================================== section 4's simplifications
+@dataclass(frozen=True)
+class Variant:
+    """A row of :func:`simplification_table`: a change of parameters (and of the ship's joint)."""
+
+    key: str
+    label: str
+    changes: dict[str, float] = field(default_factory=dict)
+    pinned: bool = False
+    section4: bool = True  #: one of section 4's simplifications (False: a sensitivity)
+
+
+_ZERO_OFFSETS = {k: 0.0 for k in ("h1", "h2", "h3", "d1", "d2", "d3", "c1", "c2", "c3")}
+_MASSLESS_CRANE = {"m2": 0.0, "J21": 0.0, "J22": 0.0, "J23": 0.0}
+_NO_DAMPING = {"c_roll": 0.0, "c_pitch": 0.0, "c_yaw": 0.0}
+
+
+def _printed_inertia_changes() -> dict[str, float]:
+    J = ship_inertia("printed")
+    return {"J11": J[0], "J12": J[1], "J13": J[2]}
+
+
+#: The rows of :func:`simplification_table`, in order.
+SIMPLIFICATIONS: tuple[Variant, ...] = (
+    Variant("full", "full model (Eq. 61) afloat", {}),
+    Variant("no_offsets", "no offsets: crane and boom CMs at the ship's CM (section 4)", _ZERO_OFFSETS),
+    Variant("massless_crane", "massless crane (Eq. 64)", _MASSLESS_CRANE),
+    Variant("pinned", "ship's CM pinned, δx^(1) = 0 (Eq. 62)", {}, pinned=True),
+    Variant("no_restoring", "no hydrostatic restoring", {"hs": 0.0}),
+    Variant("no_damping", "no damping", _NO_DAMPING),
+    Variant("printed_ship_inertia", "Eq. 63 with its axes as printed", _printed_inertia_changes()),
+    Variant("printed_boom_inertia", "boom J^(3) as printed (t·m²)",
+            {"J31": THESIS["J31"].value, "J32": THESIS["J32"].value, "J33": THESIS["J33"].value}),
+    Variant("small_GM", "GMt = 1.5 m (a typical working vessel)", {"GMt": 1.5}, section4=False),
+    Variant("section4", "all of section 4: pinned, no offsets, massless crane, no restoring, no damping",
+            {**_ZERO_OFFSETS, **_MASSLESS_CRANE, **_NO_DAMPING, "hs": 0.0}, pinned=True),
+)
+
+
+def simplification_table(t_end: float = 150.0, dt: float = 0.05, keys: Sequence[str] | None = None,
+                         base: Mapping[str, float] | None = None) -> list[dict[str, object]]:
+    """One row per :data:`SIMPLIFICATIONS` entry (or those in ``keys``): peak |roll|, RMS roll,
+    peak |pitch|, peak |yaw| (deg), peak motor torques (kN·m) and the change of the peak roll
+    against the full model (which is always run)."""
+    known = {v.key: v for v in SIMPLIFICATIONS}
+    wanted = list(known) if keys is None else list(keys)
+    bad = [k for k in wanted if k not in known]
+    if bad:
+        raise ReproductionError(f"simplification_table: unknown row(s) {bad}; rows: {', '.join(known)}")
+    if "full" not in wanted:
+        wanted.insert(0, "full")
+    p0 = afloat_parameters(**(base or {}))
+    rows = []
+    full_peak = None
+    for key in wanted:
+        v = known[key]
+        p = {**p0, **v.changes}
+        run = at_sea_run(p, pinned=v.pinned, t_end=t_end, dt=dt, label=v.label)
+        ang = np.degrees(run.angles)
+        peak_roll = float(np.abs(ang[:, 0]).max())
+        if key == "full":
+            full_peak = peak_roll
+        rows.append({
+            "key": key, "label": v.label, "section4": v.section4,
+            "peak_roll_deg": peak_roll, "rms_roll_deg": float(np.sqrt(np.mean(ang[:, 0] ** 2))),
+            "peak_pitch_deg": float(np.abs(ang[:, 1]).max()), "peak_yaw_deg": float(np.abs(ang[:, 2]).max()),
+            "peak_crane_torque_kNm": float(np.abs(run.torques["phi"]).max()),
+            "peak_boom_torque_kNm": float(np.abs(run.torques["xi"]).max()),
+            "roll_change_vs_full": (peak_roll / full_peak - 1.0) if full_peak else 0.0,
+            "wall_time_s": run.wall_time_s,
+        })
+    return rows
+
+
+def torque_summary(run: AtSeaRun) -> dict[str, float]:
+    """Peak, RMS and mean of each motor torque (kN·m), and the boom's gravity moment
+    m3 g (c1 cos ξ + c3 sin ξ) at its largest, the quasi-static part of M_m^(b)."""
+    if not run.torques:
+        raise ReproductionError("torque_summary: the run was made with torques=False")
+    out: dict[str, float] = {}
+    for name, key in (("crane", "phi"), ("boom", "xi")):
+        tq = run.torques[key]
+        out[f"{name}_peak_kNm"] = float(np.abs(tq).max())
+        out[f"{name}_rms_kNm"] = float(np.sqrt(np.mean(tq**2)))
+        out[f"{name}_mean_kNm"] = float(np.mean(tq))
+    p = run.parameters
+    reach = p["c1"] * np.cos(run.boom_angle) + p["c3"] * np.sin(run.boom_angle)
+    out["boom_gravity_moment_peak_kNm"] = float(np.abs(p["m3"] * p["g"] * reach).max())
+    return out
+
+
+# ====================================================================== parameter study
+#: Default slew rates (rad/s) and boom amplitudes (rad) of :func:`parameter_study`: 3 × 3 runs.
+DEFAULT_SLEW_RATES = (0.05, 0.15, 0.30)
+DEFAULT_AMPLITUDES = (0.0, math.radians(81 / 4), math.radians(81 / 2))
+
+
+@dataclass(frozen=True)
+class ParameterStudy:
+    """Peak roll (deg) on a grid of crane slew rates × boom amplitudes."""
+
+    slew_rates: np.ndarray  #: rad/s
+    amplitudes: np.ndarray  #: rad
+    peak_roll_deg: np.ndarray  #: (n_rates, n_amplitudes)
+    peak_pitch_deg: np.ndarray
+    peak_boom_torque_kNm: np.ndarray
+    t_end: float
+    dt: float
+    wall_time_s: float
+
+
+def parameter_study(slew_rates: Sequence[float] = DEFAULT_SLEW_RATES, amplitudes: Sequence[float] = DEFAULT_AMPLITUDES,
+                    *, t_end: float = 60.0, dt: float = 0.05, base: Mapping[str, float] | None = None) -> ParameterStudy:
+    """Peak |roll| of the full model afloat against the crane slew rate φ̇ and the boom amplitude A.
+
+    The default 3 × 3 grid of 60 s runs (the slowest slew, 0.05 rad/s, brings the boom abeam at
+    31 s) takes under a minute; pass longer sequences for a finer grid and a larger ``t_end``
+    for longer runs (the cost grows with both).
+    """
+    rates = np.asarray(slew_rates, dtype=float).reshape(-1)
+    amps = np.asarray(amplitudes, dtype=float).reshape(-1)
+    if rates.size == 0 or amps.size == 0 or not (np.all(np.isfinite(rates)) and np.all(np.isfinite(amps))):
+        raise ReproductionError("parameter_study: give at least one finite slew rate and one finite amplitude")
+    p0 = afloat_parameters(**(base or {}))
+    roll = np.empty((rates.size, amps.size))
+    pitch = np.empty_like(roll)
+    torque = np.empty_like(roll)
+    start = time.perf_counter()
+    for i, r in enumerate(rates):
+        for j, a in enumerate(amps):
+            run = at_sea_run({**p0, "phi_rate": float(r), "A": float(a)}, t_end=t_end, dt=dt)
+            roll[i, j] = run.peak("roll")
+            pitch[i, j] = run.peak("pitch")
+            torque[i, j] = float(np.abs(run.torques["xi"]).max())
+    return ParameterStudy(rates, amps, roll, pitch, torque, float(t_end), float(dt), time.perf_counter() - start)
+
+
+# ====================================================================== plots
+def _figure(figsize):
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=figsize, layout="constrained")
+
+
+def plot_torques(run: AtSeaRun, path) -> Path:
+    """The crane and boom motor torques over time (kN·m), with the boom's gravity moment dashed."""
+    if not run.torques:
+        raise ReproductionError("plot_torques: the run was made with torques=False")
+    fig = _figure((8.0, 5.5))
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+    ax1.plot(run.t, run.torques["phi"], "k", lw=1.0)
+    ax1.set_ylabel("crane motor M_m^(c) [kN·m]")
+    p = run.parameters
+    grav = p["m3"] * p["g"] * (p["c1"] * np.cos(run.boom_angle) + p["c3"] * np.sin(run.boom_angle))
+    ax2.plot(run.t, run.torques["xi"], "k", lw=1.0, label="boom motor M_m^(b)")
+    ax2.plot(run.t, grav, "--", color="tab:red", lw=0.9, label="m3 g × boom CM reach")
+    ax2.set_ylabel("boom motor [kN·m]")
+    ax2.set_xlabel("time [s]")
+    ax2.legend(loc="upper right", fontsize="small")
+    for ax in (ax1, ax2):
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(f"Motor torques that keep the crane and boom on their path ({run.label})")
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    return path
+
+
+def plot_simplifications(rows: Sequence[Mapping[str, object]], path) -> Path:
+    """Peak roll of each row of :func:`simplification_table` as horizontal bars (log scale)."""
+    rows = list(rows)
+    if not rows:
+        raise ReproductionError("plot_simplifications: no rows")
+    fig = _figure((8.0, 0.45 * len(rows) + 1.2))
+    ax = fig.subplots()
+    vals = [max(float(r["peak_roll_deg"]), 1e-6) for r in rows]
+    colors = ["k" if r["key"] == "full" else ("tab:blue" if r["section4"] else "tab:orange") for r in rows]
+    ax.barh(range(len(rows)), vals, color=colors)
+    ax.set_yticks(range(len(rows)), [str(r["label"]) for r in rows], fontsize="small")
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.set_xlabel("peak |roll| [deg]")
+    ax.grid(True, axis="x", alpha=0.3)
+    fig.suptitle("What each simplification of section 4 does to the roll")
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    return path
+
+
+def plot_parameter_study(study: ParameterStudy, path) -> Path:
+    """Peak roll against slew rate, one line per boom amplitude, and a contour map when the grid is 2 × 2 or larger."""
+    contour = study.slew_rates.size >= 2 and study.amplitudes.size >= 2
+    fig = _figure((11.0, 4.2) if contour else (6.0, 4.2))
+    axes = fig.subplots(1, 2 if contour else 1, squeeze=False)[0]
+    for j, a in enumerate(study.amplitudes):
+        axes[0].plot(study.slew_rates, study.peak_roll_deg[:, j], "o-", label=f"A = {math.degrees(a):.1f}°")
+    axes[0].set_xlabel("crane slew rate φ̇ [rad/s]")
+    axes[0].set_ylabel("peak |roll| [deg]")
+    axes[0].grid(True, alpha=0.3)
+    axes[0].legend(fontsize="small")
+    if contour:
+        cs = axes[1].contourf(study.slew_rates, np.degrees(study.amplitudes), study.peak_roll_deg.T, levels=12)
+        fig.colorbar(cs, ax=axes[1], label="peak |roll| [deg]")
+        axes[1].set_xlabel("crane slew rate φ̇ [rad/s]")
+        axes[1].set_ylabel("boom amplitude A [deg]")
+    fig.suptitle(f"Peak roll of the ship afloat over {study.t_end:g} s")
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    return path
+
+
+def write_figures(directory, *, t_end: float = 150.0) -> dict[str, Path]:
+    """``torques.png``, ``simplifications.png`` and ``parameter_study.png`` in ``directory``."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    full = at_sea_run(t_end=t_end, label="full model afloat")
+    return {
+        "torques": plot_torques(full, d / "torques.png"),
+        "simplifications": plot_simplifications(simplification_table(t_end=t_end), d / "simplifications.png"),
+        "parameter_study": plot_parameter_study(parameter_study(), d / "parameter_study.png"),
+    }
