@@ -20,7 +20,7 @@ in Jupyter. Heavy objects (Ḃ, N*) are computed only when a step is rendered.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import Any, Callable
 
 import sympy as sp
@@ -38,11 +38,16 @@ _DISPLAY_SIMPLIFY_OPS = 60  # entries larger than this are shown as computed, no
 
 
 def _display(expr):
-    """Light simplification for display only (never used for numerics)."""
+    """Light simplification for display only (never used for numerics); cached per entry."""
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(_display)
     if not isinstance(expr, sp.Expr) or expr.is_number:
         return expr
+    return _display_scalar(expr)
+
+
+@lru_cache(maxsize=20000)
+def _display_scalar(expr: sp.Expr) -> sp.Expr:
     if sp.count_ops(expr) > _DISPLAY_SIMPLIFY_OPS:
         return sp.expand(expr) if sp.count_ops(expr) < 2 * _DISPLAY_SIMPLIFY_OPS else expr
     return sp.trigsimp(sp.factor_terms(sp.expand(expr)))
