@@ -7,7 +7,8 @@ evaluations of d/dt [q, u] per second each of these gives:
   numerically);
 * ``python``: the generated numpy-only Python module (``mfm_sym.codegen``, ``rhs``);
 * ``C``: the generated C, timed inside a C loop (a small driver written here calls ``rhs`` N times
-  between two ``clock_gettime`` calls), compiled with ``gcc -O2 -std=c99``;
+  between two ``clock_gettime`` calls), compiled with ``gcc -O2 -std=c99``; with valgrind
+  installed, also its instructions per rhs (callgrind), which no other load can change;
 * ``Kane``: a baseline written here with ``sympy.physics.mechanics``: ``KanesMethod`` for the same
   system, ``lambdify`` (cse) of the full mass matrix and forcing, ``numpy.linalg.solve`` per call.
   The ship's orientation is given by 3-2-1 angles there (Kane needs coordinates). Before timing,
@@ -24,7 +25,8 @@ Usage::
     python benchmarks/bench_codegen.py --json out.json --markdown out.md
 
 Deriving and lambdifying the 10-link chain takes minutes of sympy time (both for the MFM and
-for Kane); rates are the best of three timed runs of at least ``--seconds`` each.
+for Kane). Rates are per second of CPU time of the measuring process (so that other work on a
+shared machine does not count), the best of three timed runs of at least ``--seconds`` each.
 """
 
 from __future__ import annotations
@@ -53,24 +55,30 @@ from mfm_sym.codegen.checking import sample_inputs, so3_step_reference  # noqa: 
 from mfm_sym.thesis.parameters import model_parameters  # noqa: E402
 
 T = dynamicsymbols._t
+CHECK_STEPS = 500  # the thesis run's implementations are compared after this many steps (25 s)
 GOALS = {"lambdify_ship_crane_rhs_per_s": 50_000, "c_rhs_per_s": 1_000_000, "thesis_run_s": 0.5}
 
 
 # ---------------------------------------------------------------------------------- timing
 
 
+def clock() -> float:
+    """CPU time of this process: other load on a shared machine does not count (wall time would)."""
+    return time.process_time()
+
+
 def rate(fn, seconds: float, repeats: int = 3) -> float:
-    """Calls per second of ``fn()``: the best of ``repeats`` runs of at least ``seconds`` each."""
+    """Calls per CPU second of ``fn()``: the best of ``repeats`` runs of at least ``seconds`` each."""
     fn()
     best = 0.0
     for _ in range(repeats):
         n, batch = 0, 1
-        t0 = time.perf_counter()
+        t0 = clock()
         while True:
             for _ in range(batch):
                 fn()
             n += batch
-            el = time.perf_counter() - t0
+            el = clock() - t0
             if el >= seconds:
                 break
             batch *= 2
@@ -195,10 +203,10 @@ _C_DRIVER = r"""
 static const double y_init[PREFIX_UPPER_NY] = {Y0};
 static const double p[PREFIX_UPPER_NP > 0 ? PREFIX_UPPER_NP : 1] = {P0};
 
-static double now(void)
+static double now(void) /* CPU time of the process: other load on the machine does not count */
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -262,6 +270,23 @@ def c_rhs_rate(exe: Path, seconds: float) -> float:
     return best
 
 
+def c_instructions_per_rhs(exe: Path) -> float | None:
+    """Instructions per rhs by callgrind (repeatable whatever the load): (I(2n) − I(n))/n."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        return None
+    counts = []
+    for n in (2000, 4000):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = subprocess.run([valgrind, "--tool=callgrind", f"--callgrind-out-file={tmp}/cg.out", str(exe), "rhs", str(n)],
+                               capture_output=True, text=True)
+            line = next((ln for ln in r.stderr.splitlines() if "Collected" in ln), None)
+            if r.returncode != 0 or line is None:
+                return None
+            counts.append(int(line.split(":")[1].strip()))
+    return (counts[1] - counts[0]) / 2000
+
+
 def load_python(dm, folder: Path):
     [path] = generate(dm, "python", folder)
     spec = importlib.util.spec_from_file_location(path.stem, path)
@@ -275,21 +300,21 @@ def load_python(dm, folder: Path):
 
 def bench_system(name: str, seconds: float, work: Path) -> dict:
     print(f"[{name}] deriving ...", flush=True)
-    t0 = time.perf_counter()
+    t0 = clock()
     model = models.ship_crane() if name == "ship_crane" else models.chain(int(name[5:]))
     dm = derive(model)
     system = system_of(dm)
-    t_derive = time.perf_counter() - t0
+    t_derive = clock() - t0
     s = sample_inputs(dm, 1, seed=2024)[0]
     p = dict(zip(dm.parameters, s.p))
     y = np.array(s.y)
     row: dict = {"system": name, "speeds": len(dm.speeds), "state": len(y), "cse_temporaries": system.cse_count,
                  "derive_and_cse_s": round(t_derive, 2)}
 
-    t0 = time.perf_counter()
+    t0 = clock()
     num = dm.numeric
     num.rhs(s.t, y, p)
-    row["lambdify_build_s"] = round(time.perf_counter() - t0, 2)
+    row["lambdify_build_s"] = round(clock() - t0, 2)
     ref = num.rhs(s.t, y, p)
     row["lambdify"] = rate(lambda: num.rhs(s.t, y, p), seconds)
 
@@ -300,11 +325,12 @@ def bench_system(name: str, seconds: float, work: Path) -> dict:
 
     exe = build_c(dm, y, s.p, work / name / "c")
     row["c"] = c_rhs_rate(exe, seconds)
+    row["c_instructions_per_rhs"] = c_instructions_per_rhs(exe)
 
     print(f"[{name}] building the Kane baseline ...", flush=True)
-    t0 = time.perf_counter()
+    t0 = clock()
     kb = kane_ship_crane() if name == "ship_crane" else kane_chain(int(name[5:]))
-    row["kane_build_s"] = round(time.perf_counter() - t0, 2)
+    row["kane_build_s"] = round(clock() - t0, 2)
     krhs = kb.bind(p)
     yk = kb.to_kane(y)
     nu = len(dm.speeds)
@@ -332,30 +358,36 @@ def thesis_run(work: Path) -> dict:
     for _ in range(3):
         res = subprocess.run([str(exe), "steps", str(steps), str(dt), str(t0)], capture_output=True, text=True, check=True)
         best = min(best, float(res.stdout.split()[0]))
-        y_c = np.array([float(v) for v in res.stdout.splitlines()[1].split()])
     out["c_s"] = best
+    res = subprocess.run([str(exe), "steps", str(CHECK_STEPS), str(dt), str(t0)], capture_output=True, text=True, check=True)
+    y_c = np.array([float(v) for v in res.stdout.splitlines()[1].split()])
 
     mod = load_python(dm, work / "thesis" / "py")
     best = float("inf")
     for _ in range(3):
         y = list(y0)
-        start = time.perf_counter()
+        start = clock()
         for k in range(steps):
             y = mod.step(y, t0 + k * dt, dt, pv)
-        best = min(best, time.perf_counter() - start)
+            if k == CHECK_STEPS - 1:
+                y_py = np.array(y)
+        best = min(best, clock() - start)
     out["python_s"] = best
-
-    num = dm.numeric
-    rot = [(0, 0)]
-    start = time.perf_counter()
-    y_l = y0.copy()
-    for k in range(steps):
-        y_l = so3_step_reference(lambda t, yy: num.rhs(t, yy, p), t0 + k * dt, y_l, dt, rot, 9)
-    out["lambdify_s"] = time.perf_counter() - start
     R = np.asarray(y, dtype=float)[:9].reshape(3, 3)
     out["orthogonality_error"] = float(np.linalg.norm(R.T @ R - np.eye(3)))
-    out["c_vs_python"] = float(np.max(np.abs(y_c - np.asarray(y))))
-    out["python_vs_lambdify"] = float(np.max(np.abs(np.asarray(y) - y_l)))
+
+    num = dm.numeric
+    start = clock()
+    y_l = y0.copy()
+    for k in range(steps):
+        y_l = so3_step_reference(lambda t, yy: num.rhs(t, yy, p), t0 + k * dt, y_l, dt, [(0, 0)], 9)
+        if k == CHECK_STEPS - 1:
+            y_l500 = y_l.copy()
+    out["lambdify_s"] = clock() - start
+    # the run amplifies round-off (1e-15 grows to O(1) by t ~ 110 s): compare where it has not
+    out["compared_after_s"] = CHECK_STEPS * dt
+    out["c_vs_python"] = float(np.max(np.abs(y_c - y_py)))
+    out["python_vs_lambdify"] = float(np.max(np.abs(y_py - y_l500)))
     return out
 
 
@@ -377,22 +409,27 @@ def machine() -> dict:
 def markdown(result: dict) -> str:
     m = result["machine"]
     lines = [
-        "### Code generation: rhs evaluations per second",
+        "### Code generation: rhs evaluations per second (of CPU time)",
         "",
         f"{m['cpu']}, {m['cores']} cores; Python {m['python']}, numpy {m['numpy']}, sympy {m['sympy']}, {m['gcc']}; "
         f"load average at the start {m['load_average_at_start']}.",
         "",
-        "| system | speeds | lambdify + cse (engine) | generated Python | generated C (C loop) | Kane + lambdify |",
-        "| --- | ---: | ---: | ---: | ---: | ---: |",
+        "| system | speeds | lambdify + cse (engine) | generated Python | generated C (C loop) | Kane + lambdify "
+        "| C instructions per rhs |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for r in result["systems"]:
+        ins = f"{r['c_instructions_per_rhs']:,.0f}" if r.get("c_instructions_per_rhs") else "n/a"
         lines.append(f"| {r['system']} | {r['speeds']} | {r['lambdify']:,.0f} | {r['python']:,.0f} | {r['c']:,.0f} | "
-                     f"{r['kane']:,.0f} |")
+                     f"{r['kane']:,.0f} | {ins} |")
     th = result.get("thesis_run")
     if th:
         lines += ["", f"Thesis run (section 4): {th['steps']} SO(3) steps of {th['dt']} s of the simplified ship–crane: "
                       f"generated C {th['c_s'] * 1e3:.1f} ms, generated Python {th['python_s']:.2f} s, "
-                      f"engine (lambdify) {th['lambdify_s']:.2f} s; ‖RᵀR − I‖ = {th['orthogonality_error']:.1e} after the run."]
+                      f"engine (lambdify) {th['lambdify_s']:.2f} s; ‖RᵀR − I‖ = {th['orthogonality_error']:.1e} after the run. "
+                      f"After {th['compared_after_s']:g} s the states agree to {th['c_vs_python']:.0e} (C vs Python) and "
+                      f"{th['python_vs_lambdify']:.0e} (Python vs engine); later the run amplifies round-off "
+                      "(a change of 1e-15 grows to O(1) by t = 110 s), so end states are not compared."]
     lines += ["", "Goals: " + "; ".join(f"{k} {v}: {'met' if ok else 'NOT met'}"
                                           for (k, v), ok in zip(GOALS.items(), result["goals_met"]))]
     return "\n".join(lines) + "\n"

@@ -22,7 +22,7 @@ import sympy as sp
 
 from .. import models
 from ..lie.numeric import exp_so3
-from ..model import Free, Model, Spherical, t
+from ..model import Fixed, Free, Model, Prismatic, Revolute, Spherical, t
 
 __all__ = ["Sample", "sample_inputs", "random_parameters", "reference_outputs", "relative_error",
            "OUTPUTS", "rk4_step_reference", "so3_step_reference", "CHECK_MODELS", "compare_with_reference"]
@@ -203,9 +203,38 @@ def _offset_model() -> Model:
     return m
 
 
+def _planar_free_arm() -> Model:
+    """2D: a free base, an arm on a revolute joint, a slider on a prismatic joint with a motor
+    force, a force off the base's centre of mass."""
+    m = Model("planar_free_arm", dim=2)
+    m.add_body("base", mass="m1", inertia="J1", joint=Free())
+    m.add_body("arm", mass="m2", inertia="J2", parent="base", joint=Revolute("th", location=("a", 0)), cm_offset=("l", 0))
+    m.add_body("slider", mass="m3", inertia="J3", parent="arm", joint=Prismatic("s", axis=(1, 0)))
+    m.set_gravity("g")
+    m.add_actuator("slider", "F")
+    m.add_force("base", ("Fx", "Fy"), point=("px", "py"))
+    return m
+
+
+def _top_with_rail() -> Model:
+    """3D: a spherical root carrying a welded body, a rail whose prismatic coordinate is
+    prescribed, and a wheel on a revolute joint with a motor and an applied moment."""
+    s0, w = sp.symbols("s0 w", real=True)
+    m = Model("top_with_rail", dim=3)
+    m.add_body("top", mass="m1", inertia=("A1", "A2", "A3"), joint=Spherical(), cm_offset=(0, 0, "l"))
+    m.add_body("weld", mass="m2", inertia=("B1", "B2", "B3"), parent="top", joint=Fixed(location=(0, "c", 0)))
+    m.add_body("rail", mass="m3", inertia=("C1", "C2", "C3"), parent="weld", joint=Prismatic("s", axis=(0, 0, 1)))
+    m.add_body("wheel", mass="m4", inertia=("D1", "D2", "D3"), parent="rail", joint=Revolute("psi", axis=(1, 0, 0)))
+    m.set_gravity("g")
+    m.add_moment("wheel", ("T1", "T2", "T3"))
+    m.add_actuator("wheel", "tau")
+    m.prescribe("s", angle=s0 * sp.cos(w * t))
+    return m
+
+
 #: The models generated code is checked on: the six the project requires (planar and double
 #: pendulum, heavy top, ship–crane, the prescribed simplified ship–crane, a 3-link chain) and
-#: variants that exercise loads, offsets and a Piecewise prescription.
+#: variants that exercise loads, offsets, a Piecewise prescription and every joint type.
 CHECK_MODELS = {
     "planar_pendulum": models.planar_pendulum,
     "double_pendulum": models.double_pendulum,
@@ -217,6 +246,8 @@ CHECK_MODELS = {
     "rigid_body": models.rigid_body,
     "ship_crane_offset": _offset_model,
     "simplified_ship_crane_boom_rate": _boom_rate_model,
+    "planar_free_arm": _planar_free_arm,
+    "top_with_rail": _top_with_rail,
 }
 
 

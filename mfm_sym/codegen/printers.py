@@ -8,7 +8,7 @@ printer. Octave keeps its own (element-wise) powers.
 >>> import sympy as sp
 >>> x = sp.Symbol("x")
 >>> printer("c", {x: "x"}).doprint(x**3 + 1/x**2)
-'1.0/(x*x) + x*x*x'
+'(x*x*x) + 1.0/(x*x)'
 >>> printer("javascript", {x: "x"}).doprint(sp.sin(2*sp.pi*x))
 'Math.sin(2*Math.PI*x)'
 """

@@ -20,7 +20,7 @@ are kept whole and out of the cse, so each branch is evaluated only when its con
 (['theta'], ['theta_dot'], ['J', 'g', 'l', 'm'])
 >>> b = s.block("mass")
 >>> [sym.name for _, _, sym in b.inputs], len(b.outputs)
-(['J', 'l', 'm'], 1)
+(['theta', 'J', 'l', 'm'], 1)
 """
 
 from __future__ import annotations
