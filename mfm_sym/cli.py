@@ -118,8 +118,11 @@ class Progress:
 
     def _write(self, text: str, end: str) -> None:
         if self._tty:
-            width = max(20, (os.get_terminal_size(self.stream.fileno()).columns if hasattr(self.stream, "fileno")
-                             else 80) - 1)
+            try:
+                columns = os.get_terminal_size(self.stream.fileno()).columns
+            except (AttributeError, OSError, ValueError):
+                columns = 80
+            width = max(20, columns - 1)
             self.stream.write("\r" + text[:width].ljust(width) + end)
         else:
             self.stream.write(text + end)
@@ -235,23 +238,23 @@ def cmd_derive(args) -> int:
             pr.update(i / len(steps), s.title)
             s.latex  # noqa: B018 - computes and caches the step
     m = target.model
-    outputs = [(args.latex, lambda: "\n\n".join(dm.derivation.to_latex()) + "\n"),
-               (args.markdown, dm.derivation.to_markdown),
-               (args.tex, dm.derivation.to_tex_document)]
-    wrote = False
-    for path, render in outputs:
-        if path:
-            _write_text(path, render(), sys.stdout)
-            wrote = True
-    if not wrote:
+    outputs = [(args.latex, "LaTeX", lambda: "\n\n".join(dm.derivation.to_latex()) + "\n"),
+               (args.markdown, "Markdown", dm.derivation.to_markdown),
+               (args.tex, ".tex document", dm.derivation.to_tex_document)]
+    if not any(path for path, _, _ in outputs):
         sys.stdout.write(dm.derivation.to_markdown())
         return 0
-    info = sys.stderr if any(p == "-" for p, _ in outputs) else sys.stdout
+    for path, what, render in outputs:
+        if path:
+            with Progress(f"writing the {what}", enabled=not args.quiet):
+                text = render()
+            _write_text(path, text, sys.stdout)
+    info = sys.stderr if any(p == "-" for p, _, _ in outputs) else sys.stdout
     print(f"model {m.name} ({m.dim}D, {len(m.bodies)} bodies): {len(steps)} steps", file=info)
     print(f"  coordinates: {', '.join(dm.coordinates)}", file=info)
     print(f"  speeds:      {', '.join(dm.speeds)}", file=info)
     print(f"  parameters:  {', '.join(dm.parameters) or 'none'}", file=info)
-    for path, _ in outputs:
+    for path, _, _ in outputs:
         if path and path != "-":
             print(f"  wrote {path}", file=info)
     return 0
@@ -406,11 +409,24 @@ def build_parser() -> argparse.ArgumentParser:
         except ModuleNotFoundError as exc:
             if exc.name and name.startswith(exc.name):
                 continue  # the plugin is not installed
-            raise
+            _plugin_warning(name, exc)
+            continue
+        except Exception as exc:  # a broken plugin must not break the other commands
+            _plugin_warning(name, exc)
+            continue
         register: Callable | None = getattr(plugin, "register", None)
-        if register is not None:
+        if register is None:
+            continue
+        try:
             register(sub)
+        except Exception as exc:
+            _plugin_warning(name, exc)
     return parser
+
+
+def _plugin_warning(name: str, exc: BaseException) -> None:
+    print(f"mfm: warning: the subcommands of {name} are unavailable ({type(exc).__name__}: {_one_line(exc)})",
+          file=sys.stderr)
 
 
 def _user_errors() -> tuple[type[BaseException], ...]:

@@ -229,3 +229,18 @@ def test_progress_can_be_disabled():
     with cli.Progress("off", stream=s, delay=0.0, enabled=False) as p:
         p.update(0.5)
     assert s.getvalue() == ""
+
+
+def test_a_broken_plugin_does_not_break_the_other_commands(capsys, monkeypatch):
+    plugin = types.ModuleType("broken_mfm_plugin")
+
+    def register(sub):
+        raise RuntimeError("bad plugin")
+
+    plugin.register = register
+    monkeypatch.setitem(sys.modules, "broken_mfm_plugin", plugin)
+    monkeypatch.setattr(cli, "PLUGINS", ("broken_mfm_plugin",))
+    code, out, err = run(capsys, "models")
+    assert code == 0 and "heavy_top" in out
+    assert err.strip() == ("mfm: warning: the subcommands of broken_mfm_plugin are unavailable "
+                           "(RuntimeError: bad plugin)")

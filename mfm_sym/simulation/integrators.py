@@ -26,6 +26,7 @@ models with no rotation block (all three reduce to classical RK4) or several wor
 from __future__ import annotations
 
 import math
+import numbers
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
@@ -187,7 +188,7 @@ FIXED_STEP_METHODS = ("rk4", "midpoint", "lie-rk4")
 def _grid(t0: float, t_end: float, dt: float) -> int:
     """Number of steps: t_k = t0 + k dt, the last step shortened to end at t_end."""
     for name, v in (("t_start", t0), ("t_end", t_end), ("dt", dt)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v)):
+        if isinstance(v, bool) or not (isinstance(v, numbers.Real) and math.isfinite(v)):
             raise SimulationError(f"{name} must be a finite number, got {v!r}")
     if dt <= 0:
         raise SimulationError(f"dt must be positive, got {dt}")
