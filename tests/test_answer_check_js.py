@@ -254,6 +254,8 @@ def test_parse_errors_carry_code_point_positions():
 
 
 def test_imports_as_an_es_module():
-    script = f'import M from {json.dumps(CHECKER.as_uri())}; process.stdout.write(typeof M.check);'
-    out = subprocess.run([NODE, "--input-type=module", "-e", script], capture_output=True, text=True, timeout=60, check=True)
+    script = f"import M from {json.dumps(CHECKER.as_uri())}; process.stdout.write(typeof M.check);"
+    out = subprocess.run(
+        [NODE, "--input-type=module", "-e", script], capture_output=True, text=True, timeout=60, check=True
+    )
     assert out.stdout == "function"

@@ -51,6 +51,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from typing import Callable, Iterable, Mapping, Sequence
 
+import mpmath
 import numpy as np
 import sympy as sp
 
@@ -571,17 +572,16 @@ def _interval_verdict(
 ) -> tuple[str, float]:
     """Decide |s − e| ≤ rtol·max(|e|, scale) exactly, with intervals of ``digits`` digits:
     "correct", "incorrect" or "unresolved" (the intervals are too wide at this precision)."""
-    import mpmath
-
     iv = mpmath.iv
     saved_digits, iv.dps = iv.dps, digits
     try:
-        return _interval_comparison(student, expected, quantities, points, rtol, iv, mpmath)
+        return _interval_comparison(student, expected, quantities, points, rtol)
     finally:
         iv.dps = saved_digits
 
 
-def _interval_comparison(student, expected, quantities, points, rtol, iv, mpmath) -> tuple[str, float]:
+def _interval_comparison(student, expected, quantities, points, rtol) -> tuple[str, float]:
+    iv = mpmath.iv
     functions = _interval_functions(iv)
 
     def bounds(interval) -> tuple:

@@ -13,7 +13,10 @@ Grammar
 * operators ``+ - * /`` and powers ``^`` or ``**`` (right-associative), unary ``-`` and ``+``;
   ``-x^2`` is ``-(x^2)``;
 * function calls with parentheses: ``sin cos tan cot sec csc asin acos atan atan2 sinh cosh tanh
-  exp log sqrt abs`` (``ln``, ``arcsin``, ``arccos``, ``arctan`` are aliases); ``log`` is natural;
+  exp log sqrt abs`` (``ln``, ``arcsin``, ``arccos``, ``arctan`` are aliases); ``log`` is natural.
+  ``exp log sqrt abs`` simplify as sympy does; the trigonometric and hyperbolic functions are
+  evaluated only at integers (``sin(0)`` is 0, ``sin(pi/6)`` stays as written: sympy's search
+  for special values costs up to 0.2 s a call, and the checker needs only numbers);
 * constants: ``pi`` (or ``π``).  ``e`` and ``E`` are *not* Euler's number: they are ordinary
   names, unknown unless the exercise allows them (write ``exp(1)``, or pass
   ``constants={**DEFAULT_CONSTANTS, "e": sympy.E}``);
