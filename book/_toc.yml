@@ -8,3 +8,7 @@ parts:
       - file: ch01_using_this_book
       - file: ch02_frames_and_notation
       - file: ch03_rotations_2d
+  - caption: Rigid bodies in space and the ship with a crane
+    numbered: true
+    chapters:
+      - file: ch09_rigid_body
