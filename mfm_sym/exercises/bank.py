@@ -42,7 +42,7 @@ from .equivalence import (
     is_skew,
     is_symmetric_positive_definite,
 )
-from .safe_parse import AnswerError, Vocabulary, canonical_name, parse_answer
+from .safe_parse import DEFAULT_LIMITS, AnswerError, Limits, Vocabulary, canonical_name, parse_answer
 
 __all__ = [
     "Part",
@@ -315,7 +315,7 @@ class Exercise:
         for info in spec.symbols:
             for name in (info.name, *info.aliases):
                 mapping.setdefault(canonical_name(name), info.quantity)
-        self.vocabulary = Vocabulary.build(mapping)
+        self.vocabulary = Vocabulary.build(mapping, limits=_limits_for(spec.parts))
         self.ranges = {
             info.quantity: info.range or _POSITIVE_RANGE
             for info in spec.symbols
@@ -489,6 +489,16 @@ def structure_check(M, structure: str, symbols, ranges: Mapping | None = None) -
         ok = all(sp.simplify(e) == 0 for e in bottom)
         return ok and bool(is_skew(M[:n, :n], symbols, ranges=ranges)), "of the form [[ω̃, v], [0ᵀ, 0]] with ω̃ skew"
     raise BankError(f"unknown structure {structure!r}; choose from {STRUCTURES}")
+
+
+def _limits_for(parts: Sequence[Part]) -> Limits:
+    """The parser's limits, raised for exercises whose typed key is long (a student may write a
+    rearranged form several times as long as the key)."""
+    longest = max(len(answer_text(p.expected)) for p in parts)
+    base = DEFAULT_LIMITS
+    if 4 * longest <= base.max_length:
+        return base
+    return replace(base, max_length=8 * longest, max_tokens=4 * longest, max_size=max(base.max_size, 40 * longest))
 
 
 @lru_cache(maxsize=512)

@@ -79,4 +79,5 @@ def rotation_angle(d: Draw) -> Spec:
     expected = sp.nsimplify(value / np.pi, rational=True, tolerance=1e-12) * sp.pi
     prompt = (f"$$R = {tex(R)}$$ is a rotation. By what angle $\\theta \\in [0, \\pi]$ does it turn "
               "(the norm of its logarithm $\\log R$)? Hint: $\\operatorname{tr} R = 1 + 2\\cos\\theta$.")
-    return Spec(prompt, [Part("theta", expected, "the angle $\\theta$ in radians")], [], {"axis": [str(c) for c in n]})
+    return Spec(prompt, [Part("theta", expected, "the angle $\\theta$ in radians")], [],
+                {"axis": [str(c) for c in n], "angle": str(angle)})

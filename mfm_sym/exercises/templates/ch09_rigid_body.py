@@ -11,7 +11,7 @@ from ...model import Free, Model, Spherical
 from ..bank import Draw, Part, Spec, info, symbol, template
 from ._shared import rotation_free, vec
 
-_MOMENT_SETS = [(2, 3, 4), (1, 2, 2), (3, 4, 5), (2, 2, 3), (4, 5, 6), (1, 1, 1), (2, 5, 6)]
+_MOMENT_SETS = [(2, 3, 4), (1, 2, 2), (3, 4, 5), (2, 2, 3), (4, 5, 6), (2, 5, 6)]  # not all equal
 
 
 def _omega_symbols() -> list:

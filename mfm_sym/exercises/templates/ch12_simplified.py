@@ -14,13 +14,20 @@ from ... import models
 from ..bank import Draw, Part, Spec, info, symbol, template
 
 
+@lru_cache(maxsize=1)
+def _cuboid_inertia_symbolic() -> tuple[sp.Matrix, tuple]:
+    x, y, z = sp.symbols("x y z", real=True)
+    m, a, b, c = sp.symbols("m a b c", positive=True)
+    rho = m / (a * b * c)
+    box = ((x, -a / 2, a / 2), (y, -b / 2, b / 2), (z, -c / 2, c / 2))
+    return sp.Matrix([sp.integrate(rho * f, *box) for f in (y**2 + z**2, x**2 + z**2, x**2 + y**2)]), (m, a, b, c)
+
+
 def cuboid_inertia(mass, length, width, height) -> sp.Matrix:
     """(J1, J2, J3) of a homogeneous cuboid with e1 along ``length``, e2 along ``width``, e3 along
     ``height``, by integrating ρ(y²+z², x²+z², x²+y²) over the box."""
-    x, y, z = sp.symbols("x y z", real=True)
-    rho = mass / (length * width * height)
-    box = ((x, -length / 2, length / 2), (y, -width / 2, width / 2), (z, -height / 2, height / 2))
-    return sp.Matrix([sp.integrate(rho * f, *box) for f in (y**2 + z**2, x**2 + z**2, x**2 + y**2)])
+    J, names = _cuboid_inertia_symbolic()
+    return J.xreplace(dict(zip(names, (mass, length, width, height))))
 
 
 @template("ch12.simplified.ship_inertia", "The ship's moments of inertia with the axes corrected",
