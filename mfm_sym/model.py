@@ -376,7 +376,8 @@ class Model:
                 th = sp.Symbol(f"theta{a}", real=True)
                 self.latex_names[th] = f"\\theta^{{({a})}}"
                 body.coordinates.append(th)
-            w = [sp.Symbol(f"omega{a}_{i + 1}", real=True) for i in range(self.rot_dim)]
+            w = ([sp.Symbol(f"omega{a}_{i + 1}", real=True) for i in range(3)] if d == 3
+                 else [sp.Symbol(f"omega{a}", real=True)])
             for i, s in enumerate(w):
                 self.latex_names[s] = f"\\omega^{{({a})}}_{{{i + 1}}}" if d == 3 else f"\\omega^{{({a})}}"
             body.speeds += w
