@@ -98,7 +98,7 @@ def _code(s: System) -> list[str]:
         f"@export const NP = {s.np};",
         "",
     ]
-    L += _HELPERS.splitlines()
+    L += _HELPERS.splitlines() + [""]
     b = s.block("prescribed")
     L += ["function _prescribed(t, p) {", *w.body(b), f"  return {w.array(b.outputs['prescribed'])};", "}", ""]
     b = s.block("mass")

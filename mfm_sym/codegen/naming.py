@@ -30,7 +30,8 @@ _MATH_NAMES = {
     "atanh", "exp", "log", "log10", "log2", "sqrt", "cbrt", "pow", "abs", "fabs", "floor", "ceil",
     "hypot", "sign", "min", "max", "pi", "e", "inf", "nan", "NaN", "Inf", "NAN", "INFINITY",
     "M_PI", "M_E", "Math", "math", "np", "numpy", "j0", "j1", "jn", "y0", "y1", "yn", "erf",
-    "erfc", "gamma", "lgamma", "tgamma", "round", "trunc", "fmod", "mod", "rem", "copysign",
+    "erfc", "gamma", "lgamma", "tgamma", "round", "trunc", "fmod", "mod", "rem", "copysign", "fmin", "fmax",
+    "expm1", "log1p", "exp2", "sec", "csc", "cot", "real", "imag", "floor", "Max", "Min", "exp1",
 }
 
 _PY = set(keyword.kwlist) | set(getattr(keyword, "softkwlist", [])) | set(PythonCodePrinter.reserved_words) | {
