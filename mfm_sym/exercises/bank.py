@@ -326,7 +326,9 @@ class Exercise:
                 raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
             # the expected answer uses only allowed symbols (raises ValueError naming the others)
             export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges)
-        self.prompt = self._full_prompt(spec.prompt)
+        self.statement = self._statement(spec.prompt)
+        #: Markdown + LaTeX: a title line naming the id and the variant, then :attr:`statement`
+        self.prompt = f"**{self.title}** (`{self.id}`, variant {self.seed})\n\n{self.statement}"
 
     # ------------------------------------------------------------------ description
     @property
@@ -366,8 +368,9 @@ class Exercise:
         """The expected answer of ``part`` as text the checker accepts (for answer keys)."""
         return answer_text(self.part(part).expected)
 
-    def _full_prompt(self, body: str) -> str:
-        lines = [f"**{self.title}** (`{self.id}`, variant {self.seed})", "", body.strip(), ""]
+    def _statement(self, body: str) -> str:
+        """The problem, the parts to give, the names allowed and the answer syntax (Markdown)."""
+        lines = [body.strip(), ""]
         if len(self._parts) > 1:
             lines.append("Give each part:")
             lines.append("")
