@@ -25,11 +25,14 @@ import shutil
 import subprocess
 import tempfile
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
 from .thesis.parameters import THESIS, ship_inertia
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .simulation import SimulationResult
 
 __all__ = [
     "DEFAULT_PARAMETERS",
@@ -194,7 +197,7 @@ def simulate_trajectory(
     method: str = "lie-rk4",
     record_every: int = 5,
     **simulate_options: Any,
-):
+) -> "SimulationResult":
     """The ship from rest (x = 0, R = I) to ``t_end`` with :func:`mfm_sym.simulation.simulate`."""
     from .simulation import simulate
 
@@ -202,7 +205,7 @@ def simulate_trajectory(
                     record_every=record_every, energy=False, **simulate_options)
 
 
-def trajectory_dict(result) -> dict[str, Any]:
+def trajectory_dict(result: "SimulationResult") -> dict[str, Any]:
     """A :class:`~mfm_sym.simulation.SimulationResult` of the model as the page's JSON object.
 
     Keys: ``format``, ``version``, ``model``, ``method``, ``dt``, ``parameters``, ``t`` (s), ``x``

@@ -121,8 +121,7 @@ export class Simulation {
 
   /** {phi, xi}: the prescribed crane and boom angles at the current time. */
   joints() {
-    const rows = this.api.prescribed(this.t, this.p);
-    const flat = Array.from(rows).flat ? Array.from(rows).flat() : rows;
+    const flat = Array.from(this.api.prescribed(this.t, this.p), (row) => Array.from(row)).flat();
     const out = {};
     this.api.prescribedNames.forEach((n, k) => { out[n] = flat[3 * k]; });
     return out;
