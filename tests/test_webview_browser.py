@@ -244,6 +244,9 @@ def test_page_loads_renders_and_fetches_nothing(browser, built):
     assert browser.evaluate(session, "window.mfmTest.time") > t0, "the simulation does not advance while playing"
     frames = browser.evaluate(session, "window.mfmTest.framesRendered")
     assert frames > 10
+    browser.evaluate(session, "window.mfmTest.pause()")
+    time.sleep(0.3)  # a frame or two with the ship still
+    where = browser.evaluate(session, "window.mfmTest.shipScreenPosition()")
     shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
     png = base64.b64decode(shot)
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
@@ -252,6 +255,12 @@ def test_page_loads_renders_and_fetches_nothing(browser, built):
     scene = pixels[:, : pixels.shape[1] - PANEL_WIDTH - 10]  # the 3D view only, not the control panel
     colours = len(np.unique(scene.reshape(-1, 3), axis=0))
     assert scene.std() > 10 and colours > 200, f"the 3D view looks blank (std {scene.std():.1f}, {colours} colours)"
+    # the ship is drawn where it should be: around its centre of mass the colours are not the sea's
+    x, y = int(round(where["x"])), int(round(where["y"]))
+    assert 0 < x < scene.shape[1] and 0 < y < scene.shape[0], where
+    sea = scene[-20:, :20].reshape(-1, 3).mean(axis=0)  # bottom-left corner: open sea
+    around = scene[y - 6: y + 7, x - 6: x + 7].reshape(-1, 3)
+    assert np.median(np.linalg.norm(around - sea, axis=1)) > 40, (around.mean(axis=0), sea)
     # the WebGL canvas itself has content (not only the page around it)
     spread = browser.evaluate(session, """(() => {
         const c = document.querySelector('#view canvas');

@@ -211,6 +211,12 @@ function start() {
       return { t: sim.t, browser: sim.angles(), joints: sim.joints(), x: sim.x(),
                python: py ? [py.roll, py.pitch, py.yaw] : null, lastSample: lastMatch };
     },
+    /** Where the ship's centre of mass is drawn, in CSS pixels of the page. */
+    shipScreenPosition() {
+      const v = new view.THREE.Vector3().setFromMatrixPosition(view.ship.root.matrixWorld).project(view.camera);
+      const r = view.renderer.domElement.getBoundingClientRect();
+      return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+    },
     pause() { playing = false; },
     play() { playing = true; },
     readouts() {
