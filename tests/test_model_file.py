@@ -249,7 +249,6 @@ name = "tau"
 coordinate = "theta1"
 angle = "0.3*sin(2*pi*t)"
 """
-    text = text.replace("l = { value = 0.5, unit = \"m\" }", "l = { value = 0.5, unit = \"m\" }\ntau = 0.0", 0)
     mf = parse_model_file(text, "m.toml")
     m = mf.model
     assert [ld.kind for ld in m.loads] == ["moment", "force"] and len(m.actuators) == 1
