@@ -291,8 +291,9 @@ def default_initial_state(name: str) -> dict[str, float]:
         "rigid_body": {"omega1_1": 0.05, "omega1_2": 1.0, "omega1_3": 0.05},
         # tilted 0.3 rad and spinning at 30 rad/s: precession and nutation
         "heavy_top": {"roll1": 0.3, "omega1_3": 30.0},
-        # the crane turning at the thesis's rate at t = 0 (no motor torque after)
-        "ship_crane": {"phi_dot": 0.15},
+        # the crane turning at the thesis's rate and the boom luffing at t = 0, no motor torques
+        # after: the coupling rolls and pitches the ship
+        "ship_crane": {"phi_dot": 0.15, "xi_dot": 0.05},
         "simplified_ship_crane": {},
         "ship_crane_at_sea": {},
     }.get(name, {})
