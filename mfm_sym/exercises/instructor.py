@@ -166,9 +166,10 @@ def read_set(path: "str | Path") -> AssignmentSet:
             pts = 1.0
             if len(fields) == 2:
                 try:
-                    pts = _points(float(fields[1]), f"{path}:{n}")
+                    value = float(fields[1])
                 except ValueError:
                     raise InstructorError(f"{path}:{n}: points {fields[1]!r} is not a number") from None
+                pts = _points(value, f"{path}:{n}")
             items.append(SetItem(_check_id(fields[0], f"{path}:{n}"), pts))
     if not items:
         raise InstructorError(f"{path}: the set lists no exercises")
@@ -276,6 +277,8 @@ def _notebook(title: str, student: Student, variants: list[tuple[SetItem, object
             cell.metadata["nbgrader"] = {"grade": True, "solution": True, "locked": False, "schema_version": 3,
                                          "grade_id": f"answer_{slug}_{part}", "points": item.points}
             nb.cells.append(cell)
+    for k, cell in enumerate(nb.cells):  # stable ids: generating again gives the same files
+        cell["id"] = f"mfm-{k:04d}"
     nbformat.validate(nb)
     return nb
 
@@ -432,7 +435,7 @@ def read_answers(path: "str | Path", max_bytes: int = 5_000_000) -> tuple[dict[t
             tagged[key] = _unwrap(_cell_source(cell))
         elif cell.get("cell_type") == "code":
             source = _cell_source(cell)
-            if re.match(r"^\s*answers\s*=", source):
+            if re.search(r"^answers\s*=", source, re.M):
                 assigned.update(_answers_from_assignment(source))
     metadata = nb.get("metadata") if isinstance(nb.get("metadata"), dict) else {}
     return {**assigned, **tagged}, metadata

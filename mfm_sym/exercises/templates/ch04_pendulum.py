@@ -3,6 +3,8 @@ offset and gravity direction vary (thesis Eq. 6-16, 32, 40, 57, 61 in 2D)."""
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ...derivation import derive
@@ -26,6 +28,12 @@ def pendulum(offset, gravity=(0, -1), with_gravity: bool = True) -> Model:
     if with_gravity:
         m.set_gravity("g", direction=gravity)
     return m
+
+
+@lru_cache(maxsize=64)
+def _derived(offset: tuple, gravity=(0, -1), with_gravity: bool = True):
+    """derive() of the pendulum (cached: variants share the few distinct geometries)."""
+    return derive(pendulum(offset, gravity, with_gravity))
 
 
 def _symbols(offset, gravity: bool) -> list:
@@ -56,7 +64,7 @@ def _setting(offset, gravity_tex: str | None) -> str:
 @template("ch04.pendulum.B", "The B matrix of a pendulum", "[B] of a pendulum with a random centre-of-mass offset")
 def pendulum_B(d: Draw) -> Spec:
     offset = _offset(d)
-    dm = derive(pendulum(offset, with_gravity=False))
+    dm = _derived(offset, with_gravity=False)
     prompt = _setting(offset, None) + (
         "\n\nWith $\\{\\dot X\\} = (\\dot x_{C,1},\\ \\dot x_{C,2},\\ \\omega)^T$ (inertial components of the "
         "velocity of $C$, then the angular velocity) and $\\{\\dot q\\} = \\dot\\theta$, "
@@ -70,7 +78,7 @@ def pendulum_B(d: Draw) -> Spec:
 @template("ch04.pendulum.M_star", "The reduced mass of a pendulum", "M* = BᵀMB of a pendulum with a random offset")
 def pendulum_M_star(d: Draw) -> Spec:
     offset = _offset(d)
-    dm = derive(pendulum(offset, with_gravity=False))
+    dm = _derived(offset, with_gravity=False)
     prompt = _setting(offset, None) + "\n\nThe mass matrix is $[M] = \\mathrm{diag}(m, m, J)$ (Eq. 40)."
     syms = [s for s in _symbols(offset, False) if s.name not in ("theta_dot",)]
     return Spec(prompt, [Part("M_star", sp.trigsimp(dm.M_star[0, 0]), "the $1\\times 1$ reduced mass $[M^*] = [B]^T[M][B]$ (Eq. 61), as a scalar")],
@@ -82,7 +90,7 @@ def pendulum_M_star(d: Draw) -> Spec:
 def pendulum_F_star(d: Draw) -> Spec:
     offset = _offset(d)
     direction, gtex = d.choice(_GRAVITY)
-    dm = derive(pendulum(offset, direction))
+    dm = _derived(offset, direction)
     prompt = _setting(offset, gtex) + (
         "\n\nThe applied loads are $\\{Q\\} = (F_1,\\ F_2,\\ M)^T$: the weight in inertial components and no moment "
         "about $C$ (Eq. 54)."
@@ -97,7 +105,7 @@ def pendulum_F_star(d: Draw) -> Spec:
 def pendulum_theta_ddot(d: Draw) -> Spec:
     offset = _offset(d)
     direction, gtex = d.choice(_GRAVITY)
-    dm = derive(pendulum(offset, direction))
+    dm = _derived(offset, direction)
     Ms, rhs, _ = dm.free_equations()
     theta_ddot = sp.simplify(rhs[0] / Ms[0, 0])
     prompt = _setting(offset, gtex) + "\n\nSolve $[M^*]\\ddot\\theta + [N^*]\\dot\\theta = \\{F^*\\}$ (Eq. 61) for $\\ddot\\theta$."
@@ -105,23 +113,28 @@ def pendulum_theta_ddot(d: Draw) -> Spec:
                 _symbols(offset, True), {"offset": [str(c) for c in offset], "gravity": list(direction)})
 
 
-@template("ch04.pendulum.steps", "A pendulum, step by step",
-          "E, Ω, [B], M* and F* of a pendulum (partial credit per step)")
-def pendulum_steps(d: Draw) -> Spec:
-    offset = _offset(d)
-    direction, gtex = d.choice(_GRAVITY)
-    dm = derive(pendulum(offset, direction))
+@lru_cache(maxsize=64)
+def _step_parts(offset: tuple, direction: tuple) -> tuple:
+    dm = _derived(offset, direction)
     bk = dm.kinematics.bodies[0]
-    prompt = _setting(offset, gtex) + (
-        "\n\nWork through the Moving Frame Method one step at a time. Put the frame of body 1 at its centre of mass: "
-        "$E^{(1)} = \\begin{bmatrix} R & x_C \\\\ 0^T & 1 \\end{bmatrix}$ (Eq. 6)."
-    )
-    parts = [
+    return (
         Part("E", sp.ImmutableMatrix(bk.E), "the $3\\times 3$ frame connection matrix $E^{(1)}$", "frame_connection"),
         Part("Omega", sp.ImmutableMatrix(sp.simplify(bk.Omega)),
              "$\\Omega^{(1)} = (E^{(1)})^{-1}\\dot E^{(1)}$ ($3\\times 3$, Eq. 11)", "omega_matrix"),
         Part("B", sp.ImmutableMatrix(dm.B), "$[B]$ ($3\\times 1$) with $\\{\\dot X\\} = (\\dot x_{C,1}, \\dot x_{C,2}, \\omega)^T$"),
         Part("M_star", sp.trigsimp(dm.M_star[0, 0]), "$[M^*] = [B]^T[M][B]$ (a scalar)"),
         Part("F_star", dm.F_star[0, 0], "$\\{F^*\\} = [B]^T\\{Q\\}$ (a scalar)"),
-    ]
+    )
+
+
+@template("ch04.pendulum.steps", "A pendulum, step by step",
+          "E, Ω, [B], M* and F* of a pendulum (partial credit per step)")
+def pendulum_steps(d: Draw) -> Spec:
+    offset = _offset(d)
+    direction, gtex = d.choice(_GRAVITY)
+    parts = list(_step_parts(offset, tuple(direction)))
+    prompt = _setting(offset, gtex) + (
+        "\n\nWork through the Moving Frame Method one step at a time. Put the frame of body 1 at its centre of mass: "
+        "$E^{(1)} = \\begin{bmatrix} R & x_C \\\\ 0^T & 1 \\end{bmatrix}$ (Eq. 6)."
+    )
     return Spec(prompt, parts, _symbols(offset, True), {"offset": [str(c) for c in offset], "gravity": list(direction)})

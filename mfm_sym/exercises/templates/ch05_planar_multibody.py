@@ -4,6 +4,8 @@ motion (Eq. 32, 54, 57, 61 in 2D)."""
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ...derivation import derive
@@ -19,6 +21,17 @@ _DOUBLE = ("A double pendulum in a vertical plane: link 1 turns by $\\theta_1$ a
            "gravity $g$ along $-\\mathbf{e}^I_2$.")
 
 
+@lru_cache(maxsize=2)
+def _derived(name: str):
+    """derive() of a ready model (cached: every variant uses the same one)."""
+    return derive(models.ready_model(name))
+
+
+@lru_cache(maxsize=4)
+def _derived_cart(sign: int):
+    return derive(cart_pendulum(sign))
+
+
 def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
     m = models.double_pendulum()
     syms = coordinate_info(m) if with_speeds else coordinate_info(m)[:2]
@@ -29,11 +42,16 @@ def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
     return syms
 
 
+@lru_cache(maxsize=1)
+def _simplified_M_star() -> sp.Matrix:
+    return _derived("double_pendulum").M_star.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+
+
 @template("ch05.double.M_star_entry", "An entry of the double pendulum's M*", "one entry of BᵀMB of a double pendulum")
 def double_M_star_entry(d: Draw) -> Spec:
     i, j = d.choice([(1, 1), (1, 2), (2, 1), (2, 2)])
-    dm = derive(models.double_pendulum())
-    entry = sp.trigsimp(sp.expand(dm.M_star[i - 1, j - 1]))
+    dm = _derived("double_pendulum")
+    entry = _simplified_M_star()[i - 1, j - 1]
     prompt = _DOUBLE + f"\n\nWith $\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$, give the entry $({i},{j})$ of $[M^*] = [B]^T[M][B]$ (Eq. 61)."
     syms = [s for s in _double_symbols(gravity=False) if not s.name.endswith("_dot")]
     return Spec(prompt, [Part(f"M_star_{i}{j}", entry, f"$M^*_{{{i}{j}}}$")], syms, {"entry": [i, j]})
@@ -42,7 +60,7 @@ def double_M_star_entry(d: Draw) -> Spec:
 @template("ch05.double.B", "The B matrix of a double pendulum", "the 6×2 [B] of a double pendulum (Eq. 32-33)")
 def double_B(d: Draw) -> Spec:
     body = d.choice([1, 2])
-    dm = derive(models.double_pendulum())
+    dm = _derived("double_pendulum")
     rows = dm.kinematics.body_rows(f"link{body}")
     B = sp.ImmutableMatrix(sp.trigsimp(dm.B[rows, :]))
     prompt = _DOUBLE + (f"\n\n$\\{{\\dot X\\}} = [B]\\{{\\dot q\\}}$ with $\\{{\\dot X\\}} = (\\dot x_{{C_1}}, \\omega^{{(1)}}, "
@@ -66,7 +84,7 @@ def cart_pendulum(offset_sign: int) -> Model:
           "[B], M*, N*q̇ and F* of a cart-pendulum (partial credit per step)")
 def cart_derivation(d: Draw) -> Spec:
     sign = d.choice([-1, 1])
-    dm = derive(cart_pendulum(sign))
+    dm = _derived_cart(sign)
     where = "below" if sign < 0 else "above"
     prompt = ("A cart (body 1, mass $M$, moment of inertia $J_0$) slides by $x$ along $\\mathbf{e}^I_1$; a rod (body 2, "
               "mass $m$, moment of inertia $J$ about its centre of mass) turns by $\\theta$ about a pin at the cart's "
@@ -94,7 +112,7 @@ def arm_joint_torque(d: Draw) -> Spec:
     asked = d.choice([1, 2])
     w, beta = symbol("Omega_0"), symbol("beta")
     law = {moving: (w * t, w, 0), 3 - moving: (beta, 0, 0)}
-    dm = derive(models.two_link_arm())
+    dm = _derived("two_link_arm")
     Ms, N, F = dm.M_star, dm.N_star_qdot, dm.F_star
     taus = sp.Matrix([symbol("tau1"), symbol("tau2")])
     qdd = sp.Matrix([law[1][2], law[2][2]])

@@ -3,6 +3,8 @@ products of elementary rotations, the body angular velocity Rᵀ Ṙ, and the an
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import sympy as sp
 
@@ -20,11 +22,15 @@ _AXES = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (0, sp.Rational(3, 5), sp.Rational(4, 
 _VECTORS = [(0, 3, 4), (3, 0, -4), (1, 2, 2), (2, -1, 2), (2, 3, 6), (0, 0, 2), (-1, 0, 0)]
 
 
+@lru_cache(maxsize=16)
+def _axis_angle(n: tuple) -> sp.ImmutableMatrix:
+    return sp.ImmutableMatrix(sp.simplify(rot_axis(sp.Matrix(n), symbol("theta"))))
+
+
 @template("ch06.rotation.axis_angle", "A rotation from its axis and angle", "R = I + sin θ ñ + (1 − cos θ) ñ²")
 def axis_angle(d: Draw) -> Spec:
     n = sp.Matrix(d.choice(_AXES))
-    th = symbol("theta")
-    R = sp.ImmutableMatrix(sp.simplify(rot_axis(n, th)))
+    R = _axis_angle(tuple(n))
     prompt = f"Give the rotation by the angle $\\theta$ about the unit axis $n = {vec(*n)}$ (right-hand rule)."
     return Spec(prompt, [Part("R", R, "the 3×3 rotation matrix $R$", "rotation")], [info("theta", "the angle θ")],
                 {"axis": [str(c) for c in n]})
