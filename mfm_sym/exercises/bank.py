@@ -210,16 +210,34 @@ def template(exercise_id: str, title: str, summary: str = "") -> Callable:
         raise BankError(f"exercise id {exercise_id!r} must look like 'ch04.topic.name' (chapter 01-19)")
 
     def register(build: Callable[[Draw], Spec]) -> Callable[[Draw], Spec]:
-        if exercise_id in _REGISTRY and _REGISTRY[exercise_id].build is not build:
-            raise BankError(f"exercise id {exercise_id!r} is registered twice")
-        _REGISTRY[exercise_id] = ExerciseTemplate(exercise_id, title, summary or title, build)
+        build.mfm_template = ExerciseTemplate(exercise_id, title, summary or title, build)
+        _add(build.mfm_template)
         return build
 
     return register
 
 
+def _add(tmpl: ExerciseTemplate) -> None:
+    known = _REGISTRY.get(tmpl.id)
+    if known is not None and known.build.__qualname__ != tmpl.build.__qualname__:
+        raise BankError(f"exercise id {tmpl.id!r} is registered twice ({known.build.__qualname__}, "
+                        f"{tmpl.build.__qualname__})")
+    _REGISTRY[tmpl.id] = tmpl
+
+
 def _load_templates() -> None:
-    from . import templates  # noqa: F401 - registers every template
+    """Import the template modules and collect their templates (found by the attribute the
+    decorator sets, so the registry is complete even if this module was imported twice)."""
+    import sys
+
+    from . import templates
+
+    for name in templates.CHAPTER_MODULES:
+        module = sys.modules.get(f"{templates.__name__}.{name}")
+        for obj in vars(module).values() if module is not None else ():
+            tmpl = getattr(obj, "mfm_template", None)
+            if isinstance(getattr(tmpl, "id", None), str) and callable(getattr(tmpl, "build", None)):
+                _REGISTRY.setdefault(tmpl.id, ExerciseTemplate(tmpl.id, tmpl.title, tmpl.summary, tmpl.build))
 
 
 def list_exercises(prefix: str = "") -> list[str]:
