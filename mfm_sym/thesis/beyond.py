@@ -340,11 +340,11 @@ SIMPLIFICATIONS: tuple[Variant, ...] = (
     Variant("full", "full model (Eq. 61) afloat", {}),
     Variant("no_offsets", "no offsets: crane and boom CMs at the ship's CM (section 4)", _ZERO_OFFSETS),
     Variant("massless_crane", "massless crane (Eq. 64)", _MASSLESS_CRANE),
-    Variant("pinned", "ship's CM pinned, δx^(1) = 0 (Eq. 62)", {}, pinned=True),
+    Variant("pinned", "ship's CM pinned (Eq. 62)", {}, pinned=True),
     Variant("no_restoring", "no hydrostatic restoring", {"hs": 0.0}),
     Variant("no_damping", "no damping", _NO_DAMPING),
     Variant("printed_ship_inertia", "Eq. 63 with its axes as printed", _printed_inertia_changes()),
-    Variant("printed_boom_inertia", "boom J^(3) as printed (t·m²)",
+    Variant("printed_boom_inertia", "boom inertia as printed (t·m²)",
             {"J31": THESIS["J31"].value, "J32": THESIS["J32"].value, "J33": THESIS["J33"].value}),
     Variant("small_GM", "GMt = 1.5 m (a typical working vessel)", {"GMt": 1.5}, section4=False),
     Variant("section4", "all of section 4: pinned, no offsets, massless crane, no restoring, no damping",
@@ -458,17 +458,18 @@ def _figure(figsize):
 
 
 def plot_torques(run: AtSeaRun, path) -> Path:
-    """The crane and boom motor torques over time (kN·m), with the boom's gravity moment dashed."""
+    """The crane and boom motor torques over time (kN·m), with the torque that just holds the boom's
+    weight, −m3 g (c1 cos ξ + c3 sin ξ), dashed."""
     if not run.torques:
         raise ReproductionError("plot_torques: the run was made with torques=False")
     fig = _figure((8.0, 5.5))
     ax1, ax2 = fig.subplots(2, 1, sharex=True)
     ax1.plot(run.t, run.torques["phi"], "k", lw=1.0)
-    ax1.set_ylabel("crane motor M_m^(c) [kN·m]")
+    ax1.set_ylabel(r"crane motor $M_m^{(c)}$ [kN·m]")
     p = run.parameters
-    grav = p["m3"] * p["g"] * (p["c1"] * np.cos(run.boom_angle) + p["c3"] * np.sin(run.boom_angle))
-    ax2.plot(run.t, run.torques["xi"], "k", lw=1.0, label="boom motor M_m^(b)")
-    ax2.plot(run.t, grav, "--", color="tab:red", lw=0.9, label="m3 g × boom CM reach")
+    hold = -p["m3"] * p["g"] * (p["c1"] * np.cos(run.boom_angle) + p["c3"] * np.sin(run.boom_angle))
+    ax2.plot(run.t, run.torques["xi"], "k", lw=1.0, label=r"boom motor $M_m^{(b)}$")
+    ax2.plot(run.t, hold, "--", color="tab:red", lw=0.9, label=r"holding the weight: $-m^{(3)} g\,(c_1\cos\xi + c_3\sin\xi)$")
     ax2.set_ylabel("boom motor [kN·m]")
     ax2.set_xlabel("time [s]")
     ax2.legend(loc="upper right", fontsize="small")
@@ -493,7 +494,7 @@ def plot_simplifications(rows: Sequence[Mapping[str, object]], path) -> Path:
     ax.set_yticks(range(len(rows)), [str(r["label"]) for r in rows], fontsize="small")
     ax.invert_yaxis()
     ax.set_xscale("log")
-    ax.set_xlabel("peak |roll| [deg]")
+    ax.set_xlabel("peak |roll| [deg] (log scale)")
     ax.grid(True, axis="x", alpha=0.3)
     fig.suptitle("What each simplification of section 4 does to the roll")
     path = Path(path)
@@ -508,14 +509,14 @@ def plot_parameter_study(study: ParameterStudy, path) -> Path:
     axes = fig.subplots(1, 2 if contour else 1, squeeze=False)[0]
     for j, a in enumerate(study.amplitudes):
         axes[0].plot(study.slew_rates, study.peak_roll_deg[:, j], "o-", label=f"A = {math.degrees(a):.1f}°")
-    axes[0].set_xlabel("crane slew rate φ̇ [rad/s]")
+    axes[0].set_xlabel(r"crane slew rate $\dot{\phi}$ [rad/s]")
     axes[0].set_ylabel("peak |roll| [deg]")
     axes[0].grid(True, alpha=0.3)
     axes[0].legend(fontsize="small")
     if contour:
         cs = axes[1].contourf(study.slew_rates, np.degrees(study.amplitudes), study.peak_roll_deg.T, levels=12)
         fig.colorbar(cs, ax=axes[1], label="peak |roll| [deg]")
-        axes[1].set_xlabel("crane slew rate φ̇ [rad/s]")
+        axes[1].set_xlabel(r"crane slew rate $\dot{\phi}$ [rad/s]")
         axes[1].set_ylabel("boom amplitude A [deg]")
     fig.suptitle(f"Peak roll of the ship afloat over {study.t_end:g} s")
     path = Path(path)

@@ -336,10 +336,10 @@ class Case:
 
     @property
     def label(self) -> str:
-        """A short description, e.g. ``ξ̇ = A sin ωt; Eq. 63 printed; J^(3) t·m²``."""
-        motion = "ξ = A sin ωt (Eq. 70)" if self.boom_motion == "angle" else "ξ̇ = A sin ωt (appendix D)"
+        """A short description, e.g. ``boom rate A sin ωt (appendix D); Eq. 63 as printed; …``."""
+        motion = "boom angle A sin ωt (Eq. 70)" if self.boom_motion == "angle" else "boom rate A sin ωt (appendix D)"
         axes = "Eq. 63 as printed" if self.ship_axes == "printed" else "Eq. 63 axes corrected"
-        unit = "J^(3) as printed (t·m²)" if self.boom_inertia_unit == "tonne_m2" else "J^(3) read as kg·m²"
+        unit = "boom J as printed (t·m²)" if self.boom_inertia_unit == "tonne_m2" else "boom J read as kg·m²"
         return f"{motion}; {axes}; {unit}"
 
     def parameters(self) -> dict[str, float]:
@@ -764,7 +764,7 @@ def plot_omega_figure(component: int, runs: Sequence[Run], path, *, dashed: Run 
     for r, style in zip(runs, _STYLES * 3):
         ax.plot(r.t, r.omega[:, component - 1], label=r.label, **style)
     d = dashed or runs[0]
-    ax.plot(d.t, d.boom_rate / 20, "-.k", lw=0.8, label="boom rate ξ̇/20")
+    ax.plot(d.t, d.boom_rate / 20, "-.k", lw=0.8, label=r"boom rate $\dot{\xi}/20$")
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"Omega {component} [rad/s]")
     ax.set_title(f"Figure {component + 3}: Omega {component}, {_AXIS_NAMES[component - 1]}")
@@ -796,7 +796,7 @@ def plot_roll_pitch_yaw(runs: Sequence[Run], path) -> Path:
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="upper right", fontsize="small")
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Ship orientation from R^(1) (Eq. 68), R = R3(yaw) R2(pitch) R1(roll)")
+    fig.suptitle(r"Ship orientation from $R^{(1)}$ (Eq. 68), $R = R_3(\mathrm{yaw})\,R_2(\mathrm{pitch})\,R_1(\mathrm{roll})$")
     path = Path(path)
     fig.savefig(path, dpi=110)
     return path
@@ -811,7 +811,7 @@ def plot_error_budget(steps: Sequence[BudgetStep], path) -> Path:
         for j, ax in enumerate(axes):
             ax.plot(s.run.t, s.run.omega[:, j], label=s.label, **style)
     for j, ax in enumerate(axes):
-        ax.set_ylabel(f"ω{j + 1} [rad/s]")
+        ax.set_ylabel(f"$\\omega_{j + 1}$ [rad/s]")
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="upper right", fontsize="x-small", ncol=2)
     axes[-1].set_xlabel("time [s]")
@@ -826,7 +826,8 @@ def write_figures(directory) -> dict[str, Path]:
 
     ``figure4.png`` … ``figure6.png`` (the thesis's code beside the correct solution for its
     inputs), ``figure4_eq70.png`` … (Eq. 70's angle reading with the printed and the corrected
-    inertias), ``roll_pitch_yaw.png`` and ``error_budget.png``.
+    inertias), ``roll_pitch_yaw.png`` (those runs), ``roll_pitch_yaw_corrected.png`` (both boom
+    readings with the corrected inertias, where the angles stay small) and ``error_budget.png``.
     """
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
@@ -839,5 +840,8 @@ def write_figures(directory) -> dict[str, Path]:
     for k, p in zip((4, 5, 6), plot_figures_4_to_6(eq70, d, prefix="figure_eq70_")):
         out[f"figure{k}_eq70"] = p
     out["roll_pitch_yaw"] = plot_roll_pitch_yaw([cmp_.thesis, cmp_.correct, *eq70], d / "roll_pitch_yaw.png")
+    corrected = [simplified_run(Case(boom_motion=m, ship_axes="corrected", boom_inertia_unit="kg_m2"))
+                 for m in ("rate", "angle")]
+    out["roll_pitch_yaw_corrected"] = plot_roll_pitch_yaw(corrected, d / "roll_pitch_yaw_corrected.png")
     out["error_budget"] = plot_error_budget(error_budget(), d / "error_budget.png")
     return out
