@@ -80,7 +80,7 @@ def test_printed_yaw_equation_lacks_the_boom():
     assert ev["missing_terms_count"] > 10
 
 
-def test_momentum_balance_helper_agrees_with_an_independent_finite_difference():
+def test_momentum_balance_formula_agrees_with_an_independent_finite_difference():
     p = model_parameters("printed", "tonne_m2")
     J1 = np.diag([p["J11"], p["J12"], p["J13"]])
     J3 = np.diag([p["J31"], p["J32"], p["J33"]])

@@ -22,7 +22,7 @@ E2, E3 = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
 REALISTIC = dict(ship_axes="corrected", boom_inertia_unit="kg_m2")
 
 
-# ----------------------------------------------------------------------------- independent helpers
+# ----------------------------------------------------------------------------- independent computations
 def rot2(a):
     c, s = math.cos(a), math.sin(a)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])

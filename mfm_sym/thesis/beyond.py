@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Mapping, Sequence
@@ -263,11 +263,12 @@ def at_sea_run(parameters: Mapping[str, float] | None = None, *, pinned: bool = 
         raise ReproductionError(f"at_sea_run: method must be 'lie-rk4', 'midpoint' or 'rk4', got {method!r}")
     if pinned:
         p.pop("k_heave", None)
-    return _at_sea_run(_param_key(p), bool(pinned), float(t_end), float(dt), method, bool(torques), label)
+    run = _at_sea_run(_param_key(p), bool(pinned), float(t_end), float(dt), method, bool(torques))
+    return replace(run, label=label) if label else run
 
 
 @lru_cache(maxsize=128)
-def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str, torques: bool, label: str) -> AtSeaRun:
+def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str, torques: bool) -> AtSeaRun:
     p = dict(pkey)
     eqs = compiled_at_sea(pinned)
     system = CompiledSystem(eqs, p)
@@ -285,7 +286,7 @@ def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str,
         forces = [eqs.joint_forces(tk, z[:nq], z[nq:], system.pv) for tk, z in zip(ts, zs)]
         tq = {n: np.array([fk[n] for fk in forces]) for n in eqs.prescribed}
     x = np.zeros((ts.size, 3)) if pinned else zs[:, 0:3].copy()
-    run = AtSeaRun(label=label or ("pinned" if pinned else "afloat"), t=ts, x=x,
+    run = AtSeaRun(label="pinned" if pinned else "afloat", t=ts, x=x,
                    R=zs[:, r0:r0 + 9].reshape(-1, 3, 3).copy(), omega=zs[:, nq + (0 if pinned else 3):][:, :3].copy(),
                    crane_angle=pres[:, idx["phi"], 0], boom_angle=pres[:, idx["xi"], 0], torques=tq,
                    parameters=p, pinned=pinned, method=method, wall_time_s=time.perf_counter() - start)

@@ -1143,7 +1143,7 @@ def free_versus_prescribed_joints(n_states: int = 30, seed: int | np.random.Gene
     rng = _rng(seed)
     case = rp.Case()
     free = rp.compiled("free")
-    pv_free = free.parameter_vector(rp._free_parameters(case))
+    pv_free = free.parameter_vector(rp.free_joint_parameters(case))
     simp = rp.compiled("rate")
     pv = simp.parameter_vector(case.parameters())
     f_vals, free_vals, pres_vals, simp_vals, acc_err = [], [], [], [], []
@@ -1169,7 +1169,7 @@ def free_versus_prescribed_joints(n_states: int = 30, seed: int | np.random.Gene
         "free_joint_phi_ddot_on_prescribed_path_max_abs": float(ae[:, 0].max()),
         "free_joint_xi_ddot_error_on_prescribed_path_max_abs": float(ae[:, 1].max()),
     }
-    base = rp._thesis_grid_case(boom_motion="rate")
+    base = rp.thesis_grid_case(boom_motion="rate")
     run_free, run_pres = rp.free_joint_run(base), rp.simplified_run(base)
     diffs = rp.compare_runs(run_pres, run_free, ("omega1", "omega2", "omega3"))
     for k, d in diffs.items():
@@ -1231,7 +1231,7 @@ def figures_4_to_6_versus_correct() -> Erratum:
         ev[f"same_inputs_{k}_rms_diff_{unit}"] = d.rms
         ev[f"same_inputs_{k}_peak_correct_{unit}"] = d.reference_peak
         ev[f"same_inputs_{k}_peak_thesis_{unit}"] = d.other_peak
-    base = rp._thesis_grid_case(boom_motion="rate", ship_axes="corrected", boom_inertia_unit="kg_m2")
+    base = rp.thesis_grid_case(boom_motion="rate", ship_axes="corrected", boom_inertia_unit="kg_m2")
     corr = rp.simplified_run(base)
     for k, d in rp.compare_runs(corr, cmp_.thesis, ("omega1", "omega2", "omega3")).items():
         ev[f"corrected_inertia_{k}_max_abs_diff_rad_s"] = d.max_abs
@@ -1242,7 +1242,7 @@ def figures_4_to_6_versus_correct() -> Erratum:
     ev["thesis_angular_momentum_drift_rel"] = float(np.abs(H_th - H_th[0]).max() / scale)
     ev["correct_angular_momentum_drift_rel"] = float(np.abs(H_ok - H_ok[0]).max() / scale)
     # the correct run's drift is the O(Δt²) error of Eq. 68; a fourth-order SO(3) scheme shrinks it
-    lie = rp.simplified_run(rp._thesis_grid_case(boom_motion="rate"), method="lie-rk4", torques=False)
+    lie = rp.simplified_run(rp.thesis_grid_case(boom_motion="rate"), method="lie-rk4", torques=False)
     H_lie = rp.total_angular_momentum(lie, rp.Case())
     ev["correct_lie_rk4_angular_momentum_drift_rel"] = float(np.abs(H_lie - H_lie[0]).max() / scale)
     return Erratum(

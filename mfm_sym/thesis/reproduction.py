@@ -74,6 +74,8 @@ __all__ = [
     "free_joint_model",
     "compiled",
     "simplified_run",
+    "thesis_grid_case",
+    "free_joint_parameters",
     "free_joint_run",
     "thesis_code_run",
     "reconstruct_rotations",
@@ -470,7 +472,8 @@ class FreeJointSystem(System):
         return np.concatenate([(R @ wt).reshape(-1), self.omega_dot(t_val, R, w)])
 
 
-def _free_parameters(case: Case) -> dict[str, float]:
+def free_joint_parameters(case: Case) -> dict[str, float]:
+    """Parameter values of :func:`free_joint_model` for the inertias of ``case``."""
     p = model_parameters(case.ship_axes, case.boom_inertia_unit)
     return {k: p[k] for k in compiled("free").parameters}
 
@@ -509,7 +512,7 @@ def thesis_equation_rates(t_val: float, omega, boom_angle: Literal["printed", "c
     if boom_angle != "integrated" and not float(t_val) > 0:
         raise ReproductionError(f"thesis_equation_rates: the {boom_angle} boom angle is singular at t = 0; "
                                 f"give t > 0, got {t_val!r}")
-    system = FreeJointSystem(_free_parameters(case), motion)
+    system = FreeJointSystem(free_joint_parameters(case), motion)
     return system.omega_dot(float(t_val), np.eye(3), np.asarray(omega, dtype=float))
 
 
@@ -539,7 +542,7 @@ def free_joint_run(case: Case = Case(), *, coded_boom_angle: bool = False) -> Ru
 @lru_cache(maxsize=16)
 def _free_joint_run(case: Case, coded_boom_angle: bool) -> Run:
     motion = _coded_motion if coded_boom_angle else _rate_motion(case)
-    system = FreeJointSystem(_free_parameters(case), motion)
+    system = FreeJointSystem(free_joint_parameters(case), motion)
     z0 = np.concatenate([np.eye(3).reshape(-1), np.asarray(case.omega0, dtype=float)])
     start = time.perf_counter()
     ts, zs, _ = integrate_fixed(system, "midpoint", case.t_start, case.t_end, case.dt, z0)
@@ -548,7 +551,7 @@ def _free_joint_run(case: Case, coded_boom_angle: bool) -> Run:
     return _frozen(Run(label=label, t=ts, omega=zs[:, 9:12].copy(), R=zs[:, :9].reshape(-1, 3, 3).copy(),
                crane_angle=m[:, 0], crane_rate=m[:, 1], boom_angle=m[:, 2], boom_rate=m[:, 3],
                source="mfm_sym: Eq. 61 with free crane and boom joints, prescribed rates substituted; RK4 + Eq. 68",
-               parameters=_free_parameters(case), wall_time_s=time.perf_counter() - start))
+               parameters=free_joint_parameters(case), wall_time_s=time.perf_counter() - start))
 
 
 def reconstruct_rotations(t_grid, omega, R0=None) -> np.ndarray:
@@ -587,13 +590,21 @@ def _thesis_code_run(stage_times: str) -> Run:
 
 
 # ====================================================================== physics checks
-def total_angular_momentum(run: Run, case: Case = Case()) -> np.ndarray:
+def total_angular_momentum(run: Run, case: Case | None = None) -> np.ndarray:
     """H(t) = R^(1) J^(1) ω^(1) + R^(3) J^(3) ω^(3) (inertial components, about the common CM).
 
     ω^(3) from Eq. 28, R^(3) = R^(1) R^(2/1) R^(3/2) (Eq. 19, 26); the inertias are those of
-    ``case``. With no external moment about the fixed CM this is constant for the true motion.
+    ``case``, or of the run's own parameters when ``case`` is None (the thesis's code run has
+    none: give the case). With no external moment about the fixed CM, H is constant for the
+    true motion.
     """
-    p = model_parameters(case.ship_axes, case.boom_inertia_unit)
+    names = ("J11", "J12", "J13", "J31", "J32", "J33")
+    if case is not None:
+        p = model_parameters(case.ship_axes, case.boom_inertia_unit)
+    elif all(n in run.parameters for n in names):
+        p = run.parameters
+    else:
+        raise ReproductionError(f"total_angular_momentum: the run {run.label!r} carries no inertias; pass its Case")
     J1 = np.diag([p["J11"], p["J12"], p["J13"]])
     J3 = np.diag([p["J31"], p["J32"], p["J33"]])
     e2, e3 = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
@@ -643,7 +654,8 @@ def compare_runs(reference: Run, other: Run, quantities: Sequence[str] = QUANTIT
     return out
 
 
-def _thesis_grid_case(**kw) -> Case:
+def thesis_grid_case(**kw) -> Case:
+    """A :class:`Case` on the thesis's time grid 0.01:0.05:150 (``getOmegaRK4``), other fields from ``kw``."""
     tv = ad.time_vector()
     return Case(t_start=float(tv[0]), t_end=float(tv[-1]), **kw)
 
@@ -662,7 +674,7 @@ def thesis_comparison() -> ThesisComparison:
     inputs (ξ̇ = A sin ωt, A = 1.414, f = 0.05 Hz, φ̇ = 0.15 rad/s, inertias as printed) on the
     thesis's grid 0.01:0.05:150."""
     thesis = thesis_code_run("as_printed")
-    correct = simplified_run(_thesis_grid_case(boom_motion="rate"))
+    correct = simplified_run(thesis_grid_case(boom_motion="rate"))
     correct = replace(correct, label="correct: crane and boom driven on their path (mfm_sym)")
     return ThesisComparison(thesis, correct, compare_runs(correct, thesis))
 
@@ -685,7 +697,7 @@ def error_budget() -> list[BudgetStep]:
     3. the crane and boom driven on their prescribed path (the motor torques included); 4. Eq. 63
     with its axes corrected; 5. the boom inertia read as kg·m².
     """
-    base = _thesis_grid_case(boom_motion="rate")
+    base = thesis_grid_case(boom_motion="rate")
     runs = [
         ("thesis's code as printed", "", thesis_code_run("as_printed")),
         ("RK4 stage times", "K2, K3 at t + Δt/2 and K4 at t + Δt", thesis_code_run("classical")),
