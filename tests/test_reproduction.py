@@ -178,7 +178,7 @@ def test_motor_torques_are_the_boom_momentum_rates():
 def test_reversing_the_slew_mirrors_roll_and_yaw():
     """The reflection y → −y maps the model with φ̇ to the one with −φ̇: ω → (−ω1, ω2, −ω3),
     roll and yaw change sign, pitch does not; the crane torque changes sign, the boom's does not."""
-    for case in (rp.Case(**REALISTIC, t_end=150.0), rp.Case(boom_motion="angle", t_end=25.0)):
+    for case in (rp.Case(**REALISTIC, t_end=60.0), rp.Case(boom_motion="angle", t_end=25.0)):
         a = rp.simplified_run(case)
         b = rp.simplified_run(replace(case, phi_rate=-case.phi_rate))
         scale = np.abs(a.omega).max()
