@@ -12,3 +12,11 @@ parts:
     numbered: true
     chapters:
       - file: ch09_rigid_body
+      - file: ch10_heavy_top
+  - caption: The thesis's results, and beyond
+    numbered: true
+    chapters:
+      - file: ch14_generated_code
+  - caption: Exercises
+    chapters:
+      - file: ch15_exercise_bank
