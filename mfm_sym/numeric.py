@@ -16,6 +16,8 @@ from typing import Callable, Mapping
 
 import numpy as np
 import sympy as sp
+from scipy.linalg.lapack import dpotrf as _potrf
+from scipy.linalg.lapack import dpotrs as _potrs
 
 from .model import Free, Model, Spherical, t
 
@@ -35,6 +37,12 @@ class ParameterError(KeyError):
 
 def _lambdify(args: list, expr) -> Callable:
     return sp.lambdify(args, expr, modules="numpy", cse=True)
+
+
+def _lambdify_flat(args: list, entries: list) -> Callable:
+    """A cse'd function returning a flat list of floats (scalar ``math`` code: faster than numpy
+    for the few hundred scalar operations of one evaluation)."""
+    return sp.lambdify(args, entries, modules="math", cse=True)
 
 
 class NumericModel:
@@ -61,10 +69,16 @@ class NumericModel:
         self._pres_q = pres_q
         args = [t, *self._q_all, *self._u_all, *self._param_syms]
         self._args = args
-        self._M_fn = _lambdify(args, kinetics.M_star)
-        self._h_fn = _lambdify(args, kinetics.F_star - kinetics.N_star_qdot)
         rates = kin.rates
-        self._qdot_fn = _lambdify(args, sp.Matrix([rates[q] for q in model.free_coordinates]))
+        n = len(self._u_all)
+        self._n = n
+        self._nq = len(self._q_free_idx)
+        M_entries = list(kinetics.M_star)
+        h_entries = list(kinetics.F_star - kinetics.N_star_qdot)
+        qd_entries = [rates[q] for q in model.free_coordinates]
+        # one scalar function for everything the right-hand side needs: shared cse, Python floats
+        self._all_fn = _lambdify_flat(args, M_entries + h_entries + qd_entries)
+        self._M_fn = _lambdify_flat(args, M_entries)
         pargs = [t, *self._param_syms]
         self._pres_fn = _lambdify(
             pargs,
@@ -72,10 +86,33 @@ class NumericModel:
         )
         self._energy_fn = None
         self._momenta_fn = None
+        self._pcache = None
 
     # ------------------------------------------------------------------ argument assembly
     def parameter_vector(self, p: Mapping[str, float], t_val: float = 0.0) -> list[float]:
-        """Values of the parameters in ``self.parameters`` order; callables are evaluated at t."""
+        """Values of the parameters in ``self.parameters`` order; callables are evaluated at t.
+
+        The checked values of the last dict are cached: a later call with the same values skips
+        the checks (callables are always evaluated again).
+        """
+        key = id(p)
+        cache = self._pcache
+        if cache is not None and cache[0] == key:
+            values = [p.get(n) for n in self.parameters]
+            if values == cache[1]:
+                base, calls = cache[2], cache[3]
+                if not calls:
+                    return base
+                out = list(base)
+                for i, f in calls:
+                    out[i] = float(f(t_val))
+                return out
+        out = self._parameter_vector(p, t_val)
+        calls = [(i, p[n]) for i, n in enumerate(self.parameters) if callable(p[n])]
+        self._pcache = (key, [p.get(n) for n in self.parameters], out, calls)
+        return list(out) if calls else out
+
+    def _parameter_vector(self, p: Mapping[str, float], t_val: float) -> list[float]:
         out = []
         missing = [n for n in self.parameters if n not in p]
         if missing:
@@ -115,13 +152,23 @@ class NumericModel:
         else:
             u_all[self._u_free_idx] = 0.0
         u_all[self._u_pres_idx] = pres[:, 1]
-        return [t_val, *q_all, *u_all, *pv], pres
+        return [float(t_val), *q_all.tolist(), *u_all.tolist(), *pv], pres
 
     # ------------------------------------------------------------------ the interface
+    def _evaluate(self, t_val: float, q, u, p):
+        """(M* over all speeds, h = F* − N*q̇, q̇ of the free configuration, prescribed rows)."""
+        args, pres = self._full(t_val, q, u, p)
+        flat = self._all_fn(*args)
+        n, nn = self._n, self._n * self._n
+        M = np.array(flat[:nn], dtype=float).reshape(n, n)
+        h = np.array(flat[nn:nn + n], dtype=float)
+        qd = np.array(flat[nn + n:], dtype=float)
+        return M, h, qd, pres
+
     def full_mass_matrix(self, t_val: float, q, p) -> np.ndarray:
         """M* over all essential velocities (free and prescribed)."""
         args, _ = self._full(t_val, q, None, p)
-        return np.asarray(self._M_fn(*args), dtype=float)
+        return np.array(self._M_fn(*args), dtype=float).reshape(self._n, self._n)
 
     def mass_matrix(self, t_val: float, q, p) -> np.ndarray:
         """M* restricted to the free essential velocities (Eq. 61)."""
@@ -129,49 +176,57 @@ class NumericModel:
         f = self._u_free_idx
         return M[np.ix_(f, f)]
 
+    def _free_system(self, M, h, pres):
+        f, c = self._u_free_idx, self._u_pres_idx
+        rhs = h[f]
+        if c.size:
+            rhs = rhs - M[np.ix_(f, c)] @ pres[:, 2]
+        return M[np.ix_(f, f)], rhs
+
     def forcing(self, t_val: float, q, u, p) -> np.ndarray:
         """F* − N* q̇ − M*_fp q̈_p for the free rows, so that mass_matrix · u̇ = forcing."""
-        args, pres = self._full(t_val, q, u, p)
-        h = np.asarray(self._h_fn(*args), dtype=float).reshape(-1)
-        f, c = self._u_free_idx, self._u_pres_idx
-        out = h[f]
-        if c.size:
-            M = np.asarray(self._M_fn(*args), dtype=float)
-            out = out - M[np.ix_(f, c)] @ pres[:, 2]
-        return out
+        M, h, _, pres = self._evaluate(t_val, q, u, p)
+        return self._free_system(M, h, pres)[1]
 
     def qdot(self, t_val: float, q, u, p) -> np.ndarray:
         """Rates of the free configuration: joint rates, ẋ, and Ṙ = R ω̃ (Eq. 67) row-major."""
-        args, _ = self._full(t_val, q, u, p)
-        return np.asarray(self._qdot_fn(*args), dtype=float).reshape(-1)
+        return self._evaluate(t_val, q, u, p)[2]
+
+    def _solve(self, t_val, q, p, M, rhs) -> np.ndarray:
+        """Cholesky factorization and solve (LAPACK potrf/potrs); M* not positive definite → error."""
+        if M.shape[0] == 0:
+            return np.zeros(0)
+        c, info = _potrf(M, lower=True, clean=False)
+        if info != 0:
+            raise SingularMassMatrixError(self.explain_singular(t_val, q, p, M))
+        x, info = _potrs(c, rhs, lower=True)
+        return x
 
     def accelerations(self, t_val: float, q, u, p) -> np.ndarray:
         """u̇ from M* u̇ = forcing, solved numerically; a singular M* raises a clear error."""
-        M = self.mass_matrix(t_val, q, p)
-        rhs = self.forcing(t_val, q, u, p)
-        try:
-            L = np.linalg.cholesky(M)
-        except np.linalg.LinAlgError:
-            raise SingularMassMatrixError(self.explain_singular(t_val, q, p, M)) from None
-        return np.linalg.solve(L.T, np.linalg.solve(L, rhs))
+        M, h, _, pres = self._evaluate(t_val, q, u, p)
+        Mf, rhs = self._free_system(M, h, pres)
+        return self._solve(t_val, q, p, Mf, rhs)
 
     def rhs(self, t_val: float, y, p) -> np.ndarray:
         """d/dt [q, u] for ``scipy.integrate.solve_ivp`` (call as ``lambda t, y: rhs(t, y, p)``)."""
         y = np.asarray(y, dtype=float)
-        nq = len(self._q_free_idx)
+        nq = self._nq
         q, u = y[:nq], y[nq:]
-        return np.concatenate([self.qdot(t_val, q, u, p), self.accelerations(t_val, q, u, p)])
+        M, h, qd, pres = self._evaluate(t_val, q, u, p)
+        Mf, rhs = self._free_system(M, h, pres)
+        return np.concatenate([qd, self._solve(t_val, q, p, Mf, rhs)])
 
     def joint_forces(self, t_val: float, q, u, p) -> dict[str, float]:
         """Inverse dynamics: the generalized force each prescribed joint must receive (a motor torque
         or force) on top of the modelled loads, so that the prescribed motion happens."""
         if not self._pres_q:
             return {}
-        args, pres = self._full(t_val, q, u, p)
-        M = np.asarray(self._M_fn(*args), dtype=float)
-        h = np.asarray(self._h_fn(*args), dtype=float).reshape(-1)
+        M, h, _, pres = self._evaluate(t_val, q, u, p)
         acc = np.empty(len(self._u_all))
-        acc[self._u_free_idx] = self.accelerations(t_val, q, u, p) if self._u_free_idx.size else []
+        if self._u_free_idx.size:
+            Mf, rhs = self._free_system(M, h, pres)
+            acc[self._u_free_idx] = self._solve(t_val, q, p, Mf, rhs)
         acc[self._u_pres_idx] = pres[:, 2]
         resid = M @ acc - h
         return {q.name: float(resid[i]) for q, i in zip(self._pres_q, self._u_pres_idx)}

@@ -12,17 +12,12 @@ from __future__ import annotations
 
 import base64
 import importlib.util
-import json
-import os
-import select
-import shutil
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
 import pytest
+
+from chromium import CHROMIUM, SKIP_REASON, Chromium
 
 REPO = Path(__file__).resolve().parents[1]
 BOOK = REPO / "book"
@@ -30,17 +25,7 @@ SCREENSHOTS = REPO / "artifacts" / "screenshots"
 CHAPTERS = ["ch01_using_this_book", "ch02_frames_and_notation", "ch03_rotations_2d"]
 
 
-def _find_chromium() -> str | None:
-    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
-
-
-CHROMIUM = _find_chromium()
-pytestmark = pytest.mark.skipif(
-    CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install -y chromium)")
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
 pytest.importorskip("jupyter_book", reason="Jupyter Book 1 is in the book extra (pip install -e '.[book]')")
 
 
@@ -52,101 +37,6 @@ def _load_builder():
         sys.modules[name] = module
         spec.loader.exec_module(module)
     return sys.modules[name]
-
-
-# ------------------------------------------------------------------ a minimal DevTools client
-class Chromium:
-    """Headless Chromium speaking the DevTools protocol on file descriptors 3 (in) and 4 (out)."""
-
-    def __init__(self, executable: str):
-        self.profile = tempfile.mkdtemp(prefix="chromium-profile-")
-        to_browser_r, self._to_browser = os.pipe()
-        self._from_browser, from_browser_w = os.pipe()
-
-        def wire_pipes():  # runs in the child: its fd 3 reads our commands, fd 4 writes replies
-            r, w = os.dup(to_browser_r), os.dup(from_browser_w)
-            os.dup2(r, 3)
-            os.dup2(w, 4)
-
-        self.proc = subprocess.Popen(
-            [executable, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             "--disable-extensions", "--host-resolver-rules=MAP * ~NOTFOUND",
-             f"--user-data-dir={self.profile}", "--remote-debugging-pipe", "about:blank"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-            preexec_fn=wire_pipes, close_fds=False)
-        os.close(to_browser_r)
-        os.close(from_browser_w)
-        self._buffer = b""
-        self._next_id = 0
-        self.events: list[dict] = []
-
-    def _receive(self, timeout: float) -> dict:
-        deadline = time.monotonic() + timeout
-        while b"\0" not in self._buffer:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                raise TimeoutError("no message from Chromium")
-            ready, _, _ = select.select([self._from_browser], [], [], left)
-            if ready:
-                chunk = os.read(self._from_browser, 1 << 20)
-                if not chunk:
-                    raise EOFError("Chromium closed the DevTools pipe")
-                self._buffer += chunk
-        message, self._buffer = self._buffer.split(b"\0", 1)
-        return json.loads(message)
-
-    def send(self, method: str, params: dict | None = None, session: str | None = None,
-             timeout: float = 30) -> dict:
-        self._next_id += 1
-        message = {"id": self._next_id, "method": method, "params": params or {}}
-        if session:
-            message["sessionId"] = session
-        os.write(self._to_browser, json.dumps(message).encode() + b"\0")
-        while True:
-            reply = self._receive(timeout)
-            if reply.get("id") == self._next_id:
-                if "error" in reply:
-                    raise RuntimeError(f"{method}: {reply['error']}")
-                return reply.get("result", {})
-            self.events.append(reply)
-
-    def wait_for_event(self, method: str, timeout: float = 30) -> dict:
-        for i, event in enumerate(self.events):
-            if event.get("method") == method:
-                return self.events.pop(i)
-        deadline = time.monotonic() + timeout
-        while True:
-            event = self._receive(max(0.0, deadline - time.monotonic()))
-            if event.get("method") == method:
-                return event
-            self.events.append(event)
-
-    def drain(self, seconds: float) -> None:
-        try:
-            while True:
-                self.events.append(self._receive(seconds))
-        except TimeoutError:
-            pass
-
-    def evaluate(self, session: str, expression: str, timeout: float = 30):
-        result = self.send("Runtime.evaluate", {"expression": expression, "awaitPromise": True,
-                                                "returnByValue": True}, session, timeout)
-        if "exceptionDetails" in result:
-            raise RuntimeError(f"page script failed: {result['exceptionDetails']}")
-        return result["result"].get("value")
-
-    def close(self) -> None:
-        try:
-            self.send("Browser.close", timeout=10)
-            self.proc.wait(timeout=10)
-        except Exception:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-        finally:
-            os.close(self._to_browser)
-            os.close(self._from_browser)
-            shutil.rmtree(self.profile, ignore_errors=True)
 
 
 WAIT_FOR_MATHJAX = """new Promise(done => {
@@ -193,7 +83,7 @@ def html(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def browser():
-    chromium = Chromium(CHROMIUM)
+    chromium = Chromium(CHROMIUM, host_rules="MAP * ~NOTFOUND")
     yield chromium
     chromium.close()
 

@@ -19,11 +19,7 @@ import http.server
 import io
 import json
 import math
-import os
-import select
 import shutil
-import subprocess
-import tempfile
 import threading
 import time
 from pathlib import Path
@@ -31,23 +27,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from chromium import CHROMIUM, SKIP_REASON, WEBGL_FLAGS, Chromium, PageScriptError
 from mfm_sym import webview
 
 REPO = Path(__file__).resolve().parents[1]
 SCREENSHOTS = REPO / "artifacts" / "screenshots"
 
 
-def _find_chromium() -> str | None:
-    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
-
-
-CHROMIUM = _find_chromium()
 pytestmark = [
-    pytest.mark.skipif(CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install -y chromium)"),
+    pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON),
     pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None,
                        reason="building the page needs Node.js and npm (Debian: apt-get install -y nodejs npm)"),
 ]
@@ -57,145 +45,6 @@ PANEL_WIDTH = 350  # px, web/src/style.css #panel
 
 
 # ------------------------------------------------------------------ a minimal DevTools client
-class Chromium:
-    """Headless Chromium speaking the DevTools protocol on file descriptors 3 (in) and 4 (out)."""
-
-    def __init__(self, executable: str):
-        self.profile = tempfile.mkdtemp(prefix="chromium-profile-")
-        to_browser_r, self._to_browser = os.pipe()
-        self._from_browser, from_browser_w = os.pipe()
-
-        def wire_pipes():  # in the child: fd 3 reads our commands, fd 4 writes replies
-            r, w = os.dup(to_browser_r), os.dup(from_browser_w)
-            os.dup2(r, 3)
-            os.dup2(w, 4)
-
-        self.proc = subprocess.Popen(
-            [executable, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             "--disable-extensions", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-             "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
-             f"--window-size={WINDOW[0]},{WINDOW[1]}", f"--user-data-dir={self.profile}",
-             "--remote-debugging-pipe", "about:blank"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-            preexec_fn=wire_pipes, close_fds=False)
-        os.close(to_browser_r)
-        os.close(from_browser_w)
-        self._buffer = b""
-        self._next_id = 0
-        self.events: list[dict] = []
-        self.tabs: list[str] = []
-
-    def close_tabs(self) -> None:
-        """Close every tab opened by :meth:`open` (each one renders continuously while open)."""
-        while self.tabs:
-            self.send("Target.closeTarget", {"targetId": self.tabs.pop()})
-        self.events.clear()
-
-    def _receive(self, timeout: float) -> dict:
-        deadline = time.monotonic() + timeout
-        while b"\0" not in self._buffer:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                raise TimeoutError("no message from Chromium")
-            ready, _, _ = select.select([self._from_browser], [], [], left)
-            if ready:
-                chunk = os.read(self._from_browser, 1 << 20)
-                if not chunk:
-                    raise EOFError("Chromium closed the DevTools pipe")
-                self._buffer += chunk
-        message, self._buffer = self._buffer.split(b"\0", 1)
-        return json.loads(message)
-
-    def send(self, method: str, params: dict | None = None, session: str | None = None, timeout: float = 60) -> dict:
-        self._next_id += 1
-        message = {"id": self._next_id, "method": method, "params": params or {}}
-        if session:
-            message["sessionId"] = session
-        os.write(self._to_browser, json.dumps(message).encode() + b"\0")
-        while True:
-            reply = self._receive(timeout)
-            if reply.get("id") == self._next_id:
-                if "error" in reply:
-                    raise RuntimeError(f"{method}: {reply['error']}")
-                return reply.get("result", {})
-            self.events.append(reply)
-
-    def wait_for_event(self, method: str, timeout: float = 60) -> dict:
-        for i, event in enumerate(self.events):
-            if event.get("method") == method:
-                return self.events.pop(i)
-        deadline = time.monotonic() + timeout
-        while True:
-            event = self._receive(max(0.0, deadline - time.monotonic()))
-            if event.get("method") == method:
-                return event
-            self.events.append(event)
-
-    def evaluate(self, session: str, expression: str, timeout: float = 120):
-        result = self.send("Runtime.evaluate", {"expression": expression, "awaitPromise": True,
-                                                "returnByValue": True}, session, timeout)
-        if "exceptionDetails" in result:
-            details = result["exceptionDetails"]
-            text = details.get("exception", {}).get("description") or details.get("text")
-            raise PageScriptError(text)
-        return result["result"].get("value")
-
-    def open(self, url: str) -> str:
-        """A new tab with console, log and network recording on, at ``url`` once loaded; returns its session."""
-        target = self.send("Target.createTarget", {"url": "about:blank"})["targetId"]
-        self.tabs.append(target)
-        session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
-        for domain in ("Page", "Runtime", "Log", "Network"):
-            self.send(f"{domain}.enable", {}, session)
-        self.send("Page.navigate", {"url": url}, session)
-        self.wait_for_event("Page.loadEventFired")
-        return session
-
-    def wait_until(self, session: str, expression: str, timeout: float = 60, what: str = "") -> None:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.evaluate(session, expression):
-                return
-            time.sleep(0.2)
-        raise TimeoutError(f"page never satisfied {what or expression}")
-
-    def problems(self, session: str) -> list[str]:
-        """Console errors and warnings, uncaught exceptions and log errors of one tab."""
-        out = []
-        for e in self.events:
-            if e.get("sessionId") != session:
-                continue
-            m, p = e.get("method"), e.get("params", {})
-            if m == "Runtime.exceptionThrown":
-                d = p["exceptionDetails"]
-                out.append("exception: " + (d.get("exception", {}).get("description") or d.get("text", "")))
-            elif m == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
-                out.append(f"console.{p['type']}: " + " ".join(str(a.get("value", a.get("description")))
-                                                            for a in p.get("args", [])))
-            elif m == "Log.entryAdded" and p["entry"].get("level") == "error":
-                out.append(f"log ({p['entry'].get('source')}): {p['entry'].get('text')}")
-        return out
-
-    def requests(self, session: str) -> list[str]:
-        return [e["params"]["request"]["url"] for e in self.events
-                if e.get("sessionId") == session and e.get("method") == "Network.requestWillBeSent"]
-
-    def close(self) -> None:
-        try:
-            self.send("Browser.close", timeout=10)
-            self.proc.wait(timeout=10)
-        except Exception:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-        finally:
-            os.close(self._to_browser)
-            os.close(self._from_browser)
-            shutil.rmtree(self.profile, ignore_errors=True)
-
-
-class PageScriptError(RuntimeError):
-    """A script evaluated in the page threw."""
 
 
 # ------------------------------------------------------------------ fixtures
@@ -212,7 +61,7 @@ def built(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def browser():
-    b = Chromium(CHROMIUM)
+    b = Chromium(CHROMIUM, WEBGL_FLAGS, window=WINDOW)
     yield b
     b.close()
 
