@@ -20,3 +20,6 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
+  - caption: Exercises
+    chapters:
+      - file: ch15_exercise_bank
