@@ -20,6 +20,3 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
-  - caption: Exercises
-    chapters:
-      - file: ch15_exercise_bank
