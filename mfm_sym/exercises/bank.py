@@ -395,7 +395,7 @@ class Exercise:
             lines += [f"* **{p.name}**: {p.ask}" for p in self._parts.values()]
             lines.append("")
         elif next(iter(self._parts.values())).ask:
-            lines += [f"Give {next(iter(self._parts.values())).ask}", ""]
+            lines += [f"Give {next(iter(self._parts.values())).ask}.", ""]
         if self._symbol_info:
             names = ", ".join(f"`{i.name}` ({i.meaning})" for i in self._symbol_info)
             lines.append(f"Names you may use: {names}.")
