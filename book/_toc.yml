@@ -8,6 +8,17 @@ parts:
       - file: ch01_using_this_book
       - file: ch02_frames_and_notation
       - file: ch03_rotations_2d
+  - caption: Dynamics in the plane
+    numbered: true
+    chapters:
+      - file: ch04_pendulum
+      - file: ch05_planar_multibody
+  - caption: Rotations, chains and variations in space
+    numbered: true
+    chapters:
+      - file: ch06_rotations_3d
+      - file: ch07_se3_chains
+      - file: ch08_variations_hamilton
   - caption: Rigid bodies in space and the ship with a crane
     numbered: true
     chapters:
