@@ -185,12 +185,12 @@ def test_checker_accepts_rewrites_and_rejects_wrong_answers(exercise_id, seed):
         assert ex.check(ex.answer_text(part), part).status == "correct", (part, ex.answer_text(part))
         assert ex.check(expected, part).status == "correct"
         for text in correct_rewrites(expected, ex):
-            v = ex.check(text, part)
+            v = ex.check(text, part, timeout=30)  # generous: a busy machine must not make it undecided
             assert v.status == "correct", (part, text[:200], str(v))
         wrongs = wrong_answers(expected, ex)
         assert len(wrongs) >= 2, f"{part}: too few perturbations differ from the answer"
         for label, text in wrongs:
-            v = ex.check(text, part)
+            v = ex.check(text, part, timeout=30)
             assert v.status == "incorrect", (part, label, text[:200], str(v))
         assert ex.check("[[1, 2], [3]]", part).status == "invalid"
         assert ex.check("__import__('os')", part).status == "invalid"
@@ -207,6 +207,49 @@ def test_expected_answers_have_their_structure(exercise_id, seed):
         data = ex.export(name)
         assert data["points"] and len(data["values"]) == len(data["points"])
         assert "expected" not in data and "formula" not in str(data)
+
+
+def _hostile_corpus():
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("_hostile", Path(__file__).with_name("test_safe_parse.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return [text for _, text in module.load_hostile_inputs()]
+
+
+def test_hostile_answers_give_verdicts_not_exceptions(monkeypatch):
+    """The parser's hostile corpus, typed into exercises: a verdict every time, never eval/exec,
+    never correct, and quickly."""
+    import builtins
+    import time
+
+    import sympy.parsing.sympy_parser as sympy_parser
+
+    chosen = [(exercise(i, 0), part) for i, part in (("ch04.pendulum.steps", "E"), ("ch12.simplified.yaw_row", None),
+                                                     ("ch06.rotation.rodrigues", None))]
+    corpus = _hostile_corpus()
+    calls = []
+    real_sympify = sp.sympify
+
+    def sympify(a, *args, **kwargs):
+        if isinstance(a, str):
+            calls.append(("sympify", a[:40]))
+        return real_sympify(a, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "eval", lambda *a, **k: calls.append("eval"))
+    monkeypatch.setattr(builtins, "exec", lambda *a, **k: calls.append("exec"))
+    monkeypatch.setattr(sp, "sympify", sympify)
+    monkeypatch.setattr(sympy_parser, "parse_expr", lambda *a, **k: calls.append("parse_expr"))
+    for ex, part in chosen:
+        exercise_id = ex.id
+        for text in corpus:
+            start = time.monotonic()
+            v = ex.check(text, part)
+            assert v.status in ("invalid", "incorrect", "undecided"), (exercise_id, text[:80], str(v))
+            assert time.monotonic() - start < 10, (exercise_id, text[:80])
+    assert calls == []
 
 
 def test_structure_feedback_on_a_wrong_rotation():
