@@ -35,10 +35,6 @@ class ParameterError(KeyError):
         return str(self.args[0])
 
 
-def _lambdify(args: list, expr) -> Callable:
-    return sp.lambdify(args, expr, modules="numpy", cse=True)
-
-
 def _lambdify_flat(args: list, entries: list) -> Callable:
     """A cse'd function returning a flat list of floats (scalar ``math`` code: faster than numpy
     for the few hundred scalar operations of one evaluation)."""
@@ -54,36 +50,47 @@ class NumericModel:
         self._kinetics = kinetics
         self.parameters: list[str] = [s.name for s in model.parameters]
         self._param_syms = model.parameters
-        self._q_all = model.coordinates
-        self._u_all = model.speeds
         self.coordinates: list[str] = [s.name for s in model.free_coordinates]
         self.speeds: list[str] = [s.name for s in model.free_speeds]
         pres = model.prescriptions
-        self._q_free_idx = np.array([i for i, q in enumerate(self._q_all) if q not in pres], dtype=int)
-        self._q_pres_idx = np.array([i for i, q in enumerate(self._q_all) if q in pres], dtype=int)
+        speeds = model.speeds
         pres_speeds = set(model.prescribed_speeds)
-        self._u_free_idx = np.array([i for i, u in enumerate(self._u_all) if u not in pres_speeds], dtype=int)
-        self._u_pres_idx = np.array([i for i, u in enumerate(self._u_all) if u in pres_speeds], dtype=int)
-        # prescribed coordinates, ordered like their speeds
-        pres_q = [q for q in self._q_all if q in pres]
-        self._pres_q = pres_q
-        args = [t, *self._q_all, *self._u_all, *self._param_syms]
-        self._args = args
+        f = [i for i, u in enumerate(speeds) if u not in pres_speeds]
+        c = [i for i, u in enumerate(speeds) if u in pres_speeds]
+        speed_to_q = {model.speed_of(q): q for q in pres}
+        self._pres_q = [speed_to_q[speeds[i]] for i in c]  # prescribed coordinates, ordered like their speeds
+        self._nf, self._nc = len(f), len(c)
+        self._nq = len(model.free_coordinates)
+        # the prescribed motions are substituted once, here: q_c → q_c(t), q̇_c → q̇_c(t)
+        sub: dict = {}
+        for q, pr in pres.items():
+            sub[q] = pr.angle
+            sub[model.speed_of(q)] = pr.rate
+        self._sub = sub
+        Ms = kinetics.M_star.xreplace(sub)
+        h = (kinetics.F_star - kinetics.N_star_qdot).xreplace(sub)
+        acc_c = sp.Matrix([pres[q].acceleration for q in self._pres_q])
+        M_ff, rhs_f = Ms.extract(f, f), h.extract(f, [0])
+        if c:
+            rhs_f -= Ms.extract(f, c) * acc_c
+            M_cf, rest_c = Ms.extract(c, f), Ms.extract(c, c) * acc_c - h.extract(c, [0])
+        else:
+            M_cf, rest_c = sp.zeros(0, len(f)), sp.zeros(0, 1)
         rates = kin.rates
-        n = len(self._u_all)
-        self._n = n
-        self._nq = len(self._q_free_idx)
-        M_entries = list(kinetics.M_star)
-        h_entries = list(kinetics.F_star - kinetics.N_star_qdot)
-        qd_entries = [rates[q] for q in model.free_coordinates]
+        qdot = [sp.sympify(rates[q]).xreplace(sub) for q in model.free_coordinates]
+        args = [t, *model.free_coordinates, *model.free_speeds, *self._param_syms]
+        self._args = args
+        stray = set().union(set(), *(sp.sympify(e).free_symbols for e in [*M_ff, *rhs_f, *qdot, *M_cf, *rest_c]))
+        stray -= set(args)
+        if stray:  # pragma: no cover - a prescription is checked when it is made
+            raise ValueError(f"model {model.name!r}: equations still contain {sorted(map(str, stray))}")
         # one scalar function for everything the right-hand side needs: shared cse, Python floats
-        self._all_fn = _lambdify_flat(args, M_entries + h_entries + qd_entries)
-        self._M_fn = _lambdify_flat(args, M_entries)
+        self._rate_fn = _lambdify_flat(args, [*M_ff, *rhs_f, *qdot])
+        self._force_fn = _lambdify_flat(args, [*M_cf, *rest_c])
+        self._M_fn = _lambdify_flat(args, list(M_ff))
         pargs = [t, *self._param_syms]
-        self._pres_fn = _lambdify(
-            pargs,
-            sp.Matrix([[pres[q].angle, pres[q].rate, pres[q].acceleration] for q in pres_q]) if pres_q else sp.zeros(0, 3),
-        )
+        self._pres_fn = _lambdify_flat(pargs, [e for q in self._pres_q
+                                               for e in (pres[q].angle, pres[q].rate, pres[q].acceleration)])
         self._energy_fn = None
         self._momenta_fn = None
         self._pcache = None
@@ -128,69 +135,45 @@ class NumericModel:
         return out
 
     def prescribed(self, t_val: float, p: Mapping[str, float]) -> np.ndarray:
-        """Rows (q, q̇, q̈) of the prescribed coordinates at time t."""
+        """Rows (q, q̇, q̈) of the prescribed coordinates at time t, in the order of their speeds."""
         if not self._pres_q:
             return np.zeros((0, 3))
-        return np.asarray(self._pres_fn(t_val, *self.parameter_vector(p, t_val)), dtype=float).reshape(-1, 3)
+        return np.array(self._pres_fn(float(t_val), *self.parameter_vector(p, t_val)), dtype=float).reshape(-1, 3)
 
-    def _full(self, t_val: float, q, u, p) -> tuple[list, np.ndarray]:
+    def _arguments(self, t_val: float, q, u, p) -> list[float]:
         q = np.asarray(q, dtype=float).reshape(-1)
-        nq, nu = len(self._q_free_idx), len(self._u_free_idx)
-        if q.size != nq:
-            raise ValueError(f"model {self.model.name!r}: q needs {nq} values ({', '.join(self.coordinates)}), got {q.size}")
-        pv = self.parameter_vector(p, t_val)
-        pres = self.prescribed(t_val, p)
-        q_all = np.empty(len(self._q_all))
-        q_all[self._q_free_idx] = q
-        q_all[self._q_pres_idx] = pres[:, 0]
-        u_all = np.empty(len(self._u_all))
-        if u is not None:
-            u = np.asarray(u, dtype=float).reshape(-1)
-            if u.size != nu:
-                raise ValueError(f"model {self.model.name!r}: u needs {nu} values ({', '.join(self.speeds)}), got {u.size}")
-            u_all[self._u_free_idx] = u
+        if q.size != self._nq:
+            raise ValueError(f"model {self.model.name!r}: q needs {self._nq} values ({', '.join(self.coordinates)}), "
+                             f"got {q.size}")
+        if u is None:
+            u = np.zeros(self._nf)
         else:
-            u_all[self._u_free_idx] = 0.0
-        u_all[self._u_pres_idx] = pres[:, 1]
-        return [float(t_val), *q_all.tolist(), *u_all.tolist(), *pv], pres
+            u = np.asarray(u, dtype=float).reshape(-1)
+            if u.size != self._nf:
+                raise ValueError(f"model {self.model.name!r}: u needs {self._nf} values ({', '.join(self.speeds)}), "
+                                 f"got {u.size}")
+        return [float(t_val), *q.tolist(), *u.tolist(), *self.parameter_vector(p, t_val)]
+
+    def _system(self, t_val: float, q, u, p):
+        """(M*_ff, rhs_f, q̇) at a state: M*_ff u̇ = rhs_f."""
+        flat = self._rate_fn(*self._arguments(t_val, q, u, p))
+        n, nn = self._nf, self._nf * self._nf
+        return (np.array(flat[:nn], dtype=float).reshape(n, n), np.array(flat[nn:nn + n], dtype=float),
+                np.array(flat[nn + n:], dtype=float))
 
     # ------------------------------------------------------------------ the interface
-    def _evaluate(self, t_val: float, q, u, p):
-        """(M* over all speeds, h = F* − N*q̇, q̇ of the free configuration, prescribed rows)."""
-        args, pres = self._full(t_val, q, u, p)
-        flat = self._all_fn(*args)
-        n, nn = self._n, self._n * self._n
-        M = np.array(flat[:nn], dtype=float).reshape(n, n)
-        h = np.array(flat[nn:nn + n], dtype=float)
-        qd = np.array(flat[nn + n:], dtype=float)
-        return M, h, qd, pres
-
-    def full_mass_matrix(self, t_val: float, q, p) -> np.ndarray:
-        """M* over all essential velocities (free and prescribed)."""
-        args, _ = self._full(t_val, q, None, p)
-        return np.array(self._M_fn(*args), dtype=float).reshape(self._n, self._n)
-
     def mass_matrix(self, t_val: float, q, p) -> np.ndarray:
         """M* restricted to the free essential velocities (Eq. 61)."""
-        M = self.full_mass_matrix(t_val, q, p)
-        f = self._u_free_idx
-        return M[np.ix_(f, f)]
-
-    def _free_system(self, M, h, pres):
-        f, c = self._u_free_idx, self._u_pres_idx
-        rhs = h[f]
-        if c.size:
-            rhs = rhs - M[np.ix_(f, c)] @ pres[:, 2]
-        return M[np.ix_(f, f)], rhs
+        flat = self._M_fn(*self._arguments(t_val, q, None, p))
+        return np.array(flat, dtype=float).reshape(self._nf, self._nf)
 
     def forcing(self, t_val: float, q, u, p) -> np.ndarray:
         """F* − N* q̇ − M*_fp q̈_p for the free rows, so that mass_matrix · u̇ = forcing."""
-        M, h, _, pres = self._evaluate(t_val, q, u, p)
-        return self._free_system(M, h, pres)[1]
+        return self._system(t_val, q, u, p)[1]
 
     def qdot(self, t_val: float, q, u, p) -> np.ndarray:
         """Rates of the free configuration: joint rates, ẋ, and Ṙ = R ω̃ (Eq. 67) row-major."""
-        return self._evaluate(t_val, q, u, p)[2]
+        return self._system(t_val, q, u, p)[2]
 
     def _solve(self, t_val, q, p, M, rhs) -> np.ndarray:
         """Cholesky factorization and solve (LAPACK potrf/potrs); M* not positive definite → error."""
@@ -204,41 +187,38 @@ class NumericModel:
 
     def accelerations(self, t_val: float, q, u, p) -> np.ndarray:
         """u̇ from M* u̇ = forcing, solved numerically; a singular M* raises a clear error."""
-        M, h, _, pres = self._evaluate(t_val, q, u, p)
-        Mf, rhs = self._free_system(M, h, pres)
-        return self._solve(t_val, q, p, Mf, rhs)
+        M, rhs, _ = self._system(t_val, q, u, p)
+        return self._solve(t_val, q, p, M, rhs)
 
     def rhs(self, t_val: float, y, p) -> np.ndarray:
         """d/dt [q, u] for ``scipy.integrate.solve_ivp`` (call as ``lambda t, y: rhs(t, y, p)``)."""
         y = np.asarray(y, dtype=float)
-        nq = self._nq
-        q, u = y[:nq], y[nq:]
-        M, h, qd, pres = self._evaluate(t_val, q, u, p)
-        Mf, rhs = self._free_system(M, h, pres)
-        return np.concatenate([qd, self._solve(t_val, q, p, Mf, rhs)])
+        q, u = y[: self._nq], y[self._nq:]
+        M, rhs, qd = self._system(t_val, q, u, p)
+        return np.concatenate([qd, self._solve(t_val, q, p, M, rhs)])
 
     def joint_forces(self, t_val: float, q, u, p) -> dict[str, float]:
         """Inverse dynamics: the generalized force each prescribed joint must receive (a motor torque
         or force) on top of the modelled loads, so that the prescribed motion happens."""
         if not self._pres_q:
             return {}
-        M, h, _, pres = self._evaluate(t_val, q, u, p)
-        acc = np.empty(len(self._u_all))
-        if self._u_free_idx.size:
-            Mf, rhs = self._free_system(M, h, pres)
-            acc[self._u_free_idx] = self._solve(t_val, q, p, Mf, rhs)
-        acc[self._u_pres_idx] = pres[:, 2]
-        resid = M @ acc - h
-        return {q.name: float(resid[i]) for q, i in zip(self._pres_q, self._u_pres_idx)}
+        args = self._arguments(t_val, q, u, p)
+        acc = self.accelerations(t_val, q, u, p) if self._nf else np.zeros(0)
+        flat = self._force_fn(*args)
+        nc, nf = self._nc, self._nf
+        M_cf = np.array(flat[: nc * nf], dtype=float).reshape(nc, nf)
+        rest = np.array(flat[nc * nf:], dtype=float)
+        tau = M_cf @ acc + rest
+        return {q.name: float(v) for q, v in zip(self._pres_q, tau)}
 
     # ------------------------------------------------------------------ energy and momenta
     def energy(self, t_val: float, q, u, p) -> tuple[float, float]:
         """Kinetic energy K (Eq. 38) and gravitational potential U (Eq. 41)."""
         if self._energy_fn is None:
             k = self._kinetics
-            self._energy_fn = _lambdify(self._args, [k.kinetic_energy, k.potential_energy])
-        args, _ = self._full(t_val, q, u, p)
-        K, U = self._energy_fn(*args)
+            self._energy_fn = _lambdify_flat(self._args, [sp.sympify(k.kinetic_energy).xreplace(self._sub),
+                                                          sp.sympify(k.potential_energy).xreplace(self._sub)])
+        K, U = self._energy_fn(*self._arguments(t_val, q, u, p))
         return float(K), float(U)
 
     def momenta(self, t_val: float, q, u, p) -> tuple[np.ndarray, np.ndarray]:
@@ -252,10 +232,9 @@ class NumericModel:
                 Lb = b.mass * bk.xdot
                 L += Lb
                 H += bk.x.cross(Lb) + bk.R * (b.inertia * bk.omega)
-            self._momenta_fn = _lambdify(self._args, [L, H])
-        args, _ = self._full(t_val, q, u, p)
-        L, H = self._momenta_fn(*args)
-        return np.asarray(L, dtype=float).reshape(-1), np.asarray(H, dtype=float).reshape(-1)
+            self._momenta_fn = _lambdify_flat(self._args, [*L.xreplace(self._sub), *H.xreplace(self._sub)])
+        out = np.array(self._momenta_fn(*self._arguments(t_val, q, u, p)), dtype=float)
+        return out[:3], out[3:]
 
     # ------------------------------------------------------------------ diagnostics
     def explain_singular(self, t_val: float, q, p, M: np.ndarray | None = None) -> str:
@@ -268,7 +247,6 @@ class NumericModel:
         if not null:
             return f"model {self.model.name!r}: M* is not positive definite at t = {t_val} (eigenvalues {w})"
         names = sorted({self.speeds[j] for v in null for j in np.flatnonzero(np.abs(v) > 1e-6)})
-        args, _ = self._full(t_val, q, None, p)
         pv = dict(zip(self._param_syms, self.parameter_vector(p, t_val)))
         massless = []
         for b in self.model.bodies:
