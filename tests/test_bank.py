@@ -670,3 +670,37 @@ def test_generated_code_answers_match_the_generated_module(tmp_path):
         ex = exercise("ch14.codegen.forcing_value", s)
         got = module(ex.params["model"]).forcing(0.0, ex.params["q"], ex.params["u"], ex.params["p"])
         assert np.allclose(_num(ex.expected(), {}).ravel(), np.ravel(got), rtol=1e-12)
+
+
+def test_notation_and_planar_frames_against_numpy():
+    rng = np.random.default_rng(21)
+    for s in range(5):
+        ex = exercise("ch02.notation.cross", s)
+        a = np.array(ex.params["a"], dtype=float)
+        b = rng.uniform(-2, 2, 3)
+        env = {_sym("x"): b[0], _sym("y"): b[1], _sym("z"): b[2]}
+        assert np.allclose(_num(ex.expected(), env).ravel(), np.cross(a, b))
+        ex = exercise("ch02.notation.tilde", s)
+        env = {q: rng.uniform(-2, 2) for q in ex.vocabulary.quantities}
+        by_name = {sp.Symbol(k.name): sp.Float(v) for k, v in env.items()}
+        w = np.array([float(sp.sympify(c).xreplace(by_name)) for c in ex.params["omega"]])
+        W = _num(ex.expected(), env).reshape(3, 3)
+        c = rng.uniform(-2, 2, 3)
+        assert np.allclose(W @ c, np.cross(w, c))
+    h = 1e-6
+    for s in range(5):
+        ex = exercise("ch03.planar.Omega", s)
+        t = sp.Symbol("t", real=True)
+        locals_ = {"t": t, "sin": sp.sin, "cos": sp.cos}
+        theta = sp.lambdify(t, sp.sympify(ex.params["theta"], locals=locals_))
+        x = sp.lambdify(t, sp.Matrix([sp.sympify(c, locals=locals_) for c in ex.params["x"]]))
+
+        def E(tv):
+            out = np.eye(3)
+            out[:2, :2] = _R2(float(theta(tv)))
+            out[:2, 2] = np.asarray(x(tv), dtype=float).ravel()
+            return out
+
+        tv = rng.uniform(0.2, 3.0)
+        ref = np.linalg.inv(E(tv)) @ (E(tv + h) - E(tv - h)) / (2 * h)
+        assert np.allclose(_num(ex.expected(), {t: tv}).reshape(3, 3), ref, atol=1e-6)
