@@ -24,6 +24,7 @@ parts:
     chapters:
       - file: ch09_rigid_body
       - file: ch10_heavy_top
+      - file: ch11_ship_crane
   - caption: The thesis's results, and beyond
     numbered: true
     chapters:
