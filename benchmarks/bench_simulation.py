@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import sys
 import time
@@ -119,7 +120,13 @@ def orthogonality(method: str, steps: int, dt: float = 0.01, samples: int = 10) 
 
 def markdown(result: dict) -> str:
     out = ["## Simulation benchmark", "", f"Command: `{result['command']}`", "",
-           f"Machine: {result['machine']}", "",
+           f"Machine: {result['machine']}", ""]
+    load = result.get("load_average")
+    if load:
+        text = load if isinstance(load, str) else f"{load[0]} at the start, {load[1]} at the end"
+        out += [f"Load average (1 min): {text}. Wall times on a loaded machine are upper bounds; the errors do "
+                "not depend on the load.", ""]
+    out += [
            "### rhs evaluations (lambdify + cse, numeric solve of M* u̇ = forcing)", "",
            "| model | dof | derive (s) | lambdify (s) | rhs / s | µs / rhs |", "|---|---|---|---|---|---|"]
     for r in result["rhs"]:
@@ -145,6 +152,13 @@ def markdown(result: dict) -> str:
     return "\n".join(out) + "\n"
 
 
+def _load() -> float | None:
+    try:
+        return round(os.getloadavg()[0], 1)
+    except (AttributeError, OSError):
+        return None
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--max-links", type=int, default=10, help="longest chain (default 10)")
@@ -155,8 +169,9 @@ def main(argv=None) -> int:
     command = "python benchmarks/bench_simulation.py" + "".join(
         f" {a}" for a in (argv if argv is not None else sys.argv[1:]))
     result = {"command": command, "machine": f"{platform.processor() or platform.machine()}, "
-              f"Python {platform.python_version()}, numpy {np.__version__}", "rhs": [], "thesis_run": [],
-              "orthogonality": []}
+              f"{os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}", "rhs": [],
+              "thesis_run": [], "orthogonality": []}
+    load_start = _load()
     for name in ["ship_crane"] + [f"chain{n}" for n in range(2, args.max_links + 1)]:
         r = rhs_rate(name)
         result["rhs"].append(r)
@@ -173,6 +188,7 @@ def main(argv=None) -> int:
         result["orthogonality"].append(r)
         print(f"orthogonality {method:9s} {steps:8d} steps: |RtR-I| = {r['error_final']:.2e} "
               f"(max {r['error_max']:.2e}), {r['us_per_step']:.0f} µs/step", flush=True)
+    result["load_average"] = [load_start, _load()]
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "simulation.json").write_text(json.dumps(result, indent=2) + "\n")
     (args.out / "simulation.md").write_text(markdown(result))
