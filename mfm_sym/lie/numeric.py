@@ -142,10 +142,10 @@ def log_so3(R) -> np.ndarray:
 
 
 def dexp_inv_so3(phi, w) -> np.ndarray:
-    """dexp⁻¹_φ(ω): the rate of the rotation vector φ for body rate ω, R = R₀ exp(φ̃).
+    """dexp⁻¹_φ(ω) of the left-trivialized (spatial) form: R = exp(φ̃) R₀ with spatial rate ω.
 
     φ̇ = ω − ½ φ × ω + (1/θ²)(1 − (θ/2) cot(θ/2)) φ × (φ × ω), with a series near θ = 0.
-    Used by the Runge–Kutta–Munthe-Kaas integrator.
+    For a body rate ω (R = R₀ exp(φ̃), Ṙ = R ω̃, as in Eq. 67) the rate is ``dexp_inv_so3(-phi, w)``.
     """
     phi = np.asarray(phi, dtype=float)
     w = np.asarray(w, dtype=float)
