@@ -174,7 +174,7 @@ def _tex_step(step: Step, names: dict) -> list[str]:
                 continue
             sub = f"{i + 1}" if obj.shape[1] == 1 else f"{i + 1},{j + 1}"
             e = _display(e)
-            terms = sp.Add.make_args(sp.expand(e)) if sp.count_ops(e) < 4000 else (e,)
+            terms = sp.Add.make_args(e)
             lines, cur = [], ""
             for k, term in enumerate(terms):
                 tl = printing.latex(term, names)
