@@ -28,6 +28,7 @@ parts:
   - caption: The thesis's results, and beyond
     numbered: true
     chapters:
+      - file: ch12_thesis_simplified_model
       - file: ch14_generated_code
   - caption: Exercises
     chapters:
