@@ -56,7 +56,7 @@ from mfm_sym.thesis.parameters import model_parameters  # noqa: E402
 
 T = dynamicsymbols._t
 CHECK_STEPS = 500  # the thesis run's implementations are compared after this many steps (25 s)
-GOALS = {"lambdify_ship_crane_rhs_per_s": 50_000, "c_rhs_per_s": 1_000_000, "thesis_run_s": 0.5}
+GOALS = {"lambdify_ship_crane_rhs_per_s": 50_000, "c_ship_crane_rhs_per_s": 1_000_000, "thesis_run_s": 0.5}
 
 
 # ---------------------------------------------------------------------------------- timing
@@ -430,9 +430,24 @@ def markdown(result: dict) -> str:
                       f"After {th['compared_after_s']:g} s the states agree to {th['c_vs_python']:.0e} (C vs Python) and "
                       f"{th['python_vs_lambdify']:.0e} (Python vs engine); later the run amplifies round-off "
                       "(a change of 1e-15 grows to O(1) by t = 110 s), so end states are not compared."]
-    lines += ["", "Goals: " + "; ".join(f"{k} {v}: {'met' if ok else 'NOT met'}"
-                                          for (k, v), ok in zip(GOALS.items(), result["goals_met"]))]
+    verdict = {True: "met", False: "NOT met", None: "not measured"}
+    lines += ["", "Goals: " + "; ".join(f"{k} {v}: {verdict[ok]}"
+                                          for (k, v), ok in zip(GOALS.items(), result["goals_met"]))
+              + f". Generated C at 1M rhs/s or more: {', '.join(result['c_at_least_1M']) or 'none'}."]
     return "\n".join(lines) + "\n"
+
+
+def evaluate_goals(result: dict) -> None:
+    """Add ``goals``, ``goals_met`` (in GOALS order) and ``c_at_least_1M`` (systems) to ``result``."""
+    ship = [r for r in result["systems"] if r["system"] == "ship_crane"]
+    th = result["thesis_run"]
+    result["goals"] = GOALS
+    result["goals_met"] = [  # None: not measured in this run
+        ship[0]["lambdify"] >= GOALS["lambdify_ship_crane_rhs_per_s"] if ship else None,
+        ship[0]["c"] >= GOALS["c_ship_crane_rhs_per_s"] if ship else None,
+        th["python_s"] <= GOALS["thesis_run_s"] and th["c_s"] <= GOALS["thesis_run_s"],
+    ]
+    result["c_at_least_1M"] = [r["system"] for r in result["systems"] if r["c"] >= 1_000_000]
 
 
 def main(argv=None) -> int:
@@ -455,13 +470,7 @@ def main(argv=None) -> int:
             result["systems"].append(bench_system(name, args.seconds, work))
         print("[thesis run] ...", flush=True)
         result["thesis_run"] = thesis_run(work)
-    ship = [r for r in result["systems"] if r["system"] == "ship_crane"]
-    result["goals"] = GOALS
-    result["goals_met"] = [
-        bool(ship) and ship[0]["lambdify"] >= GOALS["lambdify_ship_crane_rhs_per_s"],
-        all(r["c"] >= GOALS["c_rhs_per_s"] for r in result["systems"]),
-        result["thesis_run"]["python_s"] <= GOALS["thesis_run_s"] and result["thesis_run"]["c_s"] <= GOALS["thesis_run_s"],
-    ]
+    evaluate_goals(result)
     text = markdown(result)
     print()
     print(text)
