@@ -29,6 +29,7 @@ parts:
     numbered: true
     chapters:
       - file: ch12_thesis_simplified_model
+      - file: ch13_beyond_the_thesis
       - file: ch14_generated_code
   - caption: Exercises
     chapters:
