@@ -369,10 +369,12 @@ class DerivedModel:
                               r"$\Omega = E^{-1}\dot{E}$: the angular velocity matrix $\tilde{\omega}$ and the velocity in body components.",
                               f"\\Omega^{{({a})}} = \\left(E^{{({a})}}\\right)^{{-1}} \\dot{{E}}^{{({a})}}",
                               lambda bk=bk: bk.Omega, LD))
-            steps.append(Step(f"Angular velocity of body {a}", "22" if p else "15",
+            depth = len(m.path_to_root(b.name)) - 1  # 0: from the inertial frame, 1: crane-like, 2+: boom-like
+            eq_w, eq_x = (("15", "16"), ("22", "23"))[depth] if depth < 2 else ("28", "30")
+            steps.append(Step(f"Angular velocity of body {a}", eq_w,
                               "Body components; written linearly in the essential velocities.",
                               f"\\omega^{{({a})}}", lambda bk=bk: bk.omega, LD))
-            steps.append(Step(f"Velocity of the centre of mass of body {a}", "23" if p else "16",
+            steps.append(Step(f"Velocity of the centre of mass of body {a}", eq_x,
                               "Inertial components.", f"\\dot{{x}}^{{({a})}}_{{C}}", lambda bk=bk: bk.xdot, LD))
         steps.append(Step("Essential generalized velocities", "31",
                           "The independent velocities of the model, in order.", "\\{\\dot{q}\\}",

@@ -22,7 +22,15 @@ from chromium import CHROMIUM, SKIP_REASON, Chromium
 REPO = Path(__file__).resolve().parents[1]
 BOOK = REPO / "book"
 SCREENSHOTS = REPO / "artifacts" / "screenshots"
-CHAPTERS = ["ch01_using_this_book", "ch02_frames_and_notation", "ch03_rotations_2d"]
+def _toc_chapters() -> list[str]:
+    """Every numbered textbook chapter (chNN_*) in the table of contents; ch15 is the bank's listing page."""
+    import re
+
+    names = re.findall(r"file:\s*(ch\d\d_\w+)", (BOOK / "_toc.yml").read_text(encoding="utf8"))
+    return [n for n in names if int(n[2:4]) <= 14]
+
+
+CHAPTERS = _toc_chapters()
 
 
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
