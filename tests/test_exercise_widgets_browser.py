@@ -13,16 +13,13 @@ when its tool is absent.
 from __future__ import annotations
 
 import json
-import os
 import re
-import select
 import shutil
 import subprocess
-import tempfile
-import time
 from pathlib import Path
 
 import pytest
+from chromium import CHROMIUM, SKIP_REASON, Chromium
 
 import mfm_sym.exercises as exercises
 from mfm_sym.exercises import exercise, list_exercises
@@ -31,7 +28,6 @@ from mfm_sym.exercises.web import browser_widget, checker_script_html, standalon
 
 NODE = shutil.which("node")
 RUNNER = Path(exercises.__file__).parent / "js" / "run_checks.js"
-CHROMIUM = next((shutil.which(n) for n in ("chromium", "chromium-browser") if shutil.which(n)), None)
 
 
 def _embedded(html: str) -> dict:
@@ -113,97 +109,14 @@ def test_node_and_python_agree_on_every_exercise():
 # ------------------------------------------------------------------------------ headless Chromium
 
 
-class _Chromium:
-    """Headless Chromium driven over the DevTools pipe (fd 3 in, fd 4 out)."""
-
-    def __init__(self, executable: str):
-        self.profile = tempfile.mkdtemp(prefix="chromium-profile-")
-        to_r, self._to = os.pipe()
-        self._from, from_w = os.pipe()
-
-        def wire():
-            r, w = os.dup(to_r), os.dup(from_w)
-            os.dup2(r, 3)
-            os.dup2(w, 4)
-
-        self.proc = subprocess.Popen(
-            [executable, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             "--disable-extensions", "--host-resolver-rules=MAP * ~NOTFOUND", f"--user-data-dir={self.profile}",
-             "--remote-debugging-pipe", "about:blank"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=wire,
-            close_fds=False)
-        os.close(to_r)
-        os.close(from_w)
-        self._buffer, self._id, self.events = b"", 0, []
-
-    def _receive(self, timeout: float) -> dict:
-        deadline = time.monotonic() + timeout
-        while b"\0" not in self._buffer:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                raise TimeoutError("no message from Chromium")
-            if select.select([self._from], [], [], left)[0]:
-                chunk = os.read(self._from, 1 << 20)
-                if not chunk:
-                    raise EOFError("Chromium closed the pipe")
-                self._buffer += chunk
-        message, self._buffer = self._buffer.split(b"\0", 1)
-        return json.loads(message)
-
-    def send(self, method: str, params: dict | None = None, session: str | None = None, timeout: float = 60):
-        self._id += 1
-        message = {"id": self._id, "method": method, "params": params or {}}
-        if session:
-            message["sessionId"] = session
-        os.write(self._to, json.dumps(message).encode() + b"\0")
-        while True:
-            reply = self._receive(timeout)
-            if reply.get("id") == self._id:
-                if "error" in reply:
-                    raise RuntimeError(f"{method}: {reply['error']}")
-                return reply.get("result", {})
-            self.events.append(reply)
-
-    def open(self, url: str) -> str:
-        target = self.send("Target.createTarget", {"url": "about:blank"})["targetId"]
-        session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
-        for domain in ("Page", "Runtime", "Log", "Network"):
-            self.send(f"{domain}.enable", {}, session)
-        self.send("Page.navigate", {"url": url}, session)
-        deadline = time.monotonic() + 60
-        while not any(e.get("method") == "Page.loadEventFired" for e in self.events):
-            self.events.append(self._receive(max(0.1, deadline - time.monotonic())))
-        return session
-
-    def evaluate(self, session: str, expression: str):
-        result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True,
-                                                "awaitPromise": True}, session)
-        if "exceptionDetails" in result:
-            raise RuntimeError(result["exceptionDetails"])
-        return result["result"].get("value")
-
-    def close(self) -> None:
-        try:
-            self.send("Browser.close", timeout=10)
-            self.proc.wait(timeout=10)
-        except Exception:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-        finally:
-            os.close(self._to)
-            os.close(self._from)
-            shutil.rmtree(self.profile, ignore_errors=True)
-
-
 PAGE_EXERCISES = ["ch04.pendulum.steps", "ch06.rotation.rodrigues", "ch10.top.F_star", "ch12.simplified.ship_inertia"]
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install -y chromium)")
+@pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
 def test_page_in_headless_chromium_gives_python_verdicts(tmp_path):
     page = tmp_path / "exercises.html"
     page.write_text(standalone_page(PAGE_EXERCISES, seed=0, variants=2), encoding="utf-8")
-    browser = _Chromium(CHROMIUM)
+    browser = Chromium(CHROMIUM, host_rules="MAP * ~NOTFOUND")
     try:
         session = browser.open(page.as_uri())
         assert browser.evaluate(session, "!!window.MFMAnswer && !!window.MFMExerciseWidget")
