@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import sys
 import zlib
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -22,27 +21,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from reference import LOAD_NAMES, random_parameters, random_state, row_relative_error  # noqa: E402
 from reference.kane_models import reference  # noqa: E402
 
-from mfm_sym import derive, models  # noqa: E402
 
 TOLERANCE = 1e-9
 N_STATES = 20
 
-MODELS = {
-    "planar_pendulum": models.planar_pendulum,
-    "double_pendulum": models.double_pendulum,
-    "two_link_arm": models.two_link_arm,
-    "rigid_body": models.rigid_body,
-    "heavy_top": models.heavy_top,
-    "ship_crane": models.ship_crane,
-    "ship_crane_offset": lambda: models.ship_crane(boom_cm_offset=True),
-    "simplified_ship_crane": models.simplified_ship_crane,
-    "chain3": lambda: models.chain(3),
-}
-
-
-@lru_cache(maxsize=None)
-def derived(name: str):
-    return derive(MODELS[name]())
+from ready_models import MODELS, derived  # noqa: E402
 
 
 def seed_of(name: str) -> int:

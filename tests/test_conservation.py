@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import re
 import sys
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -31,28 +30,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from reference import random_parameters, random_state  # noqa: E402
 
-from mfm_sym import derive, models  # noqa: E402
 
 DRIFT = 1e-8
 ORTHOGONALITY = 1e-8
 RUN_TIME = 3.0
 
-MODELS = {
-    "planar_pendulum": models.planar_pendulum,
-    "double_pendulum": models.double_pendulum,
-    "two_link_arm": models.two_link_arm,
-    "rigid_body": models.rigid_body,
-    "heavy_top": models.heavy_top,
-    "ship_crane": models.ship_crane,
-    "ship_crane_offset": lambda: models.ship_crane(boom_cm_offset=True),
-    "simplified_ship_crane": models.simplified_ship_crane,
-    "chain3": lambda: models.chain(3),
-}
-
-
-@lru_cache(maxsize=None)
-def derived(name: str):
-    return derive(MODELS[name]())
+from ready_models import MODELS, derived  # noqa: E402
 
 
 def rotation_blocks(coordinates: list[str]) -> list[np.ndarray]:
