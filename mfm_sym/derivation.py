@@ -29,7 +29,6 @@ from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
 from .model import Free, Model, Spherical
-from .numeric import NumericModel
 from .variations import derive_restriction
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
@@ -285,10 +284,38 @@ class DerivedModel:
         return "\n".join(lines)
 
     # ------------------------------------------------------------------ numeric interface
+    # The derivation is lazy: B, M*, N* and F* are built on first use, and the numeric functions
+    # on the first numeric call (``dm.numeric``) or by ``dm.compile()``; steps over a second are
+    # reported (mfm_sym.progress).
     @cached_property
-    def numeric(self) -> NumericModel:
-        """The lambdified functions (built on first use)."""
-        return NumericModel(self.model, self.kinematics, self.kinetics)
+    def numeric_equations(self):
+        """The expressions the numeric backends evaluate (:class:`mfm_sym.numeric.Equations`)."""
+        from .numeric.equations import Equations
+
+        return Equations(self.model, self.kinematics, self.kinetics)
+
+    @cached_property
+    def numeric(self):
+        """The lambdified functions (:class:`mfm_sym.numeric.LambdifiedModel`, built on first use)."""
+        from .numeric.lambdified import LambdifiedModel
+
+        return LambdifiedModel(self.model, self.kinematics, self.kinetics, self.numeric_equations)
+
+    def compile(self, *, cache_dir=None, opt: str = "-O2"):
+        """The generated C built into a shared library (:class:`mfm_sym.numeric.CompiledModel`): the same
+        numeric interface as :attr:`numeric`, batches looped in C, whole simulations in C.
+
+        The library is cached on disk (``cache_dir``, else ``$MFM_CACHE_DIR``, else
+        ``~/.cache/mfm_sym``), keyed by a hash of the source, compiler and flags; one object per
+        derived model and cache folder is kept. Needs a C compiler.
+        """
+        from .numeric.compiled import CompiledModel
+
+        key = (str(cache_dir) if cache_dir is not None else None, opt)
+        cache = self.__dict__.setdefault("_compiled", {})
+        if key not in cache:
+            cache[key] = CompiledModel(self, cache_dir=cache_dir, opt=opt)
+        return cache[key]
 
     @property
     def coordinates(self) -> list[str]:
@@ -312,6 +339,14 @@ class DerivedModel:
     def forcing(self, t, q, u, p):
         """forcing(t, q, u, p) with mass_matrix · u̇ = forcing."""
         return self.numeric.forcing(t, q, u, p)
+
+    def mass_matrix_and_forcing(self, t, q, u, p):
+        """(mass_matrix, forcing) from one evaluation (M* computed once)."""
+        return self.numeric.mass_matrix_and_forcing(t, q, u, p)
+
+    def inverse_dynamics(self, t, q, u, u_dot, p):
+        """Generalized forces M* u̇ − forcing the free speeds need for the accelerations u_dot."""
+        return self.numeric.inverse_dynamics(t, q, u, u_dot, p)
 
     def rhs(self, t, y, p):
         """d/dt [q, u] for solve_ivp."""

@@ -25,7 +25,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ..model import Model
-from ..numeric import NumericModel, ParameterError
+from ..numeric import NumericBackend, ParameterError
 from .angles import roll_pitch_yaw, rotation_from_roll_pitch_yaw
 from .integrators import (
     FIXED_STEP_METHODS,
@@ -66,21 +66,30 @@ __all__ = [
 METHODS = (*FIXED_STEP_METHODS, "solve_ivp")
 
 
-def numeric_of(model) -> NumericModel:
-    """The :class:`NumericModel` of a Model, DerivedModel or NumericModel."""
-    if isinstance(model, NumericModel):
+#: the numeric backends :func:`simulate` runs on
+BACKENDS = ("python", "c")
+
+
+def numeric_of(model, backend: str = "python") -> NumericBackend:
+    """The numeric functions of a Model, DerivedModel or numeric backend object: lambdified
+    (``backend="python"``) or compiled (``"c"``, :meth:`mfm_sym.DerivedModel.compile`)."""
+    if backend not in BACKENDS:
+        raise SimulationError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    if isinstance(model, NumericBackend):
+        if backend == "c" and model.backend != "c":
+            raise SimulationError("backend='c' needs a Model or DerivedModel (or a compiled model), "
+                                  f"got the {model.backend} functions")
         return model
     if isinstance(model, Model):
         from ..derivation import derive
 
         model = derive(model)
-    numeric = getattr(model, "numeric", None)
-    if not isinstance(numeric, NumericModel):
-        raise TypeError(f"simulate needs a Model, DerivedModel or NumericModel, got {type(model).__name__}")
-    return numeric
+    if not hasattr(model, "numeric") or not hasattr(model, "compile"):
+        raise TypeError(f"simulate needs a Model, DerivedModel or numeric model, got {type(model).__name__}")
+    return model.compile() if backend == "c" else model.numeric
 
 
-def check_parameters(numeric: NumericModel, parameters: Mapping[str, object] | None) -> dict:
+def check_parameters(numeric: NumericBackend, parameters: Mapping[str, object] | None) -> dict:
     """The parameter dict, checked: every parameter given, no unknown names (numbers or callables of t)."""
     p = dict(parameters or {})
     unknown = sorted(set(p) - set(numeric.parameters))
@@ -133,6 +142,7 @@ def simulate(
     rtol: float = 1e-9,
     atol: float = 1e-12,
     ivp_method: str = "DOP853",
+    backend: str = "python",
 ) -> SimulationResult:
     """Integrate a derived model from ``t_start`` to ``t_end`` and return a :class:`SimulationResult`.
 
@@ -140,10 +150,16 @@ def simulate(
     ``pitch<α>``, ``yaw<α>``, ``R<α>``) or a pair (q0, u0); unspecified values are R = I, zero
     coordinates and speeds. ``dt`` is the fixed step, or for ``solve_ivp`` the output spacing
     (``None``: the solver's own steps). ``record_every`` keeps every k-th step.
+
+    ``backend="c"`` compiles the model (:meth:`mfm_sym.DerivedModel.compile`) and runs the whole
+    fixed-step loop (``rk4``, ``midpoint``, ``lie-rk4``) in C in one call, with the same
+    arithmetic and the same result; prescribed motions are compiled in, parameters must be
+    numbers (a Python callable of t is refused). ``solve_ivp`` with ``backend="c"`` calls the
+    compiled right-hand side from scipy.
     """
     if method not in METHODS:
         raise SimulationError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
-    numeric = numeric_of(model)
+    numeric = numeric_of(model, backend)
     p = check_parameters(numeric, parameters)
     if isinstance(initial, tuple):
         q0, u0 = (np.asarray(v, dtype=float).reshape(-1) for v in initial)
@@ -174,12 +190,18 @@ def simulate(
     else:
         if dt is None:
             raise SimulationError(f"method {method!r} needs a step dt")
-        ts, zs, steps = integrate_fixed(system, method, t_start, t_end, dt, z0, record_every, progress)
+        if backend == "c":
+            ts, zs, steps = numeric.simulate_fixed(method, t_start, t_end, dt, z0, p, record_every)
+            system.evaluations = 4 * steps
+            if progress is not None:
+                progress(1.0)
+        else:
+            ts, zs, steps = integrate_fixed(system, method, t_start, t_end, dt, z0, record_every, progress)
     wall = time.perf_counter() - start
     return _result(numeric, system, method, ts, zs, p, dt, energy, {
         "steps": steps, "evaluations": system.evaluations, "wall_time_s": wall,
         "rtol": rtol if method == "solve_ivp" else None, "atol": atol if method == "solve_ivp" else None,
-        "ivp_method": ivp_method if method == "solve_ivp" else None,
+        "ivp_method": ivp_method if method == "solve_ivp" else None, "backend": numeric.backend,
     })
 
 
@@ -190,10 +212,9 @@ def _result(numeric, system, method, ts, zs, p, dt, energy, stats) -> Simulation
     K = np.full(len(ts), np.nan)
     U = np.full(len(ts), np.nan)
     if energy:
-        for i, t in enumerate(ts):
-            K[i], U[i] = numeric.energy(float(t), q[i], u[i], p)
+        K, U = numeric.energy(np.asarray(ts, dtype=float), q, u, p)  # one batched call
     pres_names = [s.name for s in model.coordinates if s in model.prescriptions]
-    pres = np.array([numeric.prescribed(float(t), p) for t in ts]).reshape(len(ts), len(pres_names), 3)
+    pres = numeric.prescribed(np.asarray(ts, dtype=float), p).reshape(len(ts), len(pres_names), 3)
     blocks = system.layout.blocks
     out = SimulationResult(
         model_name=model.name, method=method, t=np.asarray(ts, dtype=float), q=q, u=u,

@@ -1,0 +1,481 @@
+"""The compiled backend: the generated C (:mod:`mfm_sym.codegen.c`) built into a shared library.
+
+``derive(model).compile()`` writes the model's C99 (M*, forcing, q̇, the prescribed motions,
+the Cholesky solve), adds batch kernels that loop over N states in C, the prescribed-joint
+rows, energy and momenta (one cse for those), and whole fixed-step simulations (``rk4``,
+``midpoint``, ``lie-rk4``, the same arithmetic as :mod:`mfm_sym.simulation.integrators`), builds
+it once per source (:mod:`mfm_sym.numeric.build`, cached on disk) and loads it with
+:mod:`ctypes` — the standard library's FFI: every entry point takes doubles, ints and pointers to
+double arrays, which ctypes passes without a compile step of its own or a further dependency.
+
+Everything the C reads is checked in Python first (shapes, finite values, parameters), so bad
+input raises an error naming what is wrong; the C itself reports a singular M* by index.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import itertools
+
+import numpy as np
+import sympy as sp
+
+from ..codegen.printers import printer
+from ..model import t
+from ..progress import stage
+from .build import build_library
+from .equations import Equations
+from .interface import NumericBackend, ParameterError, StateError
+
+__all__ = ["CompiledModel", "compile_model", "SIMULATION_METHODS"]
+
+#: the fixed-step methods the library integrates in C, by code
+SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
+
+_D = ctypes.c_void_p
+_I = ctypes.c_long
+_F = ctypes.c_double
+
+
+def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
+    """A C function ``static void name(double t, q, u, p, double *out)`` for expressions of t, q, u, p
+    (one cse over all of them)."""
+    exprs = [sp.sympify(e) for g in groups for e in g]
+    names: dict = {t: "t"}
+    m = eq.model
+    for i, s in enumerate(m.free_coordinates):
+        names[s] = f"q[{i}]"
+    for i, s in enumerate(m.free_speeds):
+        names[s] = f"u[{i}]"
+    for i, s in enumerate(eq.param_symbols):
+        names[s] = f"p[{i}]"
+    temps = (sp.Symbol(f"<w{k}>") for k in itertools.count())
+    reps, reduced = sp.cse(exprs, symbols=temps)
+    for k, (s, _) in enumerate(reps):
+        names[s] = f"w{k}"
+    pr = printer("c", names)
+    out = [f"static void {name}(double t, const double *q, const double *u, const double *p, double *out)", "{",
+           "    (void)t; (void)q; (void)u; (void)p;"]
+    out += [f"    const double {names[s]} = {pr.doprint(e)};" for s, e in reps]
+    out += [f"    out[{k}] = {pr.doprint(e)};" for k, e in enumerate(reduced)]
+    out += ["}", ""]
+    return "\n".join(out)
+
+
+def library_source(derived, system) -> str:
+    """One C99 translation unit: the generated header and source, then the batch kernels and loops."""
+    from ..codegen.c import c_prefix, generate_c
+
+    files = generate_c(system)
+    pre = c_prefix(system)
+    header, source = files[f"{pre}.h"], files[f"{pre}.c"]
+    source = source.replace(f'#include "{pre}.h"', header)
+    eq: Equations = derived.numeric_equations
+    nc = eq.nc
+    rot = [(r.q_offset, r.u_offset) for r in system.rotations]
+    parts = [source, "/* ---- batch kernels and simulation loops of the mfm_sym compiled backend ---- */",
+             "#include <string.h>", f"#define NP {system.np}", f"#define NC {nc}",
+             f"#define NROT {len(rot)}",
+             "static const int rot_index[NROT > 0 ? NROT : 1][2] = {"
+             + (", ".join(f"{{{a}, {b}}}" for a, b in rot) or "{0, 0}") + "};", ""]
+    if nc:
+        parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
+    parts.append(_extra_kernel("energy_rows", [eq.energy], eq))
+    if derived.model.dim == 3:
+        parts.append(_extra_kernel("momenta_rows", [eq.momenta], eq))
+    parts.append(_KERNELS.replace("PREFIX", pre))
+    if nc:
+        parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
+    if derived.model.dim == 3:
+        parts.append(_MOMENTA_KERNEL)
+    parts.append(_LOOPS.replace("PREFIX", pre))
+    return "\n".join(parts) + "\n"
+
+
+_KERNELS = r"""
+static void unpack(const double *m, double *M)
+{
+    int i, j;
+    for (i = 0; i < NU; ++i)
+        for (j = 0; j <= i; ++j) M[i * NU + j] = M[j * NU + i] = m[i * (i + 1) / 2 + j];
+}
+
+void mfmw_system(long n, const double *t, const double *q, const double *u, const double *p, long ps,
+                 double *M, double *f, double *qd)
+{
+    double m[NU * (NU + 1) / 2];
+    long k;
+    for (k = 0; k < n; ++k) {
+        dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f + k * NU, qd + k * NQ);
+        unpack(m, M + k * NU * NU);
+    }
+}
+
+void mfmw_mass(long n, const double *t, const double *q, const double *p, long ps, double *M)
+{
+    long k;
+    for (k = 0; k < n; ++k) PREFIX_mass_matrix(t[k], q + k * NQ, p + k * ps, M + k * NU * NU);
+}
+
+/* u' for each state; returns -1, or the first state at which M* is not positive definite */
+long mfmw_accelerations(long n, const double *t, const double *q, const double *u, const double *p, long ps,
+                        double *ud)
+{
+    double m[NU * (NU + 1) / 2], f[NU], qd[NQ > 0 ? NQ : 1];
+    long k;
+    for (k = 0; k < n; ++k) {
+        dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, qd);
+        if (solve(m, f, ud + k * NU) != 0) return k;
+    }
+    return -1;
+}
+
+long mfmw_rhs(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *yd)
+{
+    double m[NU * (NU + 1) / 2], f[NU];
+    long k;
+    for (k = 0; k < n; ++k) {
+        double *out = yd + k * NY;
+        dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, out);
+        if (solve(m, f, out + NQ) != 0) return k;
+    }
+    return -1;
+}
+
+void mfmw_energy(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) energy_rows(t[k], q + k * NQ, u + k * NU, p + k * ps, out + 2 * k);
+}
+
+void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) PREFIX_prescribed(t[k], p + k * ps, out + 3 * NC * k);
+}
+"""
+
+_JOINT_KERNEL = r"""
+void mfmw_joint(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) joint_rows(t[k], q + k * NQ, u + k * NU, p + k * ps, out + (NC * NU + NC) * k);
+}
+"""
+
+_MOMENTA_KERNEL = r"""
+void mfmw_momenta(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) momenta_rows(t[k], q + k * NQ, u + k * NU, p + k * ps, out + 6 * k);
+}
+"""
+
+# The loops repeat the arithmetic of mfm_sym.simulation.integrators operation by operation on the
+# whole state z = [q, u] (the rotation entries of a stage are overwritten by R0 exp(...)).
+_LOOPS = r"""
+static void rot_times_exp(const double *R0, const double *w, double dt, double *R)
+{
+    double E[9];
+    int i, j, k;
+    PREFIX_exp_so3(w, dt, E);
+    for (i = 0; i < 3; ++i)
+        for (k = 0; k < 3; ++k) {
+            double s = 0.0;
+            for (j = 0; j < 3; ++j) s += R0[3 * i + j] * E[3 * j + k];
+            R[3 * i + k] = s;
+        }
+}
+
+/* phi' for R = R0 exp(phi~) and body angular velocity w (mfm_sym.simulation.integrators.dexp_inv_body) */
+static void dexp_inv_body(const double *phi, const double *w, double *out)
+{
+    const double th2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
+    double c, Pw[3], PPw[3];
+    if (th2 < 1e-6) c = 1.0 / 12.0 + th2 / 720.0 + th2 * th2 / 30240.0;
+    else {
+        const double th = sqrt(th2);
+        c = (1.0 - 0.5 * th / tan(0.5 * th)) / th2;
+    }
+    Pw[0] = phi[1] * w[2] - phi[2] * w[1];
+    Pw[1] = phi[2] * w[0] - phi[0] * w[2];
+    Pw[2] = phi[0] * w[1] - phi[1] * w[0];
+    PPw[0] = phi[1] * Pw[2] - phi[2] * Pw[1];
+    PPw[1] = phi[2] * Pw[0] - phi[0] * Pw[2];
+    PPw[2] = phi[0] * Pw[1] - phi[1] * Pw[0];
+    out[0] = w[0] + 0.5 * Pw[0] + c * PPw[0];
+    out[1] = w[1] + 0.5 * Pw[1] + c * PPw[1];
+    out[2] = w[2] + 0.5 * Pw[2] + c * PPw[2];
+}
+
+static unsigned char is_rot[NY];
+
+static void mark_rotations(void)
+{
+    int r, i;
+    memset(is_rot, 0, sizeof is_rot);
+    for (r = 0; r < NROT; ++r)
+        for (i = 0; i < 9; ++i) is_rot[rot_index[r][0] + i] = 1;
+}
+
+/* s = z + c k on the vector part; rotation entries from R (NROT blocks of 9) */
+static void stage_state(const double *z, double c, const double *k, const double *R, double *s)
+{
+    int i, r;
+    for (i = 0; i < NY; ++i) if (!is_rot[i]) s[i] = z[i] + c * k[i];
+    for (r = 0; r < NROT; ++r)
+        for (i = 0; i < 9; ++i) s[rot_index[r][0] + i] = R[9 * r + i];
+}
+
+static int rk4(double t, double h, double *z, const double *p)
+{
+    double k1[NY], k2[NY], k3[NY], k4[NY], s[NY];
+    const double a = 0.5 * h, c = h / 6.0;
+    int i, err;
+    if ((err = PREFIX_rhs(t, z, p, k1)) != 0) return err;
+    for (i = 0; i < NY; ++i) s[i] = z[i] + a * k1[i];
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, k2)) != 0) return err;
+    for (i = 0; i < NY; ++i) s[i] = z[i] + a * k2[i];
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, k3)) != 0) return err;
+    for (i = 0; i < NY; ++i) s[i] = z[i] + h * k3[i];
+    if ((err = PREFIX_rhs(t + h, s, p, k4)) != 0) return err;
+    for (i = 0; i < NY; ++i) z[i] = z[i] + c * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    return 0;
+}
+
+static int midpoint(double t, double h, double *z, const double *p)
+{
+    double k1[NY], k2[NY], k3[NY], k4[NY], s[NY], z1[NY];
+    double half[9 * (NROT > 0 ? NROT : 1)], full[9 * (NROT > 0 ? NROT : 1)], w[3];
+    const double a = 0.5 * h, c = h / 6.0;
+    int i, r, err;
+    for (r = 0; r < NROT; ++r) {
+        rot_times_exp(z + rot_index[r][0], z + NQ + rot_index[r][1], 0.5 * h, half + 9 * r);
+        rot_times_exp(z + rot_index[r][0], z + NQ + rot_index[r][1], h, full + 9 * r);
+    }
+    if ((err = PREFIX_rhs(t, z, p, k1)) != 0) return err;
+    stage_state(z, a, k1, half, s);
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, k2)) != 0) return err;
+    stage_state(z, a, k2, half, s);
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, k3)) != 0) return err;
+    stage_state(z, h, k3, full, s);
+    if ((err = PREFIX_rhs(t + h, s, p, k4)) != 0) return err;
+    for (i = 0; i < NY; ++i) z1[i] = is_rot[i] ? z[i] : z[i] + c * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    for (r = 0; r < NROT; ++r) {
+        const double *w0 = z + NQ + rot_index[r][1], *w1 = z1 + NQ + rot_index[r][1];
+        for (i = 0; i < 3; ++i) w[i] = 0.5 * (w0[i] + w1[i]);
+        rot_times_exp(z + rot_index[r][0], w, h, z1 + rot_index[r][0]);
+    }
+    memcpy(z, z1, sizeof z1);
+    return 0;
+}
+
+static int lie_rk4(double t, double h, double *z, const double *p)
+{
+    enum { NR = NROT > 0 ? NROT : 1 };
+    double F1[NY], F2[NY], F3[NY], F4[NY], s[NY], z1[NY];
+    double K1[3 * NR], K2[3 * NR], K3[3 * NR], K4[3 * NR], ph[3 * NR], R[9 * NR];
+    const double a = 0.5 * h, c = h / 6.0;
+    int i, r, err;
+    if ((err = PREFIX_rhs(t, z, p, F1)) != 0) return err;
+    for (r = 0; r < NROT; ++r)
+        for (i = 0; i < 3; ++i) K1[3 * r + i] = z[NQ + rot_index[r][1] + i];
+    /* stage 2 */
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K1[3 * r + i];
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
+    }
+    stage_state(z, a, F1, R, s);
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F2)) != 0) return err;
+    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K2 + 3 * r);
+    /* stage 3 */
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K2[3 * r + i];
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
+    }
+    stage_state(z, a, F2, R, s);
+    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F3)) != 0) return err;
+    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K3 + 3 * r);
+    /* stage 4 */
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = h * K3[3 * r + i];
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
+    }
+    stage_state(z, h, F3, R, s);
+    if ((err = PREFIX_rhs(t + h, s, p, F4)) != 0) return err;
+    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K4 + 3 * r);
+    for (i = 0; i < NY; ++i) z1[i] = is_rot[i] ? z[i] : z[i] + c * (F1[i] + 2.0 * F2[i] + 2.0 * F3[i] + F4[i]);
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = c * (K1[3 * r + i] + 2.0 * K2[3 * r + i] + 2.0 * K3[3 * r + i] + K4[3 * r + i]);
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, z1 + rot_index[r][0]);
+    }
+    memcpy(z, z1, sizeof z1);
+    return 0;
+}
+
+/* n fixed steps of dt from t0 (the last one shortened to end at t_end), z updated in place;
+   records t and z at t0 and after every record-th step and the last one into ts, zs.
+   Returns 0; 1 + index of the speed with a non-positive Cholesky pivot (M* singular);
+   or -1 when the state became non-finite. *t_fail: the time of the failing step. */
+long mfmw_simulate(long method, long n, double t0, double dt, double t_end, long record, const double *p,
+                   double *z, double *ts, double *zs, double *t_fail)
+{
+    long k, nrec = 0;
+    int i, err = 0;
+    mark_rotations();
+    ts[0] = t0;
+    memcpy(zs, z, sizeof(double) * NY);
+    nrec = 1;
+    for (k = 0; k < n; ++k) {
+        const double t = t0 + k * dt, h = k < n - 1 ? dt : t_end - t;
+        *t_fail = t;
+        err = method == 0 ? rk4(t, h, z, p) : method == 1 ? midpoint(t, h, z, p) : lie_rk4(t, h, z, p);
+        if (err != 0) return err;
+        for (i = 0; i < NY; ++i)
+            if (!isfinite(z[i])) { *t_fail = t + h; return -1; }
+        if ((k + 1) % record == 0 || k == n - 1) {
+            ts[nrec] = k < n - 1 ? t0 + (k + 1) * dt : t_end;
+            memcpy(zs + nrec * NY, z, sizeof(double) * NY);
+            ++nrec;
+        }
+    }
+    return 0;
+}
+"""
+
+
+class CompiledModel(NumericBackend):
+    """The numeric interface of a derived model, evaluated by its generated C in a shared library."""
+
+    backend = "c"
+
+    def __init__(self, derived, *, cache_dir=None, opt: str = "-O2"):
+        from ..codegen import system_of
+
+        super().__init__(derived.numeric_equations)
+        name = self.model.name
+        with stage(f"model {name!r}: generate C (cse)"):
+            system = system_of(derived)
+            source = library_source(derived, system)
+        self.source = source
+        with stage(f"model {name!r}: compile C ({opt})"):
+            self.path, self.built = build_library(source, "mfm_" + "".join(c if c.isalnum() else "_" for c in name),
+                                                  cache_dir=cache_dir, opt=opt)
+        lib = ctypes.CDLL(str(self.path))
+        self._lib = lib
+        sig = {
+            "mfmw_system": (None, [_I, _D, _D, _D, _D, _I, _D, _D, _D]),
+            "mfmw_mass": (None, [_I, _D, _D, _D, _I, _D]),
+            "mfmw_accelerations": (_I, [_I, _D, _D, _D, _D, _I, _D]),
+            "mfmw_rhs": (_I, [_I, _D, _D, _D, _D, _I, _D]),
+            "mfmw_energy": (None, [_I, _D, _D, _D, _D, _I, _D]),
+            "mfmw_prescribed": (None, [_I, _D, _D, _I, _D]),
+            "mfmw_simulate": (_I, [_I, _I, _F, _F, _F, _I, _D, _D, _D, _D, _D]),
+        }
+        if self._nc:
+            sig["mfmw_joint"] = (None, [_I, _D, _D, _D, _D, _I, _D])
+        if self.model.dim == 3:
+            sig["mfmw_momenta"] = (None, [_I, _D, _D, _D, _D, _I, _D])
+        self._c = {}
+        for fname, (res, args) in sig.items():
+            f = getattr(lib, fname)
+            f.restype, f.argtypes = res, args
+            self._c[fname[5:]] = f
+        self._np = len(self.parameters)
+
+    # ------------------------------------------------------------------ kernels
+    @staticmethod
+    def _ptr(a: np.ndarray) -> int:
+        return a.ctypes.data
+
+    def _call(self, name, T, Q, U, P, out_shape):
+        out = np.empty(out_shape)
+        ps = self._stride(P)
+        args = [len(T), T.ctypes.data, Q.ctypes.data]
+        if U is not None:
+            args.append(U.ctypes.data)
+        args += [P.ctypes.data, ps, out.ctypes.data]
+        res = self._c[name](*args)
+        return out, res
+
+    def _stride(self, P: np.ndarray) -> int:
+        # a broadcast parameter array (every row the same) is passed as one row
+        return 0 if P.strides[0] == 0 else self._np
+
+    def _k_system(self, T, Q, U, P):
+        N, n = len(T), self._nf
+        M, f, qd = np.empty((N, n, n)), np.empty((N, n)), np.empty((N, self._nq))
+        self._c["system"](N, T.ctypes.data, Q.ctypes.data, U.ctypes.data, P.ctypes.data, self._stride(P),
+                          M.ctypes.data, f.ctypes.data, qd.ctypes.data)
+        return M, f, qd
+
+    def _k_mass(self, T, Q, P):
+        N, n = len(T), self._nf
+        M = np.empty((N, n, n))
+        self._c["mass"](N, T.ctypes.data, Q.ctypes.data, P.ctypes.data, self._stride(P), M.ctypes.data)
+        return M
+
+    def _k_accelerations(self, T, Q, U, P):
+        out, bad = self._call("accelerations", T, Q, U, P, (len(T), self._nf))
+        return out, bad
+
+    def _k_rhs(self, T, Q, U, P):
+        return self._call("rhs", T, Q, U, P, (len(T), self._nq + self._nf))
+
+    def _k_joint(self, T, Q, U, P):
+        nc, nf, N = self._nc, self._nf, len(T)
+        flat, _ = self._call("joint", T, Q, U, P, (N, nc * nf + nc))
+        return flat[:, : nc * nf].reshape(N, nc, nf), flat[:, nc * nf:]
+
+    def _k_energy(self, T, Q, U, P):
+        return self._call("energy", T, Q, U, P, (len(T), 2))[0]
+
+    def _k_momenta(self, T, Q, U, P):
+        return self._call("momenta", T, Q, U, P, (len(T), 6))[0]
+
+    def _k_prescribed(self, T, P):
+        out = np.empty((len(T), self._nc, 3))
+        self._c["prescribed"](len(T), T.ctypes.data, P.ctypes.data, self._stride(P), out.ctypes.data)
+        return out
+
+    # ------------------------------------------------------------------ whole simulations
+    def simulate_fixed(self, method: str, t0: float, t_end: float, dt: float, z0, p, record_every: int = 1):
+        """Integrate in C with fixed steps (the loop of :func:`mfm_sym.simulation.integrate_fixed`);
+        returns (t, z, n_steps). Parameters must be numbers (a callable of t cannot be compiled in)."""
+        from ..simulation.integrators import SimulationError, _grid
+        from .interface import SingularMassMatrixError
+
+        if method not in SIMULATION_METHODS:
+            raise SimulationError(f"the compiled backend integrates {', '.join(SIMULATION_METHODS)}, not {method!r}")
+        calls = sorted(n for n, v in p.items() if callable(v))
+        if calls:
+            raise ParameterError(f"model {self.model.name!r}: parameter(s) {', '.join(calls)} are Python callables "
+                                 "of t, which a simulation in C cannot call; give numbers, write the time "
+                                 "dependence into the model (a symbolic expression of t, or a prescribed "
+                                 "motion), or use backend='python'")
+        if not isinstance(record_every, int) or record_every < 1:
+            raise SimulationError(f"record_every must be a positive integer, got {record_every!r}")
+        n = _grid(t0, t_end, dt)
+        pv = np.array(self.parameter_vector(p, t0, "rhs"), dtype=float)
+        z = np.array(z0, dtype=float).reshape(-1)
+        ny = self._nq + self._nf
+        if z.shape != (ny,):
+            raise SimulationError(f"initial state needs {ny} values, got shape {np.shape(z0)}")
+        if not np.all(np.isfinite(z)):
+            raise StateError(f"model {self.model.name!r}: the initial state is not finite")
+        nrec = n // record_every + (1 if n % record_every else 0) + 1
+        ts, zs, t_fail = np.empty(nrec), np.empty((nrec, ny)), np.zeros(1)
+        err = self._c["simulate"](SIMULATION_METHODS[method], n, float(t0), float(dt), float(t_end), record_every,
+                                  pv.ctypes.data, z.ctypes.data, ts.ctypes.data, zs.ctypes.data, t_fail.ctypes.data)
+        if err == -1:
+            raise SimulationError(f"model {self.model.name!r}: the state became non-finite at t = {t_fail[0]:.6g} "
+                                  f"({method}, dt = {dt}); try a smaller dt")
+        if err != 0:
+            raise SingularMassMatrixError(f"model {self.model.name!r}: at t = {t_fail[0]:.6g} " +
+                                          self.explain_singular(float(t_fail[0]), z[: self._nq], p))
+        return ts, zs, n
+
+
+def compile_model(derived, *, cache_dir=None, opt: str = "-O2") -> CompiledModel:
+    """The :class:`CompiledModel` of a derived model (see :meth:`mfm_sym.DerivedModel.compile`)."""
+    return CompiledModel(derived, cache_dir=cache_dir, opt=opt)
