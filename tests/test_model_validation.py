@@ -86,8 +86,18 @@ def test_prescribe_errors():
 
 def test_missing_parameter_named():
     dm = derive(models.planar_pendulum())
-    with pytest.raises(ParameterError, match="missing parameter values for g"):
-        dm.mass_matrix(0.0, [0.1], {"m": 1, "J": 1, "l": 1})
+    with pytest.raises(ParameterError, match=r"missing parameter values for g \(needed by forcing\)"):
+        dm.forcing(0.0, [0.1], [0.0], {"m": 1, "J": 1, "l": 1})
+
+
+def test_each_function_asks_only_for_the_parameters_it_uses():
+    dm = derive(models.two_link_arm())
+    p = {n: 1.0 for n in dm.parameters if n not in ("tau1", "tau2", "g")}
+    M = dm.mass_matrix(0.0, [0.1, 0.2], p)  # M* depends on neither the motor torques nor g
+    assert M.shape == (2, 2)
+    assert dm.numeric.parameters_of("mass_matrix") == sorted(p)
+    with pytest.raises(ParameterError, match="missing parameter values for g, tau1, tau2"):
+        dm.forcing(0.0, [0.1, 0.2], [0.0, 0.0], p)
 
 
 def test_wrong_state_size():

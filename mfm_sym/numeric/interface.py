@@ -111,19 +111,19 @@ class NumericBackend:
                     return base
                 out = list(base)
                 for i, f in calls:
-                    out[i] = self._number(f(t_val), self.parameters[i])
+                    out[i] = self._number(f(t_val), self.parameters[i], finite=False)
                 return out
         out = self._parameter_vector(p, t_val, function)
         calls = [(i, p[n]) for i, n in enumerate(self.parameters) if n in p and callable(p[n])]
         self._pcache = (key, [p.get(n) for n in self.parameters], out, calls)
         return list(out) if calls else out
 
-    def _number(self, v, name: str) -> float:
+    def _number(self, v, name: str, finite: bool = True) -> float:
         try:
             x = float(v)
         except (TypeError, ValueError):
             raise ParameterError(f"model {self.model.name!r}: parameter {name!r} = {v!r} is not a number") from None
-        if not np.isfinite(x):
+        if finite and not np.isfinite(x):
             raise ParameterError(f"model {self.model.name!r}: parameter {name!r} = {v!r} is not finite")
         return x
 
@@ -131,18 +131,16 @@ class NumericBackend:
         needed = set(self._needed(function)) if function else set(range(len(self.parameters)))
         missing = [n for i, n in enumerate(self.parameters) if i in needed and n not in p]
         if missing:
-            what = f"{function} needs" if function else "missing"
-            raise ParameterError(f"model {self.model.name!r}: {what} parameter values for {', '.join(missing)}"
-                                 + (" (missing)" if function else ""))
+            raise ParameterError(f"model {self.model.name!r}: missing parameter values for {', '.join(missing)}"
+                                 + (f" (needed by {function})" if function else ""))
         out = []
         for n in self.parameters:
             if n not in p:
                 out.append(0.0)
                 continue
             v = p[n]
-            if callable(v):
-                v = v(t_val)
-            out.append(self._number(v, n))
+            # a value given as a function of t may leave the finite range (the simulation reports when)
+            out.append(self._number(v(t_val), n, finite=False) if callable(v) else self._number(v, n))
         return out
 
     # ------------------------------------------------------------------ argument assembly
