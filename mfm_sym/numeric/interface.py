@@ -194,7 +194,7 @@ class NumericBackend:
         raise StateError(f"model {self.model.name!r}: {what} has {len(A)} states where {N} are expected")
 
     def _parameters(self, function: str, p, T: np.ndarray) -> np.ndarray:
-        first = self.parameter_vector(p, float(T[0]), function)
+        first = self.parameter_vector(p, float(T[0]) if len(T) else 0.0, function)
         if len(T) == 1 or not any(callable(v) for v in p.values()):
             return np.ascontiguousarray(np.broadcast_to(np.asarray(first, dtype=float), (len(T), len(first))))
         return np.array([self.parameter_vector(p, float(tv), function) for tv in T], dtype=float).reshape(len(T), -1)

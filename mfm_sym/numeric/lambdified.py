@@ -50,6 +50,9 @@ class LambdifiedModel(NumericBackend):
 
     def _rows(self, name: str, T, Q, U, P) -> np.ndarray:
         f = self._fn(name)
+        if not len(T):
+            groups = ("mass", "forcing", "qdot") if name == "system" else (name,)
+            return np.zeros((0, sum(len(self.equations.group(g)) for g in groups)))
         if U is None:
             return np.array([f(tv, *q, *pv) for tv, q, pv in zip(T.tolist(), Q.tolist(), P.tolist())], dtype=float)
         return np.array([f(tv, *q, *u, *pv) for tv, q, u, pv in zip(T.tolist(), Q.tolist(), U.tolist(), P.tolist())],
@@ -58,12 +61,12 @@ class LambdifiedModel(NumericBackend):
     # ------------------------------------------------------------------ kernels
     def _k_system(self, T, Q, U, P):
         n, N = self._nf, len(T)
-        flat = self._rows("system", T, Q, U, P).reshape(N, -1)
+        flat = self._rows("system", T, Q, U, P)
         return flat[:, : n * n].reshape(N, n, n), flat[:, n * n: n * n + n], flat[:, n * n + n:]
 
     def _k_joint(self, T, Q, U, P):
         nc, nf, N = self._nc, self._nf, len(T)
-        flat = self._rows("joint", T, Q, U, P).reshape(N, -1)
+        flat = self._rows("joint", T, Q, U, P)
         return flat[:, : nc * nf].reshape(N, nc, nf), flat[:, nc * nf:]
 
     def _k_energy(self, T, Q, U, P):

@@ -1,0 +1,48 @@
+"""Derived and compiled models shared by the compiled-backend tests (one library per model per session).
+
+The libraries are built into a temporary cache folder of this test session (never the user's).
+"""
+
+from __future__ import annotations
+
+import atexit
+import shutil
+import tempfile
+from functools import lru_cache
+
+import pytest
+
+from mfm_sym import derive, models
+from mfm_sym.codegen.checking import CHECK_MODELS
+from mfm_sym.numeric.build import CompilerNotFoundError, find_compiler
+
+#: ready models and the code-generation check models: free bases (3D and 2D), spherical roots,
+#: prescribed motions (a rate integrated to a Piecewise angle, a prescribed prismatic joint), motors
+MODELS = {name: CHECK_MODELS[name] for name in (
+    "planar_pendulum", "double_pendulum", "two_link_arm", "heavy_top", "rigid_body", "ship_crane",
+    "simplified_ship_crane_boom_rate", "planar_free_arm", "top_with_rail")}
+MODELS["ship_crane_at_sea"] = models.ship_crane_at_sea
+
+CACHE = tempfile.mkdtemp(prefix="mfm-test-cache-")
+atexit.register(shutil.rmtree, CACHE, ignore_errors=True)
+
+
+def have_compiler() -> bool:
+    try:
+        find_compiler()
+        return True
+    except CompilerNotFoundError:
+        return False
+
+
+needs_compiler = pytest.mark.skipif(not have_compiler(), reason="no C compiler: the compiled backend cannot be built")
+
+
+@lru_cache(maxsize=None)
+def derived(name: str):
+    return derive(MODELS[name]())
+
+
+@lru_cache(maxsize=None)
+def compiled(name: str):
+    return derived(name).compile(cache_dir=CACHE)

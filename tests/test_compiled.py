@@ -1,0 +1,225 @@
+"""The compiled backend against the lambdified one: every function of the numeric interface, at random
+states and parameters, on ready models with free bases, spherical roots, prescribed motions and motors
+(relative error ≤ 1e-12); the on-disk cache; and bad input (each a clear error, never a crash)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compiled_models import CACHE, MODELS, compiled, derived, needs_compiler
+from mfm_sym import derive, models
+from mfm_sym.codegen.checking import relative_error, sample_inputs
+from mfm_sym.numeric import BuildError, CompilerNotFoundError, ParameterError, SingularMassMatrixError, StateError
+from mfm_sym.numeric.build import build_library
+
+pytestmark = needs_compiler
+TOL = 1e-12
+N_STATES = 12
+
+
+def _states(name: str, n: int = N_STATES, seed: int = 3):
+    dm = derived(name)
+    return dm, [(s.t, np.array(s.q), np.array(s.u), dict(zip(dm.parameters, s.p))) for s in sample_inputs(dm, n, seed)]
+
+
+def _flat(x) -> np.ndarray:
+    if isinstance(x, dict):
+        return np.array(list(x.values()), dtype=float)
+    if isinstance(x, tuple):
+        return np.concatenate([np.ravel(v) for v in x])
+    return np.ravel(np.asarray(x, dtype=float))
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_every_function_agrees_with_lambdify(name):
+    dm, states = _states(name)
+    c, py = compiled(name), dm.numeric
+    assert (c.coordinates, c.speeds, c.parameters) == (py.coordinates, py.speeds, py.parameters)
+    worst = {}
+    for t, q, u, p in states:
+        rng = np.random.default_rng(int(1e3 * t))
+        ud = rng.normal(size=len(u))
+        calls = {
+            "mass_matrix": lambda b: b.mass_matrix(t, q, p),
+            "forcing": lambda b: b.forcing(t, q, u, p),
+            "mass_matrix_and_forcing": lambda b: b.mass_matrix_and_forcing(t, q, u, p),
+            "accelerations": lambda b: b.accelerations(t, q, u, p),
+            "qdot": lambda b: b.qdot(t, q, u, p),
+            "rhs": lambda b: b.rhs(t, np.concatenate([q, u]), p),
+            "energy": lambda b: b.energy(t, q, u, p),
+            "joint_forces": lambda b: b.joint_forces(t, q, u, p),
+            "inverse_dynamics": lambda b: b.inverse_dynamics(t, q, u, ud, p),
+            "prescribed": lambda b: b.prescribed(t, p),
+        }
+        if dm.model.dim == 3:
+            calls["momenta"] = lambda b: b.momenta(t, q, u, p)
+        for fn, call in calls.items():
+            a, b = _flat(call(c)), _flat(call(py))
+            assert a.shape == b.shape, fn
+            worst[fn] = max(worst.get(fn, 0.0), relative_error(a, b) if b.size else 0.0)
+    bad = {k: v for k, v in worst.items() if not v <= TOL}
+    assert not bad, f"{name}: compiled differs from lambdify: {bad}"
+
+
+def test_joint_forces_keys_and_types_match():
+    t, q, u, p = _states("ship_crane_at_sea", 1)[1][0]
+    a, b = compiled("ship_crane_at_sea").joint_forces(t, q, u, p), derived("ship_crane_at_sea").joint_forces(t, q, u, p)
+    assert list(a) == list(b) == ["phi", "xi"] and all(isinstance(v, float) for v in a.values())
+
+
+def test_compile_returns_one_object_per_model_and_folder():
+    dm = derived("planar_pendulum")
+    assert dm.compile(cache_dir=CACHE) is dm.compile(cache_dir=CACHE)
+
+
+# ---------------------------------------------------------------------------------- the cache
+
+
+def test_cache_reuses_a_library_and_keys_on_flags(tmp_path):
+    dm = derive(models.planar_pendulum())
+    a = dm.compile(cache_dir=tmp_path)
+    assert a.built and a.path.parent == tmp_path
+    b = derive(models.planar_pendulum()).compile(cache_dir=tmp_path)
+    assert not b.built and b.path == a.path
+    c = dm.compile(cache_dir=tmp_path, opt="-O1")
+    assert c.built and c.path != a.path
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([a.path.name, c.path.name])  # no temporaries left
+
+
+def test_cache_folder_from_the_environment(tmp_path, monkeypatch):
+    monkeypatch.setenv("MFM_CACHE_DIR", str(tmp_path / "from-env"))
+    cm = derive(models.planar_pendulum()).compile()
+    assert cm.path.parent == tmp_path / "from-env"
+
+
+def test_two_processes_building_the_same_model_at_once(tmp_path):
+    script = textwrap.dedent(f"""
+        import sys
+        from mfm_sym import derive, models
+        cm = derive(models.double_pendulum()).compile(cache_dir={str(tmp_path)!r})
+        print(cm.path)
+        print(cm.accelerations(0.0, [0.3, -0.2], [0.1, 0.2], {{n: 1.0 for n in cm.parameters}}).tolist())
+    """)
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]), MFM_PROGRESS="0")
+    procs = [subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, env=env) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert all(p.returncode == 0 for p in procs), [o[1] for o in outs]
+    assert outs[0][0] == outs[1][0]
+    libs = [p for p in tmp_path.iterdir()]
+    assert len(libs) == 1 and libs[0].suffix in (".so", ".dylib", ".dll")
+
+
+def test_non_writable_cache_folder_is_a_clear_error(tmp_path):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    try:
+        if os.access(ro, os.W_OK):  # pragma: no cover - running as root
+            pytest.skip("the folder stays writable for this user (root)")
+        with pytest.raises(BuildError, match="not a writable folder.*MFM_CACHE_DIR"):
+            derive(models.planar_pendulum()).compile(cache_dir=ro)
+        with pytest.raises(BuildError, match="cannot create the cache folder"):
+            derive(models.planar_pendulum()).compile(cache_dir=ro / "sub")
+    finally:
+        ro.chmod(0o700)
+
+
+def test_cache_folder_that_is_a_file_is_a_clear_error(tmp_path):
+    f = tmp_path / "a-file"
+    f.write_text("")
+    with pytest.raises(BuildError, match="cannot create the cache folder .*a-file.*pass cache_dir= or set MFM_CACHE_DIR"):
+        derive(models.planar_pendulum()).compile(cache_dir=f)
+    with pytest.raises(BuildError, match="cannot create the cache folder"):
+        derive(models.planar_pendulum()).compile(cache_dir=f / "sub")
+
+
+def test_no_compiler_says_what_to_install(tmp_path, monkeypatch):
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setenv("PATH", str(tmp_path))
+    with pytest.raises(CompilerNotFoundError) as err:
+        build_library("int x;", "nothing", cache_dir=tmp_path)
+    msg = str(err.value)
+    assert "\n" not in msg and "install" in msg and "gcc" in msg
+    monkeypatch.setenv("CC", "no-such-compiler-xyz")
+    with pytest.raises(CompilerNotFoundError, match="CC='no-such-compiler-xyz' is not found"):
+        build_library("int x;", "nothing", cache_dir=tmp_path)
+
+
+def test_compiler_errors_are_reported(tmp_path):
+    with pytest.raises(BuildError, match="compiling the C code of broken failed"):
+        build_library("this is not C", "broken", cache_dir=tmp_path)
+
+
+# ---------------------------------------------------------------------------------- bad input
+
+
+@pytest.fixture(scope="module")
+def crane():
+    cm = compiled("ship_crane")
+    rng = np.random.default_rng(0)
+    p = {n: float(rng.uniform(0.5, 2.0)) for n in cm.parameters}
+    q = cm.initial_configuration()
+    return cm, q, np.zeros(len(cm.speeds)), p
+
+
+def test_missing_parameters_at_call_time(crane):
+    cm, q, u, p = crane
+    p = dict(p)
+    del p["m2"], p["Mc"]
+    with pytest.raises(ParameterError, match="missing parameter values for m2 .needed by mass_matrix"):
+        cm.mass_matrix(0.0, q, p)
+    with pytest.raises(ParameterError, match="missing parameter values for Mc, m2 .needed by forcing"):
+        cm.forcing(0.0, q, u, p)
+    with pytest.raises(ParameterError, match="'m1' = 'heavy' is not a number"):
+        cm.mass_matrix(0.0, q, dict(crane[3], m1="heavy"))
+    with pytest.raises(ParameterError, match="'m1' = nan is not finite"):
+        cm.mass_matrix(0.0, q, dict(crane[3], m1=float("nan")))
+
+
+def test_wrong_shapes(crane):
+    cm, q, u, p = crane
+    with pytest.raises(StateError, match=r"q needs 14 values \(x1_1, .*per state, got shape \(13,\)"):
+        cm.mass_matrix(0.0, q[:-1], p)
+    with pytest.raises(StateError, match="u needs 8 values"):
+        cm.forcing(0.0, q, np.zeros((3, 7)), p)
+    with pytest.raises(StateError, match="u has 2 states where 3 are expected"):
+        cm.forcing(0.0, np.tile(q, (3, 1)), np.zeros((2, 8)), p)
+    with pytest.raises(StateError, match="2 times for 3 states"):
+        cm.forcing([0.0, 1.0], np.tile(q, (3, 1)), u, p)
+    with pytest.raises(StateError, match=r"y = \[q, u\] needs 22 values"):
+        cm.rhs(0.0, np.zeros(21), p)
+    with pytest.raises(StateError, match="q must be numbers"):
+        cm.mass_matrix(0.0, ["a"] * 14, p)
+    with pytest.raises(StateError, match="u_dot needs 8 values"):
+        cm.inverse_dynamics(0.0, q, u, np.zeros(9), p)
+
+
+def test_nan_states_are_named(crane):
+    cm, q, u, p = crane
+    qb = np.tile(q, (4, 1))
+    qb[2, 5] = np.nan
+    with pytest.raises(StateError, match=r"q\[R1_13\] = nan is not finite \(state 2\)"):
+        cm.accelerations(0.0, qb, u, p)
+    ub = u.copy()
+    ub[7] = np.inf
+    with pytest.raises(StateError, match=r"u\[xi_dot\] = inf is not finite"):
+        cm.forcing(0.0, q, ub, p)
+    with pytest.raises(StateError, match="t = nan is not finite"):
+        cm.forcing(float("nan"), q, u, p)
+
+
+def test_singular_mass_matrix_names_the_speed():
+    cm = compiled("planar_pendulum")
+    p = {"m": 0.0, "J": 0.0, "l": 0.5, "g": 9.81}
+    with pytest.raises(SingularMassMatrixError, match="theta_dot"):
+        cm.accelerations(0.0, [0.1], [0.0], p)
+    with pytest.raises(SingularMassMatrixError, match="theta_dot"):
+        cm.rhs(0.0, [0.1, 0.0], p)
