@@ -4,7 +4,7 @@
 
     mfm models                                   # the ready models
     mfm derive MODEL [--latex F] [--markdown F] [--tex F]
-    mfm simulate MODEL [--t-end T] [--dt DT] [--method M] [--param NAME=VALUE ...]
+    mfm simulate MODEL [--t-end T] [--dt DT] [--method M] [--backend python|c] [--param NAME=VALUE ...]
                        [--initial NAME=VALUE ...] [--plot F] [--csv F] [--npz F]
     mfm codegen MODEL --lang python|c|js|octave --out DIR
 
@@ -275,10 +275,14 @@ def cmd_simulate(args) -> int:
     t_end = args.t_end if args.t_end is not None else sim.get("t_end", 10.0)
     dt = args.dt if args.dt is not None else sim.get("dt", 0.01)
     method = args.method or sim.get("method", "lie-rk4")
-    dm = _derive(target, args.quiet, numeric=True)
-    with Progress(f"simulating {target.model.name} ({method})", enabled=not args.quiet) as pr:
+    backend = args.backend
+    dm = _derive(target, args.quiet, numeric=backend == "python")
+    if backend == "c":
+        with Progress(f"compiling {target.model.name} (generated C)", enabled=not args.quiet):
+            dm.compile()
+    with Progress(f"simulating {target.model.name} ({method}, {backend})", enabled=not args.quiet) as pr:
         res = simulate(dm, t_end, dt, method, params, initial, t_start=t_start, record_every=args.record_every,
-                       progress=lambda f: pr.update(f), rtol=args.rtol, atol=args.atol)
+                       progress=lambda f: pr.update(f), rtol=args.rtol, atol=args.atol, backend=backend)
     st = res.stats
     steps = f"{st['steps']} steps" if st.get("steps") is not None else "adaptive steps"
     print(f"model {res.model_name}: {method}, t = {res.t[0]:g} … {res.t[-1]:g} s, dt = {dt:g}, {steps}, "
@@ -387,6 +391,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--initial", action="append", metavar="NAME=VALUE", help="an initial value: a coordinate, "
                    "a speed, or roll1/pitch1/yaw1 of a free or spherical body (repeat, or separate by commas)")
     p.add_argument("--record-every", type=int, default=1, metavar="N", help="keep every N-th step (default 1)")
+    p.add_argument("--backend", choices=("python", "c"), default="python",
+                   help="python (lambdified functions, Python loop) or c (the generated C compiled and cached, "
+                        "the whole fixed-step loop in C; needs a C compiler)")
     p.add_argument("--rtol", type=float, default=1e-9, help="solve_ivp relative tolerance (default 1e-9)")
     p.add_argument("--atol", type=float, default=1e-12, help="solve_ivp absolute tolerance (default 1e-12)")
     p.add_argument("--plot", metavar="FILE", help="save a plot (format from the suffix: .png, .pdf, .svg)")
@@ -432,11 +439,11 @@ def _plugin_warning(name: str, exc: BaseException) -> None:
 def _user_errors() -> tuple[type[BaseException], ...]:
     from .model import ModelError
     from .model_file import ModelFileError
-    from .numeric import ParameterError, SingularMassMatrixError
+    from .numeric import BuildError, ParameterError, SingularMassMatrixError
     from .simulation import InitialStateError, SimulationError
 
     return (CLIError, ModelError, ModelFileError, ParameterError, SingularMassMatrixError, InitialStateError,
-            SimulationError, ValueError, OSError)
+            SimulationError, BuildError, ValueError, OSError)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -450,7 +457,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_help(sys.stderr)
             return EXIT_USAGE
         args.quiet = getattr(args, "quiet", False)
-        return int(args.handler(args) or 0)
+        from .progress import set_progress
+
+        set_progress(False)  # the command shows its own progress on stderr (or none with --quiet)
+        try:
+            return int(args.handler(args) or 0)
+        finally:
+            set_progress(None)
     except SystemExit as exc:  # argparse: --help, --version, usage errors
         return int(exc.code or 0) if isinstance(exc.code, int) else EXIT_USAGE
     except KeyboardInterrupt:

@@ -70,9 +70,12 @@ METHODS = (*FIXED_STEP_METHODS, "solve_ivp")
 BACKENDS = ("python", "c")
 
 
-def numeric_of(model, backend: str = "python") -> NumericBackend:
+def numeric_of(model, backend: str | None = "python") -> NumericBackend:
     """The numeric functions of a Model, DerivedModel or numeric backend object: lambdified
-    (``backend="python"``) or compiled (``"c"``, :meth:`mfm_sym.DerivedModel.compile`)."""
+    (``backend="python"``) or compiled (``"c"``, :meth:`mfm_sym.DerivedModel.compile`); ``None``:
+    the object's own backend, lambdified for a model."""
+    if backend is None:
+        backend = "c" if getattr(model, "backend", None) == "c" else "python"
     if backend not in BACKENDS:
         raise SimulationError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
     if isinstance(model, NumericBackend):
@@ -142,7 +145,7 @@ def simulate(
     rtol: float = 1e-9,
     atol: float = 1e-12,
     ivp_method: str = "DOP853",
-    backend: str = "python",
+    backend: str | None = None,
 ) -> SimulationResult:
     """Integrate a derived model from ``t_start`` to ``t_end`` and return a :class:`SimulationResult`.
 
@@ -151,14 +154,16 @@ def simulate(
     coordinates and speeds. ``dt`` is the fixed step, or for ``solve_ivp`` the output spacing
     (``None``: the solver's own steps). ``record_every`` keeps every k-th step.
 
-    ``backend="c"`` compiles the model (:meth:`mfm_sym.DerivedModel.compile`) and runs the whole
-    fixed-step loop (``rk4``, ``midpoint``, ``lie-rk4``) in C in one call, with the same
+    ``backend="c"`` (the default for a compiled model) compiles the model
+    (:meth:`mfm_sym.DerivedModel.compile`) and runs the whole fixed-step loop (``rk4``, ``midpoint``, ``lie-rk4``) in C in one call, with the same
     arithmetic and the same result; prescribed motions are compiled in, parameters must be
     numbers (a Python callable of t is refused). ``solve_ivp`` with ``backend="c"`` calls the
     compiled right-hand side from scipy.
     """
     if method not in METHODS:
         raise SimulationError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if backend is None:
+        backend = "c" if getattr(model, "backend", None) == "c" else "python"
     numeric = numeric_of(model, backend)
     p = check_parameters(numeric, parameters)
     if isinstance(initial, tuple):
@@ -202,6 +207,7 @@ def simulate(
         "steps": steps, "evaluations": system.evaluations, "wall_time_s": wall,
         "rtol": rtol if method == "solve_ivp" else None, "atol": atol if method == "solve_ivp" else None,
         "ivp_method": ivp_method if method == "solve_ivp" else None, "backend": numeric.backend,
+        "loop": "c" if backend == "c" and method != "solve_ivp" else "python",
     })
 
 
