@@ -28,7 +28,7 @@ import sympy as sp
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model, Spherical
+from .model import Free, Model
 from .numeric import NumericModel
 from .variations import derive_restriction
 
@@ -302,8 +302,13 @@ class DerivedModel:
 
     @property
     def parameters(self) -> list[str]:
-        """Names of the parameters p, sorted."""
+        """Names of the parameters p, in model order (see :attr:`Model.parameters`)."""
         return [s.name for s in self.model.parameters]
+
+    @property
+    def default_parameters(self) -> dict[str, float]:
+        """Default values by name that the model carries (a URDF's masses and inertias, say)."""
+        return {n: self.model.default_parameters[n] for n in self.parameters if n in self.model.default_parameters}
 
     def mass_matrix(self, t, q, p):
         """M*(t, q, p) over the free essential velocities."""
@@ -353,7 +358,7 @@ class DerivedModel:
             a = b.index
             p = m.body(b.parent).index if b.parent else None
             rel = f"{a}/{p}" if p else f"{a}"
-            if isinstance(b.joint, (Free, Spherical)) or p is None:
+            if isinstance(b.joint, Free) or p is None:
                 steps.append(Step(f"Frame connection of body {a} ({b.name})", "6" if p is None else "7",
                                   "Position and orientation of the body frame seen from the inertial frame.",
                                   f"E^{{({a})}}", lambda bk=bk: bk.E, LD))

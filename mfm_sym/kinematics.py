@@ -11,7 +11,8 @@ Thesis section 3 (Eq. 6–34) and appendix F, for any tree of bodies:
 
 Time derivatives use the chain rule with the kinematic rates of every configuration symbol:
 a joint angle's rate is its essential velocity, a free base's position rate is ẋ^(α), and its
-rotation matrix obeys Ṙ^(α) = R^(α) ω̃^(α) (Eq. 67).
+rotation matrix obeys Ṙ^(α) = R^(α) ω̃^(α) (Eq. 67), and a spherical joint's relative rotation
+Ṙ^(α/p) = R^(α/p) ω̃^(α/p).
 """
 
 from __future__ import annotations
@@ -126,24 +127,34 @@ class Kinematics:
 
     # ------------------------------------------------------------------ one body
     def _relative(self, b: Body) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-        """(R^(α/p), s^(α/p), ω^(α/p)) of a revolute, prismatic or fixed joint."""
+        """(R^(α/p), s^(α/p), ω^(α/p)) of a revolute, prismatic, fixed or non-root spherical joint.
+
+        Revolute: R^(α/p) = R0 Rot(a, q), ω^(α/p) = a q̇; prismatic: R^(α/p) = R0,
+        s^(α/p) = location + R0 (a q + cm_offset); spherical: R^(α/p) held as a matrix with
+        ω^(α/p) essential (Eq. 7, 17, 24).
+        """
         d, r = self.dim, self.model.rot_dim
         j = b.joint
+        R0 = b.orientation if b.orientation is not None else sp.eye(d)
         if isinstance(j, Revolute):
             q, u = b.coordinates[0], b.speeds[0]
-            R_rel = rot2d(q) if d == 2 else rot_axis(b.axis, q)
+            R_rel = R0 * (rot2d(q) if d == 2 else rot_axis(b.axis, q))
             w_rel = sp.Matrix([u]) if d == 2 else b.axis * u
             s_rel = b.location + R_rel * b.cm_offset
         elif isinstance(j, Prismatic):
             q = b.coordinates[0]
-            R_rel = sp.eye(d)
+            R_rel = R0
             w_rel = sp.zeros(r, 1)
-            s_rel = b.location + b.axis * q + b.cm_offset
+            s_rel = b.location + R0 * (b.axis * q + b.cm_offset)
         elif isinstance(j, Fixed):
             R_rel = b.fixed_rotation
             w_rel = sp.zeros(r, 1)
             s_rel = b.location + R_rel * b.cm_offset
-        else:  # pragma: no cover - roots are handled in _body
+        elif isinstance(j, Spherical):
+            R_rel = b.R
+            w_rel = sp.Matrix(b.speeds)
+            s_rel = b.location + R_rel * b.cm_offset
+        else:  # pragma: no cover - free roots are handled in _body
             raise AssertionError(type(j))
         return R_rel, s_rel, w_rel
 
@@ -158,7 +169,7 @@ class Kinematics:
             w = sp.Matrix(b.speeds[-r:])
             xdot = sp.Matrix(b.speeds[:d])
             return BodyKinematics(b, R, b.x, R, b.x, w, w, R.T * xdot, xdot)
-        if isinstance(j, Spherical):
+        if isinstance(j, Spherical) and p is None:
             R = b.R
             w = sp.Matrix(b.speeds)
             x = b.location + R * b.cm_offset

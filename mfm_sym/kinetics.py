@@ -80,14 +80,14 @@ class Kinetics:
                     Mo[b.parent] -= tau * (n if d == 2 else bk.R_rel * n)
             elif isinstance(b.joint, Prismatic):
                 # equal and opposite forces along the axis, at the joint point
-                f_in = (self.kin[b.parent].R if b.parent else sp.eye(d)) * b.axis * tau
+                f_in = (self.kin[b.parent].R if b.parent else sp.eye(d)) * b.axis_in_parent * tau
                 F[b.name] += f_in
                 p_child = -b.cm_offset  # the joint point seen from C^(α), child components
                 Mo[b.name] += moment_of(p_child, bk.R.T * f_in)
                 if b.parent is not None:
                     pk = self.kin[b.parent]
                     F[b.parent] -= f_in
-                    p_par = b.location + b.axis * b.coordinates[0]
+                    p_par = b.location + b.axis_in_parent * b.coordinates[0]
                     Mo[b.parent] += moment_of(p_par, -pk.R.T * f_in)
         return {n: (F[n], Mo[n]) for n in F}
 

@@ -24,10 +24,14 @@ Conventions (thesis section 3):
 
 from __future__ import annotations
 
+import math
+import numbers
+import re
 import string
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+import numpy as np
 import sympy as sp
 
 from .lie.symbolic import unit_axis
@@ -53,31 +57,88 @@ class ModelError(ValueError):
     """A malformed model: the message names the body or joint and what is wrong."""
 
 
-def _as_expr(value, where: str) -> sp.Expr:
-    """A number, a sympy expression, or a *name* (str) turned into a real symbol.
+#: Relative tolerance of the numeric checks on user input: symmetry of an inertia, its positive
+#: definiteness, and RᵀR = I, det R = 1 of a rotation (float input such as R·J·Rᵀ passes).
+NUMERIC_TOLERANCE = 1e-10
 
-    Strings are taken as symbol names only (never parsed as expressions).
+_RESERVED = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2",
+                       "sinh", "cosh", "tanh", "exp", "log", "ln", "sqrt", "abs", "arcsin", "arccos", "arctan"})
+
+
+def parse_formula(text: str, where: str, names: dict[str, sp.Symbol] | None = None) -> sp.Expr:
+    """A formula such as ``"L1 - c1"`` or ``"m1*L1^2/12"``, parsed without eval.
+
+    The same parser as model files (:func:`mfm_sym.exercises.safe_parse.parse_answer`: a tokenizer
+    and parser); every name in the text becomes a real symbol of that name (``names`` maps a name to
+    the symbol to use instead), ``t`` is the time and ``pi`` the constant.
+    """
+    from .exercises.safe_parse import AnswerError, parse_answer
+
+    vocabulary = {n: sp.Symbol(n, real=True) for n in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text)
+                  if n not in _RESERVED}
+    vocabulary.update({n: s for n, s in (names or {}).items() if n in vocabulary})
+    if re.search(r"\bt\b", text):
+        vocabulary["t"] = t
+    try:
+        out = parse_answer(text, vocabulary)
+    except (AnswerError, ValueError) as exc:
+        raise ModelError(f"{where}: {text!r}: {str(exc).replace('the answer', 'the formula')}") from None
+    if not isinstance(out, sp.Expr):
+        raise ModelError(f"{where}: {text!r} is not a scalar formula")
+    return out
+
+
+def _rational(x: float, where: str) -> sp.Rational:
+    """A float as the exact rational of its shortest decimal text (as model files do): 0.1 → 1/10."""
+    if not math.isfinite(x):
+        raise ModelError(f"{where}: {x} is not finite")
+    return sp.Rational(repr(float(x)))
+
+
+def _normalise_symbols(expr: sp.Expr, where: str) -> sp.Expr:
+    """One name, one symbol: every Symbol becomes the real Symbol of its name; Floats become rationals."""
+    rep: dict = {}
+    for s in expr.atoms(sp.Symbol):
+        if isinstance(s, sp.Dummy):
+            raise ModelError(f"{where}: {s!r} is a Dummy symbol; use a named Symbol or a string")
+        plain = t if s.name == "t" else sp.Symbol(s.name, real=True)
+        if s != plain:
+            rep[s] = plain
+    for f in expr.atoms(sp.Float):
+        rep[f] = _rational(float(f), where)
+    return expr.xreplace(rep) if rep else expr
+
+
+def _as_expr(value, where: str) -> sp.Expr:
+    """A number, a sympy expression, or a formula in a string (parsed without eval).
+
+    Floats (Python or numpy) become the exact rationals of their decimal text; user symbols are
+    normalised by name, so ``"l"`` and ``sp.Symbol("l")`` are one parameter.
     """
     if isinstance(value, str):
-        name = value.strip()
-        sign = 1
-        if name.startswith("-"):
-            sign, name = -1, name[1:].strip()
-        if not name or not (name[0].isalpha() or name[0] == "_") or not all(
-            c in string.ascii_letters + string.digits + "_" for c in name
-        ):
-            raise ModelError(f"{where}: {value!r} is not a symbol name (use a sympy expression for formulas)")
-        return sign * sp.Symbol(name, real=True)
+        if not value.strip():
+            raise ModelError(f"{where}: an empty string is not a formula")
+        return parse_formula(value, where)
+    if isinstance(value, np.ndarray) and value.shape == ():
+        value = value.item()
+    if isinstance(value, (bool, np.bool_)):
+        raise ModelError(f"{where}: {value!r} is a boolean, not a number")
+    if isinstance(value, numbers.Integral):
+        return sp.Integer(int(value))
+    if isinstance(value, numbers.Real) and not isinstance(value, sp.Basic):
+        return _rational(float(value), where)
     try:
         expr = sp.sympify(value, strict=True)
     except (sp.SympifyError, TypeError) as exc:
-        raise ModelError(f"{where}: {value!r} is not a number or a sympy expression") from exc
+        raise ModelError(f"{where}: {value!r} is not a number, a formula or a sympy expression") from exc
     if not isinstance(expr, sp.Expr):
         raise ModelError(f"{where}: {value!r} is not a scalar expression")
-    return expr
+    return _normalise_symbols(expr, where)
 
 
 def _as_vector(value, n: int, where: str) -> sp.Matrix:
+    if isinstance(value, str):
+        raise ModelError(f"{where}: expected {n} components, got the string {value!r}")
     if isinstance(value, sp.MatrixBase):
         items = list(value)
     else:
@@ -95,23 +156,31 @@ def _as_vector(value, n: int, where: str) -> sp.Matrix:
 
 @dataclass(frozen=True)
 class Revolute:
-    """Rotation by ``coordinate`` about a unit ``axis`` (child and parent components agree).
+    """Rotation by ``coordinate`` about a unit ``axis``: R^(α/p) = R0 Rot(axis, q) (Eq. 7).
 
-    In 2D the axis is the out-of-plane e3 and may be omitted.
+    ``orientation`` is the constant rotation R0 of the joint frame in the parent frame (default I,
+    exact sympy entries or floats); the axis has the same components in the joint frame and the
+    child frame. In 2D the axis is the out-of-plane e3 and may be omitted.
     """
 
     coordinate: str
     axis: Sequence = (0, 0, 1)
     location: Sequence | None = None
+    orientation: Sequence | None = None
 
 
 @dataclass(frozen=True)
 class Prismatic:
-    """Translation by ``coordinate`` along a unit ``axis`` given in the parent frame."""
+    """Translation by ``coordinate`` along a unit ``axis``: R^(α/p) = R0, s^(α/p) = location + R0 (axis q + cm_offset).
+
+    ``orientation`` is the constant rotation R0 of the child frame in the parent frame (default I);
+    the axis is given in the child frame (the parent frame when R0 = I).
+    """
 
     coordinate: str
     axis: Sequence = (1, 0, 0)
     location: Sequence | None = None
+    orientation: Sequence | None = None
 
 
 @dataclass(frozen=True)
@@ -119,7 +188,7 @@ class Free:
     """Six-DOF free base (three in 2D): position x^(α) and rotation R^(α) held as a matrix.
 
     Essential velocities: ẋ^(α) (inertial components) then ω^(α) (body components).
-    Only for a root body.
+    Only for a root body; its frame sits at its centre of mass (no location, no cm_offset).
     """
 
     location: Sequence | None = None
@@ -127,9 +196,11 @@ class Free:
 
 @dataclass(frozen=True)
 class Spherical:
-    """Ball joint at ``location``: R^(α) held as a matrix, ω^(α) (body components) essential.
+    """Ball joint at ``location`` (parent frame, from the parent's CM; inertial for a root).
 
-    Only for a root body in 3D (a heavy top about a fixed point, a ship turning about its CM).
+    R^(α/p) is held as a matrix (symbols ``R<α>_ij``) and ω^(α/p) (child components, symbols
+    ``omega<α>_i``) is essential, as for a free base; Ṙ^(α/p) = R^(α/p) ω̃^(α/p). At the root
+    R^(α/p) = R^(α) (a heavy top about a fixed point). 3D only.
     """
 
     location: Sequence | None = None
@@ -181,6 +252,15 @@ class Body:
     #: position symbols x^(α)_i for a free root
     x: sp.Matrix | None = None
     fixed_rotation: sp.Matrix | None = None
+    #: constant rotation R0 of a revolute or prismatic joint frame in the parent frame
+    orientation: sp.Matrix | None = None
+
+    @property
+    def axis_in_parent(self) -> sp.Matrix | None:
+        """The joint axis in parent components: R0 · axis."""
+        if self.axis is None:
+            return None
+        return self.axis if self.orientation is None else self.orientation * self.axis
 
     @property
     def label(self) -> str:
@@ -226,6 +306,15 @@ class Model:
         self.description = ""
         #: LaTeX names for symbols, used by the printers (x1_2 → x^{(1)}_{2} and so on)
         self.latex_names: dict[sp.Symbol, str] = {}
+        #: default values of parameters by name (set by importers such as :meth:`from_urdf`)
+        self.default_parameters: dict[str, float] = {}
+
+    @classmethod
+    def from_urdf(cls, source, floating_base: bool = False, **options) -> "Model":
+        """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`)."""
+        from .importers.urdf import model_from_urdf
+
+        return model_from_urdf(source, floating_base=floating_base, **options)
 
     # ------------------------------------------------------------------ sizes and look-ups
     @property
@@ -279,8 +368,13 @@ class Model:
     ) -> Body:
         """Add body α (numbered in order) joined to ``parent`` (``None``: the inertial frame).
 
-        ``inertia`` is the inertia about the centre of mass in body axes: a 3×3 matrix, or three
-        principal moments (3D); a scalar (2D). Strings are symbol names.
+        ``inertia`` is the inertia about the centre of mass in body axes. In 3D: a 3×3 matrix (nested
+        lists, a sympy Matrix or a numpy array), three principal moments (J1, J2, J3), or six values
+        (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) whose off-diagonal values are the *matrix entries*
+        J_12 = −∫ x y dm (URDF's ixy, ixz, iyz are the same entries), not the products of inertia
+        ∫ x y dm. In 2D: one number. Values are numbers (floats become exact rationals), sympy
+        expressions or formulas in strings (``"m1*L1^2/12"``, parsed without eval). Numeric
+        inertias must be symmetric and positive semi-definite to :data:`NUMERIC_TOLERANCE`.
         """
         where = f"body {name!r}"
         if not isinstance(name, str) or not name.isidentifier():
@@ -303,6 +397,9 @@ class Model:
         if m.is_number and float(m) < 0:
             raise ModelError(f"{where}: negative mass {m}")
         J = self._inertia(inertia, where)
+        if isinstance(joint, Free) and (joint.location is not None or cm_offset is not None):
+            raise ModelError(f"{where}: a Free joint's position x^({index}) is the centre of mass itself; "
+                             "give no location and no cm_offset")
         loc = _as_vector(joint.location if joint.location is not None else (0,) * d, d, f"{where}, joint location")
         off = _as_vector(cm_offset if cm_offset is not None else (0,) * d, d, f"{where}, cm_offset")
         body = Body(name, index, parent, joint, m, J, loc, off)
@@ -311,39 +408,60 @@ class Model:
         return body
 
     def _inertia(self, inertia, where: str) -> sp.Matrix:
-        r = self.rot_dim
-        if r == 1:
-            if isinstance(inertia, (list, tuple, sp.MatrixBase)):
-                items = list(inertia)
-                if len(items) != 1:
-                    raise ModelError(f"{where}: in 2D the inertia is one number, got {len(items)}")
-                inertia = items[0]
-            J = sp.Matrix([[_as_expr(inertia, f"{where}, inertia")]])
+        if isinstance(inertia, np.ndarray):
+            inertia = inertia.tolist()
+        elif isinstance(inertia, sp.MatrixBase):
+            inertia = inertia.tolist() if inertia.shape == (3, 3) else list(inertia)
+        if self.rot_dim == 1:
+            if isinstance(inertia, (list, tuple)):
+                if len(inertia) != 1:
+                    raise ModelError(f"{where}: in 2D the inertia is one number, got {len(inertia)}")
+                inertia = inertia[0]
+            return self._checked_inertia(sp.Matrix([[_as_expr(inertia, f"{where}, inertia")]]), where)
+        if not isinstance(inertia, (list, tuple)):
+            raise ModelError(f"{where}: inertia must be a 3x3 matrix, three principal moments or "
+                             f"(Ixx, Iyy, Izz, Ixy, Ixz, Iyz), got {inertia!r}")
+        e = lambda v: _as_expr(v, f"{where}, inertia")  # noqa: E731
+        if len(inertia) == 3 and all(isinstance(r, (list, tuple)) for r in inertia):
+            if any(len(r) != 3 for r in inertia):
+                raise ModelError(f"{where}: inertia must be 3x3, got rows of {[len(r) for r in inertia]}")
+            J = sp.Matrix([[e(v) for v in row] for row in inertia])
+        elif len(inertia) == 3:
+            J = sp.diag(*[e(v) for v in inertia])
+        elif len(inertia) == 6:
+            xx, yy, zz, xy, xz, yz = (e(v) for v in inertia)
+            J = sp.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
         else:
-            if isinstance(inertia, sp.MatrixBase) or (
-                isinstance(inertia, (list, tuple)) and len(inertia) == 3 and isinstance(inertia[0], (list, tuple))
-            ):
-                rows = [list(row) for row in (inertia.tolist() if isinstance(inertia, sp.MatrixBase) else inertia)]
-                if len(rows) != 3 or any(len(row) != 3 for row in rows):
-                    raise ModelError(f"{where}: inertia must be 3x3")
-                J = sp.Matrix([[_as_expr(v, f"{where}, inertia") for v in row] for row in rows])
-            elif isinstance(inertia, (list, tuple)) and len(inertia) == 3:
-                J = sp.diag(*[_as_expr(v, f"{where}, inertia") for v in inertia])
-            else:
-                raise ModelError(f"{where}: inertia must be a 3x3 matrix or three principal moments")
-        if J != J.T:
-            raise ModelError(f"{where}: inertia matrix is not symmetric: {J.tolist()}")
-        if all(v.is_number for v in J):
-            import numpy as np
+            raise ModelError(f"{where}: inertia must be a 3x3 matrix, three principal moments or "
+                             f"(Ixx, Iyy, Izz, Ixy, Ixz, Iyz), got {len(inertia)} values")
+        return self._checked_inertia(J, where)
 
+    def _checked_inertia(self, J: sp.Matrix, where: str) -> sp.Matrix:
+        """Symmetric (to :data:`NUMERIC_TOLERANCE` for numbers; then made exactly symmetric from the
+        upper triangle), positive semi-definite, and (3D) the triangle inequality."""
+        n = J.shape[0]
+        for i in range(n):
+            for k in range(i + 1, n):
+                d = J[i, k] - J[k, i]
+                if d == 0:
+                    continue
+                if d.is_number and J[i, k].is_number:
+                    scale = max(1.0, *(abs(float(J[j, j])) for j in range(n)))
+                    if abs(float(d)) <= NUMERIC_TOLERANCE * scale:
+                        J[k, i] = J[i, k]
+                        continue
+                if sp.simplify(d) != 0:
+                    raise ModelError(f"{where}: inertia matrix is not symmetric: entries ({i + 1},{k + 1}) = "
+                                     f"{J[i, k]} and ({k + 1},{i + 1}) = {J[k, i]}")
+        if all(v.is_number for v in J):
             Jn = np.array(J.tolist(), dtype=float)
             eig = np.linalg.eigvalsh(Jn)
             scale = max(1.0, float(np.max(np.abs(eig))))
-            if eig.min() < -1e-12 * scale:
+            if eig.min() < -NUMERIC_TOLERANCE * scale:
                 raise ModelError(
                     f"{where}: inertia is not positive definite (eigenvalues {np.round(eig, 12).tolist()})"
                 )
-            if r == 3 and eig.max() > 0:
+            if n == 3 and eig.max() > 0:
                 a, b, c = sorted(eig)
                 if a + b < c * (1 - 1e-9):
                     raise ModelError(
@@ -352,10 +470,43 @@ class Model:
                     )
         return J
 
+    @staticmethod
+    def _axis(value, where: str) -> sp.Matrix:
+        """Axis components as exact numbers or expressions (floats rationalised; unit length is
+        checked by :func:`unit_axis`)."""
+        if isinstance(value, np.ndarray):
+            value = value.tolist()
+        if isinstance(value, str) or not isinstance(value, (list, tuple, sp.MatrixBase)):
+            raise ModelError(f"{where}: expected a list of components, got {value!r}")
+        items = list(value)
+        return _as_vector(items, len(items), where)
+
+    def _rotation(self, value, where: str) -> sp.Matrix:
+        """A constant rotation matrix: exact entries are checked exactly, numbers to
+        :data:`NUMERIC_TOLERANCE` (floats become exact rationals)."""
+        d = self.dim
+        if isinstance(value, np.ndarray):
+            value = value.tolist()
+        rows = value.tolist() if isinstance(value, sp.MatrixBase) else value
+        if (not isinstance(rows, (list, tuple)) or len(rows) != d
+                or any(not isinstance(r, (list, tuple)) or len(r) != d for r in rows)):
+            raise ModelError(f"{where}: a rotation must be a {d}x{d} matrix, got {value!r}")
+        R = sp.Matrix([[_as_expr(v, where) for v in row] for row in rows])
+        if all(v.is_number for v in R):
+            Rn = np.array(R.tolist(), dtype=float)
+            err = float(np.max(np.abs(Rn.T @ Rn - np.eye(d))))
+            if err > NUMERIC_TOLERANCE or np.linalg.det(Rn) < 0:
+                raise ModelError(f"{where}: not a rotation matrix (max |RᵀR − I| = {err:.3g}, "
+                                 f"det = {np.linalg.det(Rn):.6g})")
+        elif sp.simplify(R.T * R - sp.eye(d)) != sp.zeros(d, d) or sp.simplify(R.det() - 1) != 0:
+            raise ModelError(f"{where}: cannot show that {R.tolist()} is a rotation matrix")
+        return R
+
     def _make_joint_symbols(self, body: Body, where: str) -> None:
         a, d, j = body.index, self.dim, body.joint
-        if isinstance(j, (Free, Spherical)) and body.parent is not None:
-            raise ModelError(f"{where}: a {type(j).__name__} joint is supported only for a root body (parent=None)")
+        rel = f"{a}/{self.body(body.parent).index}" if body.parent is not None else f"{a}"
+        if isinstance(j, Free) and body.parent is not None:
+            raise ModelError(f"{where}: a Free joint is supported only for a root body (parent=None)")
         if isinstance(j, Spherical) and d == 2:
             raise ModelError(f"{where}: a Spherical joint needs a 3D model")
         if isinstance(j, Free):
@@ -370,7 +521,7 @@ class Model:
             if d == 3:
                 body.R = sp.Matrix(3, 3, lambda i, k: sp.Symbol(f"R{a}_{i + 1}{k + 1}", real=True))
                 for s, (i, k) in zip(body.R, [(i, k) for i in range(3) for k in range(3)]):
-                    self.latex_names[s] = f"R^{{({a})}}_{{{i + 1}{k + 1}}}"
+                    self.latex_names[s] = f"R^{{({rel})}}_{{{i + 1}{k + 1}}}"
                 body.coordinates += list(body.R)
             else:
                 th = sp.Symbol(f"theta{a}", real=True)
@@ -379,7 +530,7 @@ class Model:
             w = ([sp.Symbol(f"omega{a}_{i + 1}", real=True) for i in range(3)] if d == 3
                  else [sp.Symbol(f"omega{a}", real=True)])
             for i, s in enumerate(w):
-                self.latex_names[s] = f"\\omega^{{({a})}}_{{{i + 1}}}" if d == 3 else f"\\omega^{{({a})}}"
+                self.latex_names[s] = f"\\omega^{{({rel})}}_{{{i + 1}}}" if d == 3 else f"\\omega^{{({a})}}"
             body.speeds += w
         elif isinstance(j, (Revolute, Prismatic)):
             name = j.coordinate
@@ -392,29 +543,28 @@ class Model:
             self.latex_names[q] = _latex_of_name(name)
             self.latex_names[u] = _latex_of_name(name, dot=True)
             body.coordinates, body.speeds = [q], [u]
+            kind = type(j).__name__.lower()
+            if j.orientation is not None:
+                body.orientation = self._rotation(j.orientation, f"{where}, {kind} joint {name!r}, orientation")
+            axis = self._axis(j.axis, f"{where}, {kind} joint {name!r}, axis")
             if isinstance(j, Revolute):
                 if d == 3:
                     try:
-                        body.axis = unit_axis(j.axis, f"{where}, revolute joint {name!r}")
+                        body.axis = unit_axis(axis, f"{where}, revolute joint {name!r}")
                     except ValueError as exc:
                         raise ModelError(str(exc)) from None
                     if len(body.axis) != 3:
                         raise ModelError(f"{where}, revolute joint {name!r}: a 3D axis needs 3 components")
             else:
                 try:
-                    body.axis = unit_axis(j.axis, f"{where}, prismatic joint {name!r}")
+                    body.axis = unit_axis(axis, f"{where}, prismatic joint {name!r}")
                 except ValueError as exc:
                     raise ModelError(str(exc)) from None
                 if len(body.axis) != d:
                     raise ModelError(f"{where}, prismatic joint {name!r}: axis needs {d} components")
         elif isinstance(j, Fixed):
-            if j.rotation is None:
-                body.fixed_rotation = sp.eye(d)
-            else:
-                Rf = sp.Matrix(j.rotation)
-                if Rf.shape != (d, d) or sp.simplify(Rf.T * Rf - sp.eye(d)) != sp.zeros(d, d):
-                    raise ModelError(f"{where}: the fixed rotation is not a rotation matrix")
-                body.fixed_rotation = Rf
+            body.fixed_rotation = (sp.eye(d) if j.rotation is None
+                                   else self._rotation(j.rotation, f"{where}, fixed joint rotation"))
 
     # ------------------------------------------------------------------ loads
     def set_gravity(self, g="g", direction: Sequence | None = None) -> None:
@@ -433,7 +583,7 @@ class Model:
         """A force with inertial components applied at ``point`` (body components, from C^(α))."""
         b = self.body(body)
         where = f"force on body {body!r}"
-        F = sp.Matrix([sp.sympify(v) if not isinstance(v, str) else _as_expr(v, where) for v in force])
+        F = sp.Matrix([_as_expr(v, where) for v in force])
         if len(F) != self.dim:
             raise ModelError(f"{where}: expected {self.dim} components, got {len(F)}")
         P = _as_vector(point if point is not None else (0,) * self.dim, self.dim, where + ", point")
@@ -444,21 +594,27 @@ class Model:
         b = self.body(body)
         where = f"moment on body {body!r}"
         items = [moment] if self.dim == 2 and not isinstance(moment, (list, tuple, sp.MatrixBase)) else list(moment)
-        Mv = sp.Matrix([sp.sympify(v) if not isinstance(v, str) else _as_expr(v, where) for v in items])
+        Mv = sp.Matrix([_as_expr(v, where) for v in items])
         if len(Mv) != self.rot_dim:
             raise ModelError(f"{where}: expected {self.rot_dim} components, got {len(Mv)}")
         self.loads.append(Load(b.name, "moment", Mv, None, name))
 
     def add_actuator(self, body: str, name: str) -> sp.Symbol:
-        """A motor torque (revolute) or force (prescribed) ``name`` at the joint of ``body``.
+        """A motor at the joint of ``body``: a torque (revolute) or a force (prismatic) called ``name``.
 
-        +τ acts on the child and −τ on the parent, as the pairs of Eq. 54.
+        Revolute: the moment τ·axis acts on the child and −τ·axis on the parent (the pairs of
+        Eq. 54). Prismatic: the force τ·axis acts on the child at the joint point (the child's
+        frame origin, at −cm_offset from its centre of mass) and −τ·axis on the parent at the same
+        point (location + R0 axis q from the parent's centre of mass), so the pair does no work
+        except through q̇. ``name`` becomes a parameter.
         """
         b = self.body(body)
         if not isinstance(b.joint, (Revolute, Prismatic)):
             raise ModelError(f"actuator {name!r}: body {body!r} has a {type(b.joint).__name__} joint; "
                              "actuators act on revolute or prismatic joints")
-        s = _as_expr(name, f"actuator on body {body!r}")
+        if not isinstance(name, str) or not name.isidentifier():
+            raise ModelError(f"actuator on body {body!r}: the name must be an identifier, got {name!r}")
+        s = sp.Symbol(name, real=True)
         self.actuators.append(Actuator(b.name, s))
         return s
 
@@ -474,12 +630,13 @@ class Model:
             raise ModelError(f"prescribe {coordinate!r}: give exactly one of angle= or rate=")
         q = b.coordinates[0]
         tau = sp.Dummy("tau", real=True)
+        where = f"prescribe {coordinate!r}"
         if angle is not None:
-            qa = sp.sympify(angle)
+            qa = _as_expr(angle, f"{where}, angle")
             qr = sp.diff(qa, t)
         else:
-            qr = sp.sympify(rate)
-            qa = sp.sympify(initial) + sp.integrate(qr.subs(t, tau), (tau, 0, t))
+            qr = _as_expr(rate, f"{where}, rate")
+            qa = _as_expr(initial, f"{where}, initial") + sp.integrate(qr.subs(t, tau), (tau, 0, t))
         for what, e in (("angle", qa), ("rate", qr)):
             bad = e.free_symbols & (set(self.coordinates) | set(self.speeds))
             if bad:
@@ -509,7 +666,9 @@ class Model:
     # ------------------------------------------------------------------ parameters
     @property
     def parameters(self) -> list[sp.Symbol]:
-        """Every symbol that is not t, a coordinate, a speed or an actuator: sorted by name."""
+        """Every symbol that is not t, a coordinate or a speed, in model order: body by body (mass,
+        inertia, location, cm_offset), then gravity, loads, actuators and prescriptions; the names
+        within one expression sorted. So ``tau2`` comes before ``tau10`` when body 2 comes first."""
         state = {t} | set(self.coordinates) | set(self.speeds)
         exprs: list = []
         for b in self.bodies:
@@ -521,10 +680,11 @@ class Model:
         exprs += [a.symbol for a in self.actuators]
         for p in self.prescriptions.values():
             exprs += [p.angle, p.rate]
-        syms: set[sp.Symbol] = set()
+        out: dict[sp.Symbol, None] = {}
         for e in exprs:
-            syms |= sp.sympify(e).free_symbols
-        return sorted(syms - state, key=lambda s: s.name)
+            for s in sorted(sp.sympify(e).free_symbols - state, key=lambda s: s.name):
+                out.setdefault(s, None)
+        return list(out)
 
     def children(self, name: str | None) -> list[Body]:
         """Bodies whose parent is ``name`` (``None``: roots)."""

@@ -45,11 +45,11 @@ def draws(name: str, seed: int, loads: bool = True):
 
 @pytest.mark.parametrize("name", list(MODELS))
 def test_same_variables(name):
-    """The reference reads exactly our configuration, speeds and parameters (by name, in order)."""
+    """The reference reads exactly our configuration and speeds (by name, in order) and parameters (by name)."""
     dm, ref = derived(name), reference(name)
     assert dm.speeds == ref.speeds
     assert dm.coordinates == ref.coordinates
-    assert dm.parameters == ref.parameters
+    assert sorted(dm.parameters) == sorted(ref.parameters)
 
 
 @pytest.mark.parametrize("name", list(MODELS))

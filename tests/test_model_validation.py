@@ -63,9 +63,11 @@ def test_free_joint_only_at_root_and_spherical_needs_3d():
         m2.add_body("s", mass=1, inertia=1, joint=Spherical())
 
 
-def test_formula_strings_are_not_parsed():
-    with pytest.raises(ModelError, match="not a symbol name"):
+def test_formula_strings_are_parsed_without_eval():
+    with pytest.raises(ModelError, match="__import__"):
         base().add_body("b", mass="__import__('os')", inertia=(1, 1, 1), parent="a", joint=Revolute("q"))
+    with pytest.raises(ModelError, match="mass"):
+        base().add_body("b", mass="m1.__class__", inertia=(1, 1, 1), parent="a", joint=Revolute("q"))
 
 
 def test_prismatic_axis_dimension():
