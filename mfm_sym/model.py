@@ -95,8 +95,9 @@ def _rational(x: float, where: str) -> sp.Rational:
     return sp.Rational(repr(float(x)))
 
 
-def _normalise_symbols(expr: sp.Expr, where: str) -> sp.Expr:
-    """One name, one symbol: every Symbol becomes the real Symbol of its name; Floats become rationals."""
+def _normalise_symbols(expr: sp.Expr, where: str, exact: bool = True) -> sp.Expr:
+    """One name, one symbol: every Symbol becomes the real Symbol of its name; Floats become rationals
+    (``exact``)."""
     rep: dict = {}
     for s in expr.atoms(sp.Symbol):
         if isinstance(s, sp.Dummy):
@@ -104,16 +105,18 @@ def _normalise_symbols(expr: sp.Expr, where: str) -> sp.Expr:
         plain = t if s.name == "t" else sp.Symbol(s.name, real=True)
         if s != plain:
             rep[s] = plain
-    for f in expr.atoms(sp.Float):
-        rep[f] = _rational(float(f), where)
+    if exact:
+        for f in expr.atoms(sp.Float):
+            rep[f] = _rational(float(f), where)
     return expr.xreplace(rep) if rep else expr
 
 
-def _as_expr(value, where: str) -> sp.Expr:
+def _as_expr(value, where: str, exact: bool = True) -> sp.Expr:
     """A number, a sympy expression, or a formula in a string (parsed without eval).
 
     Floats (Python or numpy) become the exact rationals of their decimal text; user symbols are
-    normalised by name, so ``"l"`` and ``sp.Symbol("l")`` are one parameter.
+    normalised by name, so ``"l"`` and ``sp.Symbol("l")`` are one parameter. With ``exact=False``
+    floats stay floats (integral ones become integers).
     """
     if isinstance(value, str):
         if not value.strip():
@@ -126,17 +129,21 @@ def _as_expr(value, where: str) -> sp.Expr:
     if isinstance(value, numbers.Integral):
         return sp.Integer(int(value))
     if isinstance(value, numbers.Real) and not isinstance(value, sp.Basic):
-        return _rational(float(value), where)
+        if exact:
+            return _rational(float(value), where)
+        if not math.isfinite(float(value)):
+            raise ModelError(f"{where}: {value} is not finite")
+        return sp.Integer(int(value)) if float(value).is_integer() else sp.Float(float(value))
     try:
         expr = sp.sympify(value, strict=True)
     except (sp.SympifyError, TypeError) as exc:
         raise ModelError(f"{where}: {value!r} is not a number, a formula or a sympy expression") from exc
     if not isinstance(expr, sp.Expr):
         raise ModelError(f"{where}: {value!r} is not a scalar expression")
-    return _normalise_symbols(expr, where)
+    return _normalise_symbols(expr, where, exact)
 
 
-def _as_vector(value, n: int, where: str) -> sp.Matrix:
+def _as_vector(value, n: int, where: str, exact: bool = True) -> sp.Matrix:
     if isinstance(value, str):
         raise ModelError(f"{where}: expected {n} components, got the string {value!r}")
     if isinstance(value, sp.MatrixBase):
@@ -148,7 +155,7 @@ def _as_vector(value, n: int, where: str) -> sp.Matrix:
             raise ModelError(f"{where}: expected {n} components, got {value!r}") from exc
     if len(items) != n:
         raise ModelError(f"{where}: expected {n} components, got {len(items)}")
-    return sp.Matrix([_as_expr(v, where) for v in items])
+    return sp.Matrix([_as_expr(v, where, exact) for v in items])
 
 
 # --------------------------------------------------------------------------------------- joints
@@ -291,13 +298,19 @@ class Actuator:
 
 
 class Model:
-    """A tree of rigid bodies for the Moving Frame Method, in 2D (``dim=2``) or 3D (``dim=3``)."""
+    """A tree of rigid bodies for the Moving Frame Method, in 2D (``dim=2``) or 3D (``dim=3``).
 
-    def __init__(self, name: str, dim: int = 3):
+    Floats given to the model become exact rationals of their decimal text (``0.1`` → 1/10, as
+    model files do; sympy derives and simplifies faster with them); ``exact=False`` keeps floats.
+    """
+
+    def __init__(self, name: str, dim: int = 3, exact: bool = True):
         if dim not in (2, 3):
             raise ModelError(f"model {name!r}: dim must be 2 or 3, got {dim!r}")
         self.name = name
         self.dim = dim
+        #: floats given to the model become exact rationals of their decimal text (``False``: stay floats)
+        self.exact = exact
         self.bodies: list[Body] = []
         self.gravity: sp.Matrix | None = None
         self.loads: list[Load] = []
@@ -393,15 +406,15 @@ class Model:
             raise ModelError(f"{where}: {joint!r} is not a joint (Revolute, Prismatic, Free, Spherical, Fixed)")
         d = self.dim
         index = len(self.bodies) + 1
-        m = _as_expr(mass, f"{where}, mass")
+        m = self._expr(mass, f"{where}, mass")
         if m.is_number and float(m) < 0:
             raise ModelError(f"{where}: negative mass {m}")
         J = self._inertia(inertia, where)
         if isinstance(joint, Free) and (joint.location is not None or cm_offset is not None):
             raise ModelError(f"{where}: a Free joint's position x^({index}) is the centre of mass itself; "
                              "give no location and no cm_offset")
-        loc = _as_vector(joint.location if joint.location is not None else (0,) * d, d, f"{where}, joint location")
-        off = _as_vector(cm_offset if cm_offset is not None else (0,) * d, d, f"{where}, cm_offset")
+        loc = self._vector(joint.location if joint.location is not None else (0,) * d, d, f"{where}, joint location")
+        off = self._vector(cm_offset if cm_offset is not None else (0,) * d, d, f"{where}, cm_offset")
         body = Body(name, index, parent, joint, m, J, loc, off)
         self._make_joint_symbols(body, where)
         self.bodies.append(body)
@@ -417,11 +430,11 @@ class Model:
                 if len(inertia) != 1:
                     raise ModelError(f"{where}: in 2D the inertia is one number, got {len(inertia)}")
                 inertia = inertia[0]
-            return self._checked_inertia(sp.Matrix([[_as_expr(inertia, f"{where}, inertia")]]), where)
+            return self._checked_inertia(sp.Matrix([[self._expr(inertia, f"{where}, inertia")]]), where)
         if not isinstance(inertia, (list, tuple)):
             raise ModelError(f"{where}: inertia must be a 3x3 matrix, three principal moments or "
                              f"(Ixx, Iyy, Izz, Ixy, Ixz, Iyz), got {inertia!r}")
-        e = lambda v: _as_expr(v, f"{where}, inertia")  # noqa: E731
+        e = lambda v: self._expr(v, f"{where}, inertia")  # noqa: E731
         if len(inertia) == 3 and all(isinstance(r, (list, tuple)) for r in inertia):
             if any(len(r) != 3 for r in inertia):
                 raise ModelError(f"{where}: inertia must be 3x3, got rows of {[len(r) for r in inertia]}")
@@ -470,8 +483,13 @@ class Model:
                     )
         return J
 
-    @staticmethod
-    def _axis(value, where: str) -> sp.Matrix:
+    def _expr(self, value, where: str) -> sp.Expr:
+        return _as_expr(value, where, self.exact)
+
+    def _vector(self, value, n: int, where: str) -> sp.Matrix:
+        return _as_vector(value, n, where, self.exact)
+
+    def _axis(self, value, where: str) -> sp.Matrix:
         """Axis components as exact numbers or expressions (floats rationalised; unit length is
         checked by :func:`unit_axis`)."""
         if isinstance(value, np.ndarray):
@@ -479,7 +497,7 @@ class Model:
         if isinstance(value, str) or not isinstance(value, (list, tuple, sp.MatrixBase)):
             raise ModelError(f"{where}: expected a list of components, got {value!r}")
         items = list(value)
-        return _as_vector(items, len(items), where)
+        return self._vector(items, len(items), where)
 
     def _rotation(self, value, where: str) -> sp.Matrix:
         """A constant rotation matrix: exact entries are checked exactly, numbers to
@@ -491,7 +509,7 @@ class Model:
         if (not isinstance(rows, (list, tuple)) or len(rows) != d
                 or any(not isinstance(r, (list, tuple)) or len(r) != d for r in rows)):
             raise ModelError(f"{where}: a rotation must be a {d}x{d} matrix, got {value!r}")
-        R = sp.Matrix([[_as_expr(v, where) for v in row] for row in rows])
+        R = sp.Matrix([[self._expr(v, where) for v in row] for row in rows])
         if all(v.is_number for v in R):
             Rn = np.array(R.tolist(), dtype=float)
             err = float(np.max(np.abs(Rn.T @ Rn - np.eye(d))))
@@ -577,16 +595,16 @@ class Model:
             raise ModelError(str(exc)) from None
         if len(n) != d:
             raise ModelError(f"model {self.name!r}: gravity direction needs {d} components")
-        self.gravity = _as_expr(g, "gravity") * n
+        self.gravity = self._expr(g, "gravity") * n
 
     def add_force(self, body: str, force: Sequence, point: Sequence | None = None, name: str = "") -> None:
         """A force with inertial components applied at ``point`` (body components, from C^(α))."""
         b = self.body(body)
         where = f"force on body {body!r}"
-        F = sp.Matrix([_as_expr(v, where) for v in force])
+        F = sp.Matrix([self._expr(v, where) for v in force])
         if len(F) != self.dim:
             raise ModelError(f"{where}: expected {self.dim} components, got {len(F)}")
-        P = _as_vector(point if point is not None else (0,) * self.dim, self.dim, where + ", point")
+        P = self._vector(point if point is not None else (0,) * self.dim, self.dim, where + ", point")
         self.loads.append(Load(b.name, "force", F, P, name))
 
     def add_moment(self, body: str, moment, name: str = "") -> None:
@@ -594,7 +612,7 @@ class Model:
         b = self.body(body)
         where = f"moment on body {body!r}"
         items = [moment] if self.dim == 2 and not isinstance(moment, (list, tuple, sp.MatrixBase)) else list(moment)
-        Mv = sp.Matrix([_as_expr(v, where) for v in items])
+        Mv = sp.Matrix([self._expr(v, where) for v in items])
         if len(Mv) != self.rot_dim:
             raise ModelError(f"{where}: expected {self.rot_dim} components, got {len(Mv)}")
         self.loads.append(Load(b.name, "moment", Mv, None, name))
@@ -632,11 +650,11 @@ class Model:
         tau = sp.Dummy("tau", real=True)
         where = f"prescribe {coordinate!r}"
         if angle is not None:
-            qa = _as_expr(angle, f"{where}, angle")
+            qa = self._expr(angle, f"{where}, angle")
             qr = sp.diff(qa, t)
         else:
-            qr = _as_expr(rate, f"{where}, rate")
-            qa = _as_expr(initial, f"{where}, initial") + sp.integrate(qr.subs(t, tau), (tau, 0, t))
+            qr = self._expr(rate, f"{where}, rate")
+            qa = self._expr(initial, f"{where}, initial") + sp.integrate(qr.subs(t, tau), (tau, 0, t))
         for what, e in (("angle", qa), ("rate", qr)):
             bad = e.free_symbols & (set(self.coordinates) | set(self.speeds))
             if bad:
