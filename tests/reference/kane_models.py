@@ -320,6 +320,125 @@ def _chain(n: int) -> _Build:
                   lambda q: [q[c] for c in coords], gravity=p["g"])
 
 
+def _oriented_joints() -> _Build:
+    """Joint frames with a constant rotation R0 (``tests/test_joint_orientation.py``).
+
+    Link 1 turns by q1 about e3 of a joint frame rotated by Rx(π/3) from N, at h1 e3 (N); its CM at
+    c1 e1 (link 1). Link 2 slides by s2 along e1 of its frame B = L1 · Ry(π/2) Rz(π/4), from
+    d = (d1, d2, d3) (link 1, from link 1's CM); its CM at c2 e2 (link 2) from the slider point.
+    Link 3 turns by q3 about e2 of a joint frame L2 · Rz(1.1) Ry(−0.7) Rx(0.3) at h2 e1 (link 2,
+    from link 2's CM); its CM at −l3 e3 (link 3). Motors tau1, tau3 (torques about the joint axes,
+    reaction on the parent) and tau2 (a force along the slider axis on link 2 at the slider point,
+    reaction on link 1 at the same point). Gravity −g N.z.
+    """
+    N, O = ReferenceFrame("N"), Point("O")
+    O.set_vel(N, 0)
+    p = _symbols("m1 m2 m3 J11 J12 J13 J21 J22 J23 J31 J32 J33 h1 h2 c1 c2 d1 d2 d3 l3 g tau1 tau2 tau3")
+    q1, s2, q3, u1, u2, u3 = dynamicsymbols("q1 s2 q3 q1_dot s2_dot q3_dot")
+    A0 = ReferenceFrame("A0")
+    A0.orient_axis(N, N.x, sp.pi / 3)
+    L1 = ReferenceFrame("L1")
+    L1.orient_axis(A0, A0.z, q1)
+    L1.set_ang_vel(N, u1 * L1.z)
+    B0 = ReferenceFrame("B0")
+    B0.orient_axis(L1, L1.y, sp.pi / 2)
+    L2 = ReferenceFrame("L2")
+    L2.orient_axis(B0, B0.z, sp.pi / 4)
+    C0 = ReferenceFrame("C0")
+    C0.orient_body_fixed(L2, (sp.Float(1.1), sp.Float(-0.7), sp.Float(0.3)), "321")
+    L3 = ReferenceFrame("L3")
+    L3.orient_axis(C0, C0.y, q3)
+    L3.set_ang_vel(L2, u3 * L3.y)
+    J1 = O.locatenew("J1", p["h1"] * N.z)
+    G1 = J1.locatenew("G1", p["c1"] * L1.x)
+    G1.v2pt_theory(J1, N, L1)
+    d = p["d1"] * L1.x + p["d2"] * L1.y + p["d3"] * L1.z
+    S2 = G1.locatenew("S2", d + s2 * L2.x)  # the slider point on link 2
+    S2.set_vel(N, G1.vel(N) + L1.ang_vel_in(N).cross(d + s2 * L2.x) + u2 * L2.x)
+    S1 = G1.locatenew("S1", d + s2 * L2.x)  # the same point, fixed in link 1
+    S1.v2pt_theory(G1, N, L1)
+    G2 = S2.locatenew("G2", p["c2"] * L2.y)
+    G2.v2pt_theory(S2, N, L2)
+    J3 = G2.locatenew("J3", p["h2"] * L2.x)
+    J3.v2pt_theory(G2, N, L2)
+    G3 = J3.locatenew("G3", -p["l3"] * L3.z)
+    G3.v2pt_theory(J3, N, L3)
+    bodies = [RigidBody(f"link{k}", G, F, p[f"m{k}"], (inertia(F, p[f"J{k}1"], p[f"J{k}2"], p[f"J{k}3"]), G))
+              for k, (G, F) in enumerate([(G1, L1), (G2, L2), (G3, L3)], 1)]
+    loads = [(G, -p[f"m{k}"] * p["g"] * N.z) for k, G in enumerate([G1, G2, G3], 1)]
+    loads += [(L1, p["tau1"] * L1.z), (L3, p["tau3"] * L3.y), (L2, -p["tau3"] * L3.y),
+              (S2, p["tau2"] * L2.x), (S1, -p["tau2"] * L2.x)]
+    kd = [q1.diff(T) - u1, s2.diff(T) - u2, q3.diff(T) - u3]
+    coords = ["q1", "s2", "q3"]
+    return _Build(N, O, [q1, s2, q3], [u1, u2, u3], kd, bodies, loads, N.z, coords,
+                  ["q1_dot", "s2_dot", "q3_dot"], p, lambda q: [q[c] for c in coords], gravity=p["g"])
+
+
+def _spherical_inside(floating: bool) -> _Build:
+    """A ball joint inside the tree (``tests/test_spherical_joints.py``).
+
+    Body 1: ``floating`` a free base (ẋ inertial, ω body), else a turntable turning by q1 about
+    N.z at the origin, its CM at h3 e3 (link 1). Body 2 hangs from a ball joint at (d1, d2, d3)
+    (body 1, from its CM); its orientation relative to body 1 has the angular velocity ω^(2/1)
+    (body-2 components) as speeds; its CM at (c1, c2, c3) (body 2) from the ball. Body 3 turns by
+    q3 about e2 of body 2 at (h1, 0, h2) (body 2, from its CM), its CM at −l3 e3 (body 3); motor
+    tau3 about that axis with its reaction on body 2. Gravity −g N.z.
+    """
+    N, O = ReferenceFrame("N"), Point("O")
+    O.set_vel(N, 0)
+    p = _symbols("m1 m2 m3 J11 J12 J13 J21 J22 J23 J31 J32 J33 h1 h2 h3 c1 c2 c3 d1 d2 d3 l3 g tau3")
+    w2 = dynamicsymbols("w2_1:4")
+    q3, u3 = dynamicsymbols("q3 q3_dot")
+    if floating:
+        x = dynamicsymbols("x1:4")
+        v = dynamicsymbols("v1:4")
+        w1 = dynamicsymbols("w1_1:4")
+        F1, ang1, kd1 = _frame_by_angles(N, "F1", w1)
+        G1 = O.locatenew("G1", x[0] * N.x + x[1] * N.y + x[2] * N.z)
+        G1.set_vel(N, v[0] * N.x + v[1] * N.y + v[2] * N.z)
+        q_1, u_1 = list(x) + ang1, list(v) + list(w1)
+        kd = [a.diff(T) - b for a, b in zip(x, v)] + kd1
+        coords = ["x1_1", "x1_2", "x1_3"] + _R_entries("R1")
+        speeds = ["xdot1_1", "xdot1_2", "xdot1_3", "omega1_1", "omega1_2", "omega1_3"]
+    else:
+        q1, u1 = dynamicsymbols("q1 q1_dot")
+        F1 = ReferenceFrame("F1")
+        F1.orient_axis(N, N.z, q1)
+        F1.set_ang_vel(N, u1 * N.z)
+        G1 = O.locatenew("G1", p["h3"] * F1.z)
+        G1.v2pt_theory(O, N, F1)
+        q_1, u_1, kd = [q1], [u1], [q1.diff(T) - u1]
+        coords, speeds = ["q1"], ["q1_dot"]
+    F2, ang2, kd2 = _frame_by_angles(F1, "F2", w2)
+    F3 = ReferenceFrame("F3")
+    F3.orient_axis(F2, F2.y, q3)
+    F3.set_ang_vel(F2, u3 * F2.y)
+    ball = G1.locatenew("ball", p["d1"] * F1.x + p["d2"] * F1.y + p["d3"] * F1.z)
+    ball.v2pt_theory(G1, N, F1)
+    G2 = ball.locatenew("G2", p["c1"] * F2.x + p["c2"] * F2.y + p["c3"] * F2.z)
+    G2.v2pt_theory(ball, N, F2)
+    J3 = G2.locatenew("J3", p["h1"] * F2.x + p["h2"] * F2.z)
+    J3.v2pt_theory(G2, N, F2)
+    G3 = J3.locatenew("G3", -p["l3"] * F3.z)
+    G3.v2pt_theory(J3, N, F3)
+    bodies = [RigidBody(f"b{k}", G, F, p[f"m{k}"], (inertia(F, p[f"J{k}1"], p[f"J{k}2"], p[f"J{k}3"]), G))
+              for k, (G, F) in enumerate([(G1, F1), (G2, F2), (G3, F3)], 1)]
+    loads = [(G, -p[f"m{k}"] * p["g"] * N.z) for k, G in enumerate([G1, G2, G3], 1)]
+    loads += [(F3, p["tau3"] * F2.y), (F2, -p["tau3"] * F2.y)]
+    coords = coords + _R_entries("R2") + ["q3"]
+    speeds = speeds + ["omega2_1", "omega2_2", "omega2_3", "q3_dot"]
+
+    def to_reference(q: Mapping[str, float]) -> list[float]:
+        first = ([q["x1_1"], q["x1_2"], q["x1_3"], *angles_321([q[n] for n in _R_entries("R1")], "R1")]
+                 if floating else [q["q1"]])
+        return first + angles_321([q[n] for n in _R_entries("R2")], "R2") + [q["q3"]]
+
+    if floating:
+        p = {k: v for k, v in p.items() if k != "h3"}
+    return _Build(N, O, q_1 + ang2 + [q3], u_1 + list(w2) + [u3], kd + kd2 + [q3.diff(T) - u3], bodies, loads,
+                  N.z, coords, speeds, p, to_reference, gravity=p["g"])
+
+
 _BUILDERS: dict[str, Callable[[], _Build]] = {
     "planar_pendulum": _planar_pendulum,
     "double_pendulum": lambda: _double_pendulum(False),
@@ -329,6 +448,9 @@ _BUILDERS: dict[str, Callable[[], _Build]] = {
     "ship_crane": lambda: _ship_crane(False),
     "ship_crane_offset": lambda: _ship_crane(True),
     "simplified_ship_crane": _simplified_ship_crane,
+    "oriented_joints": _oriented_joints,
+    "spherical_inside": lambda: _spherical_inside(False),
+    "spherical_hip": lambda: _spherical_inside(True),
 }
 
 #: Names accepted by :func:`reference` (plus ``chainN`` for any N ≥ 1).
