@@ -8,9 +8,10 @@
                        [--initial NAME=VALUE ...] [--plot F] [--csv F] [--npz F]
     mfm codegen MODEL --lang python|c|js|octave --out DIR
 
-MODEL is a ready model name (``mfm models``; ``chainN`` for N links) or the path of a model
-file (:mod:`mfm_sym.model_file`). Ready models come with default parameters
-(:func:`mfm_sym.models.default_parameters`); a file carries its own.
+MODEL is a ready model name (``mfm models``; ``chainN`` for N links), the path of a model
+file (:mod:`mfm_sym.model_file`) or of a URDF file (``.urdf``, :mod:`mfm_sym.importers.urdf`;
+``--floating-base`` and ``--lock JOINT`` choose how it is read). Ready models come with default
+parameters (:func:`mfm_sym.models.default_parameters`); a file carries its own (a URDF: g = 9.81).
 
 Bad input ends with exit code 2 and one line on stderr (``--debug`` shows the traceback).
 Work that takes more than a second shows its progress on stderr (``--quiet`` hides it).
@@ -144,12 +145,20 @@ class Target:
     warnings: list[str] = field(default_factory=list)
 
 
-def load_target(spec: str) -> Target:
-    """A ready model name or a model file path → :class:`Target`."""
+def load_target(spec: str, floating_base: bool = False, locked: Sequence[str] = ()) -> Target:
+    """A ready model name, a model file path or a URDF path → :class:`Target`
+    (``floating_base`` and ``locked`` apply to a URDF)."""
     from . import models
-    from .model import ModelError
+    from .model import Model, ModelError
     from .model_file import load_model_file
 
+    if spec.lower().endswith(".urdf"):
+        if not os.path.isfile(spec):
+            raise CLIError(f"{spec}: no such URDF file")
+        model = Model.from_urdf(spec, floating_base=floating_base, locked=tuple(locked))
+        return Target(model, dict(model.default_parameters), {}, {}, spec)
+    if floating_base or locked:
+        raise CLIError("--floating-base and --lock apply to URDF files only")
     if os.path.isfile(spec):
         mf = load_model_file(spec)
         return Target(mf.model, dict(mf.parameters), dict(mf.initial), dict(mf.simulation), spec, mf.warnings)
@@ -229,7 +238,7 @@ def _write_text(path: str, text: str, stdout: TextIO) -> None:
 
 def cmd_derive(args) -> int:
     """Derive the equations of motion and write them as LaTeX, Markdown or a .tex document."""
-    target = load_target(args.model)
+    target = load_target(args.model, **_urdf_options(args))
     _warn(target)
     dm = _derive(target, args.quiet)
     steps = list(dm.derivation)
@@ -264,7 +273,7 @@ def cmd_simulate(args) -> int:
     """Integrate a model and summarise, plot or save the result."""
     from .simulation import simulate
 
-    target = load_target(args.model)
+    target = load_target(args.model, **_urdf_options(args))
     _warn(target)
     params = dict(target.parameters)
     params.update(_assignments(args.param, "param"))
@@ -315,7 +324,7 @@ def cmd_codegen(args) -> int:
     generate = getattr(codegen, "generate", None)
     if generate is None:
         raise CLIError("code generation is not available yet (mfm_sym.codegen has no generate function)")
-    target = load_target(args.model)
+    target = load_target(args.model, **_urdf_options(args))
     _warn(target)
     dm = _derive(target, args.quiet)
     with Progress(f"generating {args.lang} code for {target.model.name}", enabled=not args.quiet):
@@ -340,6 +349,16 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+def _urdf_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--floating-base", action="store_true", help="URDF: the root link is a free body")
+    p.add_argument("--lock", action="append", default=[], metavar="JOINT",
+                   help="URDF: hold this joint at zero, merged like a fixed joint (repeat)")
+
+
+def _urdf_options(args) -> dict:
+    return {"floating_base": getattr(args, "floating_base", False), "locked": getattr(args, "lock", [])}
+
+
 def _common(p: argparse.ArgumentParser, top: bool = False) -> None:
     default = False if top else argparse.SUPPRESS
     p.add_argument("--debug", action="store_true", default=default, help="show tracebacks of errors")
@@ -356,7 +375,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"mfm_sym {__version__}")
     _common(parser, top=True)
     sub = parser.add_subparsers(title="commands", dest="command", metavar="COMMAND", parser_class=_Parser)
-    model_help = "a ready model name (see 'mfm models') or the path of a model file (.toml)"
+    model_help = "a ready model name (see 'mfm models'), the path of a model file (.toml) or of a URDF (.urdf)"
 
     p = sub.add_parser("models", help="list the ready models", description="List the ready models.")
     _common(p)
@@ -369,6 +388,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--latex", metavar="FILE", help="one LaTeX equation per step")
     p.add_argument("--markdown", metavar="FILE", help="Markdown with display math")
     p.add_argument("--tex", metavar="FILE", help="a compilable LaTeX document")
+    _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_derive)
 
@@ -392,6 +412,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE", help="save a plot (format from the suffix: .png, .pdf, .svg)")
     p.add_argument("--csv", metavar="FILE", help="save every column as CSV")
     p.add_argument("--npz", metavar="FILE", help="save the whole result as .npz")
+    _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_simulate)
 
@@ -400,6 +421,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("model", metavar="MODEL", help=model_help)
     p.add_argument("--lang", required=True, choices=("python", "c", "js", "octave"), help="target language")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_codegen)
 

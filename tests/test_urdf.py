@@ -229,3 +229,26 @@ def test_prescribed_joint_forces_against_pinocchio(tmp_path):
         ours = dm.joint_forces(tv, [], [], dm.default_parameters)
         assert _relative([ours["shoulder"], ours["elbow_joint"]],
                          [tau[jid["shoulder"].idx_v], tau[jid["elbow.joint"].idx_v]]) <= TOL
+
+
+# ------------------------------------------------------------------------------------ the mfm command
+
+
+def test_mfm_commands_accept_a_urdf(tmp_path, capsys):
+    from mfm_sym.cli import main
+
+    path = tmp_path / "two.urdf"
+    path.write_text(TWO_LINKS)
+    md = tmp_path / "two.md"
+    assert main(["derive", str(path), "--markdown", str(md), "--quiet"]) == 0
+    assert "E^{(2/1)}" in md.read_text()
+    assert main(["simulate", str(path), "--t-end", "0.05", "--dt", "0.01", "--initial", "shoulder=0.3",
+                 "--quiet"]) == 0
+    assert main(["codegen", str(path), "--lang", "python", "--out", str(tmp_path / "gen"), "--quiet"]) == 0
+    assert main(["derive", str(path), "--floating-base", "--lock", "shoulder", "--quiet",
+                 "--markdown", str(tmp_path / "f.md")]) == 0
+    capsys.readouterr()
+    assert main(["derive", str(tmp_path / "missing.urdf")]) == 2
+    assert "no such URDF file" in capsys.readouterr().err
+    assert main(["derive", str(path), "--lock", "nope"]) == 2
+    assert "locked joints ['nope']" in capsys.readouterr().err
