@@ -46,9 +46,10 @@ parameters with default values, and optionally an initial state and simulation s
     dt = 0.01
     method = "lie-rk4"
 
-Joint types and their keys: ``revolute`` (coordinate; axis, default e3; location);
-``prismatic`` (coordinate; axis, default e1; location); ``free`` and ``spherical`` (root
-bodies only; location for spherical); ``fixed`` (location; rotation, a numeric matrix). Axes
+Joint types and their keys: ``revolute`` (coordinate; axis, default e3; location; orientation,
+the constant rotation R0 of the joint frame, a numeric matrix); ``prismatic`` (coordinate; axis,
+default e1; location; orientation); ``free`` (root bodies only); ``spherical`` (location; anywhere
+in a 3D tree); ``fixed`` (location; rotation, a numeric matrix). Axes
 must be numeric unit vectors. Revolute and prismatic coordinates may be prescribed.
 
 Values are numbers, parameter names or expressions in a string: ``+ - * / ^`` (or ``**``),
@@ -90,8 +91,8 @@ RESERVED_NAMES = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc",
 _TOP_KEYS = ("model", "parameters", "gravity", "body", "load", "actuator", "prescribed", "initial", "simulation")
 _JOINT_TYPES = {"revolute": Revolute, "prismatic": Prismatic, "free": Free, "spherical": Spherical, "fixed": Fixed}
 _JOINT_KEYS = {
-    "revolute": ("type", "coordinate", "axis", "location"),
-    "prismatic": ("type", "coordinate", "axis", "location"),
+    "revolute": ("type", "coordinate", "axis", "location", "orientation"),
+    "prismatic": ("type", "coordinate", "axis", "location", "orientation"),
     "free": ("type",),
     "spherical": ("type", "location"),
     "fixed": ("type", "location", "rotation"),
@@ -408,18 +409,21 @@ class _Reader:
                 axis = self.unit_axis(j["axis"], n, (*path, "axis"), where, "joint.axis")
                 if jt == "revolute" and d == 2 and [float(c) for c in axis] != [0.0, 0.0, 1.0]:
                     raise self.error((*path, "axis"), where, "joint.axis", "in 2D a revolute axis is e3 = [0, 0, 1]")
-            return _JOINT_TYPES[jt](coord, axis=axis, location=loc)
+            orientation = self.rotation(j, "orientation", d, path, where) if "orientation" in j else None
+            return _JOINT_TYPES[jt](coord, axis=axis, location=loc, orientation=orientation)
         if jt == "free":
             return Free()
         if jt == "spherical":
             return Spherical(location=loc)
-        rot = None
-        if "rotation" in j:
-            r = j["rotation"]
-            if not (isinstance(r, list) and len(r) == d and all(isinstance(row, list) for row in r)):
-                raise self.error((*path, "rotation"), where, "joint.rotation", f"expected a {d}x{d} array of numbers")
-            rot = [self.vector(row, d, {}, (*path, "rotation"), where, "joint.rotation") for row in r]
+        rot = self.rotation(j, "rotation", d, path, where) if "rotation" in j else None
         return Fixed(location=loc, rotation=rot)
+
+    def rotation(self, j: Mapping, key: str, d: int, path, where) -> list:
+        """A d×d array of numbers (checked as a rotation by the model)."""
+        r = j[key]
+        if not (isinstance(r, list) and len(r) == d and all(isinstance(row, list) for row in r)):
+            raise self.error((*path, key), where, f"joint.{key}", f"expected a {d}x{d} array of numbers")
+        return [self.vector(row, d, {}, (*path, key), where, f"joint.{key}") for row in r]
 
     def read_loads(self, model: Model, names) -> None:
         loads = self.data.get("load", [])

@@ -117,7 +117,7 @@ def test_derive_outputs(capsys, tmp_path):
     code, out, err = run(capsys, "derive", "planar_pendulum", "--tex", str(tex), "--markdown", str(md),
                          "--latex", str(ltx), "-q")
     assert code == 0, err
-    assert "coordinates: theta" in out and "parameters:  J, g, l, m" in out
+    assert "coordinates: theta" in out and "parameters:  m, J, l, g" in out
     assert tex.read_text().startswith("\\documentclass") and tex.read_text().rstrip().endswith("\\end{document}")
     assert md.read_text().startswith("## Derivation of the equations of motion: planar_pendulum")
     assert "(Eq. 61)" in md.read_text()

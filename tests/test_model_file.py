@@ -330,3 +330,26 @@ def test_numbers_are_exact():
     mf = parse_model_file(BASE.replace('mass = "m2"', 'mass = 0.1'), "m.toml")
     assert mf.model.bodies[1].mass == sp.Rational(1, 10)
     assert math.isclose(float(mf.model.bodies[1].mass), 0.1)
+
+
+def test_joint_orientation_and_spherical_inside_the_tree():
+    text = """
+[parameters]
+m = 1.0
+[[body]]
+name = "base"
+mass = "m"
+inertia = [1, 1, 1]
+joint = { type = "revolute", coordinate = "q1", orientation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]] }
+[[body]]
+name = "ball"
+parent = "base"
+mass = "m"
+inertia = [1, 1, 1]
+joint = { type = "spherical", location = [0, 0, 1] }
+"""
+    m = parse_model_file(text, "m.toml").model
+    assert m.bodies[0].orientation == sp.Matrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]])
+    assert m.bodies[1].R is not None and m.bodies[1].parent == "base"
+    bad = text.replace("[0, 1, 0]] }", "[0, 1, 1]] }")
+    assert "not a rotation matrix" in error_of(bad)
