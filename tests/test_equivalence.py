@@ -114,10 +114,15 @@ def test_scalar_feedback():
     assert v.factor == pytest.approx(0.5) and "1/2" in v.message
     v = check("pi*x", x)
     assert v.factor == pytest.approx(np.pi) and "factor π" in v.message
-    v = check("x^2 + 0.001", x**2)
+    v = check("x^2 + 0.1", x**2)
     assert (v.status, v.kind) == ("incorrect", "wrong")
+    for rounded, exact in (("0.333 x", x / 3), ("0.33 m g", m * g / 3), ("9.8 m", sp.Rational(981, 100) * m)):
+        v = check(rounded, exact)  # a rounded constant is called that, not "a constant factor 0.999"
+        assert (v.status, v.kind) == ("incorrect", "close") and "rounded?" in v.message, rounded
     v = check("x^3", x**2)
-    assert v.kind == "wrong" and v.message == "the answer is not equal to the expected one"
+    assert v.kind == "wrong" and v.message == (
+        "the answer is not equal to the expected one (stage: numeric comparison at 10 sample points)"
+    )
     v = check("1", sp.Integer(0))
     assert v.kind == "should_be_zero"
     v = check("0", m * g)
@@ -146,11 +151,12 @@ def test_matrix_feedback_names_the_entries():
 def test_shape_feedback():
     v = check("[x, y]", sp.Matrix([[x, y]]))
     assert v.kind == "shape"
-    assert v.message == "expected a 1×2 matrix (a row vector), got a 2×1 matrix (a column vector)"
+    shapes = " (stage: comparing shapes)"
+    assert v.message == "expected a 1×2 matrix (a row vector), got a 2×1 matrix (a column vector)" + shapes
     v = check("x", sp.Matrix([x, y]))
-    assert v.message == "expected a 2×1 matrix (a column vector), got a scalar"
+    assert v.message == "expected a 2×1 matrix (a column vector), got a scalar" + shapes
     v = check("[[x, y], [y, x]]", x)
-    assert v.message == "expected a scalar, got a 2×2 matrix"
+    assert v.message == "expected a scalar, got a 2×2 matrix" + shapes
 
 
 def test_symbol_hints():

@@ -27,7 +27,7 @@ from __future__ import annotations
 import hashlib
 import re
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import lru_cache, partial
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -38,11 +38,22 @@ from .equivalence import (
     Verdict,
     check_equivalent,
     export_for_browser,
-    is_rotation,
-    is_skew,
-    is_symmetric_positive_definite,
+    with_stage,
 )
-from .safe_parse import DEFAULT_LIMITS, AnswerError, Limits, Vocabulary, canonical_name, parse_answer
+from .equivalence import is_rotation as _is_rotation
+from .equivalence import is_skew as _is_skew
+from .equivalence import is_symmetric_positive_definite as _is_spd
+from .safe_parse import (
+    DEFAULT_LIMITS,
+    AnswerError,
+    Limits,
+    Vocabulary,
+    canonical_name,
+    display_name,
+    equivalent_names,
+    parse_answer,
+    spellings,
+)
 
 __all__ = [
     "Part",
@@ -152,6 +163,8 @@ class Spec:
     symbols: list[SymbolInfo]
     params: dict = field(default_factory=dict)
     title: str = ""
+    #: names of the entries of rotation matrices (3×3 or 2×2 nested lists), sampled as rotations
+    rotations: list = field(default_factory=list)
 
 
 class Draw:
@@ -297,13 +310,14 @@ class Grade:
 def _combined(verdicts: Mapping[str, Verdict]) -> Verdict:
     wrong = [p for p, v in verdicts.items() if v.status != "correct"]
     if not wrong:
-        return Verdict("correct", f"all {len(verdicts)} parts are correct", method="parts")
+        return with_stage(Verdict("correct", f"all {len(verdicts)} parts are correct", method="parts"))
     status = "invalid" if all(verdicts[p].status == "invalid" for p in wrong) else "incorrect"
     if any(verdicts[p].status == "undecided" for p in wrong) and status != "invalid":
         status = "undecided" if all(verdicts[p].status in ("undecided", "correct") for p in verdicts) else status
     listed = "; ".join(f"{p}: {verdicts[p].message}" for p in wrong)
     right = len(verdicts) - len(wrong)
-    return Verdict(status, f"{right} of {len(verdicts)} parts correct ({listed})", kind="parts", method="parts")
+    return with_stage(Verdict(status, f"{right} of {len(verdicts)} parts correct ({listed})", kind="parts",
+                              method="parts"))
 
 
 # ------------------------------------------------------------------------------------ exercises
@@ -333,7 +347,13 @@ class Exercise:
         for info in spec.symbols:
             for name in (info.name, *info.aliases):
                 mapping.setdefault(canonical_name(name), info.quantity)
+        for info in spec.symbols:  # then every spelling of those names (J_2, J₂ for J2), unless taken
+            for name in (info.name, *info.aliases):
+                for other in equivalent_names(name):
+                    mapping.setdefault(other, info.quantity)
         self.vocabulary = Vocabulary.build(mapping, limits=_limits_for(spec.parts))
+        #: 3×3 (or 2×2) arrays of the symbols that are the entries of a rotation matrix: sampled on SO(3)
+        self.rotations = tuple(tuple(tuple(symbol(n) for n in row) for row in group) for group in spec.rotations)
         self.ranges = {
             info.quantity: info.range or _POSITIVE_RANGE
             for info in spec.symbols
@@ -343,7 +363,7 @@ class Exercise:
             if part.structure is not None and part.structure not in STRUCTURES:
                 raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
             # the expected answer uses only allowed symbols (raises ValueError naming the others)
-            export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges)
+            export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges, rotations=self.rotations)
         self.statement = self._statement(spec.prompt)
         #: Markdown + LaTeX: a title line naming the id and the variant, then :attr:`statement`
         self.prompt = f"**{self.title}** (`{self.id}`, variant {self.seed})\n\n{self.statement}"
@@ -442,7 +462,7 @@ class Exercise:
             rtol=p.rtol,
             n_points=_N_POINTS,
             seed=self.check_seed(p.name),
-            ranges=self.ranges,
+            ranges=self.ranges, rotations=self.rotations,
             timeout=timeout,
         )
         if verdict.status == "incorrect" and p.structure and verdict.kind != "shape":
@@ -459,7 +479,7 @@ class Exercise:
         if not isinstance(student, sp.MatrixBase):
             return None
         try:
-            ok, what = structure_check(student, p.structure, self.vocabulary, self.ranges)
+            ok, what = structure_check(student, p.structure, self.vocabulary, self.ranges, self.rotations)
         except (ValueError, TypeError, ArithmeticError):
             return None
         return None if ok else f"your answer is not {what}"
@@ -476,7 +496,7 @@ class Exercise:
             if name not in answers or answers[name] is None or (
                 isinstance(answers[name], str) and not answers[name].strip()
             ):
-                verdicts[name] = Verdict("invalid", "no answer was given", code="empty", method="parse")
+                verdicts[name] = with_stage(Verdict("invalid", "no answer was given", code="empty", method="parse"))
             else:
                 verdicts[name] = self.check(answers[name], name, timeout=timeout)
         return Grade(self.id, self.seed, verdicts, {n: p.points for n, p in self._parts.items()})
@@ -486,13 +506,18 @@ class Exercise:
         same points as :meth:`check` uses; never the formula)."""
         p = self.part(part)
         return export_for_browser(
-            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges
+            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
         )
 
 
-def structure_check(M, structure: str, symbols, ranges: Mapping | None = None) -> tuple[bool, str]:
-    """(ok, description) of a structural property of the matrix ``M``, checked at random values."""
+def structure_check(M, structure: str, symbols, ranges: Mapping | None = None, rotations=()) -> tuple[bool, str]:
+    """(ok, description) of a structural property of the matrix ``M``, checked at random values
+    (rotation-matrix entries among them at random rotations)."""
     M = sp.ImmutableMatrix(M)
+    ranges = dict(ranges or {})
+    is_rotation = partial(_is_rotation, rotations=rotations)
+    is_skew = partial(_is_skew, rotations=rotations)
+    is_symmetric_positive_definite = partial(_is_spd, rotations=rotations)
     if structure == "rotation":
         return bool(is_rotation(M, symbols, ranges=ranges)), "a rotation matrix (RᵀR = I, det R = 1)"
     if structure == "skew":

@@ -33,12 +33,12 @@ Examples
 >>> theta, l = sp.symbols("theta l", positive=True)
 >>> expected = sp.Matrix([l * sp.cos(theta), l * sp.sin(theta)])
 >>> str(check_equivalent("[l cos(θ), l sin(θ)]", expected, {"theta": theta, "l": l}))
-'correct: the answer is correct'
+'correct: the answer is correct (stage: numeric comparison at 10 sample points)'
 >>> v = check_equivalent("[l cos(θ), -l sin(θ)]", expected, {"theta": theta, "l": l})
 >>> v.status, [(e.row, e.col, e.kind) for e in v.entries]
 ('incorrect', [(2, 1, 'sign_error')])
 >>> check_equivalent("2 l cos(theta)", l * sp.cos(theta), [theta, l]).message
-'the answer is not equal to the expected one: it differs by a constant factor 2 (yours is 2 times the expected)'
+'the answer is not equal to the expected one: it differs by a constant factor 2 (yours is 2 times the expected) (stage: numeric comparison at 10 sample points)'
 >>> check_equivalent("l*cos(theta", l * sp.cos(theta), [theta, l]).status
 'invalid'
 """
@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 import multiprocessing
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Callable, Iterable, Mapping, Sequence
 
 import mpmath
@@ -60,7 +60,9 @@ from .safe_parse import Answer, AnswerError, Limits, Vocabulary, canonical_name,
 __all__ = [
     "EntryFeedback",
     "Verdict",
+    "STAGES",
     "check_equivalent",
+    "with_stage",
     "export_for_browser",
     "is_rotation",
     "is_skew",
@@ -76,6 +78,17 @@ _TINY_NEXT_TO_OTHERS = 1e-6  # ... or this far below it
 _CANDIDATES_PER_POINT = 20
 _INTERVAL_DIGITS = (30, 60, 120, 240, 480)
 _WORKER_MARGIN = 0.05  # seconds kept for starting and ending the worker
+_ROUNDED = 2e-2  # an entry within this relative distance at every point is called rounded, not wrong
+
+#: What each stage of the check is called in verdict messages (``Verdict.method`` → text).
+STAGES = {
+    "parse": "reading the answer",
+    "shape": "comparing shapes",
+    "numeric": "numeric comparison at {n} sample points",
+    "high_precision": "exact interval arithmetic at the sample points",
+    "symbolic": "symbolic simplification",
+    "parts": "checking each part",
+}
 
 
 # --------------------------------------------------------------------------------------------
@@ -306,6 +319,7 @@ class _Problem:
     n_points: int
     seed: int
     ranges: Mapping
+    rotations: Sequence = ()
     quantities: tuple[sp.Basic, ...] = field(init=False)
     expected_entries: list[sp.Expr] = field(init=False)
     shape: tuple[int, int] | None = field(init=False)
@@ -323,6 +337,8 @@ class _Problem:
             if quantities
             else np.zeros((n_candidates, 0))
         )
+        for group in self.rotations:
+            self._draw_rotations(group, columns, rng)
         values = _evaluate(self.expected_entries, quantities, columns)
         finite = np.isfinite(values).all(axis=1)
         scale = np.abs(values).max(axis=1, initial=0.0)
@@ -334,6 +350,36 @@ class _Problem:
         chosen = np.flatnonzero(valid)[: self.n_points]
         self.points = columns[chosen]
         self.values = values[chosen]
+
+    def _draw_rotations(self, group: Sequence, columns: np.ndarray, rng: np.random.Generator) -> None:
+        """Overwrite the columns of the entries of one rotation matrix with random rotations
+        (uniform on SO(3): unit quaternions from a normal 4-vector; on SO(2): a uniform angle)."""
+        rows = [list(row) for row in group]
+        n = len(rows)
+        if n not in (2, 3) or any(len(row) != n for row in rows):
+            raise ValueError("a rotation is a 2×2 or 3×3 array of its entries' symbols")
+        index = {q: k for k, q in enumerate(self.quantities)}
+        keys = [[self._quantity_key(q) for q in row] for row in rows]
+        missing = [str(q) for row in keys for q in row if q not in index]
+        if missing:
+            raise ValueError(f"rotation entries {missing} are not among the exercise's symbols")
+        count = columns.shape[0]
+        if n == 2:
+            angle = rng.uniform(-np.pi, np.pi, count)
+            c, s = np.cos(angle), np.sin(angle)
+            R = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+        else:
+            w, x, y, z = rng.normal(size=(4, count))
+            norm = np.sqrt(w * w + x * x + y * y + z * z)
+            w, x, y, z = w / norm, x / norm, y / norm, z / norm
+            R = np.stack([
+                np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+                np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+                np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+            ], -2)
+        for i in range(n):
+            for j in range(n):
+                columns[:, index[keys[i][j]]] = R[:, i, j]
 
     def _quantity_key(self, key: object) -> sp.Basic:
         if isinstance(key, str):
@@ -376,7 +422,7 @@ _ENTRY_MESSAGES = {
     "should_be_zero": "should be 0",
     "should_not_be_zero": "should not be 0",
     "undefined": "is undefined at some values where the expected one is defined",
-    "close": "is close to, but not equal to, the expected one (a rounded constant?)",
+    "close": "is close to, but not equal to, the expected one (rounded?)",
     "wrong": "is wrong",
 }
 
@@ -440,6 +486,8 @@ def _compare(expected: np.ndarray, student: np.ndarray, shape: tuple[int, int] |
             kind = "should_be_zero"
         elif zero_student[k]:
             kind = "should_not_be_zero"
+        elif (difference[:, k] <= _ROUNDED * reference[:, k]).all():
+            kind = "close"  # 0.333 for 1/3: rounded, whether or not the ratio is constant
         else:
             nonzero = np.abs(expected[:, k]) > rtol * scale
             ratio = student[nonzero, k] / expected[nonzero, k]
@@ -534,9 +582,9 @@ def _walk_interval(expr: sp.Expr, env: Mapping, memo: dict, iv, functions: dict)
     elif expr.is_Float:
         value = iv.mpf(str(expr))
     elif expr is sp.pi:
-        value = iv.pi
+        value = iv.pi + 0  # an ivmpf: iv.pi itself is a lazily evaluated constant of another type
     elif expr is sp.E:
-        value = iv.e
+        value = iv.e + 0
     elif expr.is_Add or expr.is_Mul:
         parts = [_walk_interval(a, env, memo, iv, functions) for a in expr.args]
         value = parts[0]
@@ -616,7 +664,8 @@ def _slow_check(
     rtol: float = 1e-8,
 ) -> tuple[str, float | None]:
     """``mode`` "high_precision": exact comparison at ``points`` with interval arithmetic, at
-    rising precision until decided; "symbolic": ``simplify(s − e) == 0`` for every entry."""
+    rising precision until decided (then the second item is the worst relative difference);
+    "symbolic" (also for what intervals cannot enclose, the second item is then "symbolic"): ``simplify(s − e) == 0`` for every entry."""
     if mode == "high_precision":
         try:
             for digits in _INTERVAL_DIGITS:
@@ -628,8 +677,8 @@ def _slow_check(
             mode = "symbolic"
     for s, e in zip(student, expected):
         if sp.simplify(s - e) != 0:
-            return "undecided", None
-    return "correct", None
+            return "undecided", "symbolic"
+    return "correct", "symbolic"
 
 
 def _worker(connection, args) -> None:  # pragma: no cover - runs in the child process
@@ -705,12 +754,16 @@ def check_equivalent(
     ranges: Mapping | None = None,
     limits: Limits | None = None,
     method: str = "auto",
+    rotations: Sequence | None = None,
 ) -> Verdict:
     """Check a student's answer (text, or a sympy object) against the expected one.
 
     ``symbols`` are the names the student may use (see
     :func:`~mfm_sym.exercises.safe_parse.parse_answer`) and must cover the expected answer's
     symbols.  ``ranges`` maps a quantity (or its name) to the interval its values are drawn from.
+    ``rotations`` lists square arrays (2×2 or 3×3, of quantities or names) whose entries are those
+    of a rotation matrix: they are sampled as random rotations, so answers rewritten with
+    RᵀR = I, det R = 1 or the cofactor identities (R₃₃ = R₁₁R₂₂ − R₁₂R₂₁, …) are recognised.
     ``method`` is ``"auto"`` (numbers first, the slow stage only when they are inconclusive) or
     ``"symbolic"`` (``simplify`` only).  The check ends within ``timeout`` seconds; a bad
     vocabulary or expected answer raises ValueError/TypeError, a bad student answer gives an
@@ -721,7 +774,7 @@ def check_equivalent(
     >>> check_equivalent("sin(x)^2 + cos(x)^2", sp.Integer(1), [x]).status
     'correct'
     >>> print(check_equivalent("[x, 1]", sp.Matrix([[x, 1]]), [x]))
-    incorrect: expected a 1×2 matrix (a row vector), got a 2×1 matrix (a column vector)
+    incorrect: expected a 1×2 matrix (a row vector), got a 2×1 matrix (a column vector) (stage: comparing shapes)
     """
     if method not in ("auto", "symbolic"):
         raise ValueError(f"method must be 'auto' or 'symbolic', not {method!r}")
@@ -730,6 +783,21 @@ def check_equivalent(
     deadline = time.monotonic() + timeout
     vocabulary = Vocabulary.build(symbols, functions, constants, limits)
     expected_answer = _expected_answer(expected, vocabulary)
+    verdict = _decide(student, expected_answer, vocabulary, deadline, rtol, n_points, seed, ranges or {},
+                      rotations or (), method)
+    return with_stage(verdict, n_points)
+
+
+def with_stage(verdict: Verdict, n_points: int = 10) -> Verdict:
+    """``verdict`` with the stage that decided it named at the end of its message
+    (``"... (stage: numeric comparison at 10 sample points)"``, see :data:`STAGES`)."""
+    label = STAGES.get(verdict.method)
+    if label is None or "(stage: " in verdict.message:
+        return verdict
+    return replace(verdict, message=f"{verdict.message} (stage: {label.format(n=n_points)})")
+
+
+def _decide(student, expected_answer, vocabulary, deadline, rtol, n_points, seed, ranges, rotations, method) -> Verdict:
     try:
         student_answer = parse_answer(student, vocabulary)
     except AnswerError as err:
@@ -743,7 +811,7 @@ def check_equivalent(
             kind="shape",
             method="shape",
         )
-    problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges or {})
+    problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges, rotations)
     slow_args = (student_entries, problem.expected_entries, problem.quantities)
     if method == "symbolic" or len(problem.points) == 0:
         return _decide_symbolically(deadline, slow_args)
@@ -769,19 +837,34 @@ def check_equivalent(
     if status == "done" and result[0] == "incorrect":
         message = (
             f"the answer is close to, but not equal to, the expected one (relative difference "
-            f"{result[1]:.1e}): did you round a constant?"
+            f"{result[1]:.1e}): rounded?"
         )
         return Verdict("incorrect", message, "close", outcome.entries, method="high_precision")
-    return _undecided("the answer is close to the expected one, but could not be decided in time", "high_precision")
+    if status == "done" and result[1] == "symbolic":
+        return _from_symbolic(result[0], "symbolic")
+    return _undecided(_unfinished("the answer is close to the expected one, but", status, result), "high_precision")
+
+
+def _unfinished(lead: str, status: str, result: object) -> str:
+    """Why the slow stage gave no verdict: it ran out of time, failed, or could not settle it."""
+    if status == "timeout":
+        return f"{lead} could not be decided in time"
+    if status == "error":
+        return f"{lead} the exact stage failed ({str(result)[:80]})"
+    return f"{lead} the exact comparison could not settle it"
+
+
+def _from_symbolic(outcome: str, method: str) -> Verdict:
+    if outcome == "correct":
+        return Verdict("correct", "the answer is correct", method=method)
+    return _undecided("the answer could not be shown equal to the expected one", method)
 
 
 def _decide_symbolically(deadline: float, slow_args: tuple) -> Verdict:
     status, result = _run_until(deadline, (*slow_args, [], "symbolic"))
-    if status == "done" and result[0] == "correct":
-        return Verdict("correct", "the answer is correct", method="symbolic")
-    if status == "timeout":
-        return _undecided("the answer could not be decided in time", "symbolic")
-    return _undecided("the answer could not be shown equal to the expected one", "symbolic")
+    if status == "done":
+        return _from_symbolic(result[0], "symbolic")
+    return _undecided(_unfinished("the answer", status, result), "symbolic")
 
 
 def export_for_browser(
@@ -795,6 +878,7 @@ def export_for_browser(
     constants: Mapping[str, sp.Expr] | None = None,
     ranges: Mapping | None = None,
     limits: Limits | None = None,
+    rotations: Sequence | None = None,
 ) -> dict:
     """The JSON-able data the browser checker needs: the symbols' names and aliases, the shape,
     the sample points (the same as :func:`check_equivalent` draws with this seed), the expected
@@ -808,7 +892,7 @@ def export_for_browser(
     """
     vocabulary = Vocabulary.build(symbols, functions, constants, limits)
     expected_answer = _expected_answer(expected, vocabulary)
-    problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges or {})
+    problem = _Problem(vocabulary, expected_answer, n_points, seed, ranges or {}, rotations or ())
     if len(problem.points) == 0:
         raise ValueError("the expected answer is undefined at every sampled point: pass ranges for its symbols")
     quantities = vocabulary.quantities
@@ -834,7 +918,8 @@ def export_for_browser(
 # --------------------------------------------------------------------------------------------
 
 
-def _matrix_at_points(M, symbols, n_points: int, seed: int, ranges: Mapping | None) -> tuple[np.ndarray, str]:
+def _matrix_at_points(M, symbols, n_points: int, seed: int, ranges: Mapping | None,
+                      rotations: Sequence = ()) -> tuple[np.ndarray, str]:
     """M evaluated at random points: an array (n_points, rows, cols), and a text naming a point."""
     if isinstance(M, np.ndarray) and M.dtype != object:
         return M[None].astype(float), ""
@@ -842,7 +927,7 @@ def _matrix_at_points(M, symbols, n_points: int, seed: int, ranges: Mapping | No
     if symbols is None:
         symbols = sorted(set().union(*(free_quantities(e) for e in matrix)), key=str)
     vocabulary = Vocabulary.build(symbols)
-    problem = _Problem(vocabulary, matrix, n_points, seed, ranges or {})
+    problem = _Problem(vocabulary, matrix, n_points, seed, ranges or {}, rotations)
     if len(problem.points) == 0:
         raise ValueError("the matrix is undefined at every sampled point: pass ranges for its symbols")
     values = problem.values.reshape(len(problem.points), *matrix.shape)
@@ -855,7 +940,8 @@ def _structure_verdict(ok: bool, message: str) -> Verdict:
     return Verdict("correct" if ok else "incorrect", message, kind=None if ok else "structure", method="numeric")
 
 
-def is_rotation(R, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None) -> Verdict:
+def is_rotation(R, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None,
+                rotations=()) -> Verdict:
     """Is R (2×2 or 3×3) a rotation: RᵀR = I (so R⁻¹ = Rᵀ, below Eq. 5) and det R = +1 (SO(3), Eq. 3)?
 
     Checked at random values of its symbols; ``bool(verdict)`` is the answer.
@@ -867,7 +953,7 @@ def is_rotation(R, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed:
     >>> is_rotation(sp.diag(1, 1, -1)).message
     'det R = -1: a reflection, not a rotation'
     """
-    values, where = _matrix_at_points(R, symbols, n_points, seed, ranges)
+    values, where = _matrix_at_points(R, symbols, n_points, seed, ranges, rotations)
     n, r, c = values.shape
     if (r, c) not in ((2, 2), (3, 3)):
         return _structure_verdict(False, f"a rotation matrix is 2×2 or 3×3, not {r}×{c}")
@@ -880,7 +966,8 @@ def is_rotation(R, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed:
     return _structure_verdict(True, "R is a rotation matrix")
 
 
-def is_skew(W, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None) -> Verdict:
+def is_skew(W, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None,
+            rotations=()) -> Verdict:
     """Is W skew-symmetric, Wᵀ = −W (as ω̃, Eq. 13–14)?  Checked at random values of its symbols.
 
     >>> import sympy as sp
@@ -888,7 +975,7 @@ def is_skew(W, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int
     >>> bool(is_skew(sp.Matrix([[0, -c, b], [c, 0, -a], [-b, a, 0]])))
     True
     """
-    values, _ = _matrix_at_points(W, symbols, n_points, seed, ranges)
+    values, _ = _matrix_at_points(W, symbols, n_points, seed, ranges, rotations)
     n, r, c = values.shape
     if r != c:
         return _structure_verdict(False, f"a skew matrix is square, not {r}×{c}")
@@ -900,7 +987,7 @@ def is_skew(W, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int
 
 
 def is_symmetric_positive_definite(
-    M, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None
+    M, symbols=None, *, tol: float = 1e-9, n_points: int = 10, seed: int = 0, ranges=None, rotations=()
 ) -> Verdict:
     """Is M symmetric positive definite, as a mass matrix [M] (Eq. 40) or B ᵀ M B (Eq. 61) is?
 
@@ -914,7 +1001,7 @@ def is_symmetric_positive_definite(
     >>> is_symmetric_positive_definite(sp.Matrix([[m, 0], [0, -J]])).status
     'incorrect'
     """
-    values, where = _matrix_at_points(M, symbols, n_points, seed, ranges)
+    values, where = _matrix_at_points(M, symbols, n_points, seed, ranges, rotations)
     n, r, c = values.shape
     if r != c:
         return _structure_verdict(False, f"the matrix must be square, not {r}×{c}")

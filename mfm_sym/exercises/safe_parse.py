@@ -71,6 +71,7 @@ mfm_sym.exercises.safe_parse.AnswerError: '.' is allowed only inside a number su
 from __future__ import annotations
 
 import math
+import re
 import string
 import time
 import unicodedata
@@ -92,6 +93,10 @@ __all__ = [
     "ERROR_CODES",
     "Vocabulary",
     "canonical_name",
+    "display_name",
+    "spellings",
+    "equivalent_names",
+    "unwrap_latex",
     "free_quantities",
     "parse_answer",
 ]
@@ -317,7 +322,14 @@ _OPERATORS = {
     "\u00b7": "*",
     "\u22c5": "*",
 }
-_PUNCTUATION = frozenset("()[],")
+_PUNCTUATION = frozenset("()[],{}")
+_TRANSPOSE = "\u1d40"  # ᵀ
+# LaTeX spacing commands (\, \; \! \: and "\ ") and sizing words before a delimiter are read as space
+_LATEX_SPACES = frozenset(",;!: ")
+_LATEX_SIZES = ("left", "right", "big", "Big", "bigg", "Bigg")
+_LATEX_OPERATORS = {"\\cdot": "*", "\\times": "*"}
+_LATEX_WRAPPERS = (("$$", "$$"), ("\\[", "\\]"), ("\\(", "\\)"), ("$", "$"))
+_BRACKETS = {"(": ")", "[": "]", "{": "}"}
 _SUPERSCRIPTS = {"\u00b9": "1", "\u00b2": "2", "\u00b3": "3"}
 _SUBSCRIPTS = {chr(0x2080 + d): str(d) for d in range(10)}
 _COMBINING = {"\u0307": "_dot", "\u0308": "_ddot"}
@@ -325,8 +337,6 @@ _DOTTED_LETTERS = {"\u1e8b": "x_dot", "\u1e8d": "x_ddot", "\u1e8f": "y_dot", "\u
 _QUOTES = frozenset("'\"`\u2018\u2019\u201c\u201d")
 _CHARACTER_HINTS = {
     "=": "an answer is an expression: leave out '=' and what stands before it",
-    "{": "use ( ) to group and [ ] for matrices",
-    "}": "use ( ) to group and [ ] for matrices",
     "\u00d7": "use * to multiply",
     "\u00f7": "use / to divide",
     "!": "factorials are not supported",
@@ -366,6 +376,7 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
         raise AnswerError(
             "too_long", f"the answer is too long ({n} characters, at most {limits.max_length})", limits.max_length
         )
+    text = unwrap_latex(text)
     tokens: list[_Token] = []
 
     def push(token: _Token) -> None:
@@ -383,6 +394,13 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
         nxt = text[i + 1] if i + 1 < n else ""
         if ch in _WHITESPACE:
             i += 1
+        elif ch == "\\" and nxt in _LATEX_SPACES and nxt:
+            i += 2
+        elif ch == "\\" and _latex_size_at(text, i):
+            i += 1 + _latex_size_at(text, i)
+        elif ch == _TRANSPOSE:
+            push(_Token("T", "T", i, ch))
+            i += 1
         elif ch in _DIGITS or (ch == "." and nxt in _DIGITS):
             j = _scan_number(text, i, limits)
             push(_Token("num", text[i:j], i, text[i:j]))
@@ -392,8 +410,8 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
         ):
             j, name = _scan_name(text, i)
             raw = text[i:j]
-            if raw == "\\cdot":
-                push(_Token("op", "*", i, raw))
+            if raw in _LATEX_OPERATORS:
+                push(_Token("op", _LATEX_OPERATORS[raw], i, raw))
             else:
                 if "__" in name:
                     raise AnswerError("not_allowed", f"names containing '__' are not allowed ('{raw}')", i)
@@ -465,14 +483,82 @@ def _scan_number(text: str, i: int, limits: Limits) -> int:
     return j
 
 
-def _scan_name(text: str, i: int) -> tuple[int, str]:
+def unwrap_latex(text: str) -> str:
+    """``text`` with LaTeX math delimiters around the whole answer (``$$…$$``, ``$…$``, ``\\(…\\)``,
+    ``\\[…\\]``) replaced by spaces, so that character positions stay those of the typed text.
+
+    >>> unwrap_latex("$$J_2 + m_2$$")
+    '  J_2 + m_2  '
+    """
+    stripped = text.strip()
+    for opening, closing in _LATEX_WRAPPERS:
+        if len(stripped) >= len(opening) + len(closing) and stripped.startswith(opening) and stripped.endswith(closing):
+            start = text.index(opening)
+            end = text.rindex(closing)
+            if end < start + len(opening):
+                continue
+            return (text[:start] + " " * len(opening) + text[start + len(opening) : end] + " " * len(closing)
+                    + text[end + len(closing) :])
+    return text
+
+
+def _latex_size_at(text: str, i: int) -> int:
+    """The length of a sizing word such as ``left`` after the backslash at ``i`` when a
+    delimiter follows (``\\left(``), else 0."""
+    for word in _LATEX_SIZES:
+        end = i + 1 + len(word)
+        if text.startswith(word, i + 1) and end < len(text) and (text[end] in "()[]|." or text.startswith("\\{", end)):
+            return len(word)
+    return 0
+
+
+def _latex_accent(text: str, i: int) -> tuple[int, str] | None:
+    """``\\dot{\\theta}`` or ``\\dot\\theta`` (also ``\\ddot``) at ``i``: (end, name with ``_dot``)."""
+    for word, suffix in (("ddot", "_ddot"), ("dot", "_dot")):
+        k = i + 1 + len(word)
+        if not text.startswith(word, i + 1) or k >= len(text):
+            continue
+        braced = text[k] == "{"
+        start = k + 1 if braced else k
+        if start >= len(text) or not (text[start] in _NAME_START or text[start] in GREEK_LETTERS or text[start] == "\\"):
+            return None
+        end, inner = _scan_name(text, start, accents=False)
+        if braced:
+            if end >= len(text) or text[end] != "}":
+                return None
+            end += 1
+        return end, inner + suffix
+    return None
+
+
+def _brace_subscript(text: str, j: int) -> int:
+    """At ``_{…}`` (LaTeX subscript braces around letters and digits): the index after ``}``, else 0."""
+    if not text.startswith("_{", j):
+        return 0
+    k = j + 2
+    while k < len(text) and text[k] in _NAME_CHARS and text[k] != "_":
+        k += 1
+    return k + 1 if k > j + 2 and k < len(text) and text[k] == "}" else 0
+
+
+def _scan_name(text: str, i: int, accents: bool = True) -> tuple[int, str]:
     n = len(text)
     parts: list[str] = []
     j = i + 1 if text[i] == "\\" else i
+    accent = _latex_accent(text, i) if accents and text[i] == "\\" else None
+    if accent is not None:
+        j, first = accent
+        parts.append(first)
     previous_was_subscript = False
     while j < n:
         c = text[j]
         subscript = False
+        end = _brace_subscript(text, j)
+        if end:
+            parts.append("_" + text[j + 2 : end - 1])
+            j = end
+            previous_was_subscript = False
+            continue
         if c in _NAME_CHARS:
             parts.append(c)
         elif c in GREEK_LETTERS:
@@ -652,9 +738,94 @@ def _split_into_names(name: str, names: Sequence[str], parts_left: int = 3) -> l
     return None
 
 
+_NAME_PARTS = r"^([A-Za-z]+?)(?:_?([0-9]+))?(_dot|_ddot)?(?:_([0-9]+))?$"
+
+
+def _name_parts(name: str) -> tuple[str, str, str] | None:
+    """(head, subscript digits, ``""``/``"_dot"``/``"_ddot"``) of names such as ``theta1_dot``,
+    ``theta_dot_1``, ``J_2``, ``x_ddot``; None for other names (``R1_32``)."""
+    match = re.match(_NAME_PARTS, name)
+    if not match or (match.group(2) and match.group(4)):
+        return None
+    head, digits, dot, late = match.groups()
+    return head, digits or late or "", dot or ""
+
+
+_GREEK_OF_NAME = {v: k for k, v in reversed(list(GREEK_LETTERS.items()))}
+_SUBSCRIPT_OF = {d: s for s, d in _SUBSCRIPTS.items()}
+
+
+def display_name(name: str) -> str:
+    """How a name is shown (typed this way it is the same name): ``theta1_dot`` → ``θ̇₁``,
+    ``J2`` → ``J₂``, ``x_ddot`` → ``ẍ``; names of other forms are returned as they are.
+
+    >>> display_name("theta1_dot"), display_name("J_2"), display_name("phi_ddot"), display_name("R1_32")
+    ('θ̇₁', 'J₂', 'φ̈', 'R1_32')
+    """
+    parts = _name_parts(name)
+    if parts is None:
+        return name
+    head, digits, dot = parts
+    text = _GREEK_OF_NAME.get(head, head) + {"": "", "_dot": "\u0307", "_ddot": "\u0308"}[dot]
+    return text + "".join(_SUBSCRIPT_OF[d] for d in digits)
+
+
+def spellings(name: str) -> list[str]:
+    """Every documented way to type the name ``name``: as given, with ``_`` before its subscript,
+    with Unicode subscripts and letters, the displayed form (:func:`display_name`) and LaTeX
+    (``\\theta_{1}``, ``\\dot{\\theta}_1``).  Each reads as one of :func:`equivalent_names`.
+
+    >>> spellings("J2")
+    ['J2', 'J_2', 'J₂', 'J_{2}']
+    >>> spellings("theta1_dot")[:4]
+    ['theta1_dot', 'theta_1_dot', 'theta_dot_1', 'θ̇₁']
+    """
+    parts = _name_parts(name)
+    out = [name]
+    if parts is not None:
+        head, digits, dot = parts
+        greek = _GREEK_OF_NAME.get(head)
+        latex_head = f"\\{head}" if greek else head
+        sub = f"_{digits}" if digits else ""
+        if digits:
+            out += [f"{head}_{digits}{dot}"]
+        if digits and dot:
+            out += [f"{head}{dot}_{digits}"]
+        out += [display_name(name)]
+        if greek:
+            out += [f"{greek}{sub}{dot}"]
+        if dot:
+            accent = dot[1:]
+            out += [f"\\{accent}{{{latex_head}}}{sub}", f"\\{accent}{latex_head}" + (f"_{{{digits}}}" if digits else "")]
+        else:
+            out += [f"{latex_head}_{{{digits}}}" if digits else latex_head]
+    return list(dict.fromkeys(out))
+
+
+def equivalent_names(name: str) -> list[str]:
+    """The canonical names that :func:`spellings` of ``name`` read as (``J2``: ``J2``, ``J_2``;
+    ``theta1_dot``: also ``theta_1_dot`` and ``theta_dot_1``)."""
+    return list(dict.fromkeys(canonical_name(s) for s in spellings(name)))
+
+
+def _rate_suggestion(name: str, vocabulary: Vocabulary) -> str:
+    """``dphi`` or ``dq2`` for a rate: name the rate's real spellings."""
+    for prefix, dot in (("dd", "_ddot"), ("d", "_dot")):
+        if not name.startswith(prefix) or len(name) == len(prefix):
+            continue
+        for candidate in equivalent_names(name[len(prefix):] + dot) if _name_parts(name[len(prefix):]) else ():
+            if candidate in vocabulary.symbols:
+                real = vocabulary.name_of(vocabulary.symbols[candidate])
+                return f" (a rate has its own name: write it as {real} or {display_name(real)})"
+    return ""
+
+
 def _suggestion(name: str, vocabulary: Vocabulary) -> str:
     if len(name) > _MAX_SUGGESTED_LENGTH:
         return ""
+    rate = _rate_suggestion(name, vocabulary)
+    if rate:
+        return rate
     value_names = sorted([*vocabulary.symbols, *vocabulary.constants])
     split = _split_into_names(name, value_names)
     if split and len(split) > 1:
@@ -752,10 +923,22 @@ class _Parser:
         node = self.expression(0, 0)
         token = self.peek()
         if token.kind != "end":
-            if token.kind == ")":
-                raise self.error("syntax", "unmatched ')'", token.pos)
+            if token.kind in (")", "]", "}"):
+                raise self.error("syntax", f"unmatched '{token.raw}'", token.pos)
             raise self.unexpected(token)
         return node
+
+    def transpose_follows(self, left: _Node) -> int:
+        """How many tokens make a transpose after ``left`` at the current ``^``: ``^T`` and
+        ``^{T}`` are a transpose when ``left`` is a matrix or ``T`` is not one of the names."""
+        tokens, k = self.tokens, self.index
+        if tokens[k + 1].kind == "name" and tokens[k + 1].raw == "T" and tokens[k + 2].kind != "(":
+            n = 2
+        elif tokens[k + 1].kind == "{" and tokens[k + 2].raw == "T" and tokens[k + 3].kind == "}":
+            n = 4
+        else:
+            return 0
+        return n if left.shape or "T" not in self.vocabulary.symbols else 0
 
     def expression(self, min_binding: int, depth: int) -> _Node:
         if depth > self.limits.max_depth:
@@ -768,7 +951,13 @@ class _Parser:
             token = self.peek()
             if time.monotonic() > self.deadline:
                 raise self.error("too_large", "the answer takes too long to read (simplify it first)", token.pos)
-            if token.kind == "op":
+            if token.kind == "T" or (token.kind == "op" and token.text == "^" and self.transpose_follows(left)):
+                if _BINDING["^"] <= min_binding:
+                    break
+                for _ in range(1 if token.kind == "T" else self.transpose_follows(left)):
+                    self.advance()
+                left = self.transpose(left, token.pos)
+            elif token.kind == "op":
                 binding = _BINDING[token.text]
                 if binding <= min_binding:
                     break
@@ -776,7 +965,7 @@ class _Parser:
                 right = self.expression(binding - 1 if token.text == "^" else binding, depth + 1)
                 left = self.apply(token.text, left, right, token.pos)
                 last_operator = token.text
-            elif token.kind in ("name", "(", "[") and self.previous().kind in ("num", "name", ")"):
+            elif token.kind in ("name", "(", "[", "{") and self.previous().kind in ("num", "name", ")", "}", "T"):
                 if _MUL_BINDING <= min_binding:
                     break
                 if last_operator in ("/", "^"):
@@ -788,7 +977,7 @@ class _Parser:
                 right = self.expression(_MUL_BINDING, depth + 1)
                 left = self.apply("*", left, right, token.pos)
                 last_operator = "*"
-            elif token.kind in ("num", "name", "(", "["):
+            elif token.kind in ("num", "name", "(", "[", "{"):
                 raise self.error(
                     "missing_operator",
                     f"missing operator between '{self.previous().raw}' and '{token.raw}'",
@@ -804,13 +993,19 @@ class _Parser:
             return self.number(token)
         if token.kind == "name":
             following = self.peek()
+            if token.text == "frac" and token.raw == "\\frac" and following.kind == "{":
+                return self.fraction(token, depth)
             if following.kind == "(" and (not following.spaced or self.vocabulary.resolve_function(token.text)):
+                return self.call(token, depth)
+            if following.kind == "{" and self.vocabulary.resolve_function(token.text):
                 return self.call(token, depth)
             return self.name(token)
         if token.kind == "(":
             inner = self.expression(0, depth + 1)
             self.expect_closing(")", token)
             return inner
+        if token.kind == "{":
+            return self.braces(token, depth)
         if token.kind == "[":
             return self.matrix(token, depth)
         if token.kind == "op" and token.text in "+-":
@@ -856,9 +1051,45 @@ class _Parser:
             )
         raise self.error("unknown_name", f"unknown name '{token.raw}'{_suggestion(name, vocabulary)}", token.pos)
 
+    def braces(self, opening: _Token, depth: int) -> _Node:
+        """``{a, b, c}`` is the book's column {a, b, c}ᵀ; ``{a}`` groups, as in LaTeX."""
+        if self.peek().kind == "}":
+            raise self.error("syntax", "empty braces", self.peek().pos)
+        inner = self.expression(0, depth + 1)
+        if self.peek().kind != ",":
+            self.expect_closing("}", opening)
+            return inner
+        if inner.shape:
+            raise self.error("shape", "column entries must be scalars, not matrices", opening.pos + 1)
+        self.advance()
+        rest = self.entries(opening, depth, "}")
+        entries = [inner, *rest]
+        return _Node([[e.expr] for e in entries], (len(entries), 1), sum(e.size for e in entries),
+                     all(e.const for e in entries), None, any(e.has_pow for e in entries))
+
+    def fraction(self, token: _Token, depth: int) -> _Node:
+        """LaTeX ``\\frac{a}{b}``: a/b."""
+        numerator = self.braces(self.advance(), depth + 1)
+        opening = self.peek()
+        if opening.kind != "{":
+            raise self.error("syntax", "\\frac needs two groups: \\frac{a}{b}", token.pos)
+        denominator = self.braces(self.advance(), depth + 1)
+        return self.apply("/", numerator, denominator, token.pos)
+
+    def transpose(self, node: _Node, pos: int) -> _Node:
+        if not node.shape:
+            return node
+        rows = [list(column) for column in zip(*node.expr)]
+        return _Node(rows, (node.shape[1], node.shape[0]), node.size, node.const, None, node.has_pow)
+
     def call(self, token: _Token, depth: int) -> _Node:
         vocabulary, name = self.vocabulary, token.text
         function = vocabulary.resolve_function(name)
+        if function is None and name == "transpose" and name not in vocabulary.symbols:
+            opening = self.advance()
+            argument = self.expression(0, depth + 1)
+            self.expect_closing(_BRACKETS[opening.kind], opening)
+            return self.transpose(argument, token.pos)
         if function is None:
             if name in vocabulary.symbols or name in vocabulary.constants:
                 raise self.error(
@@ -873,15 +1104,16 @@ class _Parser:
             )
         spec = _FUNCTIONS[function]
         opening = self.advance()
+        closing = _BRACKETS[opening.kind]
         args: list[_Node] = []
-        if self.peek().kind == ")":
+        if self.peek().kind == closing:
             raise self.error("wrong_arity", f"{name}() needs {spec.arity} argument(s)", token.pos)
         while True:
             args.append(self.expression(0, depth + 1))
             if self.peek().kind == ",":
                 self.advance()
                 continue
-            self.expect_closing(")", opening)
+            self.expect_closing(closing, opening)
             break
         if len(args) != spec.arity:
             raise self.error("wrong_arity", f"{name}() takes {spec.arity} argument(s), got {len(args)}", token.pos)
@@ -938,8 +1170,8 @@ class _Parser:
             any(e.has_pow for e in entries),
         )
 
-    def entries(self, opening: _Token, depth: int) -> list[_Node]:
-        if self.peek().kind == "]":
+    def entries(self, opening: _Token, depth: int, closing: str = "]") -> list[_Node]:
+        if self.peek().kind == closing:
             raise self.error("syntax", "empty brackets", self.peek().pos)
         entries: list[_Node] = []
         while True:
@@ -955,7 +1187,7 @@ class _Parser:
             if self.peek().kind == ",":
                 self.advance()
                 continue
-            self.expect_closing("]", opening)
+            self.expect_closing(closing, opening)
             return entries
 
     # -- operations ----------------------------------------------------------------------------
