@@ -152,6 +152,9 @@ class SymbolInfo:
     positive: bool = False
     range: tuple[float, float] | None = None
     aliases: tuple[str, ...] = ()
+    #: (matrix name, row, column), 1-based, when the symbol is an entry of a rotation matrix: the
+    #: checker then samples it with the matrix's other entries as a random rotation (on SO(3))
+    rotation: tuple[str, int, int] | None = None
 
 
 @dataclass
@@ -163,8 +166,6 @@ class Spec:
     symbols: list[SymbolInfo]
     params: dict = field(default_factory=dict)
     title: str = ""
-    #: names of the entries of rotation matrices (3×3 or 2×2 nested lists), sampled as rotations
-    rotations: list = field(default_factory=list)
 
 
 class Draw:
@@ -352,8 +353,9 @@ class Exercise:
                 for other in equivalent_names(name):
                     mapping.setdefault(other, info.quantity)
         self.vocabulary = Vocabulary.build(mapping, limits=_limits_for(spec.parts))
-        #: 3×3 (or 2×2) arrays of the symbols that are the entries of a rotation matrix: sampled on SO(3)
-        self.rotations = tuple(tuple(tuple(symbol(n) for n in row) for row in group) for group in spec.rotations)
+        #: the rotation matrices whose entries are symbols, as arrays of those (None where an entry
+        #: is not a symbol of the exercise); sampled on SO(3) (or SO(2))
+        self.rotations = _rotation_groups(spec.symbols)
         self.ranges = {
             info.quantity: info.range or _POSITIVE_RANGE
             for info in spec.symbols
@@ -537,6 +539,21 @@ def structure_check(M, structure: str, symbols, ranges: Mapping | None = None, r
     raise BankError(f"unknown structure {structure!r}; choose from {STRUCTURES}")
 
 
+def _rotation_groups(symbols: Sequence[SymbolInfo]) -> tuple:
+    groups: dict[str, dict[tuple[int, int], sp.Basic]] = {}
+    for s in symbols:
+        if s.rotation is not None:
+            name, i, j = s.rotation
+            groups.setdefault(name, {})[(i, j)] = s.quantity
+    out = []
+    for name, entries in groups.items():
+        n = max(max(i, j) for i, j in entries)
+        if n not in (2, 3):
+            raise BankError(f"rotation {name!r}: entries must be indexed 1..2 or 1..3")
+        out.append(tuple(tuple(entries.get((i, j)) for j in range(1, n + 1)) for i in range(1, n + 1)))
+    return tuple(out)
+
+
 def _limits_for(parts: Sequence[Part]) -> Limits:
     """The parser's limits, raised for exercises whose typed key is long (a student may write a
     rearranged form several times as long as the key)."""
@@ -567,6 +584,15 @@ def symbol(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
-def info(name: str, meaning: str, positive: bool = False, aliases: Iterable[str] = (), range=None) -> SymbolInfo:
-    """A :class:`SymbolInfo` for the real symbol ``name`` (``aliases`` such as ``theta_1`` for ``theta1``)."""
-    return SymbolInfo(name, symbol(name), meaning, positive, range, tuple(aliases))
+def info(name: str, meaning: str, positive: bool = False, aliases: Iterable[str] = (), range=None,
+         rotation: tuple[str, int, int] | None = None) -> SymbolInfo:
+    """A :class:`SymbolInfo` for the real symbol ``name`` (``aliases`` such as ``R32`` for ``R1_32``;
+    the subscript, Unicode and LaTeX spellings of every name are accepted without listing them)."""
+    return SymbolInfo(name, symbol(name), meaning, positive, range, tuple(aliases), rotation)
+
+
+def rotation_entries(prefix: str, meaning: str = "R_{ij}", matrix: str = "R") -> list[SymbolInfo]:
+    """The nine entries ``{prefix}{i}{j}`` of a rotation matrix, known also as ``R{i}{j}`` (so
+    ``R_32``, ``R₃₂``), sampled together as a random rotation by the checker."""
+    return [info(f"{prefix}{i}{j}", meaning.replace("{ij}", f"{i}{j}"), aliases=(f"R{i}{j}",), rotation=(matrix, i, j))
+            for i in (1, 2, 3) for j in (1, 2, 3)]

@@ -357,10 +357,10 @@ class _Problem:
         rows = [list(row) for row in group]
         n = len(rows)
         if n not in (2, 3) or any(len(row) != n for row in rows):
-            raise ValueError("a rotation is a 2×2 or 3×3 array of its entries' symbols")
+            raise ValueError("a rotation is a 2×2 or 3×3 array of its entries' symbols (None for an entry that is not one)")
         index = {q: k for k, q in enumerate(self.quantities)}
-        keys = [[self._quantity_key(q) for q in row] for row in rows]
-        missing = [str(q) for row in keys for q in row if q not in index]
+        keys = [[None if q is None else self._quantity_key(q) for q in row] for row in rows]
+        missing = [str(q) for row in keys for q in row if q is not None and q not in index]
         if missing:
             raise ValueError(f"rotation entries {missing} are not among the exercise's symbols")
         count = columns.shape[0]
@@ -379,7 +379,8 @@ class _Problem:
             ], -2)
         for i in range(n):
             for j in range(n):
-                columns[:, index[keys[i][j]]] = R[:, i, j]
+                if keys[i][j] is not None:
+                    columns[:, index[keys[i][j]]] = R[:, i, j]
 
     def _quantity_key(self, key: object) -> sp.Basic:
         if isinstance(key, str):
@@ -388,6 +389,11 @@ class _Problem:
             except KeyError:
                 raise ValueError(f"ranges names {key!r}, which is not one of the exercise's symbols") from None
         return key
+
+    def rotation_names(self) -> list[str]:
+        """The names of the quantities sampled as entries of rotation matrices."""
+        entries = {self._quantity_key(q) for group in self.rotations for row in group for q in row if q is not None}
+        return [self.vocabulary.name_of(q) for q in self.quantities if q in entries]
 
     def names_in(self, entries: Iterable[sp.Expr]) -> list[str]:
         present = set().union(*(free_quantities(e) for e in entries))
@@ -721,8 +727,9 @@ def _run_until(deadline: float, args: tuple) -> tuple[str, object]:
 
 
 def _symbol_hints(problem: _Problem, student_entries: list[sp.Expr]) -> tuple[str, ...]:
-    student_names = problem.names_in(student_entries)
-    expected_names = problem.names_in(problem.expected_entries)
+    rotation_names = set(problem.rotation_names())  # entries of a rotation are not independent
+    student_names = [n for n in problem.names_in(student_entries) if n not in rotation_names]
+    expected_names = [n for n in problem.names_in(problem.expected_entries) if n not in rotation_names]
     hints = [
         f"your answer contains {n}, which the expected answer does not depend on"
         for n in student_names
@@ -901,6 +908,7 @@ def export_for_browser(
         "symbols": [vocabulary.name_of(q) for q in quantities],
         "aliases": {name: quantities.index(q) for name, q in vocabulary.symbols.items()},
         "expected_symbols": problem.names_in(problem.expected_entries),
+        "rotation_symbols": problem.rotation_names(),
         "shape": list(problem.shape or (1, 1)),
         "scalar": problem.shape is None,
         "points": problem.points.tolist(),

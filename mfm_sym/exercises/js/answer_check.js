@@ -109,17 +109,29 @@
   var DOTTED_LETTERS = { "\u1e8b": "x_dot", "\u1e8d": "x_ddot", "\u1e8f": "y_dot", "\u017c": "z_dot", "\u1e59": "r_dot" };
   var QUOTES = "'\"`\u2018\u2019\u201c\u201d";
   var WHITESPACE = " \t\n\r\u00a0";
-  var PUNCTUATION = "()[],";
+  var PUNCTUATION = "()[],{}";
+  var TRANSPOSE = "\u1d40";
+  var LATEX_SPACES = ",;!: ";
+  var LATEX_SIZES = ["left", "right", "big", "Big", "bigg", "Bigg"];
+  var LATEX_OPERATORS = { "\\cdot": "*", "\\times": "*" };
+  var LATEX_WRAPPERS = [["$$", "$$"], ["\\[", "\\]"], ["\\(", "\\)"], ["$", "$"]];
+  var BRACKETS = { "(": ")", "[": "]", "{": "}" };
+  var GREEK_OF_NAME = {};
+  Object.keys(GREEK_LETTERS).reverse().forEach(function (letter) { GREEK_OF_NAME[GREEK_LETTERS[letter]] = letter; });
+  var STAGES = {
+    parse: "reading the answer",
+    shape: "comparing shapes",
+    numeric: "numeric comparison at {n} sample points"
+  };
   var CHARACTER_HINTS = {
     "=": "an answer is an expression: leave out '=' and what stands before it",
-    "{": "use ( ) to group and [ ] for matrices",
-    "}": "use ( ) to group and [ ] for matrices",
     "\u00d7": "use * to multiply",
     "\u00f7": "use / to divide",
     "!": "factorials are not supported",
     "\\": "a backslash may only start a name such as \\theta"
   };
   var MAX_SUGGESTED_LENGTH = 40;
+  var ROUNDED = 2e-2; // an entry this close (relative) at every point is called rounded, not wrong
   var BINDING = { "+": 10, "-": 10, "*": 20, "/": 20, "^": 40 };
   var UNARY_BINDING = 30;
   var MUL_BINDING = 20;
@@ -169,7 +181,7 @@
     if (text.length > 2 * limits.max_length) {
       throw new AnswerError("too_long", "the answer is too long (more than " + limits.max_length + " characters)", limits.max_length);
     }
-    var cs = Array.from(text);
+    var cs = unwrapLatex(Array.from(text));
     var n = cs.length;
     if (n > limits.max_length) {
       throw new AnswerError("too_long", "the answer is too long (" + n + " characters, at most " + limits.max_length + ")", limits.max_length);
@@ -187,6 +199,13 @@
       var nxt = i + 1 < n ? cs[i + 1] : "";
       if (WHITESPACE.indexOf(ch) >= 0) {
         i += 1;
+      } else if (ch === "\\" && nxt && LATEX_SPACES.indexOf(nxt) >= 0) {
+        i += 2;
+      } else if (ch === "\\" && latexSizeAt(cs, i)) {
+        i += 1 + latexSizeAt(cs, i);
+      } else if (ch === TRANSPOSE) {
+        push("T", "T", i, ch);
+        i += 1;
       } else if (isDigit(ch) || (ch === "." && isDigit(nxt))) {
         var j = scanNumber(cs, i, limits);
         var literal = cs.slice(i, j).join("");
@@ -195,8 +214,8 @@
       } else if (isNameStart(ch) || has(GREEK_LETTERS, ch) || has(DOTTED_LETTERS, ch) || (ch === "\\" && isAsciiLetter(nxt))) {
         var scanned = scanName(cs, i);
         var raw = cs.slice(i, scanned[0]).join("");
-        if (raw === "\\cdot") {
-          push("op", "*", i, raw);
+        if (has(LATEX_OPERATORS, raw)) {
+          push("op", LATEX_OPERATORS[raw], i, raw);
         } else {
           if (scanned[1].indexOf("__") >= 0) {
             throw new AnswerError("not_allowed", "names containing '__' are not allowed ('" + raw + "')", i);
@@ -267,14 +286,91 @@
     return j;
   }
 
-  function scanName(cs, i) {
+  function startsWithAt(cs, word, i) {
+    var w = Array.from(word);
+    if (i + w.length > cs.length) { return false; }
+    for (var k = 0; k < w.length; k++) { if (cs[i + k] !== w[k]) { return false; } }
+    return true;
+  }
+
+  // LaTeX delimiters around the whole answer become spaces (positions stay those of the typed text)
+  function unwrapLatex(cs) {
+    var start = 0;
+    var end = cs.length;
+    while (start < end && /\s/.test(cs[start])) { start += 1; }
+    while (end > start && /\s/.test(cs[end - 1])) { end -= 1; }
+    for (var w = 0; w < LATEX_WRAPPERS.length; w++) {
+      var opening = Array.from(LATEX_WRAPPERS[w][0]);
+      var closing = Array.from(LATEX_WRAPPERS[w][1]);
+      if (end - start >= opening.length + closing.length && startsWithAt(cs, LATEX_WRAPPERS[w][0], start) &&
+          startsWithAt(cs, LATEX_WRAPPERS[w][1], end - closing.length)) {
+        var out = cs.slice();
+        var k;
+        for (k = 0; k < opening.length; k++) { out[start + k] = " "; }
+        for (k = 0; k < closing.length; k++) { out[end - closing.length + k] = " "; }
+        return out;
+      }
+    }
+    return cs;
+  }
+
+  function latexSizeAt(cs, i) {
+    for (var w = 0; w < LATEX_SIZES.length; w++) {
+      var word = LATEX_SIZES[w];
+      var end = i + 1 + word.length;
+      if (startsWithAt(cs, word, i + 1) && end < cs.length && ("()[]|.".indexOf(cs[end]) >= 0 || startsWithAt(cs, "\\{", end))) {
+        return word.length;
+      }
+    }
+    return 0;
+  }
+
+  function latexAccent(cs, i) {
+    var accents = [["ddot", "_ddot"], ["dot", "_dot"]];
+    for (var a = 0; a < accents.length; a++) {
+      var k = i + 1 + accents[a][0].length;
+      if (!startsWithAt(cs, accents[a][0], i + 1) || k >= cs.length) { continue; }
+      var braced = cs[k] === "{";
+      var start = braced ? k + 1 : k;
+      if (start >= cs.length || !(isNameStart(cs[start]) || has(GREEK_LETTERS, cs[start]) || cs[start] === "\\")) { return null; }
+      var scanned = scanName(cs, start, false);
+      var end = scanned[0];
+      if (braced) {
+        if (end >= cs.length || cs[end] !== "}") { return null; }
+        end += 1;
+      }
+      return [end, scanned[1] + accents[a][1]];
+    }
+    return null;
+  }
+
+  function braceSubscript(cs, j) {
+    if (!(cs[j] === "_" && cs[j + 1] === "{")) { return 0; }
+    var k = j + 2;
+    while (k < cs.length && isNameChar(cs[k]) && cs[k] !== "_") { k += 1; }
+    return k > j + 2 && k < cs.length && cs[k] === "}" ? k + 1 : 0;
+  }
+
+  function scanName(cs, i, accents) {
     var n = cs.length;
     var parts = [];
     var j = cs[i] === "\\" ? i + 1 : i;
+    var accent = accents !== false && cs[i] === "\\" ? latexAccent(cs, i) : null;
+    if (accent !== null) {
+      j = accent[0];
+      parts.push(accent[1]);
+    }
     var previousWasSubscript = false;
     while (j < n) {
       var c = cs[j];
       var subscript = false;
+      var braceEnd = braceSubscript(cs, j);
+      if (braceEnd) {
+        parts.push("_" + cs.slice(j + 2, braceEnd - 1).join(""));
+        j = braceEnd;
+        previousWasSubscript = false;
+        continue;
+      }
       if (isNameChar(c)) {
         parts.push(c);
       } else if (has(GREEK_LETTERS, c)) {
@@ -327,8 +423,51 @@
     return null;
   }
 
+  // (head, subscript digits, "" | "_dot" | "_ddot") of theta1_dot, theta_dot_1, J_2, ...; null otherwise
+  function nameParts(name) {
+    var match = /^([A-Za-z]+?)(?:_?([0-9]+))?(_dot|_ddot)?(?:_([0-9]+))?$/.exec(name);
+    if (!match || (match[2] && match[4])) { return null; }
+    return [match[1], match[2] || match[4] || "", match[3] || ""];
+  }
+
+  function displayName(name) {
+    var parts = nameParts(name);
+    if (parts === null) { return name; }
+    var text = (has(GREEK_OF_NAME, parts[0]) ? GREEK_OF_NAME[parts[0]] : parts[0]) +
+      (parts[2] === "_dot" ? "\u0307" : parts[2] === "_ddot" ? "\u0308" : "");
+    return text + parts[1].split("").map(function (d) { return String.fromCharCode(0x2080 + Number(d)); }).join("");
+  }
+
+  function equivalentNames(name) {
+    var parts = nameParts(name);
+    var out = [name];
+    if (parts !== null && parts[1]) {
+      out.push(parts[0] + "_" + parts[1] + parts[2]);
+      if (parts[2]) { out.push(parts[0] + parts[2] + "_" + parts[1]); }
+    }
+    return out.filter(function (v, k) { return out.indexOf(v) === k; });
+  }
+
+  function rateSuggestion(name, vocabulary) {
+    var prefixes = [["dd", "_ddot"], ["d", "_dot"]];
+    for (var p = 0; p < prefixes.length; p++) {
+      var prefix = prefixes[p][0];
+      if (name.indexOf(prefix) !== 0 || name.length === prefix.length || nameParts(name.slice(prefix.length)) === null) { continue; }
+      var candidates = equivalentNames(name.slice(prefix.length) + prefixes[p][1]);
+      for (var k = 0; k < candidates.length; k++) {
+        if (has(vocabulary.aliases, candidates[k])) {
+          var real = vocabulary.names[vocabulary.aliases[candidates[k]]];
+          return " (a rate has its own name: write it as " + real + " or " + displayName(real) + ")";
+        }
+      }
+    }
+    return "";
+  }
+
   function suggestion(name, vocabulary) {
     if (name.length > MAX_SUGGESTED_LENGTH) { return ""; }
+    var rate = rateSuggestion(name, vocabulary);
+    if (rate) { return rate; }
     var valueNames = Object.keys(vocabulary.aliases).concat(Object.keys(vocabulary.constants)).sort(byCodePoint);
     var split = splitIntoNames(name, valueNames, 3);
     if (split && split.length > 1) { return " (did you mean " + split.join("*") + "?)"; }
@@ -376,10 +515,23 @@
     var node = this.expression(0, 0);
     var token = this.peek();
     if (token.kind !== "end") {
-      if (token.kind === ")") { throw new AnswerError("syntax", "unmatched ')'", token.pos); }
+      if (token.kind === ")" || token.kind === "]" || token.kind === "}") {
+        throw new AnswerError("syntax", "unmatched '" + token.raw + "'", token.pos);
+      }
       throw this.unexpected(token);
     }
     return node;
+  };
+
+  // ^T and ^{T} after a matrix, or when T is not a name of the exercise: a transpose (tokens used)
+  Parser.prototype.transposeFollows = function (left) {
+    var t = this.tokens;
+    var k = this.index;
+    var n;
+    if (t[k + 1].kind === "name" && t[k + 1].raw === "T" && t[k + 2].kind !== "(") { n = 2; }
+    else if (t[k + 1].kind === "{" && t[k + 2].raw === "T" && t[k + 3].kind === "}") { n = 4; }
+    else { return 0; }
+    return left.shape !== null || !has(this.vocabulary.aliases, "T") ? n : 0;
   };
 
   Parser.prototype.expression = function (minBinding, depth) {
@@ -394,15 +546,20 @@
       if (Date.now() > this.deadline) {
         throw new AnswerError("too_large", "the answer takes too long to read (simplify it first)", token.pos);
       }
-      if (token.kind === "op") {
+      if (token.kind === "T" || (token.kind === "op" && token.text === "^" && this.transposeFollows(left))) {
+        if (BINDING["^"] <= minBinding) { break; }
+        var used = token.kind === "T" ? 1 : this.transposeFollows(left);
+        for (var u = 0; u < used; u++) { this.advance(); }
+        left = this.transpose(left);
+      } else if (token.kind === "op") {
         var binding = BINDING[token.text];
         if (binding <= minBinding) { break; }
         this.advance();
         var right = this.expression(token.text === "^" ? binding - 1 : binding, depth + 1);
         left = this.apply(token.text, left, right, token.pos);
         lastOperator = token.text;
-      } else if ((token.kind === "name" || token.kind === "(" || token.kind === "[") &&
-                 (previousKind === "num" || previousKind === "name" || previousKind === ")")) {
+      } else if ((token.kind === "name" || token.kind === "(" || token.kind === "[" || token.kind === "{") &&
+                 (previousKind === "num" || previousKind === "name" || previousKind === ")" || previousKind === "}" || previousKind === "T")) {
         if (MUL_BINDING <= minBinding) { break; }
         if (lastOperator === "/" || lastOperator === "^") {
           throw new AnswerError("ambiguous", "ambiguous implicit multiplication after '" + lastOperator + "': add parentheses and '*'", token.pos);
@@ -410,7 +567,7 @@
         var factor = this.expression(MUL_BINDING, depth + 1);
         left = this.apply("*", left, factor, token.pos);
         lastOperator = "*";
-      } else if (token.kind === "num" || token.kind === "name" || token.kind === "(" || token.kind === "[") {
+      } else if (token.kind === "num" || token.kind === "name" || token.kind === "(" || token.kind === "[" || token.kind === "{") {
         throw new AnswerError("missing_operator", "missing operator between '" + this.previous().raw + "' and '" + token.raw + "'", token.pos);
       } else {
         break;
@@ -424,7 +581,9 @@
     if (token.kind === "num") { return this.number(token); }
     if (token.kind === "name") {
       var following = this.peek();
+      if (token.text === "frac" && token.raw === "\\frac" && following.kind === "{") { return this.fraction(token, depth); }
       if (following.kind === "(" && (!following.spaced || this.resolveFunction(token.text))) { return this.call(token, depth); }
+      if (following.kind === "{" && this.resolveFunction(token.text)) { return this.call(token, depth); }
       return this.name(token);
     }
     if (token.kind === "(") {
@@ -432,6 +591,7 @@
       this.expectClosing(")", token);
       return inner;
     }
+    if (token.kind === "{") { return this.braces(token, depth); }
     if (token.kind === "[") { return this.matrix(token, depth); }
     if (token.kind === "op" && (token.text === "+" || token.text === "-")) {
       var operand = this.expression(UNARY_BINDING, depth + 1);
@@ -491,10 +651,48 @@
     throw new AnswerError("unknown_name", "unknown name '" + token.raw + "'" + suggestion(name, vocabulary), token.pos);
   };
 
+  // {a, b, c} is the book's column {a, b, c}^T; {a} groups, as in LaTeX
+  Parser.prototype.braces = function (opening, depth) {
+    if (this.peek().kind === "}") { throw new AnswerError("syntax", "empty braces", this.peek().pos); }
+    var inner = this.expression(0, depth + 1);
+    if (this.peek().kind !== ",") {
+      this.expectClosing("}", opening);
+      return inner;
+    }
+    if (inner.shape !== null) { throw new AnswerError("shape", "column entries must be scalars, not matrices", opening.pos + 1); }
+    this.advance();
+    var entries = [inner].concat(this.entries(opening, depth, "}"));
+    var rows = entries.map(function (e) { return [e]; });
+    return {
+      t: "mat", rows: rows, shape: [rows.length, 1],
+      size: entries.reduce(function (s, e) { return s + e.size; }, 0),
+      isConst: entries.every(function (e) { return e.isConst; }), approx: null,
+      hasPow: entries.some(function (e) { return e.hasPow; }), symbols: unionSymbols(entries)
+    };
+  };
+
+  Parser.prototype.fraction = function (token, depth) {
+    var numerator = this.braces(this.advance(), depth + 1);
+    if (this.peek().kind !== "{") { throw new AnswerError("syntax", "\\frac needs two groups: \\frac{a}{b}", token.pos); }
+    var denominator = this.braces(this.advance(), depth + 1);
+    return this.apply("/", numerator, denominator, token.pos);
+  };
+
+  Parser.prototype.transpose = function (node) {
+    if (node.shape === null) { return node; }
+    return composite("transpose", { a: node }, [node.shape[1], node.shape[0]], node.size, node.isConst, null, node.hasPow, [node]);
+  };
+
   Parser.prototype.call = function (token, depth) {
     var vocabulary = this.vocabulary;
     var name = token.text;
     var fname = this.resolveFunction(name);
+    if (fname === null && name === "transpose" && !has(vocabulary.aliases, name)) {
+      var open = this.advance();
+      var argument = this.expression(0, depth + 1);
+      this.expectClosing(BRACKETS[open.kind], open);
+      return this.transpose(argument);
+    }
     if (fname === null) {
       if (has(vocabulary.aliases, name) || has(vocabulary.constants, name)) {
         throw new AnswerError("not_a_function", "'" + token.raw + "' is not a function: write " + token.raw + "*(...) to multiply", token.pos);
@@ -506,14 +704,15 @@
     }
     var spec = FUNCTIONS[fname];
     var opening = this.advance();
+    var closing = BRACKETS[opening.kind];
     var args = [];
-    if (this.peek().kind === ")") {
+    if (this.peek().kind === closing) {
       throw new AnswerError("wrong_arity", name + "() needs " + spec[0] + " argument(s)", token.pos);
     }
     for (;;) {
       args.push(this.expression(0, depth + 1));
       if (this.peek().kind === ",") { this.advance(); continue; }
-      this.expectClosing(")", opening);
+      this.expectClosing(closing, opening);
       break;
     }
     if (args.length !== spec[0]) {
@@ -574,8 +773,9 @@
     };
   };
 
-  Parser.prototype.entries = function (opening, depth) {
-    if (this.peek().kind === "]") { throw new AnswerError("syntax", "empty brackets", this.peek().pos); }
+  Parser.prototype.entries = function (opening, depth, closing) {
+    closing = closing || "]";
+    if (this.peek().kind === closing) { throw new AnswerError("syntax", "empty brackets", this.peek().pos); }
     var entries = [];
     for (;;) {
       var start = this.peek();
@@ -586,7 +786,7 @@
       if (entry.shape !== null) { throw new AnswerError("shape", "matrix entries must be scalars, not matrices", start.pos); }
       entries.push(entry);
       if (this.peek().kind === ",") { this.advance(); continue; }
-      this.expectClosing("]", opening);
+      this.expectClosing(closing, opening);
       return entries;
     }
   };
@@ -768,6 +968,10 @@
         return mapMatrix(m, node.op === "/" ? function (e) { return e / s; } : function (e) { return s * e; });
       }
       case "matmul": return matmul(evaluate(node.a, point), evaluate(node.b, point));
+      case "transpose": {
+        var inner = evaluate(node.a, point);
+        return inner[0].map(function (_, j) { return inner.map(function (row) { return row[j]; }); });
+      }
       case "matpow": {
         var n = node.shape[0];
         if (node.p === 0) {
@@ -830,7 +1034,7 @@
     should_be_zero: "should be 0",
     should_not_be_zero: "should not be 0",
     undefined: "is undefined at some values where the expected one is defined",
-    close: "is close to, but not equal to, the expected one (a rounded constant?)",
+    close: "is close to, but not equal to, the expected one (rounded?)",
     wrong: "is wrong"
   };
 
@@ -895,6 +1099,7 @@
     var feedback = wrong.map(function (k) {
       if (zeroExpected[k]) { return entry(k, cols, "should_be_zero"); }
       if (allPoints(function (p) { return Math.abs(student[p][k]) <= rtol * scale[p]; })) { return entry(k, cols, "should_not_be_zero"); }
+      if (allPoints(function (p) { return difference(p, k) <= ROUNDED * reference(p, k); })) { return entry(k, cols, "close"); }
       var ratios = [];
       var zeroPointsOk = true;
       for (var p = 0; p < nPoints; p++) {
@@ -953,6 +1158,7 @@
     else { expected.symbols.forEach(function (name, i) { aliases[name] = i; }); }
     return {
       aliases: aliases,
+      names: expected.symbols,
       functions: (expected.functions || Object.keys(FUNCTIONS)).slice().sort(byCodePoint),
       constants: expected.constants || { pi: Math.PI },
       limits: limits
@@ -967,9 +1173,11 @@
     return "a " + r + "\u00d7" + c + " matrix" + kind;
   }
 
-  function verdict(status, message, extra) {
+  // a verdict whose message ends with the stage that decided it, as in Python
+  function verdict(status, message, extra, nPoints) {
     var v = { status: status, message: message, kind: null, entries: [], hints: [], factor: null, code: null, position: null, method: "numeric" };
     Object.keys(extra || {}).forEach(function (k) { v[k] = extra[k]; });
+    v.message += " (stage: " + STAGES[v.method].replace("{n}", String(nPoints)) + ")";
     return v;
   }
 
@@ -979,12 +1187,13 @@
 
   function check(studentText, expected) {
     var vocabulary = vocabularyOf(expected);
+    var nPoints = expected.min_points || expected.points.length;
     var ast;
     try {
       ast = parse(studentText, vocabulary);
     } catch (err) {
       if (err instanceof AnswerError) {
-        return verdict("invalid", err.toString(), { code: err.code, position: err.position, method: "parse" });
+        return verdict("invalid", err.toString(), { code: err.code, position: err.position, method: "parse" }, nPoints);
       }
       throw err;
     }
@@ -992,34 +1201,36 @@
     var studentShape = ast.shape || [1, 1];
     if (studentShape[0] !== expectedShape[0] || studentShape[1] !== expectedShape[1]) {
       return verdict("incorrect", "expected " + shapeTextOf(expectedShape, expected.scalar) + ", got " + shapeTextOf(studentShape, ast.shape === null),
-        { kind: "shape", method: "shape" });
+        { kind: "shape", method: "shape" }, nPoints);
     }
     var studentValues = expected.points.map(function (point) { return flatten(evaluate(ast, point)); });
     var outcome = compare(expected.values, studentValues, expectedShape, !!expected.scalar, expected.rtol);
     if (outcome.status === "close") {
-      return verdict("undecided", "the answer is close to the expected one, but not within the tolerance",
-        { kind: "close", entries: outcome.entries });
+      return verdict("undecided", "the answer is close to the expected one, but not within the tolerance (the exact stage runs in Python only)",
+        { kind: "close", entries: outcome.entries }, nPoints);
     }
     if (outcome.status === "correct") {
       if (expected.points.length < (expected.min_points || 1)) {
-        return verdict("undecided", "the answer matches at too few points to be sure");
+        return verdict("undecided", "the answer matches at too few points to be sure", {}, nPoints);
       }
-      return verdict("correct", "the answer is correct");
+      return verdict("correct", "the answer is correct", {}, nPoints);
     }
     var studentNames = ast.symbols.map(function (i) { return expected.symbols[i]; });
     var expectedNames = expected.expected_symbols || [];
+    var rotationNames = expected.rotation_symbols || [];  // entries of a rotation are not independent
+    var named = expected.symbols.filter(function (name) { return rotationNames.indexOf(name) < 0; });
     var hints = [];
-    expected.symbols.forEach(function (name) {
+    named.forEach(function (name) {
       if (studentNames.indexOf(name) >= 0 && expectedNames.indexOf(name) < 0) {
         hints.push("your answer contains " + name + ", which the expected answer does not depend on");
       }
     });
-    expected.symbols.forEach(function (name) {
+    named.forEach(function (name) {
       if (expectedNames.indexOf(name) >= 0 && studentNames.indexOf(name) < 0) {
         hints.push("the expected answer depends on " + name + ", which your answer does not contain");
       }
     });
-    return verdict("incorrect", outcome.message, { kind: outcome.kind, entries: outcome.entries, factor: outcome.factor, hints: hints });
+    return verdict("incorrect", outcome.message, { kind: outcome.kind, entries: outcome.entries, factor: outcome.factor, hints: hints }, nPoints);
   }
 
   return {
@@ -1035,6 +1246,7 @@
     evaluate: evaluate,
     compare: compare,
     formatFactor: formatFactor,
+    displayName: displayName,
     check: check
   };
 });

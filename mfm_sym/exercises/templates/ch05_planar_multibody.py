@@ -54,7 +54,7 @@ def double_M_star_entry(d: Draw) -> Spec:
     entry = _simplified_M_star()[i - 1, j - 1]
     prompt = _DOUBLE + f"\n\nWith $\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$, give the entry $({i},{j})$ of $[M^*] = [B]^T[M][B]$ (Eq. 61)."
     syms = [s for s in _double_symbols(gravity=False) if not s.name.endswith("_dot")]
-    return Spec(prompt, [Part(f"M_star_{i}{j}", entry, f"$M^*_{{{i}{j}}}$")], syms, {"entry": [i, j]})
+    return Spec(prompt, [Part("M_star_entry", entry, f"$M^*_{{{i}{j}}}$")], syms, {"entry": [i, j]})
 
 
 @template("ch05.double.B", "The B matrix of a double pendulum", "the 6×2 [B] of a double pendulum (Eq. 32-33)")
@@ -68,7 +68,7 @@ def double_B(d: Draw) -> Spec:
                         f"$\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$. Give the three rows of $[B]$ that belong to "
                         f"body {body} ($\\dot x_{{C_{body}}}$ and $\\omega^{{({body})}}$).")
     syms = [s for s in _double_symbols(gravity=False) if s.name in ("theta1", "theta2", "l1", "l2", "L1")]
-    return Spec(prompt, [Part(f"B{body}", B, f"the 3×2 block of rows of body {body}")], syms, {"body": body})
+    return Spec(prompt, [Part("B_block", B, f"the 3×2 block of rows of body {body}")], syms, {"body": body})
 
 
 def cart_pendulum(offset_sign: int) -> Model:
@@ -128,5 +128,5 @@ def arm_joint_torque(d: Draw) -> Spec:
         "(constant $\\Omega_0$ and $\\beta$).")
     syms = [info("t", "time", positive=True, range=(0.2, 3.0)), info("Omega_0", "the rate Ω₀"), info("beta", "the angle β")]
     syms += [s for s in _double_symbols() if s.name not in ("theta1", "theta2", "theta1_dot", "theta2_dot")]
-    return Spec(prompt, [Part(f"tau{asked}", tau, f"the torque $\\tau_{asked}(t)$ the motor must apply")], syms,
+    return Spec(prompt, [Part("tau", tau, f"the torque $\\tau_{asked}(t)$ the motor must apply")], syms,
                 {"moving": moving, "asked": asked})

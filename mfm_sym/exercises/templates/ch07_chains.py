@@ -97,5 +97,5 @@ def B_block(d: Draw) -> Spec:
         f" With $\\{{\\dot X\\}} = [B]\\{{\\dot q\\}}$ and $\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2, \\dot\\theta_3)^T$, "
         f"give the block of $[B]$ that maps $\\dot\\theta_{j}$ to $\\omega^{{({k})}}$ (body components): "
         f"$\\partial\\omega^{{({k})}}/\\partial\\dot\\theta_{j}$.")
-    return Spec(prompt, [Part(f"B_omega{k}_theta{j}", block, "the 3×1 block")], _joint_symbols(3, False),
+    return Spec(prompt, [Part("B_block", block, "the 3×1 block")], _joint_symbols(3, False),
                 {"axes": axes, "body": k, "joint": j})

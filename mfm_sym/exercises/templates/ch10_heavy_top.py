@@ -7,7 +7,7 @@ import sympy as sp
 
 from ...derivation import derive
 from ...model import Model, Spherical
-from ..bank import Draw, Part, Spec, info, symbol, template
+from ..bank import Draw, Part, Spec, info, rotation_entries, symbol, template
 from ._shared import rotation_free, vec
 
 
@@ -37,7 +37,7 @@ def _setting(axis: int) -> str:
 def _symbols(rotation: bool, speeds: bool) -> list:
     out = []
     if rotation:
-        out += [info(f"R1_{i}{j}", f"R_{i}{j}", aliases=(f"R{i}{j}",)) for i in (1, 2, 3) for j in (1, 2, 3)]
+        out += rotation_entries("R1_")
     if speeds:
         out += [info(f"omega1_{k}", f"ω_{k}", aliases=(f"omega_{k}", f"omega{k}")) for k in (1, 2, 3)]
     out += [info("m", "the mass", True), info("l", "the distance l", True), info("A", "A", True), info("C", "C", True),

@@ -10,7 +10,7 @@ import sympy as sp
 
 from ...derivation import derive
 from ... import models
-from ..bank import Draw, Part, Spec, info, template
+from ..bank import Draw, Part, Spec, info, rotation_entries, template
 
 SETTING = (
     "The ship–crane of thesis section 3: the ship (body 1) is free, with position $x^{(1)}$, orientation $R^{(1)}$ "
@@ -31,7 +31,7 @@ def ship_crane():
 def symbols(rotation: bool = False, xdot: bool = False, offsets: bool = False, joints: bool = True) -> list:
     out = []
     if rotation:
-        out += [info(f"R1_{i}{j}", f"R^(1)_{i}{j}", aliases=(f"R{i}{j}",)) for i in (1, 2, 3) for j in (1, 2, 3)]
+        out += rotation_entries("R1_", "R^(1)_{ij}")
     if xdot:
         out += [info(f"xdot1_{k}", f"ẋ^(1)_{k}", aliases=(f"xdot{k}", f"x_dot_{k}")) for k in (1, 2, 3)]
     out += [info(f"omega1_{k}", f"ω^(1)_{k}", aliases=(f"omega_{k}", f"omega{k}")) for k in (1, 2, 3)]
@@ -50,7 +50,7 @@ def omega(d: Draw) -> Spec:
     name = {2: "crane tower", 3: "boom"}[body]
     prompt = SETTING + f"\n\nGive the angular velocity $\\omega^{{({body})}}$ of the {name} in its own components."
     syms = [s for s in symbols() if body == 3 or s.name not in ("xi", "xi_dot")]
-    return Spec(prompt, [Part(f"omega{body}", w, f"$\\omega^{{({body})}}$ (3×1)")], syms, {"body": body})
+    return Spec(prompt, [Part("omega", w, f"$\\omega^{{({body})}}$ (3×1)")], syms, {"body": body})
 
 
 _BLOCKS = [  # (rows: body, "x" or "w"), (columns), description
@@ -89,7 +89,7 @@ def xdot2(d: Draw) -> Spec:
     syms = symbols(rotation=True, xdot=True, offsets=True)
     if body == 2:
         syms = [s for s in syms if s.name not in ("xi", "xi_dot") and not s.name.startswith("d")]
-    return Spec(prompt, [Part(f"xdot{body}", v, f"$\\dot x^{{({body})}}$ (3×1)")], syms, {"body": body})
+    return Spec(prompt, [Part("xdot", v, f"$\\dot x^{{({body})}}$ (3×1)")], syms, {"body": body})
 
 
 @template("ch11.ship_crane.crane_moment", "The moments on the crane tower", "the crane's rows of {Q} with the motor pairs (Eq. 54)")
@@ -106,4 +106,4 @@ def crane_moment(d: Draw) -> Spec:
                         f"components of the body it acts on. Give the total moment on the {name}, in its own components.")
     syms = [info("phi", "φ"), info("xi", "ξ"), info("Mc", "the crane motor's moment M_c"),
             info("Mb", "the boom motor's moment M_b")] + [info(f"Mw{k}", f"M_w{k}") for k in (1, 2, 3)]
-    return Spec(prompt, [Part(f"moment{body}", M, "the moment (3×1)")], syms, {"body": body})
+    return Spec(prompt, [Part("moment", M, "the moment (3×1)")], syms, {"body": body})

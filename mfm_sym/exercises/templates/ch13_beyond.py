@@ -11,7 +11,7 @@ import sympy as sp
 from ...derivation import derive
 from ...lie.symbolic import rot1, rot2
 from ... import models
-from ..bank import Draw, Part, Spec, info, symbol, template
+from ..bank import Draw, Part, Spec, info, rotation_entries, symbol, template
 
 SETTING = (
     "The ship afloat (`models.ship_crane_at_sea`): its orientation is $R^{(1)}$, and the body components of the "
@@ -42,7 +42,7 @@ def _ship_moment(include_damping: bool) -> sp.Matrix:
 def _symbols(rotation: bool, damping: bool) -> list:
     out = []
     if rotation:
-        out += [info(f"R1_{i}{j}", f"R_{i}{j}", aliases=(f"R{i}{j}",)) for i in (1, 2, 3) for j in (1, 2, 3)]
+        out += rotation_entries("R1_")
     out += [info(n, meaning, positive=True) for n, meaning in
             (("m1", "m₁"), ("m2", "m₂"), ("m3", "m₃"), ("g", "g"), ("GMt", "GM_t"), ("GMl", "GM_l"))]
     out.append(info("hs", "the switch h_s"))
@@ -89,4 +89,4 @@ def heave_force(d: Draw) -> Spec:
               f"components). Give the generalized force $F^*_{k}$ that goes with $\\dot x^{{(1)}}_{k}$ (Eq. 57).")
     syms = [info("x1_3", "x_3, the height of the ship's centre of mass", aliases=("x3", "x_3")),
             info("k_heave", "k_heave", True)] + [info(n, n, True) for n in ("m1", "m2", "m3", "g")]
-    return Spec(prompt, [Part(f"F_star_{k}", F, f"$F^*_{k}$ (a scalar)")], syms, {"component": k})
+    return Spec(prompt, [Part("F_star_entry", F, f"$F^*_{k}$ (a scalar)")], syms, {"component": k})
