@@ -259,3 +259,52 @@ def test_imports_as_an_es_module():
         [NODE, "--input-type=module", "-e", script], capture_output=True, text=True, timeout=60, check=True
     )
     assert out.stdout == "function"
+
+
+# The notation added for the prompt's own spellings, the book's columns and transposes, rates
+# typed as d-names, rounded constants and rotation entries sampled on SO(3): the same verdicts.
+NOTATION_CASES = {
+    ("ch05.double.M_star_entry", 1): [
+        "J₂ + m₂ l₂²", "J_2 + m_2 l_2^2", "$$J_2 + m_2 l_2^2$$", "\\(J_{2} + m_{2} l_{2}^{2}\\)", "\\[J_2 + m_2 l_2^{2}\\]",
+        "J_2 + \\frac{m_2 l_2^2}{1}", "J_2 + m_2 \\cdot l_2^2", "J_2 + m_2 \\times l_2^{2}", "\\left(J_2 + m_2 l_2^2\\right)",
+        "J_2\\,+\\,m_2 l_2^2", "J₂ + m₂ l₂² + 0.001", "0.999 (J₂ + m₂ l₂²)", "J_{2} + m_{2} l_{2}", "$$J_2 + m_2$$",
+        "{J2 + m2 l2^2}", "J_{2", "J_{} + 1", "$J2", "\\frac{J2}", "\\dot{", "dtheta1", "ddtheta2", "dJ2", "{J2, m2}",
+    ],
+    ("ch05.cart.derivation", 0): ["{0, 0}", "{m, x}ᵀ", "[[m, x]]^T", "transpose([[m, x]])", "[[m, x]]^{T}", "{m,x}ᵀ{m,x}",
+                                  "[m l dtheta, 0]", "[m l \\dot{\\theta}, 0]", "[m l \\dot\\theta, 0]", "[m l θ̇, 0]"],
+    ("ch10.top.F_star", 0): [
+        "[0, R₃₃ g l m, -R₃₂ g l m]", "[0, (R11 R22 - R12 R21) g l m, -R_{32} g l m]",
+        "[0, (R11 R22 + R12 R21) g l m, -R32 g l m]", "{0, R33 g l m (R11^2 + R21^2 + R31^2), -R32 g l m}",
+        "[0, R33 g l m, R32 g l m]",
+    ],
+    ("ch06.rotation.angle", 2): ["0.5236", "pi/6", "0.52", "\\frac{\\pi}{6}", "π/6"],
+}
+
+
+def test_js_verdicts_equal_python_on_the_new_notation():
+    cases, python = [], []
+    for (exercise_id, seed), texts in NOTATION_CASES.items():
+        ex = exercises.exercise(exercise_id, seed)
+        part = ex.parts[0] if exercise_id != "ch05.cart.derivation" else "N_star_qdot"
+        exported = ex.export(part)
+        for text in texts:
+            cases.append({"text": text, "expected": exported})
+            python.append(ex.check(text, part, timeout=30).as_dict())
+    node = run_node(cases)
+    assert node["forbidden_calls"] == 0
+    statuses = set()
+    for case, py, js in zip(cases, python, node["verdicts"]):
+        if py["method"] == "high_precision":  # Python's exact stage: the browser says undecided
+            assert (js["status"], js["kind"]) == ("undecided", "close"), case["text"]
+            continue
+        assert summary(js) == summary(py), case["text"]
+        if py["code"] != "bad_character":  # the browser has no table of Unicode character names
+            assert js["message"] == py["message"], case["text"]
+        statuses.add(py["status"])
+    assert statuses == {"correct", "incorrect", "invalid"}
+    by_text = {c["text"]: py for c, py in zip(cases, python)}
+    assert by_text["J₂ + m₂ l₂²"]["status"] == "correct" and by_text["$$J_2 + m_2 l_2^2$$"]["status"] == "correct"
+    assert by_text["[0, (R11 R22 - R12 R21) g l m, -R_{32} g l m]"]["status"] == "correct"  # R33 on SO(3)
+    assert by_text["0.999 (J₂ + m₂ l₂²)"]["kind"] == "close" and "rounded?" in by_text["0.999 (J₂ + m₂ l₂²)"]["message"]
+    assert "theta_dot or θ̇" in by_text["[m l dtheta, 0]"]["message"]
+    assert by_text["0.5236"]["status"] == "incorrect" and "rounded?" in by_text["0.5236"]["message"]
