@@ -162,3 +162,44 @@ def test_page_in_headless_chromium_gives_python_verdicts(tmp_path):
         assert checked >= 40
     finally:
         browser.close()
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
+def test_hint_and_reveal_after_attempts_in_headless_chromium(tmp_path):
+    exercise_id = "ch04.pendulum.B"
+    ex = exercise(exercise_id, 0)
+    plain = widget_html(exercise_id, 0, 1, include_script=False)
+    assert '"answer"' not in plain and "mfm-reveal" not in plain  # no answer in the page unless asked
+    page = tmp_path / "hint.html"
+    page.write_text(standalone_page([exercise_id], hints={exercise_id: "Use $\\cos\\theta$ and `l`."}, reveal_after=2),
+                    encoding="utf-8")
+    browser = Chromium(CHROMIUM, host_rules="MAP * ~NOTFOUND")
+    try:
+        session = browser.open(page.as_uri())
+        state = browser.evaluate(session, """(() => {
+            const w = document.querySelector('.mfm-exercise');
+            const box = w.querySelector('.mfm-part');
+            const reveal = box.querySelector('button.mfm-reveal');
+            const seen = [w.querySelector('.mfm-hint').style.display];
+            w.querySelector('.mfm-hint-button').click();
+            seen.push(w.querySelector('.mfm-hint').style.display, w.querySelector('.mfm-hint').textContent);
+            box.querySelector('textarea').value = 'l +';          // invalid: not an attempt
+            box.querySelector('button.mfm-check').click();
+            box.querySelector('textarea').value = '[0, 0, 1]';    // wrong: attempt 1
+            box.querySelector('button.mfm-check').click();
+            seen.push(reveal.style.display);
+            box.querySelector('button.mfm-check').click();        // attempt 2
+            seen.push(reveal.style.display);
+            reveal.click();
+            seen.push(box.querySelector('.mfm-answer code').textContent,
+                      box.querySelector('.mfm-answer-math').textContent);
+            return seen;
+        })()""")
+        assert state[:3] == ["none", "block", "Use \\(\\cos\\theta\\) and l."]
+        assert state[3:5] == ["none", "inline-block"]
+        assert state[5] == ex.answer_text() and "*" in state[5]  # as typed, not Markdown italics
+        assert state[6] == f"\\[{ex.answer_latex()}\\]"
+        errors = [e for e in browser.events if e.get("method") == "Runtime.exceptionThrown"]
+        assert not errors, errors[:3]
+    finally:
+        browser.close()

@@ -54,6 +54,10 @@ from .safe_parse import (
     parse_answer,
     spellings,
 )
+from .safe_parse import GREEK_LETTERS as _GREEK_LETTERS
+from .safe_parse import _name_parts
+
+_GREEK_NAMES = frozenset(_GREEK_LETTERS.values())
 
 __all__ = [
     "Part",
@@ -408,6 +412,12 @@ class Exercise:
         """The expected answer of ``part`` as text the checker accepts (for answer keys)."""
         return answer_text(self.part(part).expected)
 
+    def answer_latex(self, part: str | None = None) -> str:
+        """The expected answer of ``part`` as LaTeX in the book's notation (``\\dot{\\theta}_{1}``,
+        ``J_{2}``; never ``\\theta_{dot}``), for answer keys and revealed answers."""
+        names = {q: latex_name(self.vocabulary.name_of(q)) for q in self.vocabulary.quantities}
+        return sp.latex(self.part(part).expected, symbol_names=names, mat_delim="[")
+
     def _statement(self, body: str) -> str:
         """The problem, the parts to give, the names allowed and the answer syntax (Markdown)."""
         lines = [body.strip(), ""]
@@ -537,6 +547,24 @@ def structure_check(M, structure: str, symbols, ranges: Mapping | None = None, r
         ok = all(sp.simplify(e) == 0 for e in bottom)
         return ok and bool(is_skew(M[:n, :n], symbols, ranges=ranges)), "of the form [[ω̃, v], [0ᵀ, 0]] with ω̃ skew"
     raise BankError(f"unknown structure {structure!r}; choose from {STRUCTURES}")
+
+
+
+def latex_name(name: str) -> str:
+    """LaTeX of a symbol name as the book writes it: ``theta1_dot`` → ``\\dot{\\theta}_{1}``,
+    ``J2`` → ``J_{2}``; other names (``R1_32``) as sympy prints them.
+
+    >>> print(latex_name("theta1_dot"), latex_name("J2"), latex_name("x_ddot"), latex_name("Omega_0"))
+    \\dot{\\theta}_{1} J_{2} \\ddot{x} \\Omega_{0}
+    """
+    parts = _name_parts(name)
+    if parts is None:
+        return sp.latex(sp.Symbol(name))
+    head, digits, dot = parts
+    base = sp.latex(sp.Symbol(head)) if head in _GREEK_NAMES else head
+    if dot:
+        base = f"\\{dot[1:]}{{{base}}}"
+    return base + (f"_{{{digits}}}" if digits else "")
 
 
 def _rotation_groups(symbols: Sequence[SymbolInfo]) -> tuple:
