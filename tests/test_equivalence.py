@@ -14,6 +14,7 @@ import sympy as sp
 
 from mfm_sym.exercises.equivalence import (
     EXPORT_FORMAT,
+    STAGES,
     Verdict,
     check_equivalent,
     export_for_browser,
@@ -331,3 +332,96 @@ def test_is_symmetric_positive_definite():
     assert is_symmetric_positive_definite(pendulum_on_cart)  # det = m l² (J + m sin²θ) > 0
     assert not is_symmetric_positive_definite(sp.Matrix([[m, 1], [0, m]]))
     assert not is_symmetric_positive_definite(sp.Matrix([[m, 0], [0, -J]]))
+
+
+# ------------------------------------------------------------------------------------------------
+# Verdicts that mean what they say: π in the exact stage, "in time" only after a timeout, stages
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("expected", [sp.pi / 6, sp.pi * x / 3, sp.E * x, sp.Matrix([sp.pi, x])])
+def test_keys_with_pi_or_e_are_decided_by_the_exact_stage(expected):
+    key = expected.evalf(6)  # six digits: close, but not within rtol
+    text = str(list(key)) if isinstance(key, sp.MatrixBase) else str(key)
+    v = check(text, expected)
+    assert (v.status, v.kind, v.method) == ("incorrect", "close", "high_precision"), v.message
+    assert "rounded?" in v.message and "in time" not in v.message
+    noisy = check("10^9*(cos(x)^2 + sin(x)^2) - 10^9 + pi/6", sp.pi / 6)  # right, but noisy in doubles
+    assert (noisy.status, noisy.method) == ("correct", "high_precision"), noisy.message
+
+
+def test_undecided_says_why_and_in_time_only_after_a_timeout(monkeypatch):
+    import mfm_sym.exercises.equivalence as equivalence
+
+    monkeypatch.setattr(equivalence, "_run_until", lambda deadline, args: ("done", ("undecided", None)))
+    v = check("x*(1 + 3*10^-7)", x)
+    assert v.status == "undecided" and "in time" not in v.message and "could not settle" in v.message
+    monkeypatch.setattr(equivalence, "_run_until", lambda deadline, args: ("error", "MemoryError()"))
+    v = check("x*(1 + 3*10^-7)", x)
+    assert v.status == "undecided" and "in time" not in v.message and "failed" in v.message
+    monkeypatch.setattr(equivalence, "_run_until", lambda deadline, args: ("timeout", None))
+    v = check("x*(1 + 3*10^-7)", x)
+    assert v.status == "undecided" and "in time" in v.message
+
+
+def test_every_verdict_names_its_stage():
+    cases = {
+        "x +": "reading the answer",
+        "[x, y]": "comparing shapes",
+        "2 x": "numeric comparison at 10 sample points",
+        "x": "numeric comparison at 10 sample points",
+        "x*(1 + 3*10^-7)": "exact interval arithmetic at the sample points",
+    }
+    for text, stage in cases.items():
+        v = check(text, x)
+        assert v.message.endswith(f"(stage: {stage})"), (text, v.message)
+        assert STAGES[v.method].format(n=10) == stage
+    v = check("sin(theta)^2 + cos(theta)^2", sp.Integer(1), method="symbolic")
+    assert v.message.endswith("(stage: symbolic simplification)")
+
+
+# ------------------------------------------------------------------------------------------------
+# Entries of a rotation matrix are sampled on SO(3): its identities are understood
+# ------------------------------------------------------------------------------------------------
+
+R = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"R{i + 1}{j + 1}", real=True))
+R_NAMES = {str(s): s for s in R}
+
+
+def check_R(text, expected, rotations=(R.tolist(),)):
+    return check_equivalent(text, expected, {**R_NAMES, "x": x}, rotations=rotations)
+
+
+def test_rotation_identities_are_understood_on_SO3():
+    assert check_R("R11 R22 - R12 R21", R[2, 2]).status == "correct"  # cofactor: R = cof(R) on SO(3)
+    assert check_R("R12 R23 - R13 R22", R[2, 0]).status == "correct"
+    assert check_R("R11^2 + R21^2 + R31^2", sp.Integer(1)).status == "correct"  # RᵀR = I
+    assert check_R("R11 R12 + R21 R22 + R31 R32", sp.Integer(0)).status == "correct"
+    assert check_R("[[R11, R21, R31], [R12, R22, R32], [R13, R23, R33]] * [x, 0, 0]",
+                   sp.Matrix([x * R[0, 0], x * R[0, 1], x * R[0, 2]])).status == "correct"
+    det = sp.Matrix(R).det()
+    assert check_R(str(det).replace("**", "^"), sp.Integer(1)).status == "correct"  # det R = 1
+    assert check_R("[[R11, R12, R13], [R21, R22, R23], [R31, R32, R33]]^T [[R11, R12, R13], [R21, R22, R23], "
+                   "[R31, R32, R33]]", sp.eye(3)).status == "correct"
+    # and wrong answers stay wrong, without hints that treat the entries as independent
+    v = check_R("R11 R22 + R12 R21", R[2, 2])
+    assert v.status == "incorrect" and v.hints == ()
+    assert check_R("-R33", R[2, 2]).kind == "sign_error"
+    # without the declaration the entries are independent numbers
+    assert check_R("R11 R22 - R12 R21", R[2, 2], rotations=()).status == "incorrect"
+
+
+def test_sampled_rotations_are_rotations_and_exported_to_the_browser():
+    data = export_for_browser(R[0, 0], {**R_NAMES}, 10, 3, rotations=[R.tolist()])
+    assert sorted(data["rotation_symbols"]) == sorted(R_NAMES)
+    for point in data["points"]:
+        M = np.array([point[data["aliases"][f"R{i}{j}"]] for i in (1, 2, 3) for j in (1, 2, 3)]).reshape(3, 3)
+        assert np.allclose(M.T @ M, np.eye(3), atol=1e-12) and np.linalg.det(M) == pytest.approx(1.0)
+    a, b, c, d = sp.symbols("a b c d", real=True)
+    planar = {"a": a, "b": b, "c": c, "d": d}
+    assert check_equivalent("a^2 + c^2", sp.Integer(1), planar, rotations=[[[a, b], [c, d]]]).status == "correct"
+    assert check_equivalent("-b", c, planar, rotations=[[[a, b], [c, d]]]).status == "correct"  # SO(2)
+    with pytest.raises(ValueError, match="rotation"):
+        check_equivalent("x", x, {"x": x}, rotations=[[[x]]])
+    with pytest.raises(ValueError, match="not among"):
+        check_equivalent("a", a, planar, rotations=[[[a, -b], [b, a]]])

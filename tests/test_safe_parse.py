@@ -504,3 +504,80 @@ def test_reading_time_has_a_safety_net():
     start = time.monotonic()
     parse(slow)
     assert time.monotonic() - start < 1.0
+
+
+# ------------------------------------------------------------------------------------------------
+# The book's own notation: LaTeX, subscripts, columns in braces, transposes, rates
+# ------------------------------------------------------------------------------------------------
+
+
+def test_latex_wrapped_answers_keep_their_positions():
+    assert safe_parse.unwrap_latex("$$x + y$$") == "  x + y  "
+    for text in ("$$x + y$$", "$x + y$", "\\(x + y\\)", "\\[x + y\\]", "  $$ x + y $$  "):
+        assert parse_answer(text, NAMES) == x + y, text
+    with pytest.raises(AnswerError) as err:
+        parse_answer("$$x + thetta$$", NAMES)
+    assert err.value.position == 6  # the position in the text as typed
+    for text, code in (("$x", "bad_character"), ("x$", "bad_character"), ("$$", "empty"), ("\\(x", "bad_character")):
+        with pytest.raises(AnswerError) as err:
+            parse_answer(text, NAMES)
+        assert err.value.code == code, text
+
+
+def test_latex_commands_of_an_answer():
+    names = {**NAMES, "theta_dot": theta_dot, "J_2": sp.Symbol("J2")}
+    cases = {
+        "\\frac{m}{2} g": m * g / 2,
+        "\\sqrt{x^{2}}": sp.Abs(x),
+        "m \\cdot g \\times l": m * g * l,
+        "\\left( x + y \\right)^{2}": (x + y) ** 2,
+        "x\\,y\\;m\\!l": x * y * m * l,
+        "\\dot{\\theta} + \\dot\\theta": 2 * theta_dot,
+        "J_{2} + J₂ + J_2": 3 * sp.Symbol("J2"),
+        "\\sin{\\theta}": sp.sin(theta),
+    }
+    for text, expected in cases.items():
+        assert parse(text, names) == expected, text
+
+
+def test_braces_are_columns_and_groups():
+    assert parse("{x, y, 1}", NAMES) == sp.ImmutableMatrix([x, y, 1])
+    assert parse("{x + y}", NAMES) == x + y
+    assert parse("m {x, y}", NAMES) == sp.ImmutableMatrix([m * x, m * y])
+    assert parse("2{x}", NAMES) == 2 * x
+    for text, code in (("{}", "syntax"), ("{x", "syntax"), ("x}", "syntax"), ("{[x, y], 1}", "shape")):
+        with pytest.raises(AnswerError) as err:
+            parse(text, NAMES)
+        assert err.value.code == code, text
+
+
+def test_transposes():
+    row = sp.ImmutableMatrix([[x, y]])
+    for text in ("[[x, y]]^T", "[[x, y]]ᵀ", "transpose([[x, y]])", "[[x, y]]^{T}", "{x, y}ᵀᵀ"):
+        assert parse(text, NAMES) == row.T, text
+    assert parse("{x, y}ᵀ {x, y}", NAMES) == sp.ImmutableMatrix([[x**2 + y**2]])
+    assert parse("-{x, y}ᵀ", NAMES) == -row
+    assert parse("x^T", NAMES) == x  # a scalar is its own transpose ...
+    T = sp.Symbol("T", positive=True)
+    assert parse("x^T", {**NAMES, "T": T}) == x**T  # ... unless T is a name of the exercise
+    assert parse("[[x, y]]^T", {**NAMES, "T": T}) == row.T  # a matrix to the power T is no answer
+
+
+def test_rates_typed_as_d_names_get_their_real_name():
+    names = {**NAMES, "theta_dot": theta_dot, "q2_dot": sp.Symbol("q2_dot"), "phi_ddot": sp.Symbol("phi_ddot")}
+    for text, told in (("dtheta", "theta_dot or θ̇"), ("dq2", "q2_dot or q̇₂"), ("ddphi", "phi_ddot or φ̈"),
+                       ("dq_2", "q2_dot or q̇₂")):
+        with pytest.raises(AnswerError) as err:
+            parse(text, names)
+        assert told in err.value.message and "did you mean" not in err.value.message, text
+    with pytest.raises(AnswerError, match="did you mean 'x'"):
+        parse("dx", NAMES)  # no rate of x here: the usual suggestion
+
+
+def test_spellings_of_names_read_as_the_name():
+    for name in ("J2", "theta1_dot", "theta_dot", "x_ddot", "Omega_0", "R32", "omega_3", "l", "m1", "phi"):
+        canonical = set(safe_parse.equivalent_names(name))
+        for spelled in safe_parse.spellings(name):
+            assert canonical_name(spelled) in canonical, (name, spelled)
+    assert safe_parse.spellings("R1_32") == ["R1_32"]  # no documented form but its own
+    assert safe_parse.display_name("theta2_dot") == "θ̇₂" and safe_parse.display_name("m1") == "m₁"

@@ -788,7 +788,7 @@ def spellings(name: str) -> list[str]:
         latex_head = f"\\{head}" if greek else head
         sub = f"_{digits}" if digits else ""
         if digits:
-            out += [f"{head}_{digits}{dot}"]
+            out += [f"{head}{digits}{dot}", f"{head}_{digits}{dot}"]
         if digits and dot:
             out += [f"{head}{dot}_{digits}"]
         out += [display_name(name)]

@@ -442,7 +442,7 @@
     var parts = nameParts(name);
     var out = [name];
     if (parts !== null && parts[1]) {
-      out.push(parts[0] + "_" + parts[1] + parts[2]);
+      out.push(parts[0] + parts[1] + parts[2], parts[0] + "_" + parts[1] + parts[2]);
       if (parts[2]) { out.push(parts[0] + parts[2] + "_" + parts[1]); }
     }
     return out.filter(function (v, k) { return out.indexOf(v) === k; });
