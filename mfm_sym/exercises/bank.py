@@ -436,7 +436,8 @@ class Exercise:
         lines.append("")
         lines.append(
             "Write products with `*` or a space, powers with `^`, matrices as `[[a, b], [c, d]]` "
-            "and column vectors as `[a, b, c]`."
+            "and column vectors as `[a, b, c]` or `{a, b, c}`; subscripts as `J2`, `J_2` or `J₂`, rates as "
+            "`theta_dot` or `θ̇`."
         )
         return "\n".join(lines)
 

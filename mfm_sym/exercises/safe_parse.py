@@ -32,6 +32,16 @@ so ``m(g+a)`` is an error (``m`` is not a function: write ``m*(g+a)`` or ``m (g+
 ``2 3`` and ``x 2`` (a missing operator), and the ambiguous ``1/2x`` and ``x^2y`` (write
 ``1/(2*x)`` or ``x/2``, ``x^2*y``).
 
+Spellings of names: a subscript may be written ``J2``, ``J_2``, ``J₂`` or, in LaTeX, ``J_{2}``;
+``\\dot{\\theta}_1`` and ``\\dot\\theta`` are rates (:func:`spellings` lists every form of a name and
+:func:`display_name` the displayed one).  The book's column ``{a, b, c}`` is ``[a, b, c]`` and
+``{a}`` groups; a transpose is ``Aᵀ``, ``A^T``, ``A^{T}`` or ``transpose(A)`` (``^T`` is a power
+only when ``T`` is one of the exercise's names and the base is a scalar).  An answer wrapped in
+``$…$``, ``$$…$$``, ``\\(…\\)`` or ``\\[…\\]`` is unwrapped (positions stay those of the typed
+text); inside, ``\\frac{a}{b}``, ``\\sqrt{x}``, ``\\left( … \\right)``, ``\\cdot``, ``\\times`` and
+the spacing commands ``\\, \\; \\! \\:`` are read.  A name such as ``dphi`` for a rate is refused
+with the rate's real name ("write it as phi_dot or φ̇").
+
 Unicode: Greek letters stand for their names (``θ`` is ``theta``, ``ω`` is ``omega``, ``π`` is
 ``pi``), a combining dot or diaeresis above a name adds ``_dot``/``_ddot`` (``θ̇`` is
 ``theta_dot``), subscript digits add ``_1`` (``θ₁`` is ``theta_1``), ``x²`` is ``x^2``, ``−`` is
