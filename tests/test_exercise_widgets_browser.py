@@ -203,3 +203,29 @@ def test_hint_and_reveal_after_attempts_in_headless_chromium(tmp_path):
         assert not errors, errors[:3]
     finally:
         browser.close()
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
+def test_standalone_page_renders_math_with_the_vendored_mathjax(tmp_path):
+    vendored = Path(__file__).resolve().parents[1] / "book" / "vendor" / "mathjax"
+    shutil.copytree(vendored, tmp_path / "mathjax")
+    page = tmp_path / "page.html"
+    page.write_text(standalone_page(["ch04.pendulum.B"], reveal_after=1, mathjax_src="mathjax/tex-chtml-full.js"),
+                    encoding="utf-8")
+    browser = Chromium(CHROMIUM, host_rules="MAP * ~NOTFOUND")
+    try:
+        session = browser.open(page.as_uri())
+        browser.wait_until(session, "!!(window.MathJax && MathJax.startup && MathJax.startup.promise)", what="MathJax")
+        browser.evaluate(session, "MathJax.startup.promise.then(() => true)")
+        assert browser.evaluate(session, "document.querySelectorAll('.mfm-prompt mjx-container').length") > 0
+        browser.evaluate(session, """(() => {
+            const box = document.querySelector('.mfm-part');
+            box.querySelector('textarea').value = '[0, 0, 1]';
+            box.querySelector('button.mfm-check').click();
+            box.querySelector('button.mfm-reveal').click();
+            return true; })()""")
+        browser.wait_until(session, "document.querySelectorAll('.mfm-answer mjx-container').length > 0",
+                           what="the revealed answer typeset")
+        assert all(u.startswith(("file://", "data:", "about:")) for u in browser.requests(session))
+    finally:
+        browser.close()

@@ -330,17 +330,27 @@ def browser_widget(exercise_id: str, seed: int = 0, *, variants: int = 3, includ
 
 
 def standalone_page(exercise_ids: Iterable[str], seed: int = 0, variants: int = 1, title: str = "Exercises", *,
-                    hints: "dict[str, str] | None" = None, reveal_after: int | None = None) -> str:
+                    hints: "dict[str, str] | None" = None, reveal_after: int | None = None,
+                    mathjax_src: str | None = None) -> str:
     """A complete HTML page with one widget per exercise and the checker inlined once (for
-    handing out as a file; math shows as LaTeX source unless MathJax is added).  ``hints`` maps
-    an exercise id to its hint; ``reveal_after`` as in :func:`widget_html`."""
+    handing out as a file).  ``hints`` maps an exercise id to its hint; ``reveal_after`` as in
+    :func:`widget_html`.  ``mathjax_src`` is the address of a MathJax 3 ``tex-chtml*.js`` served
+    with the page (the book's vendored copy, ``book/vendor/mathjax/tex-chtml-full.js``, copied
+    next to it); without it math shows as LaTeX source.  Nothing is loaded from a CDN."""
     body = [checker_script_html()]
+    head = ""
+    if mathjax_src is not None:
+        if not isinstance(mathjax_src, str) or re.search(r"^[a-z]+://(?!localhost)|[\"<>]", mathjax_src):
+            raise ValueError(f"mathjax_src must be a relative or local address, not {mathjax_src!r}")
+        head = ('<script>window.MathJax = {tex: {inlineMath: [["\\\\(", "\\\\)"]]}, '
+                'options: {processHtmlClass: "mathjax_process"}};</script>'
+                f'<script defer src="{html_lib.escape(mathjax_src)}"></script>')
     for i in exercise_ids:
         body.append(widget_html(i, seed, variants, include_script=False, hint=(hints or {}).get(i),
                                 reveal_after=reveal_after))
     return (
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
-        f"<title>{html_lib.escape(title)}</title></head><body>\n<h1>{html_lib.escape(title)}</h1>\n"
+        f"<title>{html_lib.escape(title)}</title>{head}</head><body>\n<h1>{html_lib.escape(title)}</h1>\n"
         + "\n".join(body)
         + "\n</body></html>\n"
     )
