@@ -275,7 +275,8 @@ NOTATION_CASES = {
     ("ch10.top.F_star", 0): [
         "[0, R₃₃ g l m, -R₃₂ g l m]", "[0, (R11 R22 - R12 R21) g l m, -R_{32} g l m]",
         "[0, (R11 R22 + R12 R21) g l m, -R32 g l m]", "{0, R33 g l m (R11^2 + R21^2 + R31^2), -R32 g l m}",
-        "[0, R33 g l m, R32 g l m]",
+        "[0, R33 g l m, R32 g l m]", "\\{0, R_{33} g l m, -R_{32} g l m\\}", "$$\\left\\{0, R_{33} g l m, -R_{32} g l m\\right\\}$$",
+        "\\{0, 1", "\\}",
     ],
     ("ch06.rotation.angle", 2): ["0.5236", "pi/6", "0.52", "\\frac{\\pi}{6}", "π/6"],
 }

@@ -35,7 +35,7 @@ so ``m(g+a)`` is an error (``m`` is not a function: write ``m*(g+a)`` or ``m (g+
 Spellings of names: a subscript may be written ``J2``, ``J_2``, ``J₂`` or, in LaTeX, ``J_{2}``;
 ``\\dot{\\theta}_1`` and ``\\dot\\theta`` are rates (:func:`spellings` lists every form of a name and
 :func:`display_name` the displayed one).  The book's column ``{a, b, c}`` is ``[a, b, c]`` and
-``{a}`` groups; a transpose is ``Aᵀ``, ``A^T``, ``A^{T}`` or ``transpose(A)`` (``^T`` is a power
+``{a}`` groups (``\\{a, b, c\\}`` too); a transpose is ``Aᵀ``, ``A^T``, ``A^{T}`` or ``transpose(A)`` (``^T`` is a power
 only when ``T`` is one of the exercise's names and the base is a scalar).  An answer wrapped in
 ``$…$``, ``$$…$$``, ``\\(…\\)`` or ``\\[…\\]`` is unwrapped (positions stay those of the typed
 text); inside, ``\\frac{a}{b}``, ``\\sqrt{x}``, ``\\left( … \\right)``, ``\\cdot``, ``\\times`` and
@@ -406,6 +406,9 @@ def _tokenize(text: str, limits: Limits) -> list[_Token]:
             i += 1
         elif ch == "\\" and nxt in _LATEX_SPACES and nxt:
             i += 2
+        elif ch == "\\" and nxt in ("{", "}"):  # LaTeX's \{ a, b \} is the book's column
+            push(_Token(nxt, nxt, i, ch + nxt))
+            i += 2
         elif ch == "\\" and _latex_size_at(text, i):
             i += 1 + _latex_size_at(text, i)
         elif ch == _TRANSPOSE:
@@ -517,7 +520,7 @@ def _latex_size_at(text: str, i: int) -> int:
     delimiter follows (``\\left(``), else 0."""
     for word in _LATEX_SIZES:
         end = i + 1 + len(word)
-        if text.startswith(word, i + 1) and end < len(text) and (text[end] in "()[]|." or text.startswith("\\{", end)):
+        if text.startswith(word, i + 1) and end < len(text) and (text[end] in "()[]|." or text.startswith(("\\{", "\\}"), end)):
             return len(word)
     return 0
 

@@ -201,6 +201,9 @@
         i += 1;
       } else if (ch === "\\" && nxt && LATEX_SPACES.indexOf(nxt) >= 0) {
         i += 2;
+      } else if (ch === "\\" && (nxt === "{" || nxt === "}")) {  // LaTeX's \{ a, b \} is the book's column
+        push(nxt, nxt, i, ch + nxt);
+        i += 2;
       } else if (ch === "\\" && latexSizeAt(cs, i)) {
         i += 1 + latexSizeAt(cs, i);
       } else if (ch === TRANSPOSE) {
@@ -318,7 +321,7 @@
     for (var w = 0; w < LATEX_SIZES.length; w++) {
       var word = LATEX_SIZES[w];
       var end = i + 1 + word.length;
-      if (startsWithAt(cs, word, i + 1) && end < cs.length && ("()[]|.".indexOf(cs[end]) >= 0 || startsWithAt(cs, "\\{", end))) {
+      if (startsWithAt(cs, word, i + 1) && end < cs.length && ("()[]|.".indexOf(cs[end]) >= 0 || startsWithAt(cs, "\\{", end) || startsWithAt(cs, "\\}", end))) {
         return word.length;
       }
     }

@@ -75,8 +75,9 @@ def rotation_free(expr, R: sp.Matrix, n_checks: int = 2):
     rotations that it does not depend on R on SO(3) (it depends on R only through RᵀR = I).
 
     Expressions such as BᵀMB of a body on a spherical joint contain products of the entries R_ij
-    that cancel only because R is orthogonal; the checker draws each symbol independently, so the
-    expected answer must be written without them.
+    that cancel only because R is orthogonal; the key is shorter without them.  (Where the entries
+    are declared with ``bank.rotation_entries`` the checker samples them on SO(3), so an answer
+    that keeps them is accepted too.)
     """
     import numpy as np
 
