@@ -27,7 +27,7 @@ from __future__ import annotations
 import hashlib
 import re
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import lru_cache, partial
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -38,11 +38,26 @@ from .equivalence import (
     Verdict,
     check_equivalent,
     export_for_browser,
-    is_rotation,
-    is_skew,
-    is_symmetric_positive_definite,
+    with_stage,
 )
-from .safe_parse import DEFAULT_LIMITS, AnswerError, Limits, Vocabulary, canonical_name, parse_answer
+from .equivalence import is_rotation as _is_rotation
+from .equivalence import is_skew as _is_skew
+from .equivalence import is_symmetric_positive_definite as _is_spd
+from .safe_parse import (
+    DEFAULT_LIMITS,
+    AnswerError,
+    Limits,
+    Vocabulary,
+    canonical_name,
+    display_name,
+    equivalent_names,
+    parse_answer,
+    spellings,
+)
+from .safe_parse import GREEK_LETTERS as _GREEK_LETTERS
+from .safe_parse import _name_parts
+
+_GREEK_NAMES = frozenset(_GREEK_LETTERS.values())
 
 __all__ = [
     "Part",
@@ -141,6 +156,9 @@ class SymbolInfo:
     positive: bool = False
     range: tuple[float, float] | None = None
     aliases: tuple[str, ...] = ()
+    #: (matrix name, row, column), 1-based, when the symbol is an entry of a rotation matrix: the
+    #: checker then samples it with the matrix's other entries as a random rotation (on SO(3))
+    rotation: tuple[str, int, int] | None = None
 
 
 @dataclass
@@ -297,13 +315,14 @@ class Grade:
 def _combined(verdicts: Mapping[str, Verdict]) -> Verdict:
     wrong = [p for p, v in verdicts.items() if v.status != "correct"]
     if not wrong:
-        return Verdict("correct", f"all {len(verdicts)} parts are correct", method="parts")
+        return with_stage(Verdict("correct", f"all {len(verdicts)} parts are correct", method="parts"))
     status = "invalid" if all(verdicts[p].status == "invalid" for p in wrong) else "incorrect"
     if any(verdicts[p].status == "undecided" for p in wrong) and status != "invalid":
         status = "undecided" if all(verdicts[p].status in ("undecided", "correct") for p in verdicts) else status
     listed = "; ".join(f"{p}: {verdicts[p].message}" for p in wrong)
     right = len(verdicts) - len(wrong)
-    return Verdict(status, f"{right} of {len(verdicts)} parts correct ({listed})", kind="parts", method="parts")
+    return with_stage(Verdict(status, f"{right} of {len(verdicts)} parts correct ({listed})", kind="parts",
+                              method="parts"))
 
 
 # ------------------------------------------------------------------------------------ exercises
@@ -333,7 +352,14 @@ class Exercise:
         for info in spec.symbols:
             for name in (info.name, *info.aliases):
                 mapping.setdefault(canonical_name(name), info.quantity)
+        for info in spec.symbols:  # then every spelling of those names (J_2, J₂ for J2), unless taken
+            for name in (info.name, *info.aliases):
+                for other in equivalent_names(name):
+                    mapping.setdefault(other, info.quantity)
         self.vocabulary = Vocabulary.build(mapping, limits=_limits_for(spec.parts))
+        #: the rotation matrices whose entries are symbols, as arrays of those (None where an entry
+        #: is not a symbol of the exercise); sampled on SO(3) (or SO(2))
+        self.rotations = _rotation_groups(spec.symbols)
         self.ranges = {
             info.quantity: info.range or _POSITIVE_RANGE
             for info in spec.symbols
@@ -343,7 +369,7 @@ class Exercise:
             if part.structure is not None and part.structure not in STRUCTURES:
                 raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
             # the expected answer uses only allowed symbols (raises ValueError naming the others)
-            export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges)
+            export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges, rotations=self.rotations)
         self.statement = self._statement(spec.prompt)
         #: Markdown + LaTeX: a title line naming the id and the variant, then :attr:`statement`
         self.prompt = f"**{self.title}** (`{self.id}`, variant {self.seed})\n\n{self.statement}"
@@ -386,6 +412,12 @@ class Exercise:
         """The expected answer of ``part`` as text the checker accepts (for answer keys)."""
         return answer_text(self.part(part).expected)
 
+    def answer_latex(self, part: str | None = None) -> str:
+        """The expected answer of ``part`` as LaTeX in the book's notation (``\\dot{\\theta}_{1}``,
+        ``J_{2}``; never ``\\theta_{dot}``), for answer keys and revealed answers."""
+        names = {q: latex_name(self.vocabulary.name_of(q)) for q in self.vocabulary.quantities}
+        return sp.latex(self.part(part).expected, symbol_names=names, mat_delim="[")
+
     def _statement(self, body: str) -> str:
         """The problem, the parts to give, the names allowed and the answer syntax (Markdown)."""
         lines = [body.strip(), ""]
@@ -404,7 +436,8 @@ class Exercise:
         lines.append("")
         lines.append(
             "Write products with `*` or a space, powers with `^`, matrices as `[[a, b], [c, d]]` "
-            "and column vectors as `[a, b, c]`."
+            "and column vectors as `[a, b, c]` or `{a, b, c}`; subscripts as `J2`, `J_2` or `J₂`, rates as "
+            "`theta_dot` or `θ̇`."
         )
         return "\n".join(lines)
 
@@ -442,7 +475,7 @@ class Exercise:
             rtol=p.rtol,
             n_points=_N_POINTS,
             seed=self.check_seed(p.name),
-            ranges=self.ranges,
+            ranges=self.ranges, rotations=self.rotations,
             timeout=timeout,
         )
         if verdict.status == "incorrect" and p.structure and verdict.kind != "shape":
@@ -459,7 +492,7 @@ class Exercise:
         if not isinstance(student, sp.MatrixBase):
             return None
         try:
-            ok, what = structure_check(student, p.structure, self.vocabulary, self.ranges)
+            ok, what = structure_check(student, p.structure, self.vocabulary, self.ranges, self.rotations)
         except (ValueError, TypeError, ArithmeticError):
             return None
         return None if ok else f"your answer is not {what}"
@@ -476,7 +509,7 @@ class Exercise:
             if name not in answers or answers[name] is None or (
                 isinstance(answers[name], str) and not answers[name].strip()
             ):
-                verdicts[name] = Verdict("invalid", "no answer was given", code="empty", method="parse")
+                verdicts[name] = with_stage(Verdict("invalid", "no answer was given", code="empty", method="parse"))
             else:
                 verdicts[name] = self.check(answers[name], name, timeout=timeout)
         return Grade(self.id, self.seed, verdicts, {n: p.points for n, p in self._parts.items()})
@@ -486,13 +519,18 @@ class Exercise:
         same points as :meth:`check` uses; never the formula)."""
         p = self.part(part)
         return export_for_browser(
-            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges
+            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
         )
 
 
-def structure_check(M, structure: str, symbols, ranges: Mapping | None = None) -> tuple[bool, str]:
-    """(ok, description) of a structural property of the matrix ``M``, checked at random values."""
+def structure_check(M, structure: str, symbols, ranges: Mapping | None = None, rotations=()) -> tuple[bool, str]:
+    """(ok, description) of a structural property of the matrix ``M``, checked at random values
+    (rotation-matrix entries among them at random rotations)."""
     M = sp.ImmutableMatrix(M)
+    ranges = dict(ranges or {})
+    is_rotation = partial(_is_rotation, rotations=rotations)
+    is_skew = partial(_is_skew, rotations=rotations)
+    is_symmetric_positive_definite = partial(_is_spd, rotations=rotations)
     if structure == "rotation":
         return bool(is_rotation(M, symbols, ranges=ranges)), "a rotation matrix (RᵀR = I, det R = 1)"
     if structure == "skew":
@@ -510,6 +548,39 @@ def structure_check(M, structure: str, symbols, ranges: Mapping | None = None) -
         ok = all(sp.simplify(e) == 0 for e in bottom)
         return ok and bool(is_skew(M[:n, :n], symbols, ranges=ranges)), "of the form [[ω̃, v], [0ᵀ, 0]] with ω̃ skew"
     raise BankError(f"unknown structure {structure!r}; choose from {STRUCTURES}")
+
+
+
+def latex_name(name: str) -> str:
+    """LaTeX of a symbol name as the book writes it: ``theta1_dot`` → ``\\dot{\\theta}_{1}``,
+    ``J2`` → ``J_{2}``; other names (``R1_32``) as sympy prints them.
+
+    >>> print(latex_name("theta1_dot"), latex_name("J2"), latex_name("x_ddot"), latex_name("Omega_0"))
+    \\dot{\\theta}_{1} J_{2} \\ddot{x} \\Omega_{0}
+    """
+    parts = _name_parts(name)
+    if parts is None:
+        return sp.latex(sp.Symbol(name))
+    head, digits, dot = parts
+    base = sp.latex(sp.Symbol(head)) if head in _GREEK_NAMES else head
+    if dot:
+        base = f"\\{dot[1:]}{{{base}}}"
+    return base + (f"_{{{digits}}}" if digits else "")
+
+
+def _rotation_groups(symbols: Sequence[SymbolInfo]) -> tuple:
+    groups: dict[str, dict[tuple[int, int], sp.Basic]] = {}
+    for s in symbols:
+        if s.rotation is not None:
+            name, i, j = s.rotation
+            groups.setdefault(name, {})[(i, j)] = s.quantity
+    out = []
+    for name, entries in groups.items():
+        n = max(max(i, j) for i, j in entries)
+        if n not in (2, 3):
+            raise BankError(f"rotation {name!r}: entries must be indexed 1..2 or 1..3")
+        out.append(tuple(tuple(entries.get((i, j)) for j in range(1, n + 1)) for i in range(1, n + 1)))
+    return tuple(out)
 
 
 def _limits_for(parts: Sequence[Part]) -> Limits:
@@ -542,6 +613,15 @@ def symbol(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
-def info(name: str, meaning: str, positive: bool = False, aliases: Iterable[str] = (), range=None) -> SymbolInfo:
-    """A :class:`SymbolInfo` for the real symbol ``name`` (``aliases`` such as ``theta_1`` for ``theta1``)."""
-    return SymbolInfo(name, symbol(name), meaning, positive, range, tuple(aliases))
+def info(name: str, meaning: str, positive: bool = False, aliases: Iterable[str] = (), range=None,
+         rotation: tuple[str, int, int] | None = None) -> SymbolInfo:
+    """A :class:`SymbolInfo` for the real symbol ``name`` (``aliases`` such as ``R32`` for ``R1_32``;
+    the subscript, Unicode and LaTeX spellings of every name are accepted without listing them)."""
+    return SymbolInfo(name, symbol(name), meaning, positive, range, tuple(aliases), rotation)
+
+
+def rotation_entries(prefix: str, meaning: str = "R_{ij}", matrix: str = "R") -> list[SymbolInfo]:
+    """The nine entries ``{prefix}{i}{j}`` of a rotation matrix, known also as ``R{i}{j}`` (so
+    ``R_32``, ``R₃₂``), sampled together as a random rotation by the checker."""
+    return [info(f"{prefix}{i}{j}", meaning.replace("{ij}", f"{i}{j}"), aliases=(f"R{i}{j}",), rotation=(matrix, i, j))
+            for i in (1, 2, 3) for j in (1, 2, 3)]
