@@ -1,14 +1,18 @@
-"""``mfm exercises list|generate|grade``: the exercise bank on the command line.
+"""``mfm exercises list|show|generate|grade|regrade|override|queue|export|feedback``: the exercise bank on the command line.
 
 ::
 
     mfm exercises list [--prefix ch04.] [--long]
     mfm exercises show ID [--seed S] [--key]
     mfm exercises generate --set FILE --roster roster.csv --seed S --out DIR
-    mfm exercises grade DIR --submissions DIR --out grades.csv [--timeout T]
+    mfm exercises grade DIR --submissions DIR [--out grades.csv] [--gradebook FILE]
+    mfm exercises regrade ASSIGNMENT [--student ID] [--exercise ID] [--part P]
+    mfm exercises override ASSIGNMENT --student ID --exercise ID --part P --points X --reason "..."
+    mfm exercises queue [ASSIGNMENT]
+    mfm exercises export --format canvas|moodle|parts|totals --out FILE.csv
+    mfm exercises feedback [ASSIGNMENT] [--out feedback/] [--key]
 
-The formats of the set file, the roster and the submissions are described in
-:mod:`mfm_sym.exercises.instructor` and ``mfm_sym/exercises/README.md``.
+The formats are described in :mod:`mfm_sym.exercises.course` and ``mfm_sym/exercises/README.md``.
 """
 
 from __future__ import annotations
@@ -52,34 +56,141 @@ def cmd_show(args) -> int:
     return 0
 
 
+def _gradebook(args):
+    from .course.gradebook import DEFAULT_NAME, Gradebook
+
+    return Gradebook(args.gradebook or DEFAULT_NAME)
+
+
+def _guard(fn):
+    """Run ``fn(args)`` turning :class:`InstructorError` into the one-line CLI error."""
+
+    def run(args) -> int:
+        from .course.inputs import InstructorError
+
+        try:
+            return fn(args)
+        except InstructorError as exc:
+            raise _error(str(exc)) from None
+
+    return run
+
+
+@_guard
 def cmd_generate(args) -> int:
-    from .instructor import InstructorError, generate
+    from .course.sheets import generate
 
     if args.seed < 0:
         raise _error("--seed must be a whole number >= 0")
-    try:
-        result = generate(args.set, args.roster, args.seed, args.out)
-    except InstructorError as exc:
-        raise _error(str(exc)) from None
+    result = generate(args.set, args.roster, args.seed, args.out)
     n = len(result.manifest["students"])
     print(f"wrote sheets and keys for {n} student(s), {len(result.manifest['exercises'])} exercise(s), to {result.out_dir}")
     print(f"  {result.out_dir / 'manifest.json'} (keep it: grading needs it)")
+    for note in result.notes:
+        print(f"mfm: warning: {note}", file=sys.stderr)
     return 0
 
 
-def cmd_grade(args) -> int:
-    from .instructor import InstructorError, grade
+def _print_run(run, gb) -> None:
+    for problem in run.problems:
+        print(f"mfm: note: {problem}", file=sys.stderr)
+    print(f"graded {len(run.graded)} part(s) of {run.assignment} into {gb.path}")
+    for t in gb.totals(run.assignment):
+        if t["student_id"] in run.students:
+            print(f"  {t['student_id']}: {t['points']:g} / {t['max_points']:g} ({t['submission']})")
+    waiting = [q for q in _queue(gb, run.assignment)]
+    if waiting:
+        print(f"{len(waiting)} item(s) need a person: mfm exercises queue --gradebook {gb.path}")
 
-    try:
-        report = grade(args.dir, args.submissions, args.out, timeout=args.timeout)
-    except InstructorError as exc:
-        raise _error(str(exc)) from None
-    for problem in report.problems:
-        print(f"mfm: warning: {problem}", file=sys.stderr)
-    graded = sum(1 for t in report.totals if t["submission"] == "submitted")
-    print(f"graded {graded} of {len(report.totals)} student(s): {report.out} and {report.totals_path}")
-    for t in report.totals:
-        print(f"  {t['student_id']}: {t['points']:g} / {t['max_points']:g} ({t['submission']})")
+
+def _queue(gb, assignment):
+    from .course.gradebook import queue
+
+    return queue(gb, assignment)
+
+
+@_guard
+def cmd_grade(args) -> int:
+    from pathlib import Path
+
+    from .course.exports import export
+    from .course.gradebook import DEFAULT_NAME, Gradebook, grade_assignment
+
+    path = args.gradebook or Path(args.dir).resolve().parent / DEFAULT_NAME
+    with Gradebook(path) as gb:
+        run = grade_assignment(gb, args.dir, args.submissions, students=args.student or None,
+                               exercise_id=args.exercise, part=args.part, timeout=args.timeout)
+        if args.out:
+            out = Path(args.out)
+            export(gb, "parts", out, [run.assignment])
+            export(gb, "totals", out.with_name(out.stem + "_totals.csv"), [run.assignment])
+            print(f"wrote {out} and {out.with_name(out.stem + '_totals.csv')}")
+        _print_run(run, gb)
+    return 0
+
+
+@_guard
+def cmd_regrade(args) -> int:
+    from .course.gradebook import regrade
+
+    with _gradebook(args) as gb:
+        run = regrade(gb, args.assignment, student=args.student, exercise_id=args.exercise, part=args.part,
+                      submissions_dir=args.submissions, timeout=args.timeout)
+        _print_run(run, gb)
+    return 0
+
+
+@_guard
+def cmd_override(args) -> int:
+    from .course.gradebook import clear_override, override
+
+    with _gradebook(args) as gb:
+        if args.clear:
+            done = clear_override(gb, args.assignment, args.student, args.exercise, args.part)
+            print("override removed" if done else "there was no override")
+        else:
+            if args.points is None or not args.reason:
+                raise _error("override: give --points and --reason (or --clear)")
+            override(gb, args.assignment, args.student, args.exercise, args.part, args.points, args.reason)
+            print(f"{args.assignment} {args.student} {args.exercise}:{args.part} set to {args.points:g} point(s)")
+    return 0
+
+
+@_guard
+def cmd_queue(args) -> int:
+    with _gradebook(args) as gb:
+        items = _queue(gb, args.assignment)
+        if not items:
+            print("nothing needs a person")
+        for q in items:
+            where = f"{q['assignment']} {q['student']} {q['exercise']}:{q['part']}" if q["student"] else q["assignment"]
+            why = " ".join(q["why"].split())
+            answer = f" answer {' '.join(q['answer'].split())[:60]!r}" if q["answer"] else ""
+            print(f"{q['status']:<9} {where}{answer}: {why[:200]}")
+    return 0
+
+
+@_guard
+def cmd_export(args) -> int:
+    from .course.exports import export
+
+    with _gradebook(args) as gb:
+        out = export(gb, args.format, args.out, args.assignment or None)
+    print(f"wrote {out} ({args.format})")
+    return 0
+
+
+@_guard
+def cmd_feedback(args) -> int:
+    from .course.feedback import write_feedback
+
+    with _gradebook(args) as gb:
+        names = [args.assignment] if args.assignment else gb.assignments()
+        for name in names:
+            files = write_feedback(gb, name, args.out, students=args.student or None, with_key=args.key)
+            print(f"wrote {len(files.markdown)} feedback file(s) (.md and .html) to {args.out}/{name}")
+            if not files.mathjax:
+                print("mfm: warning: the vendored MathJax was not found: math shows as LaTeX source", file=sys.stderr)
     return 0
 
 
@@ -115,16 +226,74 @@ def register(subparsers) -> None:
     q.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
     q.set_defaults(handler=cmd_generate)
 
-    q = sub.add_parser("grade", help="grade submitted notebooks into a CSV",
-                       description="Read each submitted notebook's answers (tagged cells or an answers = {...} "
-                                   "cell, never executed), check every part, and write per-part scores with "
-                                   "feedback and a totals file. A bad submission never stops the run.")
+    def gradebook_option(q, default="gradebook.sqlite in the current folder"):
+        q.add_argument("--gradebook", metavar="FILE", help=f"the SQLite gradebook (default: {default})")
+
+    q = sub.add_parser("grade", help="grade submitted notebooks into the gradebook",
+                       description="Read each submitted notebook's answers (answer cells or an answers = {...} "
+                                   "cell, never executed), check every part, and store per-part scores with "
+                                   "feedback in the gradebook. A bad submission never stops the run.")
     q.add_argument("dir", metavar="DIR", help="the folder written by 'mfm exercises generate'")
-    q.add_argument("--submissions", required=True, metavar="DIR", help="folder of .ipynb files (<student id>.ipynb, "
-                   "or nbgrader's <student id>/<assignment>/*.ipynb)")
-    q.add_argument("--out", required=True, metavar="CSV", help="per-part grades (totals go to <name>_totals.csv)")
+    q.add_argument("--submissions", required=True, metavar="DIR", help="folder of .ipynb files (any names: matched "
+                   "by the student id in the notebook, the file name, or nbgrader's <id>/<assignment>/ folders)")
+    gradebook_option(q, "gradebook.sqlite next to DIR")
+    q.add_argument("--out", metavar="CSV", help="also write per-part grades (and <name>_totals.csv)")
+    q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
+    q.add_argument("--exercise", metavar="ID", help="only this exercise")
+    q.add_argument("--part", metavar="PART", help="only this part (name or number from 1)")
     q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
     q.set_defaults(handler=cmd_grade)
+
+    q = sub.add_parser("regrade", help="grade again one student, exercise or part",
+                       description="Grade again only the rows selected, from the submissions of the last run "
+                                   "(or --submissions); other rows and every override are left as they are.")
+    q.add_argument("assignment", metavar="ASSIGNMENT", help="the assignment's name (its folder name)")
+    gradebook_option(q)
+    q.add_argument("--student", metavar="ID")
+    q.add_argument("--exercise", metavar="ID")
+    q.add_argument("--part", metavar="PART", help="a part name or number from 1")
+    q.add_argument("--submissions", metavar="DIR", help="another folder of submissions")
+    q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+    q.set_defaults(handler=cmd_regrade)
+
+    q = sub.add_parser("override", help="set one part's points by hand, with a reason",
+                       description="Set the points of one part by hand; the reason is shown in the student's "
+                                   "feedback. A regrade keeps it; --clear removes it.")
+    q.add_argument("assignment", metavar="ASSIGNMENT")
+    q.add_argument("--student", required=True, metavar="ID")
+    q.add_argument("--exercise", required=True, metavar="ID")
+    q.add_argument("--part", required=True, metavar="PART")
+    q.add_argument("--points", type=float)
+    q.add_argument("--reason")
+    q.add_argument("--clear", action="store_true", help="remove the override")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_override)
+
+    q = sub.add_parser("queue", help="what needs a person (invalid, undecided, errors, stray files)",
+                       description="List the parts that need a person (invalid, undecided, error, without an "
+                                   "override) and the files that matched no student.")
+    q.add_argument("assignment", nargs="?", metavar="ASSIGNMENT", help="one assignment (default: all)")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_queue)
+
+    q = sub.add_parser("export", help="gradebook CSV for Canvas or Moodle (or per part / totals)",
+                       description="Write the gradebook as a CSV an LMS imports as is (canvas, moodle) or as "
+                                   "per-part or totals CSV; no cell can be read as a spreadsheet formula.")
+    q.add_argument("--format", required=True, choices=("canvas", "moodle", "parts", "totals"))
+    q.add_argument("--out", required=True, metavar="CSV")
+    q.add_argument("--assignment", action="append", metavar="NAME", help="only these assignments (repeatable)")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_export)
+
+    q = sub.add_parser("feedback", help="a feedback file per student (Markdown and HTML)",
+                       description="Write feedback/<assignment>/<id>.md and .html: per part the answer graded, "
+                                   "the verdict and feedback, overrides with their reason.")
+    q.add_argument("assignment", nargs="?", metavar="ASSIGNMENT", help="one assignment (default: all)")
+    q.add_argument("--out", default="feedback", metavar="DIR", help="output folder (default: feedback)")
+    q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
+    q.add_argument("--key", action="store_true", help="also show the expected answers")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_feedback)
 
 
 def _help(parser) -> int:
