@@ -83,7 +83,7 @@ def test_bad_set_files_are_named(tmp_path, text, message):
 
 
 def test_bad_rosters_are_named(tmp_path):
-    for text, message in (("name\nAda\n", "column 'id'"), ("id\n../x\n", "must be 1-64"), ("id\na\na\n", "twice")):
+    for text, message in (("name\nAda\n", "column 'id'"), ("id\n../x\n", "must be 1-128"), ("id\na@b@c\n", "at most one '@'"), ("id\na\na\n", "twice")):
         path = tmp_path / "r.csv"
         path.write_text(text)
         with pytest.raises(InstructorError, match=message):
@@ -96,7 +96,7 @@ def test_bad_rosters_are_named(tmp_path):
 
 def test_generation_is_deterministic_and_per_student(assignment, tmp_path):
     root, out, manifest = assignment
-    again = tmp_path / "again"
+    again = tmp_path / "out"  # the same folder name: the assignment is named after it
     generate(EXAMPLES / "example_set.toml", root / "roster.csv", 2025, again)
     for name in ("manifest.json", "students/s01.ipynb", "students/s03.md", "keys/s05.md"):
         assert (out / name).read_bytes() == (again / name).read_bytes(), name
@@ -254,10 +254,21 @@ def test_read_answers_forms(tmp_path):
     answers, _ = read_answers(path)
     assert answers == {("ch04.pendulum.B", "B"): "[l cos(theta), l sin(theta), 1]",
                        ("ch04.pendulum.M_star", "M_star"): "J + m l^2"}
-    nb.cells[1].source = "answers = {'ch04.pendulum.B:B': open('/etc/passwd').read()}"
+    # a value that is not a literal costs that part only (nothing is run)
+    nb.cells[1].source = ("answers = {'ch04.pendulum.M_star:M_star': open('/etc/passwd').read(), "
+                          "'ch04.pendulum.F:F': 'm g'}")
     nbformat.write(nb, str(path))
-    with pytest.raises(SubmissionError, match="string"):
+    answers, _ = read_answers(path)
+    assert ("ch04.pendulum.M_star", "M_star") not in answers and answers[("ch04.pendulum.F", "F")] == "m g"
+    path.write_text("[1]")
+    with pytest.raises(SubmissionError, match="no list of cells"):
         read_answers(path)
+
+
+def test_email_logins_are_student_ids(tmp_path):
+    path = tmp_path / "r.csv"
+    path.write_text("email,name\nada@uni.example,Ada\nbob.smith+x@uni.example,Bob\n")
+    assert [s.id for s in read_roster(path)] == ["ada@uni.example", "bob.smith+x@uni.example"]
 
 
 def test_nbgrader_layout_is_graded(assignment, tmp_path):

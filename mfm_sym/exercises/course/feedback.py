@@ -78,7 +78,7 @@ def _markdown(title: str, who: str, total: dict, parts: list[dict], note: str) -
             lines += [f"## {exercise(current, p['variant']).title}", ""]
         lines += [f"### Part {p['part']}: {p['points']:g} / {p['max_points']:g} ({p['status']})", ""]
         if p["answer"]:
-            lines += [f"Your answer ({p['answer_from']}):", "", _fence(p["answer"]), ""]
+            lines += [f"Your answer, from {p['answer_from']}:", "", _fence(p["answer"]), ""]
             if p["latex"]:
                 lines += [f"$$\n{p['latex']}\n$$", ""]
         if p["feedback"]:
@@ -106,7 +106,7 @@ def _html(title: str, who: str, total: dict, parts: list[dict], note: str, mathj
         body.append(f'<section class="part" data-status="{e(p["status"])}"><h3>Part {e(p["part"])}: '
                     f"{p['points']:g} / {p['max_points']:g} ({e(p['status'])})</h3>")
         if p["answer"]:
-            body.append(f"<p>Your answer ({e(p['answer_from'])}):</p><pre>{e(p['answer'])}</pre>")
+            body.append(f"<p>Your answer, from {e(p['answer_from'])}:</p><pre>{e(p['answer'])}</pre>")
             if p["latex"]:
                 body.append(f'<div class="math">\\[{e(p["latex"])}\\]</div>')
         if p["feedback"]:

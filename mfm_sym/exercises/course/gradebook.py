@@ -224,15 +224,17 @@ class GradeRun:
 
 
 def _selected(manifest: dict, info: dict, exercise_id, part) -> list[tuple[int, str, str, float]]:
-    out = []
+    """(position on the sheet, exercise id, part, points) of the parts selected."""
+    out, position = [], 0
     for entry in manifest["exercises"]:
         ex_id = entry["id"]
-        if exercise_id is not None and ex_id != exercise_id:
-            continue
         for k, p in enumerate(info["parts"][ex_id], 1):
+            position += 1
+            if exercise_id is not None and ex_id != exercise_id:
+                continue
             if part is not None and p != part and str(k) != str(part):
                 continue
-            out.append((k, ex_id, p, float(entry["points"])))
+            out.append((position, ex_id, p, float(entry["points"])))
     return out
 
 

@@ -29,7 +29,9 @@ def syntax_problem(text: str, names: "list[str]", limits: "Mapping | None" = Non
     try:
         parse_answer(text, vocabulary, limits=lim)
     except AnswerError as exc:
-        return f"{exc}\n    {exc.pointer()}" if exc.position is not None else str(exc)
+        if exc.position is None:
+            return str(exc)
+        return str(exc) + "".join("\n    " + line for line in exc.pointer().splitlines())
     except (ValueError, ArithmeticError, RecursionError) as exc:
         return f"cannot be read ({type(exc).__name__})"
     return None
