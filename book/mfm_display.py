@@ -17,20 +17,23 @@ as in Eq. 6–13), and a column matrix is set in braces {·}, a matrix in bracke
 
 from __future__ import annotations
 
+import html
+
 import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
-from sympy.printing.latex import LatexPrinter
 
 from mfm_sym.model import t as T
+from mfm_sym.printing import NotationPrinter
 
-__all__ = ["dot_latex", "show", "equation", "draw_frame", "draw_vector"]
+__all__ = ["dot_latex", "show", "equation", "draw_frame", "draw_vector", "inline_math", "show_step",
+           "show_model", "show_eq", "html_table", "show_table"]
 
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot"}
 
 
-class _DotPrinter(LatexPrinter):
-    """LaTeX printer that writes f(t) as f and its time derivatives with dots."""
+class _DotPrinter(NotationPrinter):
+    """The thesis-notation printer of mfm_sym, writing f(t) as f and its time derivatives with dots."""
 
     def _print_Function(self, expr, exp=None):
         if isinstance(expr, AppliedUndef) and expr.args == (T,):
@@ -69,6 +72,59 @@ def show(lhs: str, *rhs) -> None:
     from IPython.display import Math, display
 
     display(Math(equation(lhs, *rhs)))
+
+
+def inline_math(text: str) -> str:
+    """Text with ``$...$`` math as HTML, the math marked for MathJax."""
+    parts = html.escape(text).split("$")
+    return "".join(part if i % 2 == 0 else rf'<span class="math notranslate nohighlight">\({part}\)</span>'
+                   for i, part in enumerate(parts))
+
+
+def show_step(step) -> None:
+    """Display one derivation step: title, thesis equation, explanation and equation."""
+    from IPython.display import HTML, Math, display
+
+    eq = f" (thesis Eq. {step.eq})" if step.eq else ""
+    display(HTML(f"<p><b>{html.escape(step.title)}</b>{eq}. {inline_math(step.explanation)}</p>"))
+    display(Math(step.latex))
+
+
+def show_eq(lhs: str, expr, names: dict | None = None) -> None:
+    """Display ``lhs = expr`` with the symbols in the thesis's notation (``names`` override it)."""
+    from IPython.display import Math, display
+
+    display(Math(f"{lhs} = {dot_latex(expr, symbol_names=names or {})}"))
+
+
+def show_model(dm) -> None:
+    """A table of the bodies of a derived model and its essential velocities."""
+    from IPython.display import Math, display
+
+    display(html_table(["α", "body", "parent", "joint"],
+                       [(b.index, b.name, b.parent or "inertial", type(b.joint).__name__) for b in dm.model.bodies],
+                       caption=f"<b>{html.escape(dm.model.name)}</b>: {html.escape(dm.model.description)}"))
+    display(Math(r"\{\dot q\}^T = " + dm.latex(dm.kinematics.qdot.T)))
+
+
+def html_table(header, rows, caption: str = ""):
+    """An HTML table; text cells (and headers) may hold ``$...$`` math, ``HTML(...)`` cells are kept as they are."""
+    from IPython.display import HTML
+
+    def cell(c) -> str:
+        return c.data if isinstance(c, HTML) else inline_math(str(c))
+
+    head = "".join(f"<th>{cell(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{cell(c)}</td>" for c in row) + "</tr>" for row in rows)
+    intro = f"<p>{caption}</p>" if caption else ""
+    return HTML(f"{intro}<div class='mfm-table'><table class='table'><tr>{head}</tr>{body}</table></div>")
+
+
+def show_table(header, rows) -> None:
+    """Display :func:`html_table`."""
+    from IPython.display import display
+
+    display(html_table(header, rows))
 
 
 def draw_vector(ax, tail, head, color="k", label: str | None = None, **kw) -> None:
