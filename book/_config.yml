@@ -79,6 +79,7 @@ sphinx:
       - sphinx_book_theme
       - sphinx_exercise
     html_static_path: [vendor]
+    html_css_files: [mfm_book.css]             # book/vendor/mfm_book.css: outputs wrap, tables fit
     mathjax_path: mathjax/tex-chtml-full.js   # relative to _static/
     nb_ipywidgets_js: {}                     # no require.js / widget manager from a CDN
     nb_merge_streams: true

@@ -24,9 +24,10 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from mfm_sym.model import t as T
+from mfm_sym import printing
 from mfm_sym.printing import NotationPrinter
 
-__all__ = ["dot_latex", "show", "equation", "draw_frame", "draw_vector", "inline_math", "show_step",
+__all__ = ["dot_latex", "show", "equation", "equation_blocks", "draw_frame", "draw_vector", "inline_math", "show_step",
            "show_model", "show_eq", "html_table", "show_table"]
 
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot"}
@@ -61,17 +62,47 @@ def dot_latex(expr, **settings) -> str:
     return _DotPrinter(settings).doprint(expr)
 
 
-def equation(lhs: str, *rhs) -> str:
-    """LaTeX ``lhs = rhs[0] = rhs[1] …``; each rhs is a sympy object or a LaTeX string."""
+def _as_symbols(expr):
+    """f(t) → the symbol f and its time derivatives → f_dot, f_ddot, named as mfm_sym names them."""
+    if not isinstance(expr, (sp.Basic, sp.MatrixBase)):
+        return expr
+    reps = {}
+    for d in expr.atoms(sp.Derivative):
+        order = sum(n for _, n in d.variable_count)
+        if isinstance(d.expr, AppliedUndef) and d.expr.args == (T,) and order <= 2 \
+                and all(v == T for v, _ in d.variable_count):
+            reps[d] = sp.Symbol(d.expr.func.__name__ + ("_dot", "_ddot")[order - 1])
+    for f in expr.atoms(AppliedUndef):
+        if f.args == (T,):
+            reps[f] = sp.Symbol(f.func.__name__)
+    return expr.xreplace(reps) if reps else expr
+
+
+def equation_blocks(lhs: str, *rhs, names: dict | None = None) -> list[str]:
+    """LaTeX blocks of ``lhs = rhs[0] = rhs[1] …`` that fit the text column.
+
+    Each rhs is a sympy object or a LaTeX string; the last sympy object is printed by
+    :func:`mfm_sym.printing.display_blocks` (broken over lines, long matrices entry by entry,
+    repeated parts named, a zero difference as ``= 0 ✓``).
+    """
     parts = [lhs] + [r if isinstance(r, str) else dot_latex(r) for r in rhs]
-    return " = ".join(parts)
+    if not rhs or isinstance(rhs[-1], str):
+        return [" = ".join(parts)]
+    return printing.display_blocks(" = ".join(parts[:-1]), _as_symbols(rhs[-1]), names)
 
 
-def show(lhs: str, *rhs) -> None:
-    """Display ``lhs = rhs …`` as typeset math in the notebook (see :func:`equation`)."""
+def equation(lhs: str, *rhs) -> str:
+    """LaTeX ``lhs = rhs[0] = rhs[1] …`` (see :func:`equation_blocks`), as one string."""
+    blocks = equation_blocks(lhs, *rhs)
+    return blocks[0] if len(blocks) == 1 else "\\begin{gathered}" + " \\\\[4pt] ".join(blocks) + "\\end{gathered}"
+
+
+def show(lhs: str, *rhs, names: dict | None = None) -> None:
+    """Display ``lhs = rhs …`` as typeset math that fits the column (see :func:`equation_blocks`)."""
     from IPython.display import Math, display
 
-    display(Math(equation(lhs, *rhs)))
+    for block in equation_blocks(lhs, *rhs, names=names):
+        display(Math(block))
 
 
 def inline_math(text: str) -> str:
@@ -82,19 +113,18 @@ def inline_math(text: str) -> str:
 
 
 def show_step(step) -> None:
-    """Display one derivation step: title, thesis equation, explanation and equation."""
+    """Display one derivation step: title, thesis equation, explanation and its readable result."""
     from IPython.display import HTML, Math, display
 
     eq = f" (thesis Eq. {step.eq})" if step.eq else ""
     display(HTML(f"<p><b>{html.escape(step.title)}</b>{eq}. {inline_math(step.explanation)}</p>"))
-    display(Math(step.latex))
+    for block in step.blocks:
+        display(Math(block))
 
 
 def show_eq(lhs: str, expr, names: dict | None = None) -> None:
-    """Display ``lhs = expr`` with the symbols in the thesis's notation (``names`` override it)."""
-    from IPython.display import Math, display
-
-    display(Math(f"{lhs} = {dot_latex(expr, symbol_names=names or {})}"))
+    """Display ``lhs = expr`` in the thesis's notation (``names`` override it), fitting the column."""
+    show(lhs, expr, names=names)
 
 
 def show_model(dm) -> None:

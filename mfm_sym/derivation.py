@@ -20,7 +20,8 @@ in Jupyter. Heavy objects (Ḃ, N*) are computed only when a step is rendered.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+import time
+from functools import cached_property
 from typing import Any, Callable
 
 import sympy as sp
@@ -34,23 +35,49 @@ from .variations import derive_restriction
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 
-_DISPLAY_SIMPLIFY_OPS = 60  # entries larger than this are shown as computed, not simplified
+_DISPLAY_SIMPLIFY_OPS = 120  # entries larger than this once expanded are shown as computed (trigsimp takes seconds)
+_DISPLAY_BUDGET_S = 2.0       # seconds of simplification per step; later entries are shown as computed
 
 
-def _display(expr):
-    """Light simplification for display only (never used for numerics); cached per entry."""
+def _display(expr, budget: list[float] | None = None):
+    """The form of ``expr`` shown to a reader (never used for numerics): each entry simplified
+    (expanded, trigsimp, collected by products of velocities) while the step's time budget lasts,
+    and only where that makes it shorter. Cached per entry; the raw form stays in ``Step.obj``.
+    """
+    budget = [_DISPLAY_BUDGET_S] if budget is None else budget
     if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(_display)
+        return expr.applyfunc(lambda e: _display(e, budget))
     if not isinstance(expr, sp.Expr) or expr.is_number:
         return expr
-    return _display_scalar(expr)
+    if budget[0] <= 0 and expr not in _SIMPLIFIED:
+        return expr
+    start = time.perf_counter()
+    out = _display_scalar(expr)
+    budget[0] -= time.perf_counter() - start
+    return out
 
 
-@lru_cache(maxsize=20000)
+_SIMPLIFIED: dict = {}
+
+
 def _display_scalar(expr: sp.Expr) -> sp.Expr:
-    if sp.count_ops(expr) > _DISPLAY_SIMPLIFY_OPS:
-        return sp.expand(expr) if sp.count_ops(expr) < 2 * _DISPLAY_SIMPLIFY_OPS else expr
-    return sp.trigsimp(sp.factor_terms(sp.expand(expr)))
+    if expr in _SIMPLIFIED:
+        return _SIMPLIFIED[expr]
+    out = expr
+    expanded = sp.expand(expr) if sp.count_ops(expr) <= 4 * _DISPLAY_SIMPLIFY_OPS else expr
+    if sp.count_ops(expanded) <= _DISPLAY_SIMPLIFY_OPS:
+        speeds = sorted((s for s in expr.free_symbols if s.name.endswith("_dot") or s.name.startswith(("omega", "xdot"))),
+                        key=lambda s: s.name)
+        candidate = sp.trigsimp(sp.factor_terms(expanded))
+        if speeds and isinstance(candidate, sp.Add):
+            products = [a * b for i, a in enumerate(speeds) for b in speeds[i:]] + speeds
+            candidate = sp.collect(sp.expand(candidate), products, func=sp.factor)
+        candidate = min([sp.factor(candidate), candidate], key=sp.count_ops)
+        if sp.count_ops(candidate) <= sp.count_ops(expr):
+            out = candidate
+    if len(_SIMPLIFIED) < 50000:
+        _SIMPLIFIED[expr] = out
+    return out
 
 
 @dataclass
@@ -62,27 +89,47 @@ class Step:
     explanation: str
     lhs: str
     make: Callable[[], Any] = field(repr=False)
-    render: Callable[[Any], str] | None = field(default=None, repr=False)
+    render: Callable[[Any], str | list[str]] | None = field(default=None, repr=False)
+    names: dict = field(default_factory=dict, repr=False)
+    simplify: bool = True
 
     @cached_property
     def obj(self):
-        """The sympy object of the step (computed on first use)."""
+        """The sympy object of the step, as computed (on first use)."""
         return self.make()
 
     @cached_property
+    def shown(self):
+        """The object as shown: :attr:`obj` simplified for reading within a time budget."""
+        return _display(self.obj) if self.simplify else self.obj
+
+    @cached_property
+    def blocks(self) -> list[str]:
+        """The step as LaTeX blocks that fit a text column (see :func:`mfm_sym.printing.display_blocks`)."""
+        if self.render:
+            out = self.render(self.shown)
+            if isinstance(out, list):
+                return out
+            return [printing.equation(self.lhs, out) if self.lhs else out]
+        return printing.display_blocks(self.lhs, self.shown, self.names)
+
+    @property
     def rhs(self) -> str:
-        """LaTeX of the right-hand side."""
-        return self.render(self.obj) if self.render else printing.latex(self.obj)
+        """LaTeX of the right-hand side, unbroken (the raw form: :attr:`obj`)."""
+        out = self.render(self.shown) if self.render else printing.latex(self.shown, self.names)
+        return "\\\\ ".join(out) if isinstance(out, list) else out
 
     @property
     def latex(self) -> str:
-        """``lhs = rhs`` as LaTeX."""
-        return printing.equation(self.lhs, self.rhs) if self.lhs else self.rhs
+        """The step as one LaTeX string: its blocks one below the other."""
+        return self.blocks[0] if len(self.blocks) == 1 else \
+            "\\begin{gathered}" + " \\\\[4pt] ".join(self.blocks) + "\\end{gathered}"
 
     def to_markdown(self) -> str:
         """The step as a Markdown section with display math."""
         eq = f" (Eq. {self.eq})" if self.eq else ""
-        return f"### {self.title}{eq}\n\n{self.explanation}\n\n$$\n{self.latex}\n$$\n"
+        math = "".join(f"$$\n{b}\n$$\n\n" for b in self.blocks)
+        return f"### {self.title}{eq}\n\n{self.explanation}\n\n{math}"
 
     def _repr_markdown_(self) -> str:
         return self.to_markdown()
@@ -193,6 +240,62 @@ def _tex_step(step: Step, names: dict) -> list[str]:
     return out
 
 
+def _render_blocks(name: str, blocks: list[list[sp.MatrixBase]], names: dict) -> str | list[str]:
+    """A block matrix by blocks (Eq. 33); when it is too wide for a column, each block on its own."""
+    shown = [[_display(b) for b in row] for row in blocks]
+    full = sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in shown])
+    if printing.width_of(full, "", names) + 3 <= printing.COLUMN_EM:
+        return printing.latex_blocks(shown, names)
+    out, zero = [], False
+    for i, row in enumerate(shown):
+        for j, b in enumerate(row):
+            if all(v == 0 for v in b):
+                zero = True
+                continue
+            label = f"{name}_{{{i + 1}{j + 1}}}"
+            if b.is_square and b == sp.eye(b.rows):
+                out.append(f"{label} = I_{{{b.rows}}}")
+            else:
+                out += printing.display_blocks(label, b, names)
+    return out + (["\\text{all other blocks are } 0"] if zero else [])
+
+
+def _render_equations(rows: list[tuple[list, sp.Expr, sp.Expr]], names: dict) -> list[str]:
+    """Eq. (61) written out, one equation per row, broken to fit a column.
+
+    A row is ([(M*_ij, q̈_j), …], (N* q̇)_i, F*_i); an entry too long to read inside a sum is
+    written by its name (M^*_{ij}, (N^*\\dot q)_i, F^*_i), given in full by the earlier steps.
+    """
+    short = float("inf") if len(rows) <= 3 else printing.COLUMN_EM / 3
+
+    def term(value, name: str):
+        return value if printing.tex_width(printing.latex(value, names)) <= short else sp.Symbol(name)
+
+    out = []
+    sep = "," if len(rows) >= 10 else ""
+    for i, (inertia, nq, f) in enumerate(rows, 1):
+        terms = [term(m, f"M^*_{{{i}{sep}{j}}}") * a for j, (m, a) in enumerate(inertia, 1) if m != 0]
+        lhs = sp.Add(*terms, term(nq, f"([N^*]\\{{\\dot q\\}})_{{{i}}}"), evaluate=False)
+        left = printing.broken_lines("", lhs, names)
+        right = printing.broken_lines("", term(f, f"F^*_{{{i}}}"), names, printing.COLUMN_EM - 2)
+        if len(left) == len(right) == 1 and \
+                printing.tex_width(left[0]) + printing.tex_width(right[0]) + 1.5 <= printing.COLUMN_EM:
+            out.append(f"{left[0]} = {right[0][1:]}")
+            continue
+        out += left + ["&\\qquad = " + right[0][1:]] + right[1:]
+    return printing.aligned_blocks(out)
+
+
+def _acceleration(u: sp.Symbol) -> sp.Symbol:
+    """The symbol of the rate of an essential velocity: theta_dot → theta_ddot, xdot1_2 → x1_2_ddot."""
+    n = u.name
+    if n.endswith("_dot"):
+        return sp.Symbol(n[:-4] + "_ddot", real=True)
+    if n.startswith("xdot"):
+        return sp.Symbol("x" + n[4:] + "_ddot", real=True)
+    return sp.Symbol(n + "_dot", real=True)
+
+
 def _tex_escape(text: str) -> str:
     """Explanations are text with $-delimited LaTeX math: escape text specials outside math."""
     parts = text.split("$")
@@ -275,6 +378,21 @@ class DerivedModel:
                                      else f"{speeds[i].name}_dot", real=True) for i in free])
         return Ms.extract(free, free), rhs, qdd_f
 
+    def equations_of_motion(self) -> list[tuple[list, sp.Expr, sp.Expr]]:
+        """Eq. (61) row by row, as shown to a reader: ([(M*_ij, q̈_j) for each j], (N* q̇)_i, F*_i).
+
+        The entries are simplified for reading (within a time budget); the raw forms are
+        :attr:`M_star`, :attr:`N_star_qdot` and :attr:`F_star`.
+        """
+        budget = [2 * _DISPLAY_BUDGET_S]
+        qdd = [_acceleration(u) for u in self.model.speeds]
+        Ms, Nq, F = self.M_star, self.N_star_qdot, self.F_star
+        rows = []
+        for i in range(Ms.rows):
+            inertia = [(_display(Ms[i, j], budget), qdd[j]) for j in range(Ms.cols)]
+            rows.append((inertia, _display(Nq[i], budget), _display(F[i], budget)))
+        return rows
+
     def _repr_markdown_(self) -> str:
         m = self.model
         lines = [f"**{m.name}** ({m.dim}D, {len(m.bodies)} bodies): {m.description}", "",
@@ -345,8 +463,8 @@ class DerivedModel:
 
     def _steps(self) -> list[Step]:
         kin, kn, m, names = self.kinematics, self.kinetics, self.model, self.names
-        L = lambda e: printing.latex(e, names)  # noqa: E731
-        LD = lambda e: printing.latex(_display(e), names)  # noqa: E731
+        L = dict(render=None, names=names, simplify=False)      # printed as computed
+        LD = dict(render=None, names=names, simplify=True)      # simplified for reading
         steps: list[Step] = []
         for bk in kin.bodies:
             b = bk.body
@@ -356,70 +474,71 @@ class DerivedModel:
             if isinstance(b.joint, (Free, Spherical)) or p is None:
                 steps.append(Step(f"Frame connection of body {a} ({b.name})", "6" if p is None else "7",
                                   "Position and orientation of the body frame seen from the inertial frame.",
-                                  f"E^{{({a})}}", lambda bk=bk: bk.E, LD))
+                                  f"E^{{({a})}}", lambda bk=bk: bk.E, **LD))
             else:
                 steps.append(Step(f"Relative frame connection of body {a} ({b.name})", "7",
                                   f"The {type(b.joint).__name__.lower()} joint: rotation $R^{{({rel})}}$ and position $s^{{({rel})}}$ "
                                   f"of body {a}'s centre of mass in the frame of body {p}.",
-                                  f"E^{{({rel})}}", lambda bk=bk: bk.E_rel, LD))
+                                  f"E^{{({rel})}}", lambda bk=bk: bk.E_rel, **LD))
                 steps.append(Step(f"Frame connection of body {a} ({b.name})", "8",
                                   "Composition along the tree.",
-                                  f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, LD))
+                                  f"E^{{({a})}} = E^{{({p})}} E^{{({rel})}}", lambda bk=bk: bk.E, **LD))
             steps.append(Step(f"Time rate of the frame connection of body {a}", "11",
                               r"$\Omega = E^{-1}\dot{E}$: the angular velocity matrix $\tilde{\omega}$ and the velocity in body components.",
                               f"\\Omega^{{({a})}} = \\left(E^{{({a})}}\\right)^{{-1}} \\dot{{E}}^{{({a})}}",
-                              lambda bk=bk: bk.Omega, LD))
+                              lambda bk=bk: bk.Omega, **LD))
             depth = len(m.path_to_root(b.name)) - 1  # 0: from the inertial frame, 1: crane-like, 2+: boom-like
             eq_w, eq_x = (("15", "16"), ("22", "23"))[depth] if depth < 2 else ("28", "30")
             steps.append(Step(f"Angular velocity of body {a}", eq_w,
                               "Body components; written linearly in the essential velocities.",
-                              f"\\omega^{{({a})}}", lambda bk=bk: bk.omega, LD))
+                              f"\\omega^{{({a})}}", lambda bk=bk: bk.omega, **LD))
             steps.append(Step(f"Velocity of the centre of mass of body {a}", eq_x,
-                              "Inertial components.", f"\\dot{{x}}^{{({a})}}_{{C}}", lambda bk=bk: bk.xdot, LD))
+                              "Inertial components.", f"\\dot{{x}}^{{({a})}}_{{C}}", lambda bk=bk: bk.xdot, **LD))
         steps.append(Step("Essential generalized velocities", "31",
                           "The independent velocities of the model, in order.", "\\{\\dot{q}\\}",
-                          lambda: kin.qdot, L))
+                          lambda: kin.qdot, **L))
         steps.append(Step("The B matrix", "32",
                           r"$\{\dot{X}\} = [B]\{\dot{q}\}$: $B$ is the Jacobian of the velocity list in the essential velocities, "
                           r"shown by blocks (rows: $\dot{x}^{(\alpha)}$, $\omega^{(\alpha)}$; columns: the joints).",
-                          "[B]", lambda: kin.B_blocks(), lambda blocks: printing.latex_blocks(
-                              [[_display(x) for x in row] for row in blocks], names)))
+                          "[B]", lambda: kin.B_blocks(), lambda blocks: _render_blocks("B", blocks, names)))
         steps.append(Step("Time derivative of B", "",
                           r"$\dot{B}$ (used in Eq. 61) by the chain rule, with $\dot{R} = R\tilde{\omega}$ for a free base and joint rates for joint angles.",
-                          "[\\dot{B}]", lambda: kin.B_dot, lambda e: printing.latex(_display(e), names)))
+                          "[\\dot{B}]", lambda: kin.B_dot, **LD))
         steps.append(Step("The mass matrix", "40",
                           "Masses for the translations, inertia about the centre of mass in body axes.",
-                          "[M]", lambda: kn.M, L))
+                          "[M]", lambda: kn.M, **L))
         steps.append(Step("Variation of the frame connection", "42",
                           r"$\delta\Pi^{(\alpha)} = (E^{(\alpha)})^{-1}\delta E^{(\alpha)}$: the virtual rotation $\delta\tilde{\pi}$ and the virtual displacement.",
                           "\\delta\\Pi^{(\\alpha)}", lambda: sp.Matrix([[sp.Symbol("\\delta\\tilde{\\pi}^{(\\alpha)}"),
                                                                          sp.Symbol("R^{(\\alpha)T}\\delta x^{(\\alpha)}")],
-                                                                        [0, 0]]), L))
+                                                                        [0, 0]]), **L))
         restr = derive_restriction(m.dim)
         for i, (label, expr) in enumerate(restr.lines):
             steps.append(Step(f"Restricted variation, line {i + 1}", "46",
                               r"Commuting $\delta$ and $d/dt$ on a family $R(t, \epsilon)$ and using $R^T R = I$.", label,
-                              lambda expr=expr: expr, lambda e: printing.latex(e, names)))
+                              lambda expr=expr: expr, **L))
         steps.append(Step("Restricted variation, result", "46",
                           r"$\delta\omega - \frac{d}{dt}\delta\pi = A\,\delta\pi$, with $A$ read off by sympy.",
-                          "A", lambda: restr.A, L))
+                          "A", lambda: restr.A, **L))
         steps.append(Step("The D matrix", "49",
                           r"Block-diagonal, with $A = \tilde{\omega}^{(\alpha)}$ on the rotational blocks.",
-                          "[D]", lambda: kn.D, L))
+                          "[D]", lambda: kn.D, **L))
         steps.append(Step("Applied forces and moments", "54",
                           "Forces in inertial components, moments in body components, actuator pairs.",
-                          "\\{Q\\}", lambda: kn.Q, LD))
-        steps.append(Step("Generalized forces", "57", r"$\{F^*\} = [B]^T\{Q\}$.", "\\{F^{*}\\}", lambda: kn.F_star, LD))
+                          "\\{Q\\}", lambda: kn.Q, **LD))
+        steps.append(Step("Generalized forces", "57", r"$\{F^*\} = [B]^T\{Q\}$.", "\\{F^{*}\\}", lambda: kn.F_star, **LD))
         steps.append(Step("Hamilton's principle", "59",
                           r"Integrating $\delta\int (K - U)\,dt + \int \delta W\,dt = 0$ by parts with the restriction (Eq. 46):",
                           "", lambda: None,
                           lambda _: "\\{\\delta\\tilde{X}\\}^{T}\\left(\\{\\dot{H}\\} + [D]\\{H\\} - \\{Q\\}\\right) = 0,"
                                     "\\quad \\{H\\} = [M][B]\\{\\dot{q}\\}"))
-        steps.append(Step("Reduced mass matrix", "61", r"$[M^*] = [B]^T[M][B]$.", "[M^{*}]", lambda: kn.M_star, LD))
+        steps.append(Step("Reduced mass matrix", "61", r"$[M^*] = [B]^T[M][B]$.", "[M^{*}]", lambda: kn.M_star, **LD))
         steps.append(Step("Velocity term", "61", r"$[N^*]\{\dot{q}\} = [B]^T([M][\dot{B}] + [D][M][B])\{\dot{q}\}$.", "[N^{*}]\\{\\dot{q}\\}",
-                          lambda: kn.N_star_qdot, LD))
-        steps.append(Step("Equations of motion", "61", r"$[M^*]\{\ddot{q}\} + [N^*]\{\dot{q}\} = \{F^*\}$.", "", lambda: None,
-                          lambda _: "[M^{*}]\\{\\ddot{q}\\} + [N^{*}]\\{\\dot{q}\\} = \\{F^{*}\\}"))
+                          lambda: kn.N_star_qdot, **LD))
+        steps.append(Step("Equations of motion", "61",
+                          r"$[M^*]\{\ddot{q}\} + [N^*]\{\dot{q}\} = \{F^*\}$, row by row: one equation for each essential velocity.",
+                          "", lambda: self.equations_of_motion(),
+                          lambda rows: _render_equations(rows, names)))
         if m.prescriptions:
             steps.append(Step("Prescribed motions", "64",
                               "Coordinates given as functions of time: their rows give the joint torques needed.",

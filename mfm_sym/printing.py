@@ -23,7 +23,8 @@ from typing import Mapping
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-__all__ = ["latex", "latex_matrix", "latex_blocks", "equation", "symbol_latex", "NotationPrinter",
+__all__ = ["latex", "latex_matrix", "latex_blocks", "equation", "symbol_latex", "NotationPrinter", "display_latex",
+           "display_blocks", "aligned_blocks", "broken_lines", "tex_width", "width_of",
            "PRINT_NAMES"]
 
 #: LaTeX names of symbols used by the variations derivation
@@ -122,3 +123,268 @@ def latex_blocks(blocks: list[list[sp.MatrixBase]], names: Mapping[sp.Symbol, st
 def equation(lhs: str, rhs: str) -> str:
     """``lhs = rhs``."""
     return f"{lhs} = {rhs}"
+
+
+# ------------------------------------------------------------------------------------------
+# Readable display: long results broken to fit a text column, by construction.
+
+#: width of the book's text column in the units of :func:`tex_width` (the column is 676 px at a
+#: 1280 px window, one unit typesets as about 18.4 px; the rest is a margin for the estimate)
+COLUMN_EM = 34.0
+CHECK = "\\;\\checkmark"
+
+
+def tex_width(tex: str) -> float:
+    """Rough typeset width of a LaTeX string, in em (letters ≈ 0.55 em, scripts smaller).
+
+    An estimate for breaking lines; the book's browser test measures the real width.
+    """
+    s = re.sub(r"\\(left|right|big|Big|bigg|Bigg|displaystyle|mathrm|text|operatorname)\b", "", tex)
+    s = re.sub(r"\\begin\{[a-z]+\*?\}(\{[^}]*\})?|\\end\{[a-z]+\*?\}", "", s)
+    s = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", lambda m: max(m.group(1), m.group(2), key=len), s)
+    width, depth, script = 0.0, 0, []
+    i = 0
+    while i < len(s):
+        c = s[i]
+        if c in "^_":
+            script.append(depth)
+            i += 1
+            if i < len(s) and s[i] != "{":      # a one-character script
+                width += 0.4
+                script.pop()
+                i += 1
+            continue
+        if c == "{":
+            depth += 1
+        elif c == "}":
+            depth -= 1
+            if script and script[-1] == depth:
+                script.pop()
+        elif c == "\\":
+            m = re.match(r"\\([A-Za-z]+|.)", s[i:])
+            word = m.group(1)
+            i += len(m.group(0))
+            w = {"sin": 1.4, "cos": 1.5, "tan": 1.5, "quad": 1.0, "qquad": 2.0, ",": 0.17, ";": 0.28, "\\": 0.0,
+                 "{": 0.5, "}": 0.5, "cdot": 0.8, "checkmark": 0.9}.get(word, 0.6)
+            width += w * (0.7 if script else 1.0)
+            continue
+        elif c in "+-=":
+            width += 1.3 * (0.7 if script else 1.0)
+        elif c == "&":
+            width += 1.0
+        elif c not in " ":
+            width += 0.55 * (0.7 if script else 1.0)
+        i += 1
+    return width
+
+
+def _sum_terms(expr: sp.Expr, names: Mapping) -> list[str]:
+    """The terms of a sum as LaTeX, each with its sign (``+ …`` / ``- …``; the first without ``+``)."""
+    out = []
+    for k, term in enumerate(sp.Add.make_args(expr)):
+        neg = term.could_extract_minus_sign()
+        body = _doprint(-term if neg else term, names)
+        if isinstance(-term if neg else term, sp.Add):
+            body = f"\\left({body}\\right)"
+        out.append(("- " if neg else ("" if k == 0 else "+ ")) + body)
+    return out
+
+
+def _pieces(expr, names: Mapping, width: float) -> list[str]:
+    """LaTeX pieces of ``expr`` with a line break allowed between any two of them.
+
+    A sum breaks between its terms; a term wider than ``width`` that is a product with a sum as
+    factor breaks inside that sum, between \\big( and \\big).
+    """
+    if not isinstance(expr, sp.Add):
+        text = _doprint(expr, names)
+        if tex_width(text) <= width or not isinstance(expr, (sp.Mul, sp.Pow)):
+            return [text]
+        factors = list(expr.args) if isinstance(expr, sp.Mul) else [expr]
+        breakable = [f for f in factors if isinstance(f, sp.Add)
+                     or (isinstance(f, sp.Pow) and isinstance(f.base, sp.Add) and f.exp.is_Integer and f.exp > 0)]
+        if not breakable:
+            return [text]
+        inner = max(breakable, key=lambda f: tex_width(_doprint(f, names)))
+        rest = sp.Mul(*[f for f in factors if f is not inner])
+        neg = rest.could_extract_minus_sign()
+        rest = -rest if neg else rest
+        coeff = "" if rest == 1 else _doprint(rest, names) + "\\,"
+        power = "" if isinstance(inner, sp.Add) else f"^{{{inner.exp}}}"
+        pieces = _pieces(inner if isinstance(inner, sp.Add) else inner.base, names, width)
+        pieces[0] = ("- " if neg else "") + coeff + "\\big(" + pieces[0]
+        pieces[-1] += "\\big)" + power
+        return pieces
+    out = []
+    for k, term in enumerate(sp.Add.make_args(expr)):
+        neg = term.could_extract_minus_sign()
+        sign = "- " if neg else ("" if k == 0 else "+ ")
+        sub = _pieces(-term if neg else term, names, width)
+        out.append(sign + sub[0])
+        out.extend(sub[1:])
+    return out
+
+
+def _fill(pieces: list[str], width: float) -> list[str]:
+    """Greedy lines of pieces no wider than ``width`` (a piece wider than that is a line alone)."""
+    lines, cur = [], ""
+    for p in pieces:
+        if cur and tex_width(cur + " " + p) > width:
+            lines.append(cur)
+            cur = p
+        else:
+            cur = f"{cur} {p}".strip()
+    if cur:
+        lines.append(cur)
+    return lines
+
+
+def broken_lines(lhs: str, expr, names: Mapping | None = None, width: float = COLUMN_EM) -> list[str]:
+    """``lhs = expr`` as rows of an ``aligned`` block (``lhs &= …`` then ``&\\quad + …``), each fitting ``width``."""
+    names = {**PRINT_NAMES, **(names or {})}
+    head = f"{lhs} &= " if lhs else "&"
+    avail = width - tex_width(lhs) - 1.5
+    if avail < width / 2:                   # a long left-hand side: the result starts below it
+        rows = [f"{lhs} &= {{}}"] if lhs else []
+        lines = _fill(_pieces(expr, names, width - 2), width - 2)
+        return rows + ["&\\quad " + ln for ln in lines]
+    lines = _fill(_pieces(expr, names, avail), avail)
+    return [head + lines[0]] + ["&\\quad " + ln for ln in lines[1:]]
+
+
+def _aligned(rows: list[str]) -> str:
+    return "\\begin{aligned}" + " \\\\ ".join(rows) + "\\end{aligned}"
+
+
+def width_of(expr, tex: str, names: Mapping) -> float:
+    """Estimated width of ``expr`` typeset as ``tex``: a matrix by its widest entry in each column."""
+    if not isinstance(expr, sp.MatrixBase) or expr.shape == (1, 1):
+        return tex_width(tex)
+    cols = [max(tex_width(_doprint(expr[i, j], names)) for i in range(expr.rows)) for j in range(expr.cols)]
+    return sum(cols) + 1.0 * (expr.cols - 1) + 1.5
+
+
+def _entry_name(lhs: str, index: str) -> str:
+    """``\\{Q\\}`` → ``Q_{3}``, ``[M^{*}]`` → ``M^{*}_{77}``, anything else → ``(lhs)_{3}``."""
+    m = re.fullmatch(r"\\\{(.*)\\\}|\[(.*)\]", lhs.strip())
+    if m and "\\" not in (m.group(1) or m.group(2)).replace("\\dot", "").replace("\\omega", ""):
+        return f"{m.group(1) or m.group(2)}_{{{index}}}"
+    return f"\\left({lhs}\\right)_{{{index}}}" if lhs else f"({index})"
+
+
+#: characters of LaTeX per displayed block (MathJax stops at 5 kB of input per formula)
+BLOCK_CHARS = 4000
+
+
+def display_blocks(lhs: str, expr, names: Mapping | None = None, width: float = COLUMN_EM,
+                   where: bool = True) -> list[str]:
+    """``lhs = expr`` as one or more LaTeX blocks that fit a text column of ``width``, by construction.
+
+    * a zero result of a difference (``lhs`` holds a minus sign) reads ``lhs = 0 ✓``;
+    * a result that fits is printed whole (matrices in {·} / [·]);
+    * a longer scalar is broken between its terms over aligned lines;
+    * a matrix too wide is printed entry by entry (upper triangle of a symmetric one), its zero
+      entries in one line, each entry broken over lines;
+    * sub-expressions repeated in a long result are named κ₁, κ₂, … in a "where" list;
+    * the lines are cut into blocks of at most ``BLOCK_CHARS`` characters.
+    """
+    names = {**PRINT_NAMES, **(names or {})}
+    if isinstance(expr, str):
+        return [f"{lhs} = {expr}" if lhs else expr]
+    if isinstance(expr, sp.MatrixBase) and expr.shape == (1, 1):
+        expr = expr[0, 0]
+    if isinstance(expr, sp.MatrixBase) and all(v == 0 for v in expr) or (isinstance(expr, sp.Basic) and expr == 0):
+        tail = CHECK if "-" in lhs else ""
+        return [f"{lhs} = 0{tail}" if lhs else "0"]
+    whole = latex(expr, names)
+    if width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
+        return [f"{lhs} = {whole}" if lhs else whole]
+    listing, defs = expr, []
+    if where:
+        listing, defs = _named_repeats(expr)
+    rows = _rows(lhs, listing, names, width)
+    if defs:
+        rows.append("&\\text{where}")
+        for sym, value in defs:
+            rows.extend(broken_lines(_doprint(sym, names), value, names, width))
+    return aligned_blocks(rows)
+
+
+def aligned_blocks(rows: list[str]) -> list[str]:
+    """Rows of an ``aligned`` environment cut into blocks of at most ``BLOCK_CHARS`` characters."""
+    blocks, cur = [], []
+    for row in rows:
+        if cur and sum(len(r) + 4 for r in cur) + len(row) > BLOCK_CHARS:
+            blocks.append(_aligned(cur))
+            cur = []
+        cur.append(row)
+    return blocks + [_aligned(cur)] if cur else blocks
+
+
+def display_latex(lhs: str, expr, names: Mapping | None = None, width: float = COLUMN_EM,
+                  where: bool = True) -> str:
+    """:func:`display_blocks` as one LaTeX string (the blocks one below the other)."""
+    blocks = display_blocks(lhs, expr, names, width, where)
+    return blocks[0] if len(blocks) == 1 else "\\begin{gathered}" + " \\\\[4pt] ".join(blocks) + "\\end{gathered}"
+
+
+def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
+    if not isinstance(expr, sp.MatrixBase):
+        return broken_lines(lhs, expr, names, width)
+    whole = latex_matrix(expr, names)
+    if width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
+        return [f"{lhs} &= {whole}"]
+    vector = 1 in expr.shape
+    symmetric = expr.is_square and expr == expr.T
+    rows, zeros = [], []
+    for i in range(expr.shape[0]):
+        for j in range(expr.shape[1]):
+            if symmetric and j < i:
+                continue
+            index = str(max(i, j) + 1) if vector else f"{i + 1}{j + 1}" if max(expr.shape) < 10 else f"{i + 1},{j + 1}"
+            if expr[i, j] == 0:
+                zeros.append(index)
+                continue
+            rows.extend(broken_lines(_entry_name(lhs, index), expr[i, j], names, width))
+    if symmetric:
+        rows.insert(0, f"&\\text{{symmetric; entries on and above the diagonal:}}")
+    if zeros:
+        if len(zeros) > 8:
+            rows.append("&\\text{all other entries are } 0")
+        else:
+            rows.append(f"&{_entry_name(lhs, 'i')} = 0\\ \\text{{for}}\\ i = {', '.join(zeros)}")
+    return rows
+
+
+#: sub-expressions repeated in a long result are named when at least this large (operations)
+_NAMED_MIN_OPS = 6
+
+
+def _named_repeats(expr):
+    """(expr with repeated sub-expressions replaced by κ₁, κ₂, …, [(κ_k, value)]).
+
+    Only sub-expressions that occur at least twice in the result and have ``_NAMED_MIN_OPS``
+    operations or more are named, so that the "where" list is short.
+    """
+    entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    kappa = (sp.Symbol(f"cse_{k}") for k in range(1, 10000))
+    replacements, reduced = sp.cse(entries, symbols=kappa, optimizations=None, order="none")
+    counts: dict = {}
+    for e in [r for _, r in replacements] + list(reduced):
+        for s in sp.preorder_traversal(e):
+            if isinstance(s, sp.Symbol):
+                counts[s] = counts.get(s, 0) + 1
+    keep, inline = [], {}
+    for sym, value in replacements:
+        value = value.xreplace(inline)
+        if counts.get(sym, 0) >= 2 and sp.count_ops(value) >= _NAMED_MIN_OPS:
+            keep.append((sym, value))
+        else:
+            inline[sym] = value
+    if not keep:
+        return expr, []
+    rename = {sym: sp.Symbol(f"kappa_{k + 1}") for k, (sym, _) in enumerate(keep)}
+    keep = [(rename[s], v.xreplace(rename)) for s, v in keep]
+    reduced = [r.xreplace(inline).xreplace(inline).xreplace(rename) for r in reduced]
+    out = sp.Matrix(expr.shape[0], expr.shape[1], reduced) if isinstance(expr, sp.MatrixBase) else reduced[0]
+    return out, keep

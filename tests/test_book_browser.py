@@ -70,7 +70,8 @@ INSPECT_PAGE = r"""(() => {
     untypeset: math.filter(m => !m.querySelector('mjx-container')).length,
     containers: document.querySelectorAll('mjx-container').length,
     mathErrors: document.querySelectorAll('mjx-merror').length,
-    rawMath: ['\\(', '\\)', '\\[', '$$', '\\begin{', '\\frac', '\\left'].filter(s => text.includes(s)),
+    rawMath: ['\\(', '\\)', '\\[', '$$'].filter(s => text.includes(s)),
+    rawCommands: [...new Set((text + ' ' + document.title).match(/\\[A-Za-z]+|\w*_dot\b/g) || [])],
     exercises: document.querySelectorAll('div.exercise').length,
     solutions: solutions.length,
     solutionsWithToggle: solutions.filter(s => s.querySelector('button.toggle-button')).length,
@@ -79,6 +80,38 @@ INSPECT_PAGE = r"""(() => {
     images: [...document.images].filter(i => i.complete && i.naturalWidth > 0).length,
     brokenImages: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src),
   };
+})()"""
+
+
+MEASURE_WIDTHS = r"""(() => {
+  // The text column, and everything in it that is wider: display math (the typeset formula itself,
+  // not its scroll box), cell outputs, tables and images.
+  const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
+  const style = getComputedStyle(article);
+  const column = article.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+  const items = MathJax && MathJax.startup && MathJax.startup.document
+    ? [...MathJax.startup.document.math] : [];
+  const texOf = node => {
+    const item = items.find(m => m.typesetRoot === node);
+    return item ? item.math : (node.textContent || '');
+  };
+  const wide = [];
+  const check = (what, node, width) => {
+    if (width > column + 1) wide.push({what, width: Math.round(width), text: texOf(node).slice(0, 120)});
+  };
+  article.querySelectorAll('mjx-container[display="true"]').forEach(c => {
+    const m = c.querySelector('mjx-math');
+    check('equation', c, m ? m.getBoundingClientRect().width : c.scrollWidth);
+  });
+  article.querySelectorAll('mjx-container:not([display="true"])').forEach(c => {
+    check('inline math', c, c.getBoundingClientRect().width);
+  });
+  article.querySelectorAll('.cell_output .output, .cell_output pre, table, img').forEach(e => {
+    if (e.closest('mjx-container')) return;
+    check(e.tagName.toLowerCase() === 'img' ? 'image' : 'output', e,
+          Math.max(e.scrollWidth, e.getBoundingClientRect().width));
+  });
+  return {column, wide};
 })()"""
 
 
@@ -115,6 +148,7 @@ def rendered(html, browser) -> dict[str, dict]:
         browser.drain(0.5)
         events = [e for e in browser.events if e.get("sessionId") == session]
         report = browser.evaluate(session, INSPECT_PAGE)
+        report["widths"] = browser.evaluate(session, MEASURE_WIDTHS)
         report["mathjax"] = state
         report["requests"] = [e["params"]["request"]["url"] for e in events
                               if e.get("method") == "Network.requestWillBeSent"]
@@ -173,6 +207,27 @@ def test_math_is_typeset_everywhere(rendered):
         assert page["containers"] >= page["math"], name
         assert page["mathErrors"] == 0, f"{name}: {page['mathErrors']} MathJax errors (unknown macro?)"
         assert page["rawMath"] == [], f"{name}: raw TeX left in the page text: {page['rawMath']}"
+
+
+def test_no_tex_command_or_dot_name_in_the_visible_text(rendered):
+    """Outside typeset math and code, a page shows no TeX command (``\\tilde``) and no ``theta_dot``.
+
+    The text checked is the page's title and body with code, code output listings and MathJax's
+    output removed: a leak is a formula that was not typeset or a symbol name printed as text.
+    """
+    leaks = {name: page["rawCommands"] for name, page in rendered.items() if page["rawCommands"]}
+    assert leaks == {}, f"raw TeX commands or _dot names in the visible text: {leaks}"
+
+
+def test_nothing_is_wider_than_the_text_column(rendered):
+    """At a 1280 px window every equation, cell output, table and image fits the text column."""
+    for name, page in rendered.items():
+        assert page["widths"]["column"] > 500, f"{name}: text column not found ({page['widths']})"
+    wide = {name: page["widths"]["wide"] for name, page in rendered.items() if page["widths"]["wide"]}
+    report = "\n".join(f"{name} (column {rendered[name]['widths']['column']:.0f} px): "
+                       + "; ".join(f"{w['what']} {w['width']} px: {w['text']!r}" for w in items)
+                       for name, items in wide.items())
+    assert wide == {}, "wider than the text column:\n" + report
     for chapter in CHAPTERS:
         assert rendered[chapter]["math"] >= 20, f"{chapter}: only {rendered[chapter]['math']} formulas"
 
