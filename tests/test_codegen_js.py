@@ -5,7 +5,9 @@ and the plain browser script (run in a ``vm`` context, where it must define
 For every model of :data:`mfm_sym.codegen.checking.CHECK_MODELS`, at 20 random states both
 flavours' massMatrix, forcing, qdot, prescribed, rhs, rk4Step, so3Step and step(state, t, dt, p)
 must equal the engine's lambdified functions (steppers written out again with numpy) to
-1e-12 relative. Also: the thrown errors name the function and the argument, rollPitchYaw
+1e-12 relative; ``step`` and ``lieStep`` must equal one step of the Python ``lie-rk4``
+(:func:`mfm_sym.simulation.integrators.lie_rk4_step`, Runge–Kutta–Munthe-Kaas) and, over many
+steps, show its fourth order. Also: the thrown errors name the function and the argument, rollPitchYaw
 recovers the angles of R3(yaw) R2(pitch) R1(roll), and the output is byte-identical when
 generated twice.
 """
@@ -53,6 +55,7 @@ function run(m) {
       rk4_step: m.rk4Step(s.t, y, s.dt, s.p),
       so3_step: m.so3Step(s.t, y, s.dt, s.p),
       step: m.step(y, s.t, s.dt, named),
+      lie_step: m.lieStep(s.t, y, s.dt, s.p),
     };
   });
 }
@@ -108,8 +111,67 @@ def test_module_and_browser_script_match_the_engine(tmp_path, name):
     assert set(out["exports"]) >= {"massMatrix", "forcing", "qdot", "prescribed", "rhs", "rk4Step", "so3Step",
                                    "step", "rollPitchYaw", "expSO3", "parameterVector", "PARAMETERS"}
     for flavour in ("module", "script"):
-        worst = compare_with_reference(dm, samples, out[flavour], TOLERANCE)
+        got = out[flavour]
+        lie = [{"step": g.pop("step"), "lie_step": g.pop("lie_step")} for g in got]
+        worst = compare_with_reference(dm, samples, got, TOLERANCE)
         print(name, flavour, {k: f"{v:.1e}" for k, v in worst.items()})
+        for s, g in zip(samples, lie):
+            want = python_lie_rk4_step(dm, s)
+            for key in ("step", "lie_step"):
+                err = np.abs(np.asarray(g[key]) - want).max() / max(1.0, np.abs(want).max())
+                assert err < TOLERANCE, (name, flavour, key, err)
+
+
+def python_lie_rk4_step(dm, s) -> np.ndarray:
+    """One step of the Python lie-rk4 (mfm_sym.simulation.integrators.lie_rk4_step) from a sample."""
+    from mfm_sym.simulation.integrators import ModelSystem, lie_rk4_step
+
+    numeric = dm.numeric
+    system = ModelSystem(numeric, dict(zip(dm.parameters, s.p)))
+    rotations, y = system.layout.split(np.concatenate([s.q, s.u]))
+    return system.layout.join(*lie_rk4_step(system, s.t, s.dt, rotations, y))
+
+
+LIE_RUN = r'''
+const { pathToFileURL } = require("url");
+(async () => {
+  const m = await import(pathToFileURL(process.argv[2]).href);
+  const [y0, p, tEnd, steps] = JSON.parse(process.argv[3]);
+  const out = {};
+  for (const n of steps) {
+    let y = y0.slice();
+    const dt = tEnd / n;
+    for (let k = 0; k < n; k++) y = m.step(y, k * dt, dt, p);
+    out[n] = y;
+  }
+  process.stdout.write(JSON.stringify(out));
+})().catch((e) => { console.error(e); process.exit(1); });
+'''
+
+
+def test_generated_lie_rk4_runs_like_python_and_is_fourth_order(tmp_path):
+    """The heavy top for 2 s: the generated step (lieStep) against Python's lie-rk4 with the same step
+    (agreement to round-off after 400 steps), and its error against a tight adaptive run falling by
+    about 2^4 when the step is halved (R stays on SO(3))."""
+    from mfm_sym.simulation import simulate
+
+    dm = derived("heavy_top")
+    mjs, _ = files_of(tmp_path, "heavy_top")
+    p = {"m": 1.0, "A": 0.02, "C": 0.04, "l": 0.1, "g": 9.81}
+    start = {"pitch1": 0.3, "omega1_3": 30.0}
+    python = simulate(dm, t_end=2.0, dt=0.005, method="lie-rk4", parameters=p, initial=start, energy=False)
+    y0 = np.concatenate([python.q[0], python.u[0]])
+    pv = [p[n] for n in dm.parameters]
+    out = json.loads(node(tmp_path, LIE_RUN, str(mjs), json.dumps([y0.tolist(), pv, 2.0, [100, 200, 400]])))
+    np.testing.assert_allclose(out["400"], np.concatenate([python.q[-1], python.u[-1]]), rtol=0, atol=1e-11)
+    tight = simulate(dm, t_end=2.0, dt=None, method="solve_ivp", parameters=p, initial=start, energy=False,
+                     rtol=1e-12, atol=1e-14)
+    exact = np.concatenate([tight.q[-1], tight.u[-1]])
+    errors = [np.abs(np.asarray(out[str(n)]) - exact).max() for n in (100, 200, 400)]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(orders > 3.5), (errors, orders)
+    R = np.asarray(out["400"])[:9].reshape(3, 3)
+    assert np.abs(R.T @ R - np.eye(3)).max() < 1e-13
 
 
 ERRORS = r'''

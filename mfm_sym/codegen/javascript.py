@@ -1,8 +1,11 @@
 """JavaScript target: an ES module (``mfm_<model>.mjs``) and a plain browser script (``mfm_<model>.js``).
 
 Both hold the same code. The module exports ``massMatrix``, ``forcing``, ``qdot``, ``prescribed``,
-``rhs``, ``rk4Step``, ``so3Step``, ``step(state, t, dt, p)``, ``expSO3``, ``rollPitchYaw``,
-``parameterVector`` and the name lists; the script attaches the same names, frozen, to
+``rhs``, ``rk4Step``, ``so3Step``, ``lieStep``, ``step(state, t, dt, p)``, ``expSO3``, ``rollPitchYaw``,
+``parameterVector`` and the name lists. ``step`` is ``lieStep``: the Runge–Kutta–Munthe-Kaas
+scheme with the classical RK4 tableau, fourth order on SO(3) (the ``lie-rk4`` method of
+:mod:`mfm_sym.simulation.integrators`, step for step); ``so3Step`` is the thesis's second-order
+scheme (RK4, then R ← R exp(Δt ω̄~), Eq. 68–69). The script attaches the same names, frozen, to
 ``window.MFM_<model>`` (``globalThis`` outside a browser). Arrays may be plain or typed;
 ``p`` may also be an object ``{name: value}``. Results are plain arrays (the mass matrix an
 array of rows). Errors are thrown as ``TypeError``/``RangeError`` naming the function and the
@@ -26,11 +29,11 @@ __all__ = ["generate_javascript", "global_name"]
 _TEMPLATE_NAMES = {
     "t", "q", "u", "p", "y", "dt", "state", "MODEL", "MFM_SYM_VERSION", "COORDINATES", "SPEEDS",
     "PARAMETERS", "PRESCRIBED", "ROTATIONS", "NQ", "NU", "NY", "NP", "massMatrix", "forcing", "qdot",
-    "prescribed", "rhs", "rk4Step", "so3Step", "step", "expSO3", "rollPitchYaw", "parameterVector",
+    "prescribed", "rhs", "rk4Step", "so3Step", "lieStep", "step", "expSO3", "rollPitchYaw", "parameterVector",
 }
 _PUBLIC = ["MODEL", "MFM_SYM_VERSION", "COORDINATES", "SPEEDS", "PARAMETERS", "PRESCRIBED", "ROTATIONS",
            "NQ", "NU", "NY", "NP", "parameterVector", "prescribed", "massMatrix", "forcing", "qdot", "rhs",
-           "rk4Step", "so3Step", "step", "expSO3", "rollPitchYaw"]
+           "rk4Step", "so3Step", "lieStep", "step", "expSO3", "rollPitchYaw"]
 
 
 def global_name(system: System) -> str:
@@ -130,8 +133,8 @@ def generate_javascript(system: System) -> dict[str, str]:
         "qdot(t, q, u, p) -> NQ numbers: dq/dt (dR/dt = R w~ row-major)",
         "prescribed(t, p) -> one [value, rate, acceleration] per prescribed coordinate",
         "rhs(t, y, p) -> NY numbers: dy/dt",
-        "rk4Step(t, y, dt, p), so3Step(t, y, dt, p) -> y(t + dt)",
-        "step(state, t, dt, p) -> the state [q, u] at t + dt (a new array; so3Step)",
+        "rk4Step(t, y, dt, p), so3Step(t, y, dt, p), lieStep(t, y, dt, p) -> y(t + dt)",
+        "step(state, t, dt, p) -> the state [q, u] at t + dt (a new array; lieStep, 4th order on SO(3))",
         "expSO3(w, dt = 1) -> 9 numbers row-major: exp(dt w~)",
         "rollPitchYaw(R) -> [roll, pitch, yaw], R = R3(yaw) R2(pitch) R1(roll), R as 9 numbers row-major or 3 rows",
         "parameterVector({name: value}) -> p in PARAMETERS order",
@@ -312,11 +315,18 @@ function so3Step(t, y, dt, p) {
   return _so3(t, _vector(y, NY, "y", "so3Step", _Y_NAMES), dt, _params(p, "so3Step"));
 }
 
-/** The state [q, u] at t + dt (so3Step); returns a new array. */
+/** y(t + dt) by one Runge-Kutta-Munthe-Kaas step (classical RK4 tableau): fourth order, R stays on SO(3). */
+function lieStep(t, y, dt, p) {
+  t = _number(t, "t", "lieStep");
+  dt = _number(dt, "dt", "lieStep");
+  return _lie(t, _vector(y, NY, "y", "lieStep", _Y_NAMES), dt, _params(p, "lieStep"));
+}
+
+/** The state [q, u] at t + dt (lieStep); returns a new array. */
 function step(state, t, dt, p) {
   t = _number(t, "t", "step");
   dt = _number(dt, "dt", "step");
-  return _so3(t, _vector(state, NY, "state", "step", _Y_NAMES), dt, _params(p, "step"));
+  return _lie(t, _vector(state, NY, "state", "step", _Y_NAMES), dt, _params(p, "step"));
 }
 '''
 
@@ -335,11 +345,82 @@ function _so3(t, y, dt, p) {
   }
   return out;
 }
+
+/** dexp^-1 for a body rate: phi' = w + phi x w / 2 + c phi x (phi x w), c = (1 - (a/2) cot(a/2))/a^2, a = |phi|. */
+function _dexpInv(f, w) {
+  const a2 = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+  let c;
+  if (a2 < 1e-6) {
+    c = 1 / 12 + a2 / 720 + (a2 * a2) / 30240;
+  } else {
+    const a = Math.sqrt(a2);
+    c = (1 - (0.5 * a) / Math.tan(0.5 * a)) / a2;
+  }
+  const v = [f[1] * w[2] - f[2] * w[1], f[2] * w[0] - f[0] * w[2], f[0] * w[1] - f[1] * w[0]];
+  const u = [f[1] * v[2] - f[2] * v[1], f[2] * v[0] - f[0] * v[2], f[0] * v[1] - f[1] * v[0]];
+  return [w[0] + 0.5 * v[0] + c * u[0], w[1] + 0.5 * v[1] + c * u[1], w[2] + 0.5 * v[2] + c * u[2]];
+}
+
+/** The rotations of y0 turned by exp(phi~) (R = R0 exp(phi~)), written into y. */
+function _turn(y, y0, phis) {
+  ROTATIONS.forEach(([qo], b) => {
+    const e = _expSO3(phis[b][0], phis[b][1], phis[b][2], 1);
+    for (let i = 0; i < 3; i++) {
+      const r0 = y0[qo + 3 * i], r1 = y0[qo + 3 * i + 1], r2 = y0[qo + 3 * i + 2];
+      for (let k = 0; k < 3; k++) y[qo + 3 * i + k] = r0 * e[k] + r1 * e[3 + k] + r2 * e[6 + k];
+    }
+  });
+}
+
+const _ROTATION_ENTRY = (() => {
+  const m = new Array(NY).fill(false);
+  for (const [qo] of ROTATIONS) for (let i = 0; i < 9; i++) m[qo + i] = true;
+  return m;
+})();
+
+/** Runge-Kutta-Munthe-Kaas (RK4 tableau) on SO(3)^n x R^m, as the lie-rk4 method of mfm_sym.simulation:
+ * each R = R(t) exp(phi~) with phi' = dexp^-1_phi(omega); every other entry of y by classical RK4. */
+function _lie(t, y, dt, p) {
+  const n = y.length, h = 0.5 * dt;
+  const omegas = (s) => ROTATIONS.map(([, uo]) => [s[NQ + uo], s[NQ + uo + 1], s[NQ + uo + 2]]);
+  const stage = (F, c, phis) => {
+    const s = new Array(n);
+    for (let i = 0; i < n; i++) s[i] = _ROTATION_ENTRY[i] ? 0 : y[i] + c * F[i];
+    _turn(s, y, phis);
+    return s;
+  };
+  const scale = (K, c) => K.map((k) => [c * k[0], c * k[1], c * k[2]]);
+  const F1 = _rhs(t, y, p);
+  const K1 = omegas(y);
+  const p2 = scale(K1, h);
+  const y2 = stage(F1, h, p2);
+  const F2 = _rhs(t + h, y2, p);
+  const K2 = omegas(y2).map((w, b) => _dexpInv(p2[b], w));
+  const p3 = scale(K2, h);
+  const y3 = stage(F2, h, p3);
+  const F3 = _rhs(t + h, y3, p);
+  const K3 = omegas(y3).map((w, b) => _dexpInv(p3[b], w));
+  const p4 = scale(K3, dt);
+  const y4 = stage(F3, dt, p4);
+  const F4 = _rhs(t + dt, y4, p);
+  const K4 = omegas(y4).map((w, b) => _dexpInv(p4[b], w));
+  const c = dt / 6, out = new Array(n);
+  for (let i = 0; i < n; i++) {
+    out[i] = _ROTATION_ENTRY[i] ? 0 : y[i] + c * (F1[i] + 2 * F2[i] + 2 * F3[i] + F4[i]);
+  }
+  const phis = K1.map((k1, b) => [0, 1, 2].map((j) => c * (k1[j] + 2 * K2[b][j] + 2 * K3[b][j] + K4[b][j])));
+  _turn(out, y, phis);
+  return out;
+}
 '''
 
 _SO3_ALIAS = r'''
 function _so3(t, y, dt, p) {
   return _rk4(t, y, dt, p); // no rotation matrix in q
+}
+
+function _lie(t, y, dt, p) {
+  return _rk4(t, y, dt, p); // no rotation matrix in q: RKMK4 is classical RK4
 }
 '''
 
