@@ -29,7 +29,8 @@ from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
-from .thesis.parameters import THESIS, ship_inertia
+from .thesis.beyond import AFLOAT_NOTES, afloat_parameters, derived_at_sea, roll_natural_period
+from .thesis.parameters import THESIS
 
 if TYPE_CHECKING:  # pragma: no cover
     from .simulation import SimulationResult
@@ -62,85 +63,15 @@ class WebViewError(RuntimeError):
 
 
 # ------------------------------------------------------------------------------ parameters
+# One parameter set for the page and chapter 13: mfm_sym.thesis.beyond.afloat_parameters (the
+# thesis's box hull afloat, its hydrostatics, damping, crane and boom). The page only changes
+# the excitation, GMt and the restoring switch, and shows the natural roll period of the set.
 
-
-def _defaults() -> tuple[dict[str, float], dict[str, str]]:
-    g = THESIS["g"].value
-    m1, m3 = THESIS["m1"].value, THESIS["m3"].value
-    length, width = THESIS["ship_length"].value, THESIS["ship_width"].value
-    J11, J12, J13 = ship_inertia("corrected")
-    displacement = m1 + m3  # t (the crane is massless, Eq. 64)
-    GMt, GMl = 2.0, 100.0  # m
-    rho, waterplane_coefficient = 1.025, 0.8  # t/m³ (sea water), C_wp of a full hull
-    roll_stiffness = displacement * g * GMt  # kN·m/rad
-    pitch_stiffness = displacement * g * GMl
-    zeta_roll, zeta_pitch, yaw_time_constant = 0.05, 0.2, 30.0  # -, -, s
-    crane_cm_height = THESIS["crane_cm_height"].value
-    crane_top = THESIS["crane_top_height"].value
-    outreach = THESIS["boom_outreach"].value
-    boom_elevation = math.radians(81 / 2)  # the boom's centre line in its own frame, above e1
-    p = {
-        "m1": m1, "J11": J11, "J12": J12, "J13": J13,
-        "m2": 0.0, "J21": 0.0, "J22": 0.0, "J23": 0.0,
-        "m3": m3,
-        "J31": THESIS["J31"].value * 1e-3, "J32": THESIS["J32"].value * 1e-3, "J33": THESIS["J33"].value * 1e-3,
-        "h1": 0.0, "h2": 0.0, "h3": crane_cm_height,
-        "d1": 0.0, "d2": 0.0, "d3": crane_top - crane_cm_height,
-        "c1": outreach / 2 * math.cos(boom_elevation), "c2": 0.0, "c3": outreach / 2 * math.sin(boom_elevation),
-        "g": g,
-        "phi_rate": THESIS["phi_rate"].value,
-        "A": math.radians(81 / 2),
-        "T_boom": 1.0 / THESIS["f"].value,
-        "hs": 1.0, "GMt": GMt, "GMl": GMl,
-        "c_roll": 2 * zeta_roll * math.sqrt(roll_stiffness * J11),
-        "c_pitch": 2 * zeta_pitch * math.sqrt(pitch_stiffness * J12),
-        "c_yaw": J13 / yaw_time_constant,
-        "k_heave": rho * g * waterplane_coefficient * length * width,
-    }
-    notes = {
-        "m1": "t; ship mass (section 4, after Eq. 63)",
-        "J11": "t·m²; ship roll moment of a solid 85 x 22 x 10 m cuboid, m(w² + h²)/12 (Eq. 63 with the axes corrected, "
-               "see mfm_sym.thesis.errata.ship_inertia_axes)",
-        "J12": "t·m²; ship pitch moment, m(d² + h²)/12 (Eq. 63, axes corrected)",
-        "J13": "t·m²; ship yaw moment, m(d² + w²)/12 (Eq. 63, axes corrected)",
-        "m2": "t; the crane tower is massless (Eq. 64)",
-        "J21": "t·m²; massless crane (Eq. 64)", "J22": "t·m²; massless crane (Eq. 64)", "J23": "t·m²; massless crane (Eq. 64)",
-        "m3": "t; boom, 78 + 3.8 + 3.4 (section 4; appendix D M(13,13))",
-        "J31": "t·m²; the printed boom moment 1.1763498e5 read as kg·m² (mfm_sym.thesis.errata.boom_inertia_plausibility)",
-        "J32": "t·m²; the printed 1.1800369e7 read as kg·m²",
-        "J33": "t·m²; the printed 1.1739636e7 read as kg·m²",
-        "h1": "m; crane joint from the ship's CM, ship frame (appendix D h21)",
-        "h2": "m; (appendix D h22)",
-        "h3": "m; the crane's CM is 13.208 m above the ship's CM (appendix D comment at h23)",
-        "d1": "m; boom hinge from the crane's CM, crane frame (appendix D d31)",
-        "d2": "m; (appendix D d32; the outreach comment there belongs along e1, erratum g)",
-        "d3": "m; top of the crane 17.012 m above the ship's CM (appendix D comment at d33) minus 13.208 m",
-        "c1": "m; boom CM from the hinge, boom frame: half the 23.899 m outreach (a uniform boom) along the boom's "
-              "centre line, which is set 40.5° above e1 so that ξ = ±A (A = 40.5°) luffs the boom between "
-              "horizontal and 81° as in Dynamics.js; the thesis's J^(3) is diagonal in this frame",
-        "c2": "m; boom CM, boom frame (in the luffing plane)",
-        "c3": "m; boom CM above e1 of the boom frame, (23.899/2) sin 40.5°",
-        "g": "m/s²; 9.81 as in Dynamics.js (appendix E)",
-        "phi_rate": "rad/s; crane slewing rate 0.15 (section 4; appendix D dphi3)",
-        "A": "rad; boom amplitude 81°/2 about the mean elevation 40.5°, the default of Dynamics.js (appendix E gui "
-             "'Amplitude'); the text's 1.414 rad swings the boom through the crane",
-        "T_boom": "s; boom period 1/f = 20 s (f = 0.05 Hz, section 4; Dynamics.js 'Period' 20)",
-        "hs": "1 = hydrostatic restoring on, 0 = off (the thesis has none)",
-        "GMt": "m; transverse metacentric height (assumed; not in the thesis)",
-        "GMl": "m; longitudinal metacentric height (assumed, about the ship's length)",
-        "c_roll": "kN·m·s/rad; 5 % of critical roll damping, 2·0.05·sqrt(Δ g GMt J11) (assumed)",
-        "c_pitch": "kN·m·s/rad; 20 % of critical pitch damping (assumed)",
-        "c_yaw": "kN·m·s/rad; J13 / 30 s, a 30 s decay of yaw rate (assumed)",
-        "k_heave": "kN/m; ρ g C_wp L B with ρ = 1.025 t/m³ and C_wp = 0.8 (assumed)",
-    }
-    return p, notes
-
-
-#: Parameter values of the page and of :func:`export_trajectory` (tonne, metre, second).
-DEFAULT_PARAMETERS: dict[str, float]
-#: Unit and source of each default, by parameter name.
-PARAMETER_NOTES: dict[str, str]
-DEFAULT_PARAMETERS, PARAMETER_NOTES = _defaults()
+#: Parameter values of the page and of :func:`export_trajectory` (tonne, metre, second): those of
+#: :func:`mfm_sym.thesis.beyond.afloat_parameters`, the values chapter 13 uses.
+DEFAULT_PARAMETERS: dict[str, float] = afloat_parameters()
+#: Unit and source of each default, by parameter name (:data:`mfm_sym.thesis.beyond.AFLOAT_NOTES`).
+PARAMETER_NOTES: dict[str, str] = dict(AFLOAT_NOTES)
 
 #: Hull and boom sizes the page draws (m); the joint offsets come from the parameters.
 DISPLAY_GEOMETRY: dict[str, float] = {
@@ -178,16 +109,9 @@ def page_parameters(params: Mapping[str, Any] | None = None) -> dict[str, float]
 
 # ------------------------------------------------------------------------------ simulation
 
-_DERIVED: dict[str, Any] = {}
-
-
 def derived_model():
-    """``derive(ship_crane_at_sea())``, computed once per process."""
-    if "dm" not in _DERIVED:
-        from . import derive, models
-
-        _DERIVED["dm"] = derive(models.ship_crane_at_sea())
-    return _DERIVED["dm"]
+    """``derive(ship_crane_at_sea())``, computed once per process (shared with :mod:`mfm_sym.thesis.beyond`)."""
+    return derived_at_sea()
 
 
 def simulate_trajectory(

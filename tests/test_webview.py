@@ -31,6 +31,15 @@ def test_defaults_name_every_parameter_of_the_model():
     assert all(webview.PARAMETER_NOTES[n].strip() for n in names)
 
 
+def test_defaults_are_chapter_13s_parameters():
+    """One parameter set for the page and chapter 13: mfm_sym.thesis.beyond.afloat_parameters."""
+    from mfm_sym.thesis import beyond
+
+    assert webview.DEFAULT_PARAMETERS == beyond.afloat_parameters()
+    assert webview.PARAMETER_NOTES == beyond.AFLOAT_NOTES
+    assert webview.derived_model() is beyond.derived_at_sea()
+
+
 def test_defaults_are_the_thesis_numbers():
     p = webview.DEFAULT_PARAMETERS
     # ship: 4100 t, an 85 x 22 x 10 m cuboid (section 4), e1 along the length
@@ -38,30 +47,27 @@ def test_defaults_are_the_thesis_numbers():
     assert p["J11"] == pytest.approx(4100 * (22**2 + 10**2) / 12, rel=1e-14)
     assert p["J12"] == pytest.approx(4100 * (85**2 + 10**2) / 12, rel=1e-14)
     assert p["J13"] == pytest.approx(4100 * (85**2 + 22**2) / 12, rel=1e-14)
-    # massless crane (Eq. 64); boom 78 + 3.8 + 3.4 t with the printed moments read as kg·m²
-    assert p["m2"] == 0 and p["J21"] == p["J22"] == p["J23"] == 0
+    # boom 78 + 3.8 + 3.4 t with the printed moments read as kg·m²
     assert p["m3"] == pytest.approx(85.2, rel=1e-14)
     assert (p["J31"], p["J32"], p["J33"]) == pytest.approx((117.63498, 11800.369, 11739.636), rel=1e-12)
     # appendix D comments: crane CM 13.208 m up, top of the crane 17.012 m, outreach 23.899 m
     assert (p["h1"], p["h2"], p["h3"]) == (0, 0, pytest.approx(13.208))
     assert (p["d1"], p["d2"], p["d3"]) == (0, 0, pytest.approx(17.012 - 13.208))
-    # boom CM half the outreach along its centre line, 40.5° above e1 of the boom frame
-    assert math.hypot(p["c1"], p["c3"]) == pytest.approx(23.899 / 2) and p["c2"] == 0
-    assert math.degrees(math.atan2(p["c3"], p["c1"])) == pytest.approx(40.5)
+    assert (p["c1"], p["c2"], p["c3"]) == (pytest.approx(23.899 / 2), 0, 0)
     # excitation: φ̇ = 0.15 rad/s, f = 0.05 Hz, amplitude 81°/2 (Dynamics.js)
     assert p["phi_rate"] == 0.15 and p["T_boom"] == pytest.approx(20) and p["A"] == pytest.approx(40.5 * math.pi / 180)
     assert p["g"] == 9.81 and p["hs"] == 1
 
 
-def test_defaults_give_a_plausible_ship():
+def test_defaults_give_the_box_hull_afloat():
+    """GMt of a box (KB + BM − KG) and 5 % of critical roll damping, from the textbook formulas."""
     p = webview.DEFAULT_PARAMETERS
     delta = p["m1"] + p["m2"] + p["m3"]
+    draft = delta / (1.025 * 85 * 22)
+    assert p["GMt"] == pytest.approx(draft / 2 + 22**2 / (12 * draft) - 10 / 2, rel=1e-12)
     k_roll = delta * p["g"] * p["GMt"]
-    roll_period = 2 * math.pi * math.sqrt(p["J11"] / k_roll)
-    assert 8 < roll_period < 20  # seconds, typical of an 85 m vessel
     assert p["c_roll"] / (2 * math.sqrt(k_roll * p["J11"])) == pytest.approx(0.05)
-    heave_period = 2 * math.pi * math.sqrt(delta / p["k_heave"])
-    assert 2 < heave_period < 10
+    assert p["k_heave"] == pytest.approx(1.025 * 9.81 * 85 * 22)
 
 
 @pytest.mark.parametrize("params, words", [

@@ -19,7 +19,7 @@ import json
 import sympy as sp
 
 from ..model import t
-from .header import comment_block, header_lines
+from .header import STEPPERS, comment_block, header_lines
 from .naming import RESERVED, NameTable, identifier
 from .printers import printer
 from .system import Block, CodegenError, System
@@ -122,6 +122,24 @@ def _code(s: System) -> list[str]:
     return L
 
 
+_JS_STEPPERS = (
+    *STEPPERS[:-1],
+    "rotation. lieStep is the Runge-Kutta-Munthe-Kaas step with the same tableau: each R is",
+    "R(t) exp(phi~) with phi' = dexp^-1_phi(omega) integrated with the other entries, so R and",
+    "omega advance together inside the stages: fourth order, R on SO(3) to round-off (the lie-rk4",
+    "method of mfm_sym.simulation). step(state, t, dt, p) is lieStep (rk4_step when q holds no",
+    "rotation matrix).",
+)
+
+
+def _js_header(lines: list[str]) -> list[str]:
+    """The shared header with this target's steppers (step is lieStep here)."""
+    k = lines.index(STEPPERS[0])
+    if lines[k:k + len(STEPPERS)] != list(STEPPERS):
+        raise CodegenError("the header's stepper paragraph changed; update _JS_STEPPERS")
+    return lines[:k] + list(_JS_STEPPERS) + lines[k + len(STEPPERS):]
+
+
 def generate_javascript(system: System) -> dict[str, str]:
     """``{"mfm_<model>.mjs": ES module, "mfm_<model>.js": browser script}``."""
     s = system
@@ -142,14 +160,15 @@ def generate_javascript(system: System) -> dict[str, str]:
     ]
     index = lambda a, i: f"{a}[{i}]"  # noqa: E731
     code = _code(s)
-    mod_head = header_lines(s, title=f"{base}.mjs (ES module)", language="javascript", index=index, functions=functions)
+    mod_head = _js_header(header_lines(s, title=f"{base}.mjs (ES module)", language="javascript", index=index,
+                                       functions=functions))
     mod = comment_block(mod_head, "// ") + '"use strict";\n\n'
     mod += "\n".join(line.replace("@export ", "export ", 1) if line.startswith("@export ") else line
                      for line in code).rstrip("\n") + "\n"
     for name in _PUBLIC:
         mod = mod.replace(f"\nfunction {name}(", f"\nexport function {name}(")
-    scr_head = header_lines(s, title=f"{base}.js (browser script: defines window.{g})", language="javascript",
-                            index=index, functions=functions)
+    scr_head = _js_header(header_lines(s, title=f"{base}.js (browser script: defines window.{g})",
+                                       language="javascript", index=index, functions=functions))
     body = ["  " + line if line else "" for line in (ln.replace("@export ", "", 1) for ln in code)]
     scr = comment_block(scr_head, "// ")
     scr += "(function (root) {\n  \"use strict\";\n\n" + "\n".join(body).rstrip("\n") + "\n\n"

@@ -54,6 +54,10 @@ __all__ = [
     "afloat_parameters",
     "AFLOAT_NOTES",
     "compiled_at_sea",
+    "derived_at_sea",
+    "roll_natural_period",
+    "excitation_periods",
+    "roll_resonance_sweep",
     "AtSeaRun",
     "at_sea_run",
     "static_heel",
@@ -210,6 +214,81 @@ def compiled_at_sea(pinned: bool = False) -> CompiledEquations:
     from ..derivation import derive
 
     return CompiledEquations(derive(models.ship_crane_at_sea(spherical_ship=bool(pinned))))
+
+
+@lru_cache(maxsize=None)
+def derived_at_sea():
+    """``derive(models.ship_crane_at_sea())`` (the free ship), once per process; the 3D view
+    (:mod:`mfm_sym.webview`) uses the same one."""
+    from .. import models
+    from ..derivation import derive
+
+    return derive(models.ship_crane_at_sea())
+
+
+def roll_natural_period(parameters: Mapping[str, float] | None = None, theta: float = 1e-5) -> float:
+    """The natural period (s) of small rolls of the model afloat, from its own Eq. 61.
+
+    With the crane and boom held still along the bow (φ̇ = 0, A = 0) the ship at rest and upright
+    is perturbed by a roll θ about e1: the roll stiffness is k = −∂F*_ω1/∂θ (central difference
+    of the forcing of :meth:`DerivedModel.forcing`), and the roll inertia is M*_ω1ω1 less its
+    coupling to the free translations (the Schur complement over ẋ^(1): the ship rolls about the
+    common centre of mass, since nothing holds it sideways). T = 2π √(J/k). Neither water's added
+    mass nor damping is included. The same recipe runs in the 3D view (``web/src/engine.js``).
+    """
+    p = afloat_parameters() if parameters is None else {**afloat_parameters(), **parameters}
+    p.update(phi_rate=0.0, A=0.0)
+    dm = derived_at_sea()
+    names = dm.coordinates
+    q0 = np.zeros(len(names))
+    q0[[names.index(n) for n in ("R1_11", "R1_22", "R1_33")]] = 1.0
+    u0 = np.zeros(len(dm.speeds))
+    roll = dm.speeds.index("omega1_1")
+
+    def roll_moment(angle: float) -> float:
+        q = q0.copy()
+        c, s = math.cos(angle), math.sin(angle)
+        q[[names.index(n) for n in ("R1_22", "R1_23", "R1_32", "R1_33")]] = (c, -s, s, c)
+        return float(dm.forcing(0.0, q, u0, p)[roll])
+
+    k = -(roll_moment(theta) - roll_moment(-theta)) / (2 * theta)
+    M = np.asarray(dm.mass_matrix(0.0, q0, p), dtype=float)
+    x = [dm.speeds.index(n) for n in ("xdot1_1", "xdot1_2", "xdot1_3")]
+    J = M[roll, roll] - M[roll, x] @ np.linalg.solve(M[np.ix_(x, x)], M[x, roll])
+    if not k > 0:
+        raise ReproductionError(f"roll_natural_period: the ship has no positive roll stiffness (k = {k:.4g} kN·m/rad); "
+                                "it capsizes instead of rolling")
+    return 2 * math.pi * math.sqrt(J / k)
+
+
+def excitation_periods(parameters: Mapping[str, float] | None = None) -> dict[str, float]:
+    """The periods (s) at which the crane and boom load the ship.
+
+    ``slewing`` 2π/φ̇ (the boom's weight goes round once); ``luffing`` T_boom and its second
+    harmonic ``luffing_harmonic`` T_boom/2 (the reach c1 cos ξ and ξ̇² repeat twice per cycle);
+    and, since the heeling moment m3 g c1 cos ξ sin φ multiplies the two, the combination lines
+    ``harmonic_plus_slewing`` 2π/(2ω + φ̇) and ``harmonic_minus_slewing`` 2π/|2ω − φ̇|, ω = 2π/T_boom.
+    """
+    p = afloat_parameters() if parameters is None else {**afloat_parameters(), **parameters}
+    rate, w2 = abs(p["phi_rate"]), 4 * math.pi / p["T_boom"]
+    period = lambda w: 2 * math.pi / w if w > 0 else math.inf  # noqa: E731
+    return {"slewing": period(rate), "luffing": p["T_boom"], "luffing_harmonic": p["T_boom"] / 2,
+            "harmonic_plus_slewing": period(w2 + rate), "harmonic_minus_slewing": period(abs(w2 - rate))}
+
+
+def roll_resonance_sweep(GMts: Sequence[float], *, t_end: float = 100.0, dt: float = 0.05,
+                         base: Mapping[str, float] | None = None) -> list[dict[str, float]]:
+    """For each GMt: the natural roll period (:func:`roll_natural_period`), the peak roll of the full
+    run afloat, the quasi-static heel with the boom abeam (:func:`static_heel`) and their ratio,
+    the dynamic amplification (1 for a load followed statically)."""
+    rows = []
+    for GM in GMts:
+        p = afloat_parameters(**{**(base or {}), "GMt": float(GM)})
+        peak = at_sea_run(p, t_end=t_end, dt=dt, torques=False).peak("roll")
+        heel = float(abs(np.degrees(static_heel(math.pi / 2, p))))
+        rows.append({"GMt": float(GM), "roll_period_s": roll_natural_period(p), "peak_roll_deg": peak,
+                     "static_heel_deg": heel, "amplification": peak / heel})
+    return rows
 
 
 @dataclass(frozen=True)

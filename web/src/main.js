@@ -2,17 +2,17 @@
 
 import { createScene, buildShip, poseShip, resize } from "./scene.js";
 import { AnglePlot } from "./plot.js";
-import { adaptModel, Simulation, simulateHeadless } from "./engine.js";
+import { adaptModel, excitationPeriods, rollNaturalPeriod, Simulation, simulateHeadless } from "./engine.js";
 import { checkTrajectory, sampleTrajectory } from "./trajectory.js";
 
 const DEG = 180 / Math.PI;
 const $ = (id) => document.getElementById(id);
 
+/** Report a problem on the page (near the top of the panel); user errors are not console errors. */
 function showError(err) {
   const box = $("error");
   box.hidden = false;
   box.textContent = String(err && err.message ? err.message : err);
-  console.error(err);
 }
 
 function start() {
@@ -52,30 +52,56 @@ function start() {
   sim.onStep = matchSample;
 
   // ---------------------------------------------------------------- controls
-  const inputs = {
-    phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), hs: $("hs"),
+  // Each field is checked when it changes. A valid value restarts the run from rest with it; an
+  // invalid one is reported next to its field and the run goes on with the values it had.
+  const fields = {
+    phi_rate: { label: "crane slew rate", lo: -1, hi: 1, unit: "rad/s", get: (p) => p.phi_rate,
+                set: (p, v) => { p.phi_rate = v; } },
+    A_deg: { label: "boom amplitude", lo: 0, hi: 81, unit: "deg", get: (p) => p.A * DEG,
+             set: (p, v) => { p.A = v / DEG; } },
+    T_boom: { label: "boom period", lo: 2, hi: 120, unit: "s", get: (p) => p.T_boom,
+              set: (p, v) => { p.T_boom = v; } },
+    GMt: { label: "metacentric height GMt", lo: 0.5, hi: 15, unit: "m", get: (p) => p.GMt,
+           set: (p, v) => { p.GMt = v; } },
   };
+  const inputs = { phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), GMt: $("GMt"), hs: $("hs") };
   function showParameters(p) {
     inputs.phi_rate.value = +p.phi_rate.toFixed(4);
     inputs.A_deg.value = +(p.A * DEG).toFixed(3);
     inputs.T_boom.value = +p.T_boom.toFixed(3);
+    inputs.GMt.value = +p.GMt.toFixed(3);
+    $("GMt_range").value = p.GMt;
     inputs.hs.checked = p.hs === 1;
+    for (const id of Object.keys(fields)) markField(id, null);
   }
-  function readNumber(input, name, lo, hi) {
-    const v = Number(input.value);
-    if (input.value === "" || !Number.isFinite(v) || v < lo || v > hi) {
-      throw new Error(`${name}: enter a number from ${lo} to ${hi} (got "${input.value}")`);
+  function markField(id, message) {
+    const box = $(`${id}-msg`);
+    box.hidden = !message;
+    box.textContent = message || "";
+    inputs[id].setAttribute("aria-invalid", message ? "true" : "false");
+  }
+  /** The value of a field, or an Error saying what is wrong with it. */
+  function readField(id) {
+    const f = fields[id], text = inputs[id].value, v = Number(text);
+    if (text.trim() === "" || !Number.isFinite(v) || v < f.lo || v > f.hi) {
+      const now = +f.get(sim.params).toFixed(4);
+      return new Error(`${f.label}: enter a number from ${f.lo} to ${f.hi} ${f.unit} (got "${text}"); `
+        + `the run goes on with ${now} ${f.unit}`);
     }
     return v;
   }
-  function parametersFromInputs() {
-    return {
-      ...sim.params,
-      phi_rate: readNumber(inputs.phi_rate, "crane slew rate", -1, 1),
-      A: readNumber(inputs.A_deg, "boom amplitude", 0, 81) / DEG,
-      T_boom: readNumber(inputs.T_boom, "boom period", 2, 120),
-      hs: inputs.hs.checked ? 1 : 0,
-    };
+  const fmtPeriod = (T) => (Number.isFinite(T) ? T.toFixed(2) : "∞");
+  function showPeriods(p) {
+    const T = rollNaturalPeriod(api, p);
+    const loads = excitationPeriods(p);
+    $("roll-period").textContent = Number.isFinite(T) ? T.toFixed(2) : "none (no roll stiffness)";
+    const lines = [["slewing", loads.slewing], ["luffing", loads.luffing], ["T/2", loads.luffing_harmonic],
+                   ["2ω+φ̇", loads.harmonic_plus_slewing], ["2ω−φ̇", loads.harmonic_minus_slewing]];
+    $("load-periods").textContent = lines.map(([n, v]) => `${fmtPeriod(v)} (${n})`).join(", ");
+    const near = Number.isFinite(T) ? lines.filter(([, v]) => Math.abs(v - T) <= 0.1 * T) : [];
+    $("resonance").textContent = near.length
+      ? `Near resonance: the roll period is within 10 % of ${near.map(([n]) => n).join(" and ")}.` : "";
+    return { roll: T, loads };
   }
   function restart(params) {
     sim.setParameters(params);
@@ -84,16 +110,31 @@ function start() {
     plot.setReference(trajectory);
     resetMatching();
     $("error").hidden = true;
+    showPeriods(sim.params);
     update();
   }
-  for (const el of Object.values(inputs)) {
-    el.addEventListener("change", () => {
-      try {
-        restart(parametersFromInputs());
-        if (trajectory) setTrajectory(null, "parameters changed: the Python trajectory no longer applies");
-      } catch (e) { showError(e); }
-    });
+  function onFieldChange(id) {
+    const params = { ...sim.params };
+    if (id === "hs") {
+      params.hs = inputs.hs.checked ? 1 : 0;
+    } else {
+      const v = readField(id);
+      if (v instanceof Error) { markField(id, v.message); return; }
+      markField(id, null);
+      fields[id].set(params, v);
+      if (id === "GMt") $("GMt_range").value = v;
+    }
+    try {
+      restart(params);
+      if (trajectory) setTrajectory(null, "parameters changed: the Python trajectory no longer applies");
+    } catch (e) { showError(e); }
   }
+  for (const id of Object.keys(inputs)) inputs[id].addEventListener("change", () => onFieldChange(id));
+  $("GMt_range").addEventListener("input", () => {
+    inputs.GMt.value = $("GMt_range").value;
+    showPeriods({ ...sim.params, GMt: Number($("GMt_range").value) });
+  });
+  $("GMt_range").addEventListener("change", () => { inputs.GMt.value = $("GMt_range").value; onFieldChange("GMt"); });
   $("play").addEventListener("click", () => { playing = true; });
   $("pause").addEventListener("click", () => { playing = false; });
   $("reset").addEventListener("click", () => restart(sim.params));
@@ -182,6 +223,7 @@ function start() {
   }
 
   showParameters(defaults);
+  showPeriods(defaults);
   if (config.trajectory) loadTrajectory(config.trajectory);
   requestAnimationFrame(frame);
 
@@ -191,6 +233,10 @@ function start() {
     get time() { return sim.t; },
     parameterNames: api.parameters.slice(),
     parameters: () => ({ ...sim.params }),
+    /** The natural roll period and the load periods shown in the panel, for parameters (default: the run's). */
+    periods(overrides) { return { roll: rollNaturalPeriod(api, { ...sim.params, ...(overrides || {}) }),
+                                  loads: excitationPeriods({ ...sim.params, ...(overrides || {}) }),
+                                  shown: $("roll-period").textContent }; },
     /** Run the generated integrator headlessly from rest for `seconds` with step `dt` (default: the page's). */
     simulate(seconds, dt, overrides) {
       return simulateHeadless(api, { ...sim.params, ...(overrides || {}) }, seconds, dt === undefined ? config.dt : dt);
@@ -234,4 +280,5 @@ try {
   start();
 } catch (e) {
   showError(e);
+  console.error(e); // the page could not start: a defect, not a user error
 }
