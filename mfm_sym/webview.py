@@ -50,6 +50,8 @@ __all__ = [
     "load_trajectory",
     "generated_javascript",
     "build_page",
+    "embed_html",
+    "EMBED_HEIGHT",
     "web_source_dir",
 ]
 
@@ -320,6 +322,42 @@ def build_page(
         _run([node, str(web / "build.mjs"), "--model", str(tmp_path / "model.js"),
               "--config", str(tmp_path / "config.json"), "--out", str(target)], web, "bundling the page", 300)
     return target
+
+
+#: Height (CSS px) of the page embedded in the book: the scene and the panel's controls, period
+#: line, read-outs and plot fit in it side by side at the book's column width (1280 px window).
+EMBED_HEIGHT = 720
+
+
+def embed_html(page: str, frame_id: str = "mfm-web-view", height: int = EMBED_HEIGHT) -> str:
+    """HTML that shows ``page`` (the text of :func:`build_page`'s file) in a sandboxed iframe, with a
+    button that opens it in a new tab (a ``blob:`` URL of the page's text).
+
+    The button's handler is attached with ``addEventListener`` and uses ``window.URL``: in an
+    inline ``onclick`` attribute the name ``URL`` resolves to ``document.URL`` (a string).
+    """
+    import html as _html
+    import re
+
+    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]*", frame_id):
+        raise WebViewError(f"frame_id must be a plain HTML id (letters, digits, - and _), got {frame_id!r}")
+    if not (isinstance(height, int) and 300 <= height <= 2000):
+        raise WebViewError(f"height must be a whole number of pixels from 300 to 2000, got {height!r}")
+    button = f"{frame_id}-open"
+    return (
+        f'<iframe id="{frame_id}" title="3D view of the ship with its crane at sea" style="width: 100%; '
+        f'height: {height}px; border: 1px solid #c8ccd0;" sandbox="allow-scripts" '
+        f'srcdoc="{_html.escape(page, quote=True)}"></iframe>'
+        f'<p><button type="button" id="{button}">Open the 3D view in a new tab</button></p>'
+        "<script>(function () {\n"
+        f'  var button = document.getElementById("{button}");\n'
+        '  button.addEventListener("click", function () {\n'
+        f'    var frame = document.getElementById("{frame_id}");\n'
+        '    var url = window.URL.createObjectURL(new Blob([frame.srcdoc], {type: "text/html"}));\n'
+        '    window.open(url, "_blank");\n'
+        "  });\n"
+        "})();</script>"
+    )
 
 
 # ------------------------------------------------------------------------------ command line

@@ -148,63 +148,158 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-def test_generated_integrator_matches_python_simulation(browser, built):
-    """After 20 s the page's RK4 + SO(3) step (dt = 0.01 s) agrees with a tight adaptive Python run to 1e-6 rad."""
+def test_generated_integrator_matches_python_to_1e_9_over_60_s(browser, built):
+    """Over 60 s the page's fourth-order SO(3) step (dt = 0.01 s) agrees with Python's lie-rk4 on the same
+    grid and with a tight adaptive Python run, both to 1e-9 rad (and 1e-9 m)."""
     session = _open_ready(browser, built["plain"].as_uri())
-    js = browser.evaluate(session, "window.mfmTest.simulate(20, 0.01)")
-    assert js["steps"] == 2000 and abs(js["t"] - 20) < 1e-9
+    js = browser.evaluate(session, "window.mfmTest.simulate(60, 0.01)")
+    assert js["steps"] == 6000 and abs(js["t"] - 60) < 1e-9
     from mfm_sym.simulation import simulate
 
-    ref = simulate(webview.derived_model(), t_end=20.0, dt=None, method="solve_ivp", parameters=webview.page_parameters(),
-                   rtol=1e-11, atol=1e-13, energy=False)
-    expected = ref.roll_pitch_yaw("ship")[-1]
+    p = webview.page_parameters()
     got = np.array([js["roll"], js["pitch"], js["yaw"]])
-    assert np.max(np.abs(expected)) > 5e-3, "the reference run barely moves; the comparison would be weak"
-    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
-    np.testing.assert_allclose(js["x"], ref.q[-1, :3], rtol=0, atol=1e-6)
+    same = simulate(webview.derived_model(), t_end=60.0, dt=0.01, method="lie-rk4", parameters=p, energy=False,
+                    record_every=6000)
+    tight = simulate(webview.derived_model(), t_end=60.0, dt=None, method="solve_ivp", parameters=p,
+                     rtol=1e-12, atol=1e-14, energy=False)
+    for ref in (same, tight):
+        expected = ref.roll_pitch_yaw("ship")[-1]
+        assert np.max(np.abs(expected)) > 5e-3, "the reference run barely moves; the comparison would be weak"
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(js["x"], ref.q[-1, :3], rtol=0, atol=1e-9)
     R = np.array(js["R"]).reshape(3, 3)
     assert np.max(np.abs(R.T @ R - np.eye(3))) < 1e-12  # R stays on SO(3)
 
 
 def test_generated_step_is_the_scheme_it_says(browser, built):
-    """The page's step equals RK4 on [q, u] followed by R ← R exp(dt ω̄~), ω̄ the mean of ω(t), ω(t + dt)
-    (thesis Eq. 68–69), written here with the package's lambdified equations: agreement to round-off."""
-    from mfm_sym.lie.numeric import exp_so3
+    """The page's step is Python's lie-rk4 (Runge–Kutta–Munthe-Kaas, mfm_sym.simulation.integrators),
+    step for step, with the package's lambdified equations: agreement to round-off over 80 steps."""
+    from mfm_sym.simulation.integrators import ModelSystem, lie_rk4_step
 
     session = _open_ready(browser, built["plain"].as_uri())
     params = {"phi_rate": 0.4, "A": 0.6, "T_boom": 9.0, "hs": 0.0}
     dt, seconds = 0.05, 4.0
     js = browser.evaluate(session, f"window.mfmTest.simulate({seconds}, {dt}, {json.dumps(params)})")
     numeric = webview.derived_model().numeric
-    p = webview.page_parameters(params)
-    y = np.concatenate([numeric.initial_configuration(), np.zeros(len(numeric.speeds))])
-    f = lambda t, y: numeric.rhs(t, y, p)  # noqa: E731
+    system = ModelSystem(numeric, webview.page_parameters(params))
+    rotations, y = system.layout.split(np.concatenate([numeric.initial_configuration(), np.zeros(len(numeric.speeds))]))
     for k in range(int(round(seconds / dt))):
-        t = k * dt
-        k1 = f(t, y)
-        k2 = f(t + dt / 2, y + dt / 2 * k1)
-        k3 = f(t + dt / 2, y + dt / 2 * k2)
-        k4 = f(t + dt, y + dt * k3)
-        new = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        w = 0.5 * (y[15:18] + new[15:18])
-        new[3:12] = (y[3:12].reshape(3, 3) @ exp_so3(w, dt)).reshape(-1)
-        y = new
-    np.testing.assert_allclose(js["state"], y, rtol=0, atol=1e-10)
+        rotations, y = lie_rk4_step(system, k * dt, dt, rotations, y)
+    np.testing.assert_allclose(js["state"], system.layout.join(rotations, y), rtol=0, atol=1e-10)
 
 
 def test_static_trim_under_a_still_boom(browser, built):
     """Boom still along the bow (A = 0, φ̇ = 0): the ship settles at the trim where the restoring moment
-    Δ g GMl sin θ balances the boom's weight, tan θ = m3 c1 / (Δ GMl − m3 z_b), z_b = h3 + d3 + c3;
+    Δ g GMl sin θ balances the boom's weight, tan θ = m3 c1 / (Δ GMl − m2 h3 − m3 z_b), z_b = h3 + d3 + c3;
     no roll and no yaw (closed form, independent of the derivation)."""
     session = _open_ready(browser, built["plain"].as_uri())
     js = browser.evaluate(session, 'window.mfmTest.simulate(80, 0.02, {"A": 0, "phi_rate": 0})')
     p = webview.page_parameters()
     delta = p["m1"] + p["m2"] + p["m3"]
     z_b = p["h3"] + p["d3"] + p["c3"]
-    theta = math.atan(p["m3"] * p["c1"] / (delta * p["GMl"] - p["m3"] * z_b))
-    assert theta > 1e-3
+    theta = math.atan(p["m3"] * p["c1"] / (delta * p["GMl"] - p["m2"] * p["h3"] - p["m3"] * z_b))
+    assert theta > 5e-4
     assert abs(js["pitch"] - theta) < 1e-3 * theta, (js["pitch"], theta)
     assert abs(js["roll"]) < 1e-12 and abs(js["yaw"]) < 1e-12
+
+
+def test_natural_roll_period_readout_and_gmt_slider(browser, built):
+    """The panel shows the natural roll period of mfm_sym.thesis.beyond.roll_natural_period and the load
+    periods; moving the GMt slider to 3.7 m restarts the run and flags the resonance with 2ω + φ̇."""
+    from mfm_sym.thesis import beyond
+
+    session = _open_ready(browser, built["plain"].as_uri())
+    shown = browser.evaluate(session, "window.mfmTest.periods()")
+    T_box = beyond.roll_natural_period(webview.page_parameters())
+    assert abs(shown["roll"] - T_box) < 1e-6 * T_box and shown["shown"] == f"{T_box:.2f}"
+    for key, value in beyond.excitation_periods(webview.page_parameters()).items():
+        assert abs(shown["loads"][key] - value) < 1e-12 * value, key
+    assert browser.evaluate(session, "document.getElementById('resonance').textContent") == ""
+    browser.evaluate(session, """(() => { const r = document.getElementById('GMt_range'); r.value = '3.7';
+                                        r.dispatchEvent(new Event('input')); r.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "window.mfmTest.parameters()")["GMt"] == 3.7
+    T = beyond.roll_natural_period(webview.page_parameters({"GMt": 3.7}))
+    assert browser.evaluate(session, "document.getElementById('roll-period').textContent") == f"{T:.2f}"
+    assert "2ω+φ̇" in browser.evaluate(session, "document.getElementById('resonance').textContent")
+    assert browser.problems(session) == []
+
+
+def test_invalid_value_is_reported_next_to_its_field_and_the_run_goes_on(browser, built):
+    session = _open_ready(browser, built["plain"].as_uri())
+    before = browser.evaluate(session, "window.mfmTest.parameters()")
+    for field, text in (("A_deg", "500"), ("GMt", "-2"), ("T_boom", "")):
+        browser.evaluate(session, f"""(() => {{ const e = document.getElementById('{field}'); e.value = '{text}';
+                                            e.dispatchEvent(new Event('change')); }})()""")
+        box = browser.evaluate(session, f"""(() => {{
+            const m = document.getElementById('{field}-msg'), i = document.getElementById('{field}');
+            const r = m.getBoundingClientRect(), s = i.getBoundingClientRect();
+            return {{hidden: m.hidden, text: m.textContent, top: r.top, bottom: r.bottom, inputBottom: s.bottom,
+                     invalid: i.getAttribute('aria-invalid'), height: window.innerHeight}}; }})()""")
+        assert not box["hidden"] and "enter a number from" in box["text"] and "the run goes on" in box["text"], box
+        assert box["invalid"] == "true"
+        assert 0 <= box["top"] and box["bottom"] <= box["height"], box  # visible without scrolling
+        assert box["top"] - box["inputBottom"] < 40, box  # right under its field
+    assert browser.evaluate(session, "window.mfmTest.parameters()") == before  # the run keeps its values
+    t0 = browser.evaluate(session, "window.mfmTest.time")
+    time.sleep(0.5)
+    assert browser.evaluate(session, "window.mfmTest.time") > t0  # and keeps running
+    browser.evaluate(session, """(() => { const e = document.getElementById('A_deg'); e.value = '20';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "document.getElementById('A_deg-msg').hidden")
+    assert abs(browser.evaluate(session, "window.mfmTest.parameters()")["A"] - math.radians(20)) < 1e-15
+    assert browser.problems(session) == []
+
+
+@pytest.mark.parametrize("width", [700, 820])
+def test_embedded_size_shows_scene_and_panel(browser, built, width):
+    """At the size the book embeds the page (its column at a 1280 px window, webview.EMBED_HEIGHT tall)
+    the scene and the panel sit side by side, and the controls, period line, read-outs and plot are visible."""
+    session = _open_ready(browser, built["plain"].as_uri())
+    browser.send("Emulation.setDeviceMetricsOverride", {"width": width, "height": webview.EMBED_HEIGHT,
+                                                        "deviceScaleFactor": 1, "mobile": False}, session)
+    time.sleep(0.3)
+    boxes = browser.evaluate(session, """(() => Object.fromEntries(['view', 'panel', 'phi_rate', 'GMt', 'periods',
+        'readout', 'plot'].map((id) => { const r = document.getElementById(id).getBoundingClientRect();
+        return [id, [r.left, r.top, r.right, r.bottom]]; })))()""")
+    view, panel = boxes["view"], boxes["panel"]
+    assert view[2] - view[0] >= 300 and view[3] - view[1] >= 0.9 * webview.EMBED_HEIGHT, boxes
+    assert panel[0] >= view[2] - 1, boxes  # side by side
+    for key in ("phi_rate", "GMt", "periods", "readout", "plot"):
+        left, top, right, bottom = boxes[key]
+        assert 0 <= top and bottom <= webview.EMBED_HEIGHT and right <= width, (key, boxes[key])
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / f"webview_embedded_{width}px.png").write_bytes(base64.b64decode(shot))
+
+
+def test_open_in_new_tab_button(browser, built, tmp_path):
+    """The book's embed (webview.embed_html): the button opens the page in a new tab (a blob: URL), with
+    no error on the host page (an inline onclick would see document.URL, a string, as URL)."""
+    page = built["plain"].read_text(encoding="utf-8")
+    host = tmp_path / "host.html"
+    host.write_text("<!DOCTYPE html><html><head><meta charset='utf-8'></head><body><main style='max-width: 760px'>"
+                    + webview.embed_html(page) + "</main></body></html>", encoding="utf-8")
+    session = browser.open(host.as_uri())
+    browser.send("Target.setDiscoverTargets", {"discover": True})
+    try:
+        result = browser.send("Runtime.evaluate", {"expression": "document.getElementById('mfm-web-view-open').click()",
+                                                   "userGesture": True, "awaitPromise": True}, session)
+        assert "exceptionDetails" not in result, result
+        deadline = time.monotonic() + 20
+        opened = None
+        while opened is None and time.monotonic() < deadline:
+            event = browser.wait_for_event("Target.targetCreated", timeout=max(0.1, deadline - time.monotonic()))
+            info = event["params"]["targetInfo"]
+            if info["type"] == "page" and info["url"].startswith("blob:"):
+                opened = info
+            elif info["type"] == "page" and info.get("openerId"):
+                opened = info
+        assert opened is not None, "no new tab opened"
+        browser.tabs.append(opened["targetId"])
+        browser.drain(1.0)
+        assert browser.problems(session) == []
+    finally:
+        browser.send("Target.setDiscoverTargets", {"discover": False})
 
 
 def test_python_trajectory_played_side_by_side(browser, built):
@@ -278,5 +373,5 @@ def test_control_panel_restarts_with_new_parameters(browser, built):
     # an out-of-range entry is refused with a message naming the field; the run keeps its parameters
     browser.evaluate(session, """(() => { const e = document.getElementById('A_deg'); e.value = '500';
                                         e.dispatchEvent(new Event('change')); })()""")
-    assert "boom amplitude" in browser.evaluate(session, "document.getElementById('error').textContent")
+    assert "boom amplitude" in browser.evaluate(session, "document.getElementById('A_deg-msg').textContent")
     assert abs(browser.evaluate(session, "window.mfmTest.parameters()")["A"] - math.radians(20)) < 1e-15
