@@ -303,3 +303,16 @@ def test_all_errata_runs_and_names_are_unique():
     assert {e.verdict for e in items} <= {"confirmed", "refuted", "partly"}
     for e in items:
         assert e.claim and e.printed and e.corrected and e.where and e.evidence
+
+
+def test_module_docstring_lists_every_erratum_and_nothing_left_to_add():
+    import inspect
+
+    errata = er
+    doc = errata.__doc__
+    functions = [n for n in errata.__all__ if callable(getattr(errata, n))
+                 and inspect.signature(getattr(errata, n)).return_annotation in ("Erratum", errata.Erratum)]
+    assert len(functions) >= 24
+    missing = [n for n in functions if f":func:`{n}`" not in doc]
+    assert not missing, missing
+    assert "to be added" not in doc and "What remains" not in doc

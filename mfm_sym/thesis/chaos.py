@@ -199,4 +199,15 @@ def boom_passes(case: Case, angle: float = math.pi) -> float:
     return float(brentq(xi, grid[i], grid[i + 1], xtol=1e-12))
 
 
-__all__ += ["max_difference"]
+def truncated(run: Run, until: float) -> Run:
+    """The samples of ``run`` with t ≤ ``until`` (torques included), for comparisons restricted to
+    where a run is converged."""
+    sel = run.t <= until + 1e-9
+    if not sel.any():
+        raise ReproductionError(f"truncated: the run starts at {run.t[0]:g} s, after {until:g} s")
+    return replace(run, t=run.t[sel], omega=run.omega[sel], R=run.R[sel], crane_angle=run.crane_angle[sel],
+                   crane_rate=run.crane_rate[sel], boom_angle=run.boom_angle[sel], boom_rate=run.boom_rate[sel],
+                   torques={k: v[sel] for k, v in run.torques.items()})
+
+
+__all__ += ["max_difference", "truncated"]

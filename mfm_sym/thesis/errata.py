@@ -1,4 +1,4 @@
-"""Errata of the thesis that need no derivation engine, each with its numerical evidence.
+"""Errata of the thesis, each with its numerical evidence (items a–g without, h–l with the derivation engine).
 
 Every function returns an :class:`Erratum`: the ``claim`` tested (the suspected error), what
 is ``printed``, what is ``corrected``, the ``evidence`` (named numbers) and a ``verdict``:
@@ -45,23 +45,20 @@ equations (Eq. 61); Eq. 30 says the boom and crane centres of mass coincide whil
 appendix F give the boom an offset; the appendix D comment "Boom from crane (x-axis)" sits over
 a rotation about e2.
 
-What remains (needs the derivation engine; to be added with it)
----------------------------------------------------------------
-1. Is the printed yaw equation ω̇3 = (J11 − J12) ω1 ω2 / J13 complete once the boom is
-   included? A lead from :func:`elementwise_products`: f1–f3 agree, to the 3 printed digits,
-   with Eq. 22, 28 and 33 (all offsets zero) solved with *zero joint torques*, i.e. with the
-   crane and boom as free joints whose φ̈, ξ̈ come out of the 8×8 inverse of ``craneOnShip``
-   (which drops {F*} altogether), the prescribed φ̇, ξ̇ being substituted afterwards. The
-   symbolic Dynamics.js listing (appendix C's expressions in JavaScript) matches this
-   free-joint solve to 1e-9 at arbitrary states (tests/test_thesis_appendix_d.py). With φ and
-   ξ prescribed (motor torques unknown, :func:`mfm_sym.models.simplified_ship_crane`) a quick
-   numerical solve of the ω-rows gave different rates, yaw included; the engine derivation
-   should settle this symbolically.
-2. Figures 4–6 against the correct equations: the boom angle (A/ω)(1 − cos ωt) (item b),
-   Eq. 63 with corrected axes (item d), the boom inertia in the kg·m² reading (item e),
-   classical RK4 stage times (item g) and prescribed rather than free joints (item 1).
-3. Eq. 30 and the [B] of Eq. 33 against the model of appendix F (boom pivot on the crane, boom
-   CM offset along the boom) once offsets are not zero.
+Items that need the derivation engine (h–l) are further down (:func:`engine_errata` runs them):
+
+======================================  =====================================================
+function                                item
+======================================  =====================================================
+:func:`yaw_equation_with_boom`          h. the yaw equation ω̇3 = (J11 − J12) ω1 ω2 / J13
+:func:`free_versus_prescribed_joints`   i. free crane and boom joints where the text prescribes them
+:func:`figures_4_to_6_versus_correct`   j. Figures 4–6 against the correct solution
+:func:`boom_velocity_eq30`              k. Eq. 30 and the [B] of Eq. 33 against appendix F
+:func:`zero_offsets_justification`      l. the zero offsets of section 4
+======================================  =====================================================
+
+With the printed inertias the correct motion is chaotic; how long the fixed-step runs behind
+item j can be trusted is measured in :mod:`mfm_sym.thesis.chaos`.
 """
 
 from __future__ import annotations
@@ -1241,6 +1238,14 @@ def figures_4_to_6_versus_correct() -> Erratum:
     scale = float(np.abs(H_ok).max())
     ev["thesis_angular_momentum_drift_rel"] = float(np.abs(H_th - H_th[0]).max() / scale)
     ev["correct_angular_momentum_drift_rel"] = float(np.abs(H_ok - H_ok[0]).max() / scale)
+    # the motion is chaotic: the peaks of a converged adaptive solution, and where the RK4 run departs from it
+    from . import chaos
+
+    conv = chaos.converged_run(rp.thesis_grid_case(boom_motion="rate"))
+    for k, d in rp.compare_runs(conv, cmp_.thesis, ("omega1", "omega2", "omega3")).items():
+        ev[f"same_inputs_{k}_peak_converged_rad_s"] = d.reference_peak
+        ev[f"same_inputs_{k}_converged_over_thesis_peak"] = d.reference_peak / d.other_peak
+    ev["rk4_dt_0.05_departure_from_converged_s"] = chaos.departure_time(conv, cmp_.correct)
     # the correct run's drift is the O(Δt²) error of Eq. 68; a fourth-order SO(3) scheme shrinks it
     lie = rp.simplified_run(rp.thesis_grid_case(boom_motion="rate"), method="lie-rk4", torques=False)
     H_lie = rp.total_angular_momentum(lie, rp.Case())
@@ -1250,8 +1255,9 @@ def figures_4_to_6_versus_correct() -> Erratum:
         where="section 4, Figures 4–6; appendix D getOmegaRK4",
         claim=(
             "Figures 4–6 do not show the motion of the model the text describes: with the same inputs "
-            "the correct ω^(1) is an order of magnitude larger in every component, and the plotted ω "
-            "does not conserve the total angular momentum."
+            "the correct ω^(1) (a converged adaptive solution; the motion is chaotic) is at least ten "
+            "times larger in every component, and the plotted ω does not conserve the total angular "
+            "momentum."
         ),
         printed="ω1, ω2, ω3 of getOmegaRK4 (free joints, coded boom angle, stages at t(i−1))",
         corrected="mfm_sym.thesis.reproduction.thesis_comparison() (and write_figures for the plots)",
