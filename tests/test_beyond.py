@@ -293,3 +293,51 @@ def test_bad_input_is_refused_with_a_clear_message():
         by.at_sea_run(t_end=1.0).peak("heave")
     with pytest.raises(rp.ReproductionError, match="torques=False"):
         by.torque_summary(by.at_sea_run(t_end=1.0, torques=False))
+
+
+def test_roll_natural_period_against_the_parallel_axis_closed_form():
+    """T = 2π √(J/k): J the roll inertia about the common CM (parallel axes, the boom along the bow),
+    k = g (Δ GMt − m2 z2 − m3 z3) (the raised weights lean over with the ship), for several GMt."""
+    for GM in (1.5, 4.0, None):
+        p = by.afloat_parameters() if GM is None else by.afloat_parameters(GMt=GM)
+        z2, z3 = p["h3"], p["h3"] + p["d3"] + p["c3"]
+        delta = p["m1"] + p["m2"] + p["m3"]
+        J = (p["J11"] + p["J21"] + p["J31"] + p["m2"] * z2**2 + p["m3"] * z3**2
+             - (p["m2"] * z2 + p["m3"] * z3) ** 2 / delta)
+        k = p["g"] * (delta * p["GMt"] - p["m2"] * z2 - p["m3"] * z3)
+        assert by.roll_natural_period(p) == pytest.approx(2 * math.pi * math.sqrt(J / k), rel=1e-8)
+    with pytest.raises(by.ReproductionError, match="no positive roll stiffness"):
+        by.roll_natural_period(by.afloat_parameters(hs=0.0))
+
+
+def test_free_roll_oscillates_at_the_natural_period():
+    """Released from a small roll with the crane and boom still, the ship rolls at roll_natural_period
+    (zero crossings of the simulated roll; damping off, its shift of the period is second order)."""
+    from mfm_sym.simulation import simulate
+
+    p = by.afloat_parameters(phi_rate=0.0, A=0.0, c_roll=0.0, c_pitch=0.0, c_yaw=0.0, GMt=3.0)
+    res = simulate(by.derived_at_sea(), t_end=30.0, dt=0.02, method="lie-rk4", parameters=p,
+                   initial={"roll1": 1e-3}, energy=False)
+    roll = res.roll_pitch_yaw("ship")[:, 0]
+    up = np.flatnonzero((roll[:-1] < 0) & (roll[1:] >= 0))
+    t_up = res.t[up] - roll[up] * (res.t[up + 1] - res.t[up]) / (roll[up + 1] - roll[up])
+    assert len(t_up) >= 2
+    assert np.mean(np.diff(t_up)) == pytest.approx(by.roll_natural_period(p), rel=2e-3)
+
+
+def test_excitation_periods():
+    e = by.excitation_periods({"phi_rate": 0.15, "T_boom": 20.0})
+    w = 2 * math.pi / 20.0
+    assert e == pytest.approx({"slewing": 2 * math.pi / 0.15, "luffing": 20.0, "luffing_harmonic": 10.0,
+                               "harmonic_plus_slewing": 2 * math.pi / (2 * w + 0.15),
+                               "harmonic_minus_slewing": 2 * math.pi / (2 * w - 0.15)})
+    assert math.isinf(by.excitation_periods({"phi_rate": 0.0})["slewing"])
+
+
+def test_roll_resonance_sweep_rows():
+    rows = by.roll_resonance_sweep([3.0, 14.0], t_end=20.0)
+    assert [r["GMt"] for r in rows] == [3.0, 14.0]
+    for r in rows:
+        assert r["amplification"] == pytest.approx(r["peak_roll_deg"] / r["static_heel_deg"])
+        assert r["roll_period_s"] == pytest.approx(by.roll_natural_period(by.afloat_parameters(GMt=r["GMt"])))
+    assert rows[0]["peak_roll_deg"] > rows[1]["peak_roll_deg"]
