@@ -13,7 +13,7 @@ author: The mfm_sym authors
 copyright: "2025"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [vendor, "*.py", README.md]
+exclude_patterns: [vendor, live, "*.py", README.md]
 
 execute:
   execute_notebooks: cache   # the cache lives in <output>/_build/.jupyter_cache
@@ -79,6 +79,10 @@ sphinx:
       - sphinx_book_theme
       - sphinx_exercise
     html_static_path: [vendor]
+    # Live cells (book/live/README section in book/README.md): book/build.py copies live.js, the
+    # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.
+    html_js_files: [[live/live.js, {defer: defer}]]
+    html_css_files: [live/live.css]
     mathjax_path: mathjax/tex-chtml-full.js   # relative to _static/
     nb_ipywidgets_js: {}                     # no require.js / widget manager from a CDN
     nb_merge_streams: true

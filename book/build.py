@@ -114,9 +114,22 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
                     "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
         proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True)
+    log, html = proc.stdout, output / "_build" / "html"
+    if (book / "live").is_dir() and html.is_dir():
+        log += f"live cells: staged in {_live_assets().stage(html, output / '_build' / '.live_cache')}\n"
     if echo:
-        print(proc.stdout)
-    return BuildResult(proc.returncode, proc.stdout, output / "_build" / "html")
+        print(log)
+    return BuildResult(proc.returncode, log, html)
+
+
+def _live_assets():
+    """book/live/assets.py (copies the live cells' files, Pyodide and the wheels into the site)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("mfm_book_live_assets", Path(__file__).resolve().parent / "live" / "assets.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def build_once(output: Path, book: Path = BOOK) -> BuildResult:

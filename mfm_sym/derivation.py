@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import sympy as sp
 
@@ -29,8 +29,11 @@ from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
 from .model import Free, Model, Spherical
-from .numeric import NumericModel
+from ._optional import numeric_layer
 from .variations import derive_restriction
+
+if TYPE_CHECKING:  # numpy/scipy are imported only when numbers are asked for
+    from .numeric import NumericModel
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 
@@ -287,8 +290,8 @@ class DerivedModel:
     # ------------------------------------------------------------------ numeric interface
     @cached_property
     def numeric(self) -> NumericModel:
-        """The lambdified functions (built on first use)."""
-        return NumericModel(self.model, self.kinematics, self.kinetics)
+        """The lambdified functions (built on first use; needs numpy and scipy)."""
+        return numeric_layer("numeric", "DerivedModel.numeric").NumericModel(self.model, self.kinematics, self.kinetics)
 
     @property
     def coordinates(self) -> list[str]:

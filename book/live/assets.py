@@ -1,0 +1,112 @@
+"""Stage the live cells' files inside the built book: ``<html>/_static/live/``.
+
+Everything the live cells load is served by the book itself, so a plain local HTTP server is
+enough and no request leaves it:
+
+* ``live.js``, ``live.css``, ``worker.mjs``, ``runner.py`` from this folder;
+* ``pyodide/``: the Pyodide core (interpreter, standard library, lock file) from the npm package
+  pinned in the repository's ``package-lock.json``, installed with ``npm ci`` when missing;
+* ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
+  (``pip download``), and a pure-Python wheel of mfm_sym built from the checkout
+  (``pip wheel --no-deps``, offline);
+* ``manifest.json``: the wheel file names and versions, read by the worker.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+LIVE = Path(__file__).resolve().parent
+REPO = LIVE.parents[1]
+SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py")
+#: the files of the npm package the worker needs (the rest are for Node or the REPL page)
+PYODIDE_FILES = ("pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json",
+                 "package.json", "LICENSE")
+
+
+def _run(command: list[str], cwd: Path = REPO) -> None:
+    proc = subprocess.run(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if proc.returncode:
+        raise SystemExit(f"live assets: {' '.join(command)} failed:\n{proc.stdout[-3000:]}")
+
+
+def locked_pyodide_version(repo: Path = REPO) -> str:
+    """The Pyodide version pinned in package-lock.json."""
+    lock = json.loads((repo / "package-lock.json").read_text(encoding="utf8"))
+    return lock["packages"]["node_modules/pyodide"]["version"]
+
+
+def pyodide_folder(repo: Path = REPO) -> Path:
+    """node_modules/pyodide at the locked version (``npm ci`` first when it is missing or another version)."""
+    folder = repo / "node_modules" / "pyodide"
+    wanted = locked_pyodide_version(repo)
+
+    def installed() -> str | None:
+        meta = folder / "package.json"
+        return json.loads(meta.read_text(encoding="utf8"))["version"] if meta.is_file() else None
+
+    if installed() != wanted:
+        npm = shutil.which("npm")
+        if npm is None:
+            raise SystemExit("live assets: npm is needed to install the pinned Pyodide (Debian: apt-get install npm)")
+        _run([npm, "ci", "--ignore-scripts", "--no-audit", "--no-fund"], repo)
+    if installed() != wanted:
+        raise SystemExit(f"live assets: node_modules/pyodide is {installed()}, package-lock.json pins {wanted}")
+    return folder
+
+
+def pinned_wheels(cache: Path) -> list[Path]:
+    """sympy and mpmath wheels from requirements.txt, downloaded (hash-checked) into ``cache`` once."""
+    cache.mkdir(parents=True, exist_ok=True)
+    pins = [line.split()[0] for line in (LIVE / "requirements.txt").read_text(encoding="utf8").splitlines()
+            if line.strip() and not line.startswith("#")]
+    wanted = [p.replace("==", "-") + "-py3-none-any.whl" for p in pins]
+    if not all((cache / w).is_file() for w in wanted):
+        _run([sys.executable, "-m", "pip", "download", "-q", "--no-deps", "--only-binary=:all:", "--require-hashes",
+              "-r", str(LIVE / "requirements.txt"), "-d", str(cache)])
+    missing = [w for w in wanted if not (cache / w).is_file()]
+    if missing:
+        raise SystemExit(f"live assets: pip download did not produce {missing}")
+    return [cache / w for w in wanted]
+
+
+def mfm_sym_wheel(into: Path, repo: Path = REPO) -> Path:
+    """A pure-Python wheel of mfm_sym built from the checkout, without dependencies or network."""
+    with tempfile.TemporaryDirectory() as tmp:
+        _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "--no-index",
+              "-w", tmp, str(repo)])
+        built = sorted(Path(tmp).glob("mfm_sym-*-py3-none-any.whl"))
+        if not built:
+            raise SystemExit("live assets: pip wheel built no pure-Python mfm_sym wheel")
+        target = into / built[-1].name
+        shutil.copy2(built[-1], target)
+    return target
+
+
+def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
+    """Copy every live-cell file into ``html/_static/live`` (see the module docstring); returns that folder."""
+    dest = Path(html) / "_static" / "live"
+    shutil.rmtree(dest, ignore_errors=True)
+    (dest / "pyodide").mkdir(parents=True)
+    (dest / "wheels").mkdir()
+    for name in SOURCES:
+        shutil.copy2(LIVE / name, dest / name)
+    pyodide = pyodide_folder(repo)
+    for name in PYODIDE_FILES:
+        if (pyodide / name).is_file():
+            shutil.copy2(pyodide / name, dest / "pyodide" / name)
+    wheels = [shutil.copy2(w, dest / "wheels" / w.name) for w in pinned_wheels(cache)]
+    wheels.append(mfm_sym_wheel(dest / "wheels", repo))
+    manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels]}
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
+    return dest
+
+
+if __name__ == "__main__":  # python book/live/assets.py HTML_FOLDER: stage into an existing build
+    html_folder = Path(sys.argv[1]) if len(sys.argv) > 1 else LIVE.parent / "_build" / "html"
+    print(stage(html_folder, LIVE.parent / "_build" / ".live_cache"))

@@ -1,0 +1,108 @@
+// The Web Worker of the book's live cells: Pyodide with sympy, mpmath and mfm_sym, all served by
+// the book itself (see manifest.json, written by book/build.py). The page (live.js) sends
+//   {id, kind: "run", source}   run an edited model cell (runner.run_cell)
+//   {id, kind: "simulate", source}  generate the JavaScript of the last derived model and run it here
+// and receives {kind: "status", text} while loading, then {id, kind: "result", result} or
+// {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
+// worker and starts a new one, so nothing here needs to watch the clock.
+import { loadPyodide } from "./pyodide/pyodide.mjs";
+
+const base = new URL(".", import.meta.url);
+const status = (text) => postMessage({ kind: "status", text });
+
+async function start() {
+  status("loading Python (Pyodide)…");
+  const manifest = await (await fetch(new URL("manifest.json", base))).json();
+  const py = await loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {} });
+  status("loading sympy, mpmath and mfm_sym…");
+  await py.loadPackage(manifest.wheels.map((w) => new URL("wheels/" + w, base).href),
+    { messageCallback: () => {}, errorCallback: (m) => status(m) });
+  const runner = await (await fetch(new URL("runner.py", base))).text();
+  py.FS.mkdirTree("/home/pyodide/live");
+  py.FS.writeFile("/home/pyodide/live/mfm_live_runner.py", runner);
+  py.runPython("import sys, json; sys.path.insert(0, '/home/pyodide/live'); import mfm_live_runner as R");
+  return py;
+}
+
+const ready = start();
+ready.then(() => postMessage({ kind: "ready" }),
+  (e) => postMessage({ kind: "broken", message: messageOf(e) }));
+
+function callPython(py, expression, args) {
+  py.globals.set("LIVE_ARGS", py.toPy(args));
+  try {
+    return JSON.parse(py.runPython(`json.dumps(${expression})`));
+  } finally {
+    py.globals.delete("LIVE_ARGS");
+  }
+}
+
+/** Run the generated script of the model and integrate it: the same code as the 3D view. */
+function simulate(setup) {
+  delete self[setup.global];
+  (0, eval)(setup.script);
+  const mfm = self[setup.global];
+  const q0 = setup.q0 || Array.from({ length: mfm.NQ }, () => 0.5);
+  if (!setup.q0) {
+    for (const [iq] of mfm.ROTATIONS) for (let k = 0; k < 9; k++) q0[iq + k] = k % 4 === 0 ? 1 : 0;
+  }
+  const u0 = setup.u0 || Array.from({ length: mfm.NU }, () => 0.5);
+  if (q0.length !== mfm.NQ || u0.length !== mfm.NU) {
+    throw new RangeError(`simulation: q0 needs ${mfm.NQ} values (${mfm.COORDINATES.join(", ")}) and u0 ` +
+      `${mfm.NU} (${mfm.SPEEDS.join(", ")})`);
+  }
+  const p = mfm.parameterVector(setup.parameters);
+  const n = Math.round(setup.t_end / setup.dt);
+  if (!(n > 0) || n > 200000) throw new RangeError(`simulation: t_end/dt = ${n} steps; choose 1 to 200000`);
+  const every = Math.max(1, Math.floor(n / 400));
+  const inRotation = new Set();
+  for (const [iq] of mfm.ROTATIONS) for (let k = 0; k < 9; k++) inRotation.add(iq + k);
+  const scalar = mfm.COORDINATES.map((name, i) => [name, i]).filter(([, i]) => !inRotation.has(i));
+  const names = scalar.map(([name]) => name);
+  mfm.ROTATIONS.forEach(([iq], r) => names.push(`roll(R${r + 1})`, `pitch(R${r + 1})`, `yaw(R${r + 1})`));
+  const series = names.map(() => []);
+  const times = [];
+  const record = (t, y) => {
+    times.push(t);
+    let k = 0;
+    for (const [, i] of scalar) series[k++].push(y[i]);
+    for (const [iq] of mfm.ROTATIONS) for (const a of mfm.rollPitchYaw(y.slice(iq, iq + 9))) series[k++].push(a);
+  };
+  let y = q0.concat(u0);
+  const y0 = y.slice();
+  record(0, y);
+  for (let s = 1; s <= n; s++) {
+    y = mfm.step(y, (s - 1) * setup.dt, setup.dt, p);
+    if (!y.every(Number.isFinite)) throw new RangeError(`simulation diverged at t = ${(s * setup.dt).toPrecision(4)}`);
+    if (s % every === 0 || s === n) record(s * setup.dt, y);
+  }
+  return { model: mfm.MODEL, y0, y: y, t_end: n * setup.dt, dt: setup.dt, steps: n, parameters: setup.parameters,
+    times, names, series };
+}
+
+onmessage = async (event) => {
+  const { id, kind, source } = event.data;
+  try {
+    const py = await ready;
+    let result;
+    if (kind === "run") {
+      result = callPython(py, "R.run_cell(LIVE_ARGS)", source);
+    } else if (kind === "simulate") {
+      const setup = callPython(py, "R.simulation_setup(LIVE_ARGS)", source);
+      const started = performance.now();
+      result = simulate(setup);
+      result.ms = performance.now() - started;
+    } else {
+      throw new Error(`unknown request ${kind}`);
+    }
+    postMessage({ id, kind: "result", result });
+  } catch (e) {
+    postMessage({ id, kind: "failure", message: messageOf(e) });
+  }
+};
+
+/** A JavaScript error's message, or the last line of a Python traceback (the exception itself). */
+function messageOf(e) {
+  const text = String((e && e.message) || e).trim();
+  return e && e.type ? text.split("\n").pop() : text;
+}
