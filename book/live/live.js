@@ -177,7 +177,8 @@
     out.append(markdown(result.summary));
     for (const step of result.steps) {
       const section = el("section", { class: "live-step" });
-      section.append(el("h4", {}, ...inline(step.title), step.eq ? ` (Eq. ${step.eq})` : ""));
+      const heading = step.title + (step.eq ? ` (Eq. ${step.eq})` : "");
+      section.append(el("h4", { "data-title": heading }, ...inline(heading)));
       if (step.explanation) section.append(el("p", {}, ...inline(step.explanation)));
       section.append(displayMath(step.latex));
       out.append(section);
