@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import time
 from functools import cached_property
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import sympy as sp
 
@@ -30,7 +30,11 @@ from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
 from .model import Free, Model, Spherical
+from ._optional import numeric_layer
 from .variations import derive_restriction
+
+if TYPE_CHECKING:  # numpy/scipy are imported only when numbers are asked for
+    from .numeric import NumericModel
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 
@@ -415,8 +419,7 @@ class DerivedModel:
     @cached_property
     def numeric(self):
         """The lambdified functions (:class:`mfm_sym.numeric.LambdifiedModel`, built on first use)."""
-        from .numeric.lambdified import LambdifiedModel
-
+        LambdifiedModel = numeric_layer("numeric.lambdified", "DerivedModel.numeric").LambdifiedModel
         return LambdifiedModel(self.model, self.kinematics, self.kinetics, self.numeric_equations)
 
     def compile(self, *, cache_dir=None, opt: str = "-O2"):
