@@ -191,8 +191,15 @@ class Kinematics:
 
     @cached_property
     def B(self) -> sp.Matrix:
-        """[B] = ∂{Ẋ}/∂{q̇} with {Ẋ} = [B]{q̇} (Eq. 32–33)."""
-        return self.Xdot.jacobian(self.speeds)
+        """[B] = ∂{Ẋ}/∂{q̇} with {Ẋ} = [B]{q̇} (Eq. 32–33).
+
+        {Ẋ} is linear and homogeneous in the essential velocities, so column j of B is {Ẋ} at
+        q̇ = e_j: a substitution, several times faster than differentiating every entry.
+        """
+        X = self.Xdot
+        zero = dict.fromkeys(self.speeds, sp.S.Zero)
+        cols = [X.xreplace({**zero, u: sp.S.One}) for u in self.speeds]
+        return sp.Matrix.hstack(*cols) if cols else sp.zeros(len(X), 0)
 
     def body_rows(self, name: str) -> slice:
         """Rows of {Ẋ} (and of B, M, D, Q) that belong to body ``name``."""
@@ -220,8 +227,39 @@ class Kinematics:
 
     @cached_property
     def Bdot_qdot(self) -> sp.Matrix:
-        """[Ḃ]{q̇}: the velocity-product part of d/dt {Ẋ} (q̇ held constant)."""
-        return self.time_derivative(self.Xdot)
+        """[Ḃ]{q̇}: the velocity-product part of d/dt {Ẋ} (q̇ held constant).
+
+        Built body by body down the tree, differentiating only each joint's own small terms
+        (s^(α/p), R^(α/p), ω^(α/p)) and using Ṙ^(p) = R^(p) ω̃^(p): with ṡ and s̈ the rates of
+        s^(α/p) and α^(p), a^(p) the parent's results,
+
+            α^(α) = (Ṙ^(α/p))ᵀ ω^(p) + (R^(α/p))ᵀ α^(p) + ω̇^(α/p)
+            a^(α) = a^(p) + R^(p) [ω̃^(p)(ω̃^(p) s + ṡ) + α̃^(p) s + ω̃^(p) ṡ + s̈]
+
+        (in 2D α^(α) = α^(p) + ω̇^(α/p)) — the same as d/dt of the whole {Ẋ} by the chain rule,
+        without differentiating the nested rotation products of deep bodies.
+        """
+        rows: list[sp.Expr] = []
+        acc: dict[str, tuple[sp.Matrix, sp.Matrix]] = {}
+        td = self.time_derivative
+        for bk in self.bodies:
+            b = bk.body
+            p = self._by_name[b.parent] if b.parent is not None else None
+            if p is None or isinstance(b.joint, (Free, Spherical)):
+                a_lin, a_ang = td(bk.xdot), td(bk.omega)
+            else:
+                ap_lin, ap_ang = acc[p.body.name]
+                s, s_dot = bk.s_rel, td(bk.s_rel)
+                s_ddot = td(s_dot)
+                Wp, Ap = tilde(p.omega), tilde(ap_ang)
+                a_lin = ap_lin + p.R * (Wp * (Wp * s + s_dot) + Ap * s + Wp * s_dot + s_ddot)
+                if self.dim == 2:
+                    a_ang = ap_ang + td(bk.omega_rel)
+                else:
+                    a_ang = td(bk.R_rel).T * p.omega + bk.R_rel.T * ap_ang + td(bk.omega_rel)
+            acc[b.name] = (a_lin, a_ang)
+            rows += list(a_lin) + list(a_ang)
+        return sp.Matrix(rows)
 
     @cached_property
     def B_dot(self) -> sp.Matrix:

@@ -166,20 +166,31 @@ class System:
 
     # ------------------------------------------------------------------ construction
     def _check_symbols(self, groups: dict[str, list[sp.Expr]]) -> None:
+        """Every entry is a finite real expression of known symbols (one walk over the shared
+        expression graph: each subexpression is visited once, however often it recurs)."""
         known = {t} | set(self.model.coordinates) | set(self.model.speeds) | {e.symbol for e in self.parameters}
         known |= {c.acceleration for c in self.prescribed}
+        nonfinite = {sp.I, sp.zoo, sp.nan, sp.oo, -sp.oo}
+        seen: set = set()
         for group, exprs in groups.items():
             for k, e in enumerate(exprs):
                 e = sp.sympify(e)
-                undef = e.atoms(AppliedUndef, sp.Derivative, sp.Integral)
-                if undef:
-                    raise CodegenError(f"model {self.name!r}: {group} entry {k} contains {sorted(map(str, undef))[0]}, "
-                                       "which has no numeric value; give it as an expression of t and parameters")
-                bad = e.free_symbols - known
-                if bad:
-                    raise CodegenError(f"model {self.name!r}: {group} entry {k} uses unknown symbols {sorted(map(str, bad))}")
-                if e.has(sp.I) or e.has(sp.zoo) or e.has(sp.nan) or e.has(sp.oo):
-                    raise CodegenError(f"model {self.name!r}: {group} entry {k} is not a finite real expression: {e}")
+                stack = [e]
+                while stack:
+                    node = stack.pop()
+                    if node in seen:
+                        continue
+                    seen.add(node)
+                    if isinstance(node, (AppliedUndef, sp.Derivative, sp.Integral)):
+                        raise CodegenError(f"model {self.name!r}: {group} entry {k} contains {node}, "
+                                           "which has no numeric value; give it as an expression of t and parameters")
+                    if node.is_Symbol:
+                        if node not in known:
+                            raise CodegenError(f"model {self.name!r}: {group} entry {k} uses unknown symbols "
+                                               f"{sorted(map(str, e.free_symbols - known))}")
+                    elif node in nonfinite:
+                        raise CodegenError(f"model {self.name!r}: {group} entry {k} is not a finite real expression: {e}")
+                    stack.extend(node.args)
 
     def _build(self, groups: dict[str, list[sp.Expr]]) -> None:
         flat: list[sp.Expr] = []
