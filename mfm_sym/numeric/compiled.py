@@ -80,16 +80,19 @@ def library_source(derived, system) -> str:
              + (", ".join(f"{{{a}, {b}}}" for a, b in rot) or "{0, 0}") + "};", ""]
     if nc:
         parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
-    parts.append(_extra_kernel("energy_rows", [eq.energy], eq))
-    if derived.model.dim == 3:
-        parts.append(_extra_kernel("momenta_rows", [eq.momenta], eq))
+    parts.append(_extra_kernel("energy_parts", [eq.energy_parts], eq))
     parts.append(_KERNELS.replace("PREFIX", pre))
     if nc:
         parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
-    if derived.model.dim == 3:
-        parts.append(_MOMENTA_KERNEL)
     parts.append(_LOOPS.replace("PREFIX", pre))
     return "\n".join(parts) + "\n"
+
+
+def momenta_source(eq: Equations) -> str:
+    """A small library of its own for the momenta (built on the first call of ``momenta``)."""
+    return "\n".join(["#include <math.h>", "#ifndef M_PI", "#define M_PI 3.14159265358979323846", "#endif",
+                      "#ifndef M_E", "#define M_E 2.71828182845904523536", "#endif", f"#define NQ {eq.nq}", f"#define NU {eq.nf}",
+                      _extra_kernel("momenta_rows", [eq.momenta], eq), _MOMENTA_KERNEL]) + "\n"
 
 
 _KERNELS = r"""
@@ -142,10 +145,32 @@ long mfmw_rhs(long n, const double *t, const double *q, const double *u, const d
     return -1;
 }
 
+/* K = 1/2 u'M_ff u + u'M_fc qd_c + 1/2 qd_c'M_cc qd_c (= 1/2 Xdot' M Xdot, Eq. 38) and U */
 void mfmw_energy(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *out)
 {
+    double M[NU * NU], e[1 + NC * NU + NC * NC + NC];
     long k;
-    for (k = 0; k < n; ++k) energy_rows(t[k], q + k * NQ, u + k * NU, p + k * ps, out + 2 * k);
+    int i, j;
+    for (k = 0; k < n; ++k) {
+        const double *uk = u + k * NU, *Mcf = e + 1, *Mcc = e + 1 + NC * NU, *rc = e + 1 + NC * NU + NC * NC;
+        double K = 0.0;
+        PREFIX_mass_matrix(t[k], q + k * NQ, p + k * ps, M);
+        energy_parts(t[k], q + k * NQ, uk, p + k * ps, e);
+        for (i = 0; i < NU; ++i) {
+            double s = 0.0;
+            for (j = 0; j < NU; ++j) s += M[i * NU + j] * uk[j];
+            K += 0.5 * uk[i] * s;
+        }
+        for (i = 0; i < NC; ++i) {
+            double s = 0.0;
+            for (j = 0; j < NU; ++j) s += Mcf[i * NU + j] * uk[j];
+            for (j = 0; j < NC; ++j) s += 0.5 * Mcc[i * NC + j] * rc[j];
+            K += rc[i] * s;
+        }
+        (void)Mcf; (void)Mcc; (void)rc;
+        out[2 * k] = K;
+        out[2 * k + 1] = e[0];
+    }
 }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
@@ -374,14 +399,13 @@ class CompiledModel(NumericBackend):
         }
         if self._nc:
             sig["mfmw_joint"] = (None, [_I, _D, _D, _D, _D, _I, _D])
-        if self.model.dim == 3:
-            sig["mfmw_momenta"] = (None, [_I, _D, _D, _D, _D, _I, _D])
         self._c = {}
         for fname, (res, args) in sig.items():
             f = getattr(lib, fname)
             f.restype, f.argtypes = res, args
             self._c[fname[5:]] = f
         self._np = len(self.parameters)
+        self._opt = opt
 
     # ------------------------------------------------------------------ kernels
     @staticmethod
@@ -431,6 +455,13 @@ class CompiledModel(NumericBackend):
         return self._call("energy", T, Q, U, P, (len(T), 2))[0]
 
     def _k_momenta(self, T, Q, U, P):
+        if "momenta" not in self._c:
+            with stage(f"model {self.model.name!r}: compile the momenta"):
+                path, _ = build_library(momenta_source(self.equations), self.path.stem.rsplit("-", 1)[0] + "_momenta",
+                                        cache_dir=self.path.parent, opt=self._opt)
+            f = ctypes.CDLL(str(path)).mfmw_momenta
+            f.restype, f.argtypes = None, [_I, _D, _D, _D, _D, _I, _D]
+            self._c["momenta"] = f
         return self._call("momenta", T, Q, U, P, (len(T), 6))[0]
 
     def _k_prescribed(self, T, P):

@@ -29,6 +29,7 @@ GROUP_ARGUMENTS = {
     "qdot": ("t", "q", "u"),
     "joint": ("t", "q", "u"),
     "energy": ("t", "q", "u"),
+    "energy_parts": ("t", "q"),
     "momenta": ("t", "q", "u"),
     "prescribed": ("t",),
 }
@@ -105,6 +106,18 @@ class Equations:
         k = self._kinetics
         return [sp.sympify(k.kinetic_energy).xreplace(self.substitution),
                 sp.sympify(k.potential_energy).xreplace(self.substitution)]
+
+    @cached_property
+    def energy_parts(self) -> list[sp.Expr]:
+        """U, then M*_cf (n_c × n_f), M*_cc (n_c × n_c) and q̇_c: with M*_ff these give
+        K = ½ uᵀM*_ff u + uᵀM*_fc q̇_c + ½ q̇_cᵀM*_cc q̇_c = ½ q̇ᵀ[B]ᵀ[M][B]q̇ (Eq. 38, 61) without
+        the expression of K itself (whose size grows with the depth of the tree)."""
+        kn, pres = self._kinetics, self.model.prescriptions
+        Ms = kn.M_star.xreplace(self.substitution)
+        f, c = self._free, self._pres
+        rates = [pres[q].rate for q in self.prescribed_coordinates]
+        return [sp.sympify(kn.potential_energy).xreplace(self.substitution), *Ms.extract(c, f), *Ms.extract(c, c),
+                *rates]
 
     @cached_property
     def momenta(self) -> list[sp.Expr]:

@@ -52,6 +52,7 @@ _USES = {
     "inverse_dynamics": ("mass", "forcing"),
     "joint_forces": ("mass", "forcing", "joint"),
     "energy": ("energy",),
+    "energy_parts": ("mass", "energy_parts"),
     "momenta": ("momenta",),
     "prescribed": ("prescribed",),
 }
