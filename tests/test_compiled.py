@@ -223,3 +223,30 @@ def test_singular_mass_matrix_names_the_speed():
         cm.accelerations(0.0, [0.1], [0.0], p)
     with pytest.raises(SingularMassMatrixError, match="theta_dot"):
         cm.rhs(0.0, [0.1, 0.0], p)
+
+
+def test_single_state_fast_path_sees_a_changed_parameter_dict():
+    cm = compiled("two_link_arm")
+    p = {n: 1.0 for n in cm.parameters}
+    q, u = np.array([0.3, -0.4]), np.array([0.1, 0.2])
+    a = cm.accelerations(0.0, q, u, p)
+    p["tau1"] = 5.0  # the same dict, changed in place
+    b = cm.accelerations(0.0, q, u, p)
+    np.testing.assert_allclose(b, derived("two_link_arm").accelerations(0.0, q, u, p), rtol=1e-13)
+    assert not np.allclose(a, b)
+    # lists, integer arrays and a batch of one take the general path and agree
+    np.testing.assert_allclose(cm.accelerations(0, [0.3, -0.4], [0.1, 0.2], p), b, rtol=1e-15)
+    np.testing.assert_allclose(cm.accelerations(0.0, q[None], u[None], p)[0], b, rtol=1e-15)
+
+
+def test_threads_share_a_compiled_model():
+    from concurrent.futures import ThreadPoolExecutor
+
+    cm = compiled("two_link_arm")
+    p = {n: 1.0 for n in cm.parameters}
+    rng = np.random.default_rng(9)
+    Q, U = rng.normal(size=(400, 2)), rng.normal(size=(400, 2))
+    ref = cm.accelerations(0.0, Q, U, p)
+    with ThreadPoolExecutor(4) as pool:
+        out = list(pool.map(lambda k: cm.accelerations(0.0, Q[k], U[k], p), range(400)))
+    np.testing.assert_array_equal(np.array(out), ref)

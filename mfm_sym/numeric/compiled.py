@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import threading
 
 import numpy as np
 import sympy as sp
@@ -35,6 +36,7 @@ SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
 _D = ctypes.c_void_p
 _I = ctypes.c_long
 _F = ctypes.c_double
+_F64 = np.dtype(np.float64)
 
 
 def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
@@ -171,6 +173,47 @@ void mfmw_energy(long n, const double *t, const double *q, const double *u, cons
         out[2 * k] = K;
         out[2 * k + 1] = e[0];
     }
+}
+
+/* One state, for calls from Python: what = 0 u', 1 M*, 2 forcing, 3 M* and forcing, 4 [q', u'].
+   Returns -1; -2 when an input is not finite (the caller then reports which); or 0 when M* is singular. */
+long mfmw_one(long what, double t, const double *q, const double *u, const double *p, double *a, double *b)
+{
+    double m[NU * (NU + 1) / 2], f[NU], qd[NQ > 0 ? NQ : 1];
+    int i;
+    if (!isfinite(t)) return -2;
+    for (i = 0; i < NQ; ++i) if (!isfinite(q[i])) return -2;
+    if (what == 4) {
+        /* [q', u'] into a */
+        for (i = 0; i < NU; ++i) if (!isfinite(u[i])) return -2;
+        dynamics(t, q, u, p, m, f, a);
+        return solve(m, f, a + NQ) != 0 ? 0 : -1;
+    }
+    if (what != 1) for (i = 0; i < NU; ++i) if (!isfinite(u[i])) return -2;
+    switch (what) {
+    case 0:
+        dynamics(t, q, u, p, m, f, qd);
+        return solve(m, f, a) != 0 ? 0 : -1;
+    case 1:
+        PREFIX_mass_matrix(t, q, p, a);
+        return -1;
+    case 2:
+        PREFIX_forcing(t, q, u, p, a);
+        return -1;
+    case 3:
+        dynamics(t, q, u, p, m, b, qd);
+        unpack(m, a);
+        return -1;
+    default:
+        return -1;
+    }
+}
+
+/* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU)] */
+long mfmw_call(long what, double t, double *w)
+{
+    enum { NA = NU * NU > NY ? NU * NU : NY };
+    return mfmw_one(what, t, w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
 }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
@@ -406,11 +449,105 @@ class CompiledModel(NumericBackend):
             self._c[fname[5:]] = f
         self._np = len(self.parameters)
         self._opt = opt
+        call = lib.mfmw_call
+        call.restype, call.argtypes = _I, [_I, _F, _D]
+        self._c_call = call
+        self._fast_p: dict = {}
+        self._lock = threading.Lock()
+        self._loaded = None  # the parameter vector now in the work buffer
+        nq, nf, npar = self._nq, self._nf, self._np
+        self._qshape, self._ushape, self._yshape = (nq,), (nf,), (nq + nf,)
+        na = max(nf * nf, nq + nf)
+        self._work = np.zeros(nq + nf + npar + na + nf)
+        self._wp = self._work.ctypes.data
+        o = nq + nf + npar
+        self._slices = (slice(0, nq), slice(nq, nq + nf), slice(nq + nf, o))
+        self._sa, self._sb = slice(o, o + na), slice(o + na, o + na + nf)
+        self._a_view = self._work[o: o + nf]
+
+    # ------------------------------------------------------------------ one state from Python, fast
+    # A call with t a number, q and u numeric vectors of the right length and the parameter dict of
+    # the last call is copied into this object's work buffer [q | u | p | a | b] and goes straight to
+    # C (which checks that the inputs are finite), under a lock so that threads may share the object.
+    # Anything else, and any error, takes the general path of NumericBackend, which checks and explains.
+    def _fast(self, function: str, t_val, q, u, p):
+        if not isinstance(t_val, (float, int)) or type(q) is not np.ndarray or q.shape != self._qshape \
+                or q.dtype.kind not in "fiu":
+            return None
+        if u is not None and (type(u) is not np.ndarray or u.shape != self._ushape or u.dtype.kind not in "fiu"):
+            return None
+        hit = self._fast_p.get(function)
+        if hit is not None and hit[0] is p and hit[1] == tuple(map(p.get, self.parameters)):
+            return hit[2]
+        if not isinstance(p, dict) or any(callable(v) for v in p.values()):
+            return None
+        pv = np.array(self.parameter_vector(p, float(t_val), function), dtype=float)
+        self._fast_p[function] = (p, tuple(map(p.get, self.parameters)), pv)
+        return pv
+
+    def _run(self, what: int, t_val, q, u, pv) -> bool:
+        """Copy the inputs in and call C; True when it returned a result (in the buffer's a, b)."""
+        w, (sq, su, sp_) = self._work, self._slices
+        w[sq] = q
+        if u is not None:
+            w[su] = u
+        if self._loaded is not pv:
+            w[sp_] = pv
+            self._loaded = pv
+        return self._c_call(what, t_val, self._wp) == -1
+
+    def accelerations(self, t_val, q, u, p):
+        # the most frequent call (a forward-dynamics step), written out: the checks of _fast and _run
+        hit = self._fast_p.get("accelerations")
+        if hit is not None and hit[0] is p and type(q) is np.ndarray and type(u) is np.ndarray \
+                and q.shape == self._qshape and u.shape == self._ushape and q.dtype.kind == "f" \
+                and u.dtype.kind == "f" and isinstance(t_val, (float, int)) \
+                and hit[1] == tuple(map(p.get, self.parameters)):
+            pv = hit[2]
+        else:
+            pv = self._fast("accelerations", t_val, q, u, p)
+        if pv is not None:
+            with self._lock:
+                if self._run(0, t_val, q, u, pv):
+                    return self._a_view.copy()
+        return super().accelerations(t_val, q, u, p)
+
+    def mass_matrix(self, t_val, q, p):
+        pv = self._fast("mass_matrix", t_val, q, None, p)
+        if pv is not None:
+            with self._lock:
+                if self._run(1, t_val, q, None, pv):
+                    return self._work[self._sa][: self._nf * self._nf].reshape(self._nf, self._nf).copy()
+        return super().mass_matrix(t_val, q, p)
+
+    def forcing(self, t_val, q, u, p):
+        pv = self._fast("forcing", t_val, q, u, p)
+        if pv is not None:
+            with self._lock:
+                if self._run(2, t_val, q, u, pv):
+                    return self._work[self._sa][: self._nf].copy()
+        return super().forcing(t_val, q, u, p)
+
+    def mass_matrix_and_forcing(self, t_val, q, u, p):
+        pv = self._fast("mass_matrix_and_forcing", t_val, q, u, p)
+        if pv is not None:
+            with self._lock:
+                if self._run(3, t_val, q, u, pv):
+                    w, n = self._work, self._nf
+                    return w[self._sa][: n * n].reshape(n, n).copy(), w[self._sb].copy()
+        return super().mass_matrix_and_forcing(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        if type(y) is np.ndarray and y.shape == self._yshape:
+            q, u = y[: self._nq], y[self._nq:]
+            pv = self._fast("rhs", t_val, q, u, p)
+            if pv is not None:
+                with self._lock:
+                    if self._run(4, t_val, q, u, pv):
+                        return self._work[self._sa][: self._nq + self._nf].copy()
+        return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels
-    @staticmethod
-    def _ptr(a: np.ndarray) -> int:
-        return a.ctypes.data
 
     def _call(self, name, T, Q, U, P, out_shape):
         out = np.empty(out_shape)
