@@ -470,21 +470,6 @@ class CompiledModel(NumericBackend):
     # the last call is copied into this object's work buffer [q | u | p | a | b] and goes straight to
     # C (which checks that the inputs are finite), under a lock so that threads may share the object.
     # Anything else, and any error, takes the general path of NumericBackend, which checks and explains.
-    def _fast(self, function: str, t_val, q, u, p):
-        if not isinstance(t_val, (float, int)) or type(q) is not np.ndarray or q.shape != self._qshape \
-                or q.dtype.kind not in "fiu":
-            return None
-        if u is not None and (type(u) is not np.ndarray or u.shape != self._ushape or u.dtype.kind not in "fiu"):
-            return None
-        hit = self._fast_p.get(function)
-        if hit is not None and hit[0] is p and hit[1] == tuple(map(p.get, self.parameters)):
-            return hit[2]
-        if not isinstance(p, dict) or any(callable(v) for v in p.values()):
-            return None
-        pv = np.array(self.parameter_vector(p, float(t_val), function), dtype=float)
-        self._fast_p[function] = (p, tuple(map(p.get, self.parameters)), pv)
-        return pv
-
     def _run(self, what: int, t_val, q, u, pv) -> bool:
         """Copy the inputs in and call C; True when it returned a result (in the buffer's a, b)."""
         w, (sq, su, sp_) = self._work, self._slices
@@ -505,7 +490,7 @@ class CompiledModel(NumericBackend):
                 and hit[1] == tuple(map(p.get, self.parameters)):
             pv = hit[2]
         else:
-            pv = self._fast("accelerations", t_val, q, u, p)
+            pv = self._fast("accelerations", t_val, q, u, p, array=True)
         if pv is not None:
             with self._lock:
                 if self._run(0, t_val, q, u, pv):
@@ -513,7 +498,7 @@ class CompiledModel(NumericBackend):
         return super().accelerations(t_val, q, u, p)
 
     def mass_matrix(self, t_val, q, p):
-        pv = self._fast("mass_matrix", t_val, q, None, p)
+        pv = self._fast("mass_matrix", t_val, q, None, p, array=True)
         if pv is not None:
             with self._lock:
                 if self._run(1, t_val, q, None, pv):
@@ -521,7 +506,7 @@ class CompiledModel(NumericBackend):
         return super().mass_matrix(t_val, q, p)
 
     def forcing(self, t_val, q, u, p):
-        pv = self._fast("forcing", t_val, q, u, p)
+        pv = self._fast("forcing", t_val, q, u, p, array=True)
         if pv is not None:
             with self._lock:
                 if self._run(2, t_val, q, u, pv):
@@ -529,7 +514,7 @@ class CompiledModel(NumericBackend):
         return super().forcing(t_val, q, u, p)
 
     def mass_matrix_and_forcing(self, t_val, q, u, p):
-        pv = self._fast("mass_matrix_and_forcing", t_val, q, u, p)
+        pv = self._fast("mass_matrix_and_forcing", t_val, q, u, p, array=True)
         if pv is not None:
             with self._lock:
                 if self._run(3, t_val, q, u, pv):
@@ -540,7 +525,7 @@ class CompiledModel(NumericBackend):
     def rhs(self, t_val, y, p):
         if type(y) is np.ndarray and y.shape == self._yshape:
             q, u = y[: self._nq], y[self._nq:]
-            pv = self._fast("rhs", t_val, q, u, p)
+            pv = self._fast("rhs", t_val, q, u, p, array=True)
             if pv is not None:
                 with self._lock:
                     if self._run(4, t_val, q, u, pv):

@@ -78,6 +78,8 @@ class NumericBackend:
         self._nq, self._nf, self._nc = equations.nq, equations.nf, equations.nc
         self._needs: dict[str, list[int]] = {}
         self._pcache = None
+        self._fast_p: dict = {}
+        self._qshape, self._ushape, self._yshape = (self._nq,), (self._nf,), (self._nq + self._nf,)
 
     # ------------------------------------------------------------------ parameters
     def parameters_of(self, function: str) -> list[str]:
@@ -143,6 +145,28 @@ class NumericBackend:
             # a value given as a function of t may leave the finite range (the simulation reports when)
             out.append(self._number(v(t_val), n, finite=False) if callable(v) else self._number(v, n))
         return out
+
+    # ------------------------------------------------------------------ one state, fast
+    # A call with t a number, q and u numeric vectors of the right length and the same parameter
+    # dict as the last call (unchanged, no callables) skips the general checks below: the backend
+    # evaluates directly and checks only that the result is usable; anything else, and any error,
+    # takes the general path, which checks and explains.
+    def _fast(self, function: str, t_val, q, u, p, array: bool = False):
+        if not isinstance(t_val, (float, int)) or type(q) is not np.ndarray or q.shape != self._qshape \
+                or q.dtype.kind not in "fiu":
+            return None
+        if u is not None and (type(u) is not np.ndarray or u.shape != self._ushape or u.dtype.kind not in "fiu"):
+            return None
+        hit = self._fast_p.get(function)
+        if hit is not None and hit[0] is p and hit[1] == tuple(map(p.get, self.parameters)):
+            return hit[2]
+        if not isinstance(p, dict) or any(callable(v) for v in p.values()):
+            return None
+        pv = self.parameter_vector(p, float(t_val), function)
+        pv = np.array(pv, dtype=float) if array else list(pv)
+        self._fast_p[function] = (p, tuple(map(p.get, self.parameters)), pv)
+        return pv
+
 
     # ------------------------------------------------------------------ argument assembly
     def _batch(self, function: str, t_val, q, u, p, *, need_q: bool = True, need_u: bool = True):

@@ -8,6 +8,7 @@ built on first use. Batches loop in Python over the states (see :mod:`mfm_sym.nu
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -57,6 +58,55 @@ class LambdifiedModel(NumericBackend):
             return np.array([f(tv, *q, *pv) for tv, q, pv in zip(T.tolist(), Q.tolist(), P.tolist())], dtype=float)
         return np.array([f(tv, *q, *u, *pv) for tv, q, u, pv in zip(T.tolist(), Q.tolist(), U.tolist(), P.tolist())],
                         dtype=float)
+
+    # ------------------------------------------------------------------ one state (see NumericBackend._fast)
+    def _one_system(self, name: str, t_val, q, u, p):
+        """(M, forcing, q̇) at one state by the direct path, or None (then the general path runs)."""
+        pv = self._fast(name, t_val, q, u, p)
+        if pv is None:
+            return None
+        ql = q.tolist()
+        ul = u.tolist() if u is not None else [0.0] * self._nf
+        if not math.isfinite(math.fsum(ql) + math.fsum(ul) + t_val):
+            return None
+        f = self._fns.get("system") or self._fn("system")
+        flat = f(t_val, *ql, *ul, *pv)
+        n, nn = self._nf, self._nf * self._nf
+        return (np.array(flat[:nn], dtype=float).reshape(n, n), np.array(flat[nn:nn + n], dtype=float),
+                np.array(flat[nn + n:], dtype=float))
+
+    def accelerations(self, t_val, q, u, p):
+        out = self._one_system("accelerations", t_val, q, u, p)
+        if out is not None:
+            x = self._cholesky_solve(out[0], out[1])
+            if x is not None:
+                return x
+        return super().accelerations(t_val, q, u, p)
+
+    def mass_matrix(self, t_val, q, p):
+        out = self._one_system("mass_matrix", t_val, q, None, p)
+        return out[0] if out is not None else super().mass_matrix(t_val, q, p)
+
+    def forcing(self, t_val, q, u, p):
+        out = self._one_system("forcing", t_val, q, u, p)
+        return out[1] if out is not None else super().forcing(t_val, q, u, p)
+
+    def mass_matrix_and_forcing(self, t_val, q, u, p):
+        out = self._one_system("mass_matrix_and_forcing", t_val, q, u, p)
+        return out[:2] if out is not None else super().mass_matrix_and_forcing(t_val, q, u, p)
+
+    def qdot(self, t_val, q, u, p):
+        out = self._one_system("qdot", t_val, q, u, p)
+        return out[2] if out is not None else super().qdot(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        if type(y) is np.ndarray and y.shape == self._yshape:
+            out = self._one_system("rhs", t_val, y[: self._nq], y[self._nq:], p)
+            if out is not None:
+                x = self._cholesky_solve(out[0], out[1])
+                if x is not None:
+                    return np.concatenate([out[2], x])
+        return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels
     def _k_system(self, T, Q, U, P):

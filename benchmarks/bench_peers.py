@@ -1,0 +1,260 @@
+"""mfm_sym's two numeric backends side by side with Pinocchio and modern_robotics on real arms.
+
+Systems (built from published parameters in ``tests/reference/robot_arms.py``): a UR5 (6 DOF), a
+Franka Panda (7 DOF) and the UR5 on a free-flying base (12 essential velocities). For each, in one run:
+
+* model → code: CPU seconds (this process and the compiler) from a ``Model`` to the first
+  accelerations, lambdified (derive + lambdify) and compiled (derive + C generation + build, in a
+  fresh cache folder), each in a fresh Python process;
+* single call from Python: forward dynamics u̇ = f(t, q, u) per second — ``dm.numeric.accelerations``
+  (lambdify), ``dm.compile().accelerations`` (C), ``pinocchio.aba``, ``modern_robotics.ForwardDynamics``;
+* batched: N = 10⁴ states in one call (the compiled backend loops in C; lambdify and the peers loop
+  in Python);
+* C loop: the same batch, counting only the time in C (the kernel loops over the states);
+* a whole simulation: 10⁴ RK4 steps — mfm_sym's loop in Python (lambdify), its loop in C
+  (``simulate(..., backend="c")``) and a Python RK4 loop over ``pinocchio.aba``.
+
+Rates are CPU time of this process (``time.process_time``), best of ``--repeat``; ratios are printed
+against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop is not timed: the ``pin`` wheel
+ships Pinocchio's headers but not Eigen's, so no C++ driver can be built from PyPI alone.
+
+    python benchmarks/bench_peers.py [--repeat 3] [--json FILE] [--markdown FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
+
+from reference import robot_arms as ra  # noqa: E402
+
+SYSTEMS = ("ur5", "panda", "floating_ur5")
+N_BATCH = 10_000
+N_STEPS = 10_000
+DT = 1e-3
+
+
+def _cpu_with_children() -> float:
+    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
+
+
+def setup_time(name: str, backend: str) -> float:
+    """CPU seconds from Model to the first accelerations (run in a fresh process by ``--setup``)."""
+    from mfm_sym import derive
+    from mfm_sym.progress import set_progress
+
+    set_progress(False)
+    c0 = _cpu_with_children()
+    dm = derive(ra.mfm_model(name))
+    nm = dm.compile(cache_dir=tempfile.mkdtemp(prefix="mfm-bench-")) if backend == "c" else dm.numeric
+    q, u = ra.random_state(name, np.random.default_rng(0))
+    nm.accelerations(0.0, q, u, {"g": 9.81} if "g" in nm.parameters else {})
+    return _cpu_with_children() - c0
+
+
+def _fresh_setup(name: str, backend: str) -> float:
+    out = subprocess.run([sys.executable, __file__, "--setup", name, backend], capture_output=True, text=True,
+                         check=True, env=dict(os.environ, MFM_PROGRESS="0"))
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def _rate(fn, n: int, repeat: int) -> float:
+    """Calls per CPU second, best of ``repeat`` runs of ``n`` calls."""
+    fn()  # warm up: functions are built on first use
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        for _ in range(n):
+            fn()
+        best = min(best, time.process_time() - t0)
+    return n / max(best, 1e-9)
+
+
+def _time(fn, repeat: int, warm: bool = True) -> float:
+    if warm:
+        fn()
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+def _mr_arm(name: str):
+    """modern_robotics' (Mlist, Glist, Slist) for a fixed-base arm: link frames at the centres of mass,
+    aligned with the base at q = 0 (the same geometry as our Model)."""
+    arm = ra.ARMS[name]
+    frames, axes = ra.link_frames(arm), ra.joint_axes(arm)
+    cms, Gs, S = [], [], []
+    for i in range(arm.dof):
+        R = frames[i][:3, :3]
+        cms.append(frames[i][:3, 3] + R @ np.asarray(arm.com[i]))
+        G = np.zeros((6, 6))
+        G[:3, :3] = R @ np.asarray(arm.inertia[i]) @ R.T
+        G[3:, 3:] = arm.mass[i] * np.eye(3)
+        Gs.append(G)
+        p, w = axes[i]
+        S.append(np.concatenate([w, -np.cross(w, p)]))
+    Ms, prev = [], np.zeros(3)
+    for c in cms + [cms[-1]]:
+        T = np.eye(4)
+        T[:3, 3] = c - prev
+        Ms.append(T)
+        prev = c
+    return Ms, Gs, np.array(S).T
+
+
+def bench_system(name: str, repeat: int) -> dict:
+    import modern_robotics as mr
+    import pinocchio as pin
+
+    from mfm_sym import derive
+    from mfm_sym.simulation import simulate
+
+    dm = derive(ra.mfm_model(name))
+    cm = dm.compile()
+    nm = dm.numeric
+    p = {"g": 9.81} if "g" in dm.parameters else {}
+    pm = ra.pinocchio_model(name)
+    pd = pm.createData()
+    rng = np.random.default_rng(1)
+    q, u = ra.random_state(name, rng)
+    qp, vp = ra.pinocchio_state(name, q, u)
+    tau = np.zeros(pm.nv)
+    out: dict = {"system": name, "dof": len(dm.speeds)}
+    n1 = 2000 * repeat
+    out["single_lambdify"] = _rate(lambda: nm.accelerations(0.0, q, u, p), max(200, n1 // 20), repeat)
+    out["single_c"] = _rate(lambda: cm.accelerations(0.0, q, u, p), n1, repeat)
+    out["single_pin"] = _rate(lambda: pin.aba(pm, pd, qp, vp, tau), n1, repeat)
+    if name in ra.ARMS:
+        Ms, Gs, S = _mr_arm(name)
+        g = np.array([0, 0, -9.81])
+        out["single_mr"] = _rate(lambda: mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S), 200, repeat)
+        err = np.max(np.abs(mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S) - cm.accelerations(0.0, q, u, p)))
+        out["mr_difference"] = float(err)
+    # batches of states
+    Q, U = map(np.array, zip(*[ra.random_state(name, rng) for _ in range(N_BATCH)]))
+    QP, VP = map(np.array, zip(*[ra.pinocchio_state(name, a, b) for a, b in zip(Q, U)]))
+    T0 = np.zeros(N_BATCH)
+    out["batched_c"] = N_BATCH / _time(lambda: cm.accelerations(T0, Q, U, p), repeat)
+    k = N_BATCH // 20
+    out["batched_lambdify"] = k / _time(lambda: nm.accelerations(T0[:k], Q[:k], U[:k], p), 1)
+    out["batched_pin"] = N_BATCH / _time(lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)], repeat)
+    # the C loop alone: the batch kernel on prepared arrays
+    P = np.ascontiguousarray(np.broadcast_to(np.array(cm.parameter_vector(p, 0.0, "accelerations")), (1, len(cm.parameters))))
+    ud = np.empty((N_BATCH, len(dm.speeds)))
+    kern = cm._c["accelerations"]
+    out["c_loop"] = N_BATCH / _time(lambda: kern(N_BATCH, T0.ctypes.data, Q.ctypes.data, U.ctypes.data,
+                                                  P.ctypes.data, 0, ud.ctypes.data), repeat)
+    # whole simulations: 10^4 RK4 steps
+    z0 = (q, u)
+    out["sim_c"] = _time(lambda: simulate(cm, N_STEPS * DT, DT, "rk4", p, z0, energy=False), repeat)
+    k = N_STEPS // 20
+    out["sim_lambdify"] = 20 * _time(lambda: simulate(nm, k * DT, DT, "rk4", p, z0, energy=False), 1)
+
+    def pin_rk4():
+        x, v = qp.copy(), vp.copy()
+        for _ in range(N_STEPS):
+            if name == "floating_ur5":  # integrate on the configuration manifold
+                f = lambda x_, v_: pin.aba(pm, pd, x_, v_, tau)  # noqa: E731
+                a1 = f(x, v)
+                x2 = pin.integrate(pm, x, 0.5 * DT * v)
+                a2 = f(x2, v + 0.5 * DT * a1)
+                x3 = pin.integrate(pm, x, 0.5 * DT * (v + 0.5 * DT * a1))
+                a3 = f(x3, v + 0.5 * DT * a2)
+                x4 = pin.integrate(pm, x, DT * (v + 0.5 * DT * a2))
+                a4 = f(x4, v + DT * a3)
+                x = pin.integrate(pm, x, DT / 6 * (v + 2 * (v + 0.5 * DT * a1) + 2 * (v + 0.5 * DT * a2) + (v + DT * a3)))
+                v = v + DT / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+            else:
+                a1 = pin.aba(pm, pd, x, v, tau)
+                a2 = pin.aba(pm, pd, x + 0.5 * DT * v, v + 0.5 * DT * a1, tau)
+                a3 = pin.aba(pm, pd, x + 0.5 * DT * (v + 0.5 * DT * a1), v + 0.5 * DT * a2, tau)
+                a4 = pin.aba(pm, pd, x + DT * (v + 0.5 * DT * a2), v + DT * a3, tau)
+                x = x + DT / 6 * (v + 2 * (v + 0.5 * DT * a1) + 2 * (v + 0.5 * DT * a2) + (v + DT * a3))
+                v = v + DT / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+        return x
+
+    out["sim_pin"] = _time(pin_rk4, 1, warm=False)
+    out["setup_lambdify"] = _fresh_setup(name, "lambdify")
+    out["setup_c"] = _fresh_setup(name, "c")
+    return out
+
+
+def _fmt_rate(r: float) -> str:
+    return f"{r / 1e6:.2f}M/s" if r >= 1e6 else f"{r / 1e3:.1f}k/s"
+
+
+def markdown(results: list[dict], header: str) -> str:
+    rows = [
+        ("single call, lambdify", "single_lambdify", "rate"), ("single call, compiled C", "single_c", "rate"),
+        ("single call, `pin.aba`", "single_pin", "rate"), ("single call, `mr.ForwardDynamics`", "single_mr", "rate"),
+        ("batch of 10⁴, compiled C", "batched_c", "rate"), ("batch, lambdify (Python loop)", "batched_lambdify", "rate"),
+        ("batch, `pin.aba` in a Python loop", "batched_pin", "rate"), ("C loop (kernel only)", "c_loop", "rate"),
+        ("10⁴ RK4 steps, C loop (s)", "sim_c", "time"), ("10⁴ RK4 steps, lambdify (s)", "sim_lambdify", "time"),
+        ("10⁴ RK4 steps, Python loop over `pin.aba` (s)", "sim_pin", "time"),
+        ("Model → lambdified, CPU (s)", "setup_lambdify", "time"), ("Model → compiled C, CPU incl. gcc (s)", "setup_c", "time"),
+    ]
+    lines = [header, "", "| | " + " | ".join(f"{r['system']} ({r['dof']})" for r in results) + " |",
+             "|---|" + "---:|" * len(results)]
+    for label, key, kind in rows:
+        cells = []
+        for r in results:
+            v = r.get(key)
+            if v is None:
+                cells.append("—")
+            elif kind == "rate":
+                ratio = v / r["single_pin"]
+                cells.append(f"{_fmt_rate(v)} ({ratio:.2g}× pin)")
+            else:
+                cells.append(f"{v:.3g}")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--systems", nargs="*", default=list(SYSTEMS))
+    ap.add_argument("--json", type=Path)
+    ap.add_argument("--markdown", type=Path)
+    ap.add_argument("--setup", nargs=2, metavar=("SYSTEM", "BACKEND"), help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.setup:
+        print(setup_time(*args.setup))
+        return
+    os.environ.setdefault("MFM_PROGRESS", "0")
+    results = []
+    for name in args.systems:
+        r = bench_system(name, args.repeat)
+        results.append(r)
+        print(json.dumps(r), flush=True)
+    load = os.getloadavg()
+    header = (f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+              f"load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} (1/5/15 min) at the end of the run; "
+              "rates are calls per CPU second, best of the repeats")
+    md = markdown(results, header)
+    print(md)
+    if args.json:
+        args.json.write_text(json.dumps({"header": header, "results": results}, indent=1) + "\n")
+    if args.markdown:
+        args.markdown.write_text(md)
+
+
+if __name__ == "__main__":
+    main()
