@@ -64,24 +64,38 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--max-links", type=int, default=10)
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    ap.add_argument("--mfm-only", action="store_true",
+                    help="time mfm_sym only (KanesMethod takes minutes on long chains); writes derivation_mfm.*")
     args = ap.parse_args()
     cases = ["ship_crane"] + [f"chain{n}" for n in range(2, args.max_links + 1)]
     rows = []
     for name in cases:
         row = {"model": name}
-        for which in ("mfm", "kane"):
+        for which in ("mfm",) if args.mfm_only else ("mfm", "kane"):
             runs = [measure(which, name) for _ in range(args.repeat)]
             secs = [r["seconds"] for r in runs]
             row[f"{which}_s_median"] = statistics.median(secs)
             row[f"{which}_s_min"] = min(secs)
             row[f"{which}_s_max"] = max(secs)
             row[f"{which}_cse_ops"] = runs[0]["cse_ops"]
-        row["ratio"] = row["mfm_s_median"] / row["kane_s_median"]
         rows.append(row)
+        if args.mfm_only:
+            print(f"{name:11s} mfm {row['mfm_s_median']:7.3f} s ({row['mfm_cse_ops']:6d} ops)", flush=True)
+            continue
+        row["ratio"] = row["mfm_s_median"] / row["kane_s_median"]
         print(f"{name:11s} mfm {row['mfm_s_median']:7.3f} s ({row['mfm_cse_ops']:6d} ops)   "
               f"Kane {row['kane_s_median']:7.3f} s ({row['kane_cse_ops']:6d} ops)   mfm/Kane {row['ratio']:.2f}",
               flush=True)
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.mfm_only:
+        meta = {"python": platform.python_version(), "machine": platform.machine(), "repeat": args.repeat,
+                "command": "python benchmarks/bench_derivation.py --mfm-only"}
+        (args.out / "derivation_mfm.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
+        lines = ["| model | mfm_sym derive (s) | cse ops |", "|---|---|---|"]
+        lines += [f"| {r['model']} | {r['mfm_s_median']:.3f} [{r['mfm_s_min']:.3f}–{r['mfm_s_max']:.3f}] | "
+                  f"{r['mfm_cse_ops']} |" for r in rows]
+        (args.out / "derivation_mfm.md").write_text("\n".join(lines) + "\n")
+        return
     meta = {"python": platform.python_version(), "machine": platform.machine(), "processor": platform.processor(),
             "repeat": args.repeat, "command": "python benchmarks/bench_derivation.py"}
     (args.out / "derivation.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")

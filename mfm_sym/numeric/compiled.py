@@ -338,40 +338,37 @@ static int midpoint(double t, double h, double *z, const double *p)
     return 0;
 }
 
+/* one stage of RKMK4: phi = a K_prev, R = R0 exp(phi~), s = z + a F_prev (vector part), F = rhs(t, s),
+   K = dexp_inv(phi, omega(s)) */
+static int lie_stage(double t, const double *z, double a, const double *Fp, const double *Kp, const double *p,
+                     double *F, double *K, double *s)
+{
+    enum { NR = NROT > 0 ? NROT : 1 };
+    double ph[3 * NR], R[9 * NR];
+    int i, r, err;
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * Kp[3 * r + i];
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
+    }
+    stage_state(z, a, Fp, R, s);
+    if ((err = PREFIX_rhs(t, s, p, F)) != 0) return err;
+    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K + 3 * r);
+    return 0;
+}
+
 static int lie_rk4(double t, double h, double *z, const double *p)
 {
     enum { NR = NROT > 0 ? NROT : 1 };
     double F1[NY], F2[NY], F3[NY], F4[NY], s[NY], z1[NY];
-    double K1[3 * NR], K2[3 * NR], K3[3 * NR], K4[3 * NR], ph[3 * NR], R[9 * NR];
+    double K1[3 * NR], K2[3 * NR], K3[3 * NR], K4[3 * NR], ph[3 * NR];
     const double a = 0.5 * h, c = h / 6.0;
     int i, r, err;
     if ((err = PREFIX_rhs(t, z, p, F1)) != 0) return err;
     for (r = 0; r < NROT; ++r)
         for (i = 0; i < 3; ++i) K1[3 * r + i] = z[NQ + rot_index[r][1] + i];
-    /* stage 2 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K1[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, a, F1, R, s);
-    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F2)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K2 + 3 * r);
-    /* stage 3 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K2[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, a, F2, R, s);
-    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F3)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K3 + 3 * r);
-    /* stage 4 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = h * K3[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, h, F3, R, s);
-    if ((err = PREFIX_rhs(t + h, s, p, F4)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K4 + 3 * r);
+    if ((err = lie_stage(t + 0.5 * h, z, a, F1, K1, p, F2, K2, s)) != 0) return err;
+    if ((err = lie_stage(t + 0.5 * h, z, a, F2, K2, p, F3, K3, s)) != 0) return err;
+    if ((err = lie_stage(t + h, z, h, F3, K3, p, F4, K4, s)) != 0) return err;
     for (i = 0; i < NY; ++i) z1[i] = is_rot[i] ? z[i] : z[i] + c * (F1[i] + 2.0 * F2[i] + 2.0 * F3[i] + F4[i]);
     for (r = 0; r < NROT; ++r) {
         for (i = 0; i < 3; ++i) ph[3 * r + i] = c * (K1[3 * r + i] + 2.0 * K2[3 * r + i] + 2.0 * K3[3 * r + i] + K4[3 * r + i]);

@@ -48,12 +48,10 @@ from typing import Callable, Literal, Mapping, Sequence
 import numpy as np
 import sympy as sp
 
-from scipy.linalg.lapack import dposv as _dposv
-
 from ..lie.numeric import exp_so3
 from ..model import Model, Revolute, Spherical, t
 from ..simulation.angles import roll_pitch_yaw
-from ..simulation.integrators import System, integrate_fixed
+from ..simulation.integrators import ModelSystem, System, integrate_fixed
 from ..simulation.layout import RotationBlock, StateLayout
 from . import appendix_d as ad
 from .parameters import THESIS, model_parameters
@@ -106,65 +104,25 @@ class ReproductionError(ValueError):
 
 # ====================================================================== compiled equations
 class CompiledEquations:
-    """Eq. 61 of a derived model as plain-float code, with the prescribed motions substituted.
+    """Eq. 61 of a derived model with the prescribed motions substituted, through the engine's numeric
+    layer (:mod:`mfm_sym.numeric`, the same functions as ``derive(model).numeric``).
 
-    One lambdified function (``sympy.lambdify`` with cse, ``math`` module) returns, at
-    (t, q, u, p), the full M* and F* − N* q̇ (all essential velocities, Eq. 57, 61), the rates
-    of the free configuration and the prescribed accelerations. From them:
-    :meth:`accelerations` solves M*_ff u̇_f = (F* − N* q̇)_f − M*_fc q̈_c and
+    At (t, q, u) and a parameter vector ``pv`` (:meth:`parameter_vector`, in :attr:`parameters`
+    order): :meth:`accelerations` solves M*_ff u̇_f = (F* − N* q̇)_f − M*_fc q̈_c and
     :meth:`joint_forces` gives (M* q̈ − F* + N* q̇)_c, the generalized force each prescribed joint
-    must receive (the motor torque, inverse dynamics). Same conventions as
-    :mod:`mfm_sym.numeric` (q, u are the free coordinates and speeds), about ten times faster.
+    must receive (the motor torque, inverse dynamics). q, u are the free coordinates and speeds.
     """
 
     def __init__(self, derived):
-        model: Model = derived.model
-        self.model = model
-        self.name = model.name
-        self.coordinates = [s.name for s in model.free_coordinates]
-        self.speeds = [s.name for s in model.free_speeds]
-        self.parameters = [s.name for s in model.parameters]
-        pres = model.prescriptions
-        speeds = model.speeds
-        pres_speeds = set(model.prescribed_speeds)
-        self._f = np.array([i for i, u in enumerate(speeds) if u not in pres_speeds], dtype=int)
-        self._c = np.array([i for i, u in enumerate(speeds) if u in pres_speeds], dtype=int)
-        speed_to_q = {model.speed_of(q): q for q in pres}
-        pres_q = [speed_to_q[speeds[i]] for i in self._c]
+        self.model: Model = derived.model
+        self.name = self.model.name
+        self.numeric = derived.numeric
+        self.coordinates = list(self.numeric.coordinates)
+        self.speeds = list(self.numeric.speeds)
+        self.parameters = list(self.numeric.parameters)
         #: names of the prescribed coordinates, in the order of their speeds
-        self.prescribed = [q.name for q in pres_q]
-        sub: dict = {}
-        for q, pr in pres.items():
-            sub[q] = pr.angle
-            sub[model.speed_of(q)] = pr.rate
-        M = derived.M_star.xreplace(sub)
-        h = (derived.F_star - derived.N_star_qdot).xreplace(sub)
-        rates = derived.kinematics.rates
-        qdot = [sp.sympify(rates[q]).xreplace(sub) for q in model.free_coordinates]
-        acc = sp.Matrix([pres[q].acceleration for q in pres_q])
-        f, c = self._f.tolist(), self._c.tolist()
-        M_ff = M.extract(f, f)
-        rhs_f = h.extract(f, [0])
-        if c:
-            rhs_f -= M.extract(f, c) * acc
-            M_cf = M.extract(c, f)
-            rest_c = M.extract(c, c) * acc - h.extract(c, [0])
-        else:
-            M_cf, rest_c = sp.zeros(0, len(f)), sp.zeros(0, 1)
-        args = [t, *model.free_coordinates, *model.free_speeds, *model.parameters]
-        outputs = [*M_ff, *rhs_f, *qdot, *M_cf, *rest_c]
-        stray = set().union(*(sp.sympify(e).free_symbols for e in outputs)) - set(args)
-        if stray:
-            raise ReproductionError(f"model {self.name!r}: the equations still contain {sorted(map(str, stray))} "
-                                    "after the prescriptions were substituted")
-        self._nf = len(f)
-        self._nq = len(self.coordinates)
-        # one function for the rates (M*_ff, rhs_f, q̇) and one for the joint forces (M*_cf, M*_cc q̈_c − h_c)
-        self._rate_fn = sp.lambdify(args, [*M_ff, *rhs_f, *qdot], modules="math", cse=True)
-        self._force_fn = sp.lambdify(args, [*M_cf, *rest_c], modules="math", cse=True)
-        pargs = [t, *model.parameters]
-        self._pres_fn = sp.lambdify(pargs, [[pres[q].angle, pres[q].rate, pres[q].acceleration] for q in pres_q],
-                                    modules="math", cse=True)
+        self.prescribed = [q.name for q in self.numeric.equations.prescribed_coordinates]
+        self._dicts: dict[tuple, dict] = {}
 
     # ------------------------------------------------------------------ parameters
     def parameter_vector(self, p: Mapping[str, float]) -> tuple[float, ...]:
@@ -187,78 +145,63 @@ class CompiledEquations:
             out.append(float(v))
         return tuple(out)
 
+    def _p(self, pv: Sequence[float]) -> dict:
+        """The parameter dict of a vector, one object per vector (the engine's fast path keys on it)."""
+        key = tuple(pv)
+        d = self._dicts.get(key)
+        if d is None:
+            if len(key) != len(self.parameters):
+                raise ReproductionError(f"model {self.name!r}: {len(self.parameters)} parameter values needed, "
+                                        f"got {len(key)}")
+            d = self._dicts[key] = dict(zip(self.parameters, key))
+        return d
+
     # ------------------------------------------------------------------ evaluation
-    def _args(self, t_val: float, q, u, pv: Sequence[float]) -> list[float]:
+    def _state(self, q, u):
         q = np.asarray(q, dtype=float).reshape(-1)
         u = np.asarray(u, dtype=float).reshape(-1)
-        if q.size != self._nq or u.size != self._nf:
-            raise ReproductionError(f"model {self.name!r}: q needs {self._nq} and u {self._nf} values, "
-                                    f"got {q.size} and {u.size}")
-        return [float(t_val), *q.tolist(), *u.tolist(), *pv]
+        if q.size != len(self.coordinates) or u.size != len(self.speeds):
+            raise ReproductionError(f"model {self.name!r}: q needs {len(self.coordinates)} and u {len(self.speeds)} "
+                                    f"values, got {q.size} and {u.size}")
+        return q, u
 
     def rates(self, t_val: float, q, u, pv: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
         """(q̇, u̇) of the free configuration and speeds."""
-        out = np.array(self._rate_fn(*self._args(t_val, q, u, pv)), dtype=float)
-        n = self._nf
-        # M*_ff is symmetric positive definite (Eq. 61): Cholesky solve
-        _, udot, info = _dposv(out[: n * n].reshape(n, n), out[n * n: n * n + n])
-        if info != 0:
-            raise ReproductionError(f"model {self.name!r}: M* is not positive definite at t = {t_val} "
-                                    f"(LAPACK dposv info = {info})")
-        return out[n * n + n:], udot
+        q, u = self._state(q, u)
+        y = self.numeric.rhs(float(t_val), np.concatenate([q, u]), self._p(pv))
+        return y[: q.size], y[q.size:]
 
     def accelerations(self, t_val: float, q, u, pv: Sequence[float]) -> np.ndarray:
         """u̇ of the free essential velocities (Eq. 61)."""
-        return self.rates(t_val, q, u, pv)[1]
+        q, u = self._state(q, u)
+        return self.numeric.accelerations(float(t_val), q, u, self._p(pv))
 
     def mass_and_forcing(self, t_val: float, q, u, pv: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
         """(M*_ff, rhs_f) with M*_ff u̇_f = rhs_f = (F* − N* q̇)_f − M*_fc q̈_c."""
-        out = np.array(self._rate_fn(*self._args(t_val, q, u, pv)), dtype=float)
-        n = self._nf
-        return out[: n * n].reshape(n, n), out[n * n: n * n + n]
+        q, u = self._state(q, u)
+        return self.numeric.mass_matrix_and_forcing(float(t_val), q, u, self._p(pv))
 
     def joint_forces(self, t_val: float, q, u, pv: Sequence[float]) -> dict[str, float]:
         """The generalized force each prescribed joint needs (motor torque, kN·m), by coordinate name:
         M*_cf u̇_f + M*_cc q̈_c − (F* − N* q̇)_c."""
-        udot = self.accelerations(t_val, q, u, pv)
-        out = np.array(self._force_fn(*self._args(t_val, q, u, pv)), dtype=float)
-        nc, n = len(self.prescribed), self._nf
-        resid = out[: nc * n].reshape(nc, n) @ udot + out[nc * n:]
-        return {name: float(r) for name, r in zip(self.prescribed, resid)}
+        q, u = self._state(q, u)
+        return self.numeric.joint_forces(float(t_val), q, u, self._p(pv))
 
     def prescribed_values(self, t_val: float, pv: Sequence[float]) -> np.ndarray:
-        """Rows (q, q̇, q̈) of the prescribed coordinates at t, in :attr:`prescribed` order."""
-        return np.array(self._pres_fn(float(t_val), *pv), dtype=float).reshape(-1, 3)
+        """Rows (q, q̇, q̈) of the prescribed coordinates at t (a number, or a vector of times: one row
+        block per time), in :attr:`prescribed` order."""
+        return self.numeric.prescribed(t_val, self._p(pv))
 
 
-class CompiledSystem(System):
+class CompiledSystem(ModelSystem):
     """A :class:`CompiledEquations` with parameter values, as a system for :mod:`mfm_sym.simulation`."""
 
     def __init__(self, equations: CompiledEquations, parameters: Mapping[str, float]):
-        super().__init__()
         self.equations = equations
         self.pv = equations.parameter_vector(parameters)
-        self.name = equations.name
-        self.layout = StateLayout.of_model(equations.model, equations.coordinates, equations.speeds)
-        self._nq = len(equations.coordinates)
-        self._nv = len(self.layout.vector_q)
-
-    def vector_rate(self, t_val, rotations, y):
-        self.evaluations += 1
-        q = np.empty(self._nq)
-        q[self.layout.vector_q] = y[: self._nv]
-        for b, R in zip(self.layout.blocks, rotations):
-            q[b.q_index] = R.reshape(-1)
-        qdot, udot = self.equations.rates(t_val, q, y[self._nv:], self.pv)
-        return np.concatenate([qdot[self.layout.vector_q], udot])
-
-    def flat_rate(self, t_val, z):
-        self.evaluations += 1
-        qdot, udot = self.equations.rates(t_val, z[: self._nq], z[self._nq:], self.pv)
-        return np.concatenate([qdot, udot])
+        super().__init__(equations.numeric, equations._p(self.pv))
 
 
-# ====================================================================== models
 def simplified_model(boom_motion: BoomMotion = "rate") -> Model:
     """:func:`mfm_sym.models.simplified_ship_crane` with ξ = A sin(2πft) (``"angle"``, Eq. 70) or
     ξ̇ = A sin(2πft), ξ(0) = 0 (``"rate"``, appendix D); crane massless, φ̇ = ``phi_rate``."""
@@ -427,12 +370,12 @@ def _simplified_run(case: Case, torques: bool, method: str) -> Run:
 
 def _run_from_states(eqs: CompiledEquations, pv, ts, zs, torques: bool, label: str, source: str, p) -> Run:
     nq = len(eqs.coordinates)
-    pres = np.array([eqs.prescribed_values(tk, pv) for tk in ts])  # (N, 2, 3): phi, xi
+    ts = np.asarray(ts, dtype=float)
+    pres = eqs.prescribed_values(ts, pv)  # (N, 2, 3): phi, xi
     idx = {n: i for i, n in enumerate(eqs.prescribed)}
     tq: dict[str, np.ndarray] = {}
-    if torques:
-        forces = [eqs.joint_forces(tk, z[:nq], z[nq:], pv) for tk, z in zip(ts, zs)]
-        tq = {n: np.array([fk[n] for fk in forces]) for n in eqs.prescribed}
+    if torques:  # one batched call over the samples
+        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(pv))
     return Run(label=label, t=np.asarray(ts, dtype=float), omega=zs[:, nq:nq + 3].copy(),
                R=zs[:, :9].reshape(-1, 3, 3).copy(), crane_angle=pres[:, idx["phi"], 0],
                crane_rate=pres[:, idx["phi"], 1], boom_angle=pres[:, idx["xi"], 0], boom_rate=pres[:, idx["xi"], 1], source=source,
