@@ -202,7 +202,12 @@ def _tex_escape(text: str) -> str:
 
 
 class DerivedModel:
-    """A model with its kinematics, kinetics, derivation steps and numeric functions."""
+    """A model with its kinematics, kinetics, derivation steps and numeric functions.
+
+    Nothing heavy happens in ``derive()``: B, M*, N* q̇ and F* are built on first use, the
+    lambdified functions on the first numeric call and the C library by :meth:`compile`; a step
+    that takes more than a second reports itself (:mod:`mfm_sym.progress`).
+    """
 
     def __init__(self, model: Model):
         self.model = model
