@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import threading
 
 import numpy as np
 import sympy as sp
@@ -35,6 +36,7 @@ SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
 _D = ctypes.c_void_p
 _I = ctypes.c_long
 _F = ctypes.c_double
+_F64 = np.dtype(np.float64)
 
 
 def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
@@ -80,16 +82,19 @@ def library_source(derived, system) -> str:
              + (", ".join(f"{{{a}, {b}}}" for a, b in rot) or "{0, 0}") + "};", ""]
     if nc:
         parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
-    parts.append(_extra_kernel("energy_rows", [eq.energy], eq))
-    if derived.model.dim == 3:
-        parts.append(_extra_kernel("momenta_rows", [eq.momenta], eq))
+    parts.append(_extra_kernel("energy_parts", [eq.energy_parts], eq))
     parts.append(_KERNELS.replace("PREFIX", pre))
     if nc:
         parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
-    if derived.model.dim == 3:
-        parts.append(_MOMENTA_KERNEL)
     parts.append(_LOOPS.replace("PREFIX", pre))
     return "\n".join(parts) + "\n"
+
+
+def momenta_source(eq: Equations) -> str:
+    """A small library of its own for the momenta (built on the first call of ``momenta``)."""
+    return "\n".join(["#include <math.h>", "#ifndef M_PI", "#define M_PI 3.14159265358979323846", "#endif",
+                      "#ifndef M_E", "#define M_E 2.71828182845904523536", "#endif", f"#define NQ {eq.nq}", f"#define NU {eq.nf}",
+                      _extra_kernel("momenta_rows", [eq.momenta], eq), _MOMENTA_KERNEL]) + "\n"
 
 
 _KERNELS = r"""
@@ -142,10 +147,73 @@ long mfmw_rhs(long n, const double *t, const double *q, const double *u, const d
     return -1;
 }
 
+/* K = 1/2 u'M_ff u + u'M_fc qd_c + 1/2 qd_c'M_cc qd_c (= 1/2 Xdot' M Xdot, Eq. 38) and U */
 void mfmw_energy(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *out)
 {
+    double M[NU * NU], e[1 + NC * NU + NC * NC + NC];
     long k;
-    for (k = 0; k < n; ++k) energy_rows(t[k], q + k * NQ, u + k * NU, p + k * ps, out + 2 * k);
+    int i, j;
+    for (k = 0; k < n; ++k) {
+        const double *uk = u + k * NU, *Mcf = e + 1, *Mcc = e + 1 + NC * NU, *rc = e + 1 + NC * NU + NC * NC;
+        double K = 0.0;
+        PREFIX_mass_matrix(t[k], q + k * NQ, p + k * ps, M);
+        energy_parts(t[k], q + k * NQ, uk, p + k * ps, e);
+        for (i = 0; i < NU; ++i) {
+            double s = 0.0;
+            for (j = 0; j < NU; ++j) s += M[i * NU + j] * uk[j];
+            K += 0.5 * uk[i] * s;
+        }
+        for (i = 0; i < NC; ++i) {
+            double s = 0.0;
+            for (j = 0; j < NU; ++j) s += Mcf[i * NU + j] * uk[j];
+            for (j = 0; j < NC; ++j) s += 0.5 * Mcc[i * NC + j] * rc[j];
+            K += rc[i] * s;
+        }
+        (void)Mcf; (void)Mcc; (void)rc;
+        out[2 * k] = K;
+        out[2 * k + 1] = e[0];
+    }
+}
+
+/* One state, for calls from Python: what = 0 u', 1 M*, 2 forcing, 3 M* and forcing, 4 [q', u'].
+   Returns -1; -2 when an input is not finite (the caller then reports which); or 0 when M* is singular. */
+long mfmw_one(long what, double t, const double *q, const double *u, const double *p, double *a, double *b)
+{
+    double m[NU * (NU + 1) / 2], f[NU], qd[NQ > 0 ? NQ : 1];
+    int i;
+    if (!isfinite(t)) return -2;
+    for (i = 0; i < NQ; ++i) if (!isfinite(q[i])) return -2;
+    if (what == 4) {
+        /* [q', u'] into a */
+        for (i = 0; i < NU; ++i) if (!isfinite(u[i])) return -2;
+        dynamics(t, q, u, p, m, f, a);
+        return solve(m, f, a + NQ) != 0 ? 0 : -1;
+    }
+    if (what != 1) for (i = 0; i < NU; ++i) if (!isfinite(u[i])) return -2;
+    switch (what) {
+    case 0:
+        dynamics(t, q, u, p, m, f, qd);
+        return solve(m, f, a) != 0 ? 0 : -1;
+    case 1:
+        PREFIX_mass_matrix(t, q, p, a);
+        return -1;
+    case 2:
+        PREFIX_forcing(t, q, u, p, a);
+        return -1;
+    case 3:
+        dynamics(t, q, u, p, m, b, qd);
+        unpack(m, a);
+        return -1;
+    default:
+        return -1;
+    }
+}
+
+/* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU)] */
+long mfmw_call(long what, double t, double *w)
+{
+    enum { NA = NU * NU > NY ? NU * NU : NY };
+    return mfmw_one(what, t, w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
 }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
@@ -270,40 +338,37 @@ static int midpoint(double t, double h, double *z, const double *p)
     return 0;
 }
 
+/* one stage of RKMK4: phi = a K_prev, R = R0 exp(phi~), s = z + a F_prev (vector part), F = rhs(t, s),
+   K = dexp_inv(phi, omega(s)) */
+static int lie_stage(double t, const double *z, double a, const double *Fp, const double *Kp, const double *p,
+                     double *F, double *K, double *s)
+{
+    enum { NR = NROT > 0 ? NROT : 1 };
+    double ph[3 * NR], R[9 * NR];
+    int i, r, err;
+    for (r = 0; r < NROT; ++r) {
+        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * Kp[3 * r + i];
+        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
+    }
+    stage_state(z, a, Fp, R, s);
+    if ((err = PREFIX_rhs(t, s, p, F)) != 0) return err;
+    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K + 3 * r);
+    return 0;
+}
+
 static int lie_rk4(double t, double h, double *z, const double *p)
 {
     enum { NR = NROT > 0 ? NROT : 1 };
     double F1[NY], F2[NY], F3[NY], F4[NY], s[NY], z1[NY];
-    double K1[3 * NR], K2[3 * NR], K3[3 * NR], K4[3 * NR], ph[3 * NR], R[9 * NR];
+    double K1[3 * NR], K2[3 * NR], K3[3 * NR], K4[3 * NR], ph[3 * NR];
     const double a = 0.5 * h, c = h / 6.0;
     int i, r, err;
     if ((err = PREFIX_rhs(t, z, p, F1)) != 0) return err;
     for (r = 0; r < NROT; ++r)
         for (i = 0; i < 3; ++i) K1[3 * r + i] = z[NQ + rot_index[r][1] + i];
-    /* stage 2 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K1[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, a, F1, R, s);
-    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F2)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K2 + 3 * r);
-    /* stage 3 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = a * K2[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, a, F2, R, s);
-    if ((err = PREFIX_rhs(t + 0.5 * h, s, p, F3)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K3 + 3 * r);
-    /* stage 4 */
-    for (r = 0; r < NROT; ++r) {
-        for (i = 0; i < 3; ++i) ph[3 * r + i] = h * K3[3 * r + i];
-        rot_times_exp(z + rot_index[r][0], ph + 3 * r, 1.0, R + 9 * r);
-    }
-    stage_state(z, h, F3, R, s);
-    if ((err = PREFIX_rhs(t + h, s, p, F4)) != 0) return err;
-    for (r = 0; r < NROT; ++r) dexp_inv_body(ph + 3 * r, s + NQ + rot_index[r][1], K4 + 3 * r);
+    if ((err = lie_stage(t + 0.5 * h, z, a, F1, K1, p, F2, K2, s)) != 0) return err;
+    if ((err = lie_stage(t + 0.5 * h, z, a, F2, K2, p, F3, K3, s)) != 0) return err;
+    if ((err = lie_stage(t + h, z, h, F3, K3, p, F4, K4, s)) != 0) return err;
     for (i = 0; i < NY; ++i) z1[i] = is_rot[i] ? z[i] : z[i] + c * (F1[i] + 2.0 * F2[i] + 2.0 * F3[i] + F4[i]);
     for (r = 0; r < NROT; ++r) {
         for (i = 0; i < 3; ++i) ph[3 * r + i] = c * (K1[3 * r + i] + 2.0 * K2[3 * r + i] + 2.0 * K3[3 * r + i] + K4[3 * r + i]);
@@ -374,19 +439,97 @@ class CompiledModel(NumericBackend):
         }
         if self._nc:
             sig["mfmw_joint"] = (None, [_I, _D, _D, _D, _D, _I, _D])
-        if self.model.dim == 3:
-            sig["mfmw_momenta"] = (None, [_I, _D, _D, _D, _D, _I, _D])
         self._c = {}
         for fname, (res, args) in sig.items():
             f = getattr(lib, fname)
             f.restype, f.argtypes = res, args
             self._c[fname[5:]] = f
         self._np = len(self.parameters)
+        self._opt = opt
+        call = lib.mfmw_call
+        call.restype, call.argtypes = _I, [_I, _F, _D]
+        self._c_call = call
+        self._fast_p: dict = {}
+        self._lock = threading.Lock()
+        self._loaded = None  # the parameter vector now in the work buffer
+        nq, nf, npar = self._nq, self._nf, self._np
+        self._qshape, self._ushape, self._yshape = (nq,), (nf,), (nq + nf,)
+        na = max(nf * nf, nq + nf)
+        self._work = np.zeros(nq + nf + npar + na + nf)
+        self._wp = self._work.ctypes.data
+        o = nq + nf + npar
+        self._slices = (slice(0, nq), slice(nq, nq + nf), slice(nq + nf, o))
+        self._sa, self._sb = slice(o, o + na), slice(o + na, o + na + nf)
+        self._a_view = self._work[o: o + nf]
+
+    # ------------------------------------------------------------------ one state from Python, fast
+    # A call with t a number, q and u numeric vectors of the right length and the parameter dict of
+    # the last call is copied into this object's work buffer [q | u | p | a | b] and goes straight to
+    # C (which checks that the inputs are finite), under a lock so that threads may share the object.
+    # Anything else, and any error, takes the general path of NumericBackend, which checks and explains.
+    def _run(self, what: int, t_val, q, u, pv) -> bool:
+        """Copy the inputs in and call C; True when it returned a result (in the buffer's a, b)."""
+        w, (sq, su, sp_) = self._work, self._slices
+        w[sq] = q
+        if u is not None:
+            w[su] = u
+        if self._loaded is not pv:
+            w[sp_] = pv
+            self._loaded = pv
+        return self._c_call(what, t_val, self._wp) == -1
+
+    def accelerations(self, t_val, q, u, p):
+        # the most frequent call (a forward-dynamics step), written out: the checks of _fast and _run
+        hit = self._fast_p.get("accelerations")
+        if hit is not None and hit[0] is p and type(q) is np.ndarray and type(u) is np.ndarray \
+                and q.shape == self._qshape and u.shape == self._ushape and q.dtype.kind == "f" \
+                and u.dtype.kind == "f" and isinstance(t_val, (float, int)) \
+                and hit[1] == tuple(map(p.get, self.parameters)):
+            pv = hit[2]
+        else:
+            pv = self._fast("accelerations", t_val, q, u, p, array=True)
+        if pv is not None:
+            with self._lock:
+                if self._run(0, t_val, q, u, pv):
+                    return self._a_view.copy()
+        return super().accelerations(t_val, q, u, p)
+
+    def mass_matrix(self, t_val, q, p):
+        pv = self._fast("mass_matrix", t_val, q, None, p, array=True)
+        if pv is not None:
+            with self._lock:
+                if self._run(1, t_val, q, None, pv):
+                    return self._work[self._sa][: self._nf * self._nf].reshape(self._nf, self._nf).copy()
+        return super().mass_matrix(t_val, q, p)
+
+    def forcing(self, t_val, q, u, p):
+        pv = self._fast("forcing", t_val, q, u, p, array=True)
+        if pv is not None:
+            with self._lock:
+                if self._run(2, t_val, q, u, pv):
+                    return self._work[self._sa][: self._nf].copy()
+        return super().forcing(t_val, q, u, p)
+
+    def mass_matrix_and_forcing(self, t_val, q, u, p):
+        pv = self._fast("mass_matrix_and_forcing", t_val, q, u, p, array=True)
+        if pv is not None:
+            with self._lock:
+                if self._run(3, t_val, q, u, pv):
+                    w, n = self._work, self._nf
+                    return w[self._sa][: n * n].reshape(n, n).copy(), w[self._sb].copy()
+        return super().mass_matrix_and_forcing(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        if type(y) is np.ndarray and y.shape == self._yshape:
+            q, u = y[: self._nq], y[self._nq:]
+            pv = self._fast("rhs", t_val, q, u, p, array=True)
+            if pv is not None:
+                with self._lock:
+                    if self._run(4, t_val, q, u, pv):
+                        return self._work[self._sa][: self._nq + self._nf].copy()
+        return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels
-    @staticmethod
-    def _ptr(a: np.ndarray) -> int:
-        return a.ctypes.data
 
     def _call(self, name, T, Q, U, P, out_shape):
         out = np.empty(out_shape)
@@ -431,6 +574,13 @@ class CompiledModel(NumericBackend):
         return self._call("energy", T, Q, U, P, (len(T), 2))[0]
 
     def _k_momenta(self, T, Q, U, P):
+        if "momenta" not in self._c:
+            with stage(f"model {self.model.name!r}: compile the momenta"):
+                path, _ = build_library(momenta_source(self.equations), self.path.stem.rsplit("-", 1)[0] + "_momenta",
+                                        cache_dir=self.path.parent, opt=self._opt)
+            f = ctypes.CDLL(str(path)).mfmw_momenta
+            f.restype, f.argtypes = None, [_I, _D, _D, _D, _D, _I, _D]
+            self._c["momenta"] = f
         return self._call("momenta", T, Q, U, P, (len(T), 6))[0]
 
     def _k_prescribed(self, T, P):
