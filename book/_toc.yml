@@ -31,6 +31,7 @@ parts:
       - file: ch12_thesis_simplified_model
       - file: ch13_beyond_the_thesis
       - file: ch14_generated_code
+      - file: ch16_robots_from_urdf
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank

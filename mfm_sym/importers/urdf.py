@@ -20,7 +20,8 @@ What becomes what
   R0 = Rz(yaw) Ry(pitch) Rx(roll)), ``location`` = the joint origin measured from the parent
   link's centre of mass, and the (normalised) URDF axis. Joint limits, effort, damping and
   friction are not dynamics of the rigid tree and are ignored. Coordinates are named after the
-  joints (``shoulder_pan_joint``, speed ``shoulder_pan_joint_dot``).
+  joints (``shoulder_pan_joint``, speed ``shoulder_pan_joint_dot``); in LaTeX the coordinate of
+  body α's joint prints as q_α (its rate as q̇_α).
 * **Root**: with ``floating_base=False`` the root link is the inertial frame itself (its origin
   and axes; it does not move, so it is not a body), and the bodies it carries are joined to the
   inertial frame. With ``floating_base=True`` the root link is a :class:`Free` body: R^(1) is the
@@ -346,6 +347,9 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
                 raise URDFError(f"{label}: link {g.link!r} (joint {j.name!r}): {exc}") from None
         body_of[id(g)] = bname
         a = body.index
+        if k > 0:  # printed as q_α, q̇_α: URDF joint names make unreadable subscripts
+            model.latex_names[body.coordinates[0]] = f"q_{{{a}}}"
+            model.latex_names[body.speeds[0]] = f"\\dot{{q}}_{{{a}}}"
         for s in sp.Matrix([mass]).free_symbols | J.free_symbols | com.free_symbols:
             head, _, rest = s.name.partition(f"_{bname}")
             sub = rest[1:] if rest.startswith("_") else ""

@@ -163,19 +163,25 @@ def _double_pendulum(arm: bool) -> _Build:
                   lambda q: [q["theta1"], q["theta2"]], dim=2, gravity=p["g"])
 
 
+def _free_base(N, O, frame: str, point: str, omegas: str):
+    """A free body: frame by 3-2-1 angles with body-component speeds ``omegas``, CM point at x with
+    inertial velocity v; returns (frame, point, (x, v, ω, angles), kinematic equations)."""
+    x = dynamicsymbols("x1:4")
+    v = dynamicsymbols("v1:4")
+    w = dynamicsymbols(omegas)
+    S, ang, kd_rot = _frame_by_angles(N, frame, w)
+    P = O.locatenew(point, x[0] * N.x + x[1] * N.y + x[2] * N.z)
+    P.set_vel(N, v[0] * N.x + v[1] * N.y + v[2] * N.z)
+    return S, P, (x, v, w, ang), [xi.diff(T) - vi for xi, vi in zip(x, v)] + kd_rot
+
+
 def _rigid_body() -> _Build:
     """A free, torque-free rigid body: u = (ẋ inertial, ω body)."""
     N, O = ReferenceFrame("N"), Point("O")
     O.set_vel(N, 0)
     p = _symbols("m J1 J2 J3")
-    x = dynamicsymbols("x1:4")
-    v = dynamicsymbols("v1:4")
-    w = dynamicsymbols("w1:4")
-    S, ang, kd_rot = _frame_by_angles(N, "S", w)
-    P = O.locatenew("P", x[0] * N.x + x[1] * N.y + x[2] * N.z)
-    P.set_vel(N, v[0] * N.x + v[1] * N.y + v[2] * N.z)
+    S, P, (x, v, w, ang), kd = _free_base(N, O, "S", "P", "w1:4")
     body = RigidBody("body", P, S, p["m"], (inertia(S, p["J1"], p["J2"], p["J3"]), P))
-    kd = [xi.diff(T) - vi for xi, vi in zip(x, v)] + kd_rot
     coords = ["x1_1", "x1_2", "x1_3"] + _R_entries("R1")
     return _Build(N, O, list(x) + ang, list(v) + list(w), kd, [body], [], N.z, coords,
                   ["xdot1_1", "xdot1_2", "xdot1_3", "omega1_1", "omega1_2", "omega1_3"], p,
@@ -320,6 +326,13 @@ def _chain(n: int) -> _Build:
                   lambda q: [q[c] for c in coords], gravity=p["g"])
 
 
+def _bodies_under_gravity(N, p, prefix: str, pairs) -> tuple[list, list]:
+    """Bodies k = 1, 2, … (mass m<k>, principal moments J<k>1..3) at (CM point, frame), with −g N.z."""
+    bodies = [RigidBody(f"{prefix}{k}", G, F, p[f"m{k}"], (inertia(F, p[f"J{k}1"], p[f"J{k}2"], p[f"J{k}3"]), G))
+              for k, (G, F) in enumerate(pairs, 1)]
+    return bodies, [(G, -p[f"m{k}"] * p["g"] * N.z) for k, (G, _) in enumerate(pairs, 1)]
+
+
 def _oriented_joints() -> _Build:
     """Joint frames with a constant rotation R0 (``tests/test_joint_orientation.py``).
 
@@ -363,9 +376,7 @@ def _oriented_joints() -> _Build:
     J3.v2pt_theory(G2, N, L2)
     G3 = J3.locatenew("G3", -p["l3"] * L3.z)
     G3.v2pt_theory(J3, N, L3)
-    bodies = [RigidBody(f"link{k}", G, F, p[f"m{k}"], (inertia(F, p[f"J{k}1"], p[f"J{k}2"], p[f"J{k}3"]), G))
-              for k, (G, F) in enumerate([(G1, L1), (G2, L2), (G3, L3)], 1)]
-    loads = [(G, -p[f"m{k}"] * p["g"] * N.z) for k, G in enumerate([G1, G2, G3], 1)]
+    bodies, loads = _bodies_under_gravity(N, p, "link", [(G1, L1), (G2, L2), (G3, L3)])
     loads += [(L1, p["tau1"] * L1.z), (L3, p["tau3"] * L3.y), (L2, -p["tau3"] * L3.y),
               (S2, p["tau2"] * L2.x), (S1, -p["tau2"] * L2.x)]
     kd = [q1.diff(T) - u1, s2.diff(T) - u2, q3.diff(T) - u3]
@@ -390,14 +401,8 @@ def _spherical_inside(floating: bool) -> _Build:
     w2 = dynamicsymbols("w2_1:4")
     q3, u3 = dynamicsymbols("q3 q3_dot")
     if floating:
-        x = dynamicsymbols("x1:4")
-        v = dynamicsymbols("v1:4")
-        w1 = dynamicsymbols("w1_1:4")
-        F1, ang1, kd1 = _frame_by_angles(N, "F1", w1)
-        G1 = O.locatenew("G1", x[0] * N.x + x[1] * N.y + x[2] * N.z)
-        G1.set_vel(N, v[0] * N.x + v[1] * N.y + v[2] * N.z)
+        F1, G1, (x, v, w1, ang1), kd = _free_base(N, O, "F1", "G1", "w1_1:4")
         q_1, u_1 = list(x) + ang1, list(v) + list(w1)
-        kd = [a.diff(T) - b for a, b in zip(x, v)] + kd1
         coords = ["x1_1", "x1_2", "x1_3"] + _R_entries("R1")
         speeds = ["xdot1_1", "xdot1_2", "xdot1_3", "omega1_1", "omega1_2", "omega1_3"]
     else:
@@ -421,9 +426,7 @@ def _spherical_inside(floating: bool) -> _Build:
     J3.v2pt_theory(G2, N, F2)
     G3 = J3.locatenew("G3", -p["l3"] * F3.z)
     G3.v2pt_theory(J3, N, F3)
-    bodies = [RigidBody(f"b{k}", G, F, p[f"m{k}"], (inertia(F, p[f"J{k}1"], p[f"J{k}2"], p[f"J{k}3"]), G))
-              for k, (G, F) in enumerate([(G1, F1), (G2, F2), (G3, F3)], 1)]
-    loads = [(G, -p[f"m{k}"] * p["g"] * N.z) for k, G in enumerate([G1, G2, G3], 1)]
+    bodies, loads = _bodies_under_gravity(N, p, "b", [(G1, F1), (G2, F2), (G3, F3)])
     loads += [(F3, p["tau3"] * F2.y), (F2, -p["tau3"] * F2.y)]
     coords = coords + _R_entries("R2") + ["q3"]
     speeds = speeds + ["omega2_1", "omega2_2", "omega2_3", "q3_dot"]
