@@ -136,6 +136,9 @@ def test_other_refusals():
                               '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'))
     with pytest.raises(URDFError, match="one root link"):
         Model.from_urdf(_urdf('<joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>'))
+    with pytest.raises(URDFError, match=r"joints \['j2', 'j3'\] form a closed loop"):
+        Model.from_urdf(_urdf('<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'
+                              '<joint name="j3" type="fixed"><parent link="c"/><child link="b"/></joint>'))
     with pytest.raises(URDFError, match="symbolic"):
         Model.from_urdf(TWO_LINKS, symbolic=("lengths",))
     assert issubclass(URDFError, ModelError)
@@ -143,7 +146,19 @@ def test_other_refusals():
 
 # ------------------------------------------------------------------------------------ Pinocchio
 
-needs_pin = pytest.mark.skipif(pin is None, reason="pinocchio (pip install pin) is not installed")
+def _has_robot_files() -> bool:
+    from importlib.metadata import PackageNotFoundError, distribution
+
+    try:
+        distribution("example-robot-data")
+    except PackageNotFoundError:
+        return False
+    return True
+
+
+needs_pin = pytest.mark.skipif(pin is None or not _has_robot_files(),
+                               reason="Pinocchio and example-robot-data (pip install pin example-robot-data) "
+                                      "are not installed")
 
 
 @lru_cache(maxsize=None)

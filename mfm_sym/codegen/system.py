@@ -317,10 +317,12 @@ def _state_descriptions(model: Model) -> tuple[dict, dict]:
                 u[s] = f"xdot^({a})_{i + 1}: velocity of the centre of mass of {who}, inertial component {i + 1}"
         if isinstance(j, (Free, Spherical)):
             if model.dim == 3:
+                sup = f"{a}/{model.body(b.parent).index}" if b.parent else f"{a}"
+                of = f" {rel}" if b.parent else ""
                 for s, (i, k) in zip(b.R, [(i, k) for i in range(3) for k in range(3)]):
-                    q[s] = f"R^({a})_{i + 1}{k + 1}: rotation matrix of {who}, row {i + 1}, column {k + 1}"
+                    q[s] = f"R^({sup})_{i + 1}{k + 1}: rotation matrix of {who}{of}, row {i + 1}, column {k + 1}"
                 for i, s in enumerate(b.speeds[-3:]):
-                    u[s] = f"omega^({a})_{i + 1}: angular velocity of {who}, body component {i + 1}"
+                    u[s] = f"omega^({sup})_{i + 1}: angular velocity of {who}{of}, body component {i + 1}"
             else:
                 q[b.coordinates[-1]] = f"theta^({a}): rotation angle of {who}"
                 u[b.speeds[-1]] = f"omega^({a}): angular velocity of {who}"
@@ -329,7 +331,7 @@ def _state_descriptions(model: Model) -> tuple[dict, dict]:
             q[b.coordinates[0]] = f"rotation of {who} about {axis}, {rel}"
             u[b.speeds[0]] = f"rate of {b.coordinates[0].name}"
         elif isinstance(j, Prismatic):
-            q[b.coordinates[0]] = f"displacement of {who} along {_fmt_vector(b.axis)} (parent frame), {rel}"
+            q[b.coordinates[0]] = f"displacement of {who} along {_fmt_vector(b.axis_in_parent)} (parent frame), {rel}"
             u[b.speeds[0]] = f"rate of {b.coordinates[0].name}"
     return q, u
 

@@ -223,6 +223,11 @@ def _groups(robot, root: str, children, locked: set[str], nums: _Numbers) -> lis
         visit(child, child.link, sp.eye(3), sp.zeros(3, 1))
         stack.extend(reversed(pending))
         pending.clear()
+    unreached = sorted(set(robot.link_map) - seen)
+    if unreached:
+        joints = sorted(j.name for j in robot.joints if j.child in unreached)
+        raise URDFError(f"links {unreached} are not reached from the root {root!r}: joints {joints} "
+                        "form a closed loop")
     return out
 
 
