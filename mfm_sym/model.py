@@ -65,18 +65,17 @@ _RESERVED = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc", "asi
                        "sinh", "cosh", "tanh", "exp", "log", "ln", "sqrt", "abs", "arcsin", "arccos", "arctan"})
 
 
-def parse_formula(text: str, where: str, names: dict[str, sp.Symbol] | None = None) -> sp.Expr:
+def parse_formula(text: str, where: str) -> sp.Expr:
     """A formula such as ``"L1 - c1"`` or ``"m1*L1^2/12"``, parsed without eval.
 
     The same parser as model files (:func:`mfm_sym.exercises.safe_parse.parse_answer`: a tokenizer
-    and parser); every name in the text becomes a real symbol of that name (``names`` maps a name to
-    the symbol to use instead), ``t`` is the time and ``pi`` the constant.
+    and parser); every name in the text becomes the real symbol of that name, ``t`` is the time and
+    ``pi`` the constant.
     """
     from .exercises.safe_parse import AnswerError, parse_answer
 
     vocabulary = {n: sp.Symbol(n, real=True) for n in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text)
                   if n not in _RESERVED}
-    vocabulary.update({n: s for n, s in (names or {}).items() if n in vocabulary})
     if re.search(r"\bt\b", text):
         vocabulary["t"] = t
     try:
