@@ -186,22 +186,18 @@ def _relative(a, b) -> float:
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(1.0, float(np.max(np.abs(b)))))
 
 
-@needs_pin
-@pytest.mark.parametrize("name", list(ROBOTS))
-def test_robot_against_pinocchio(name):
-    dm, ref = _robot(name)
+def _worst_against_pinocchio(dm, ref, n_states: int, seed: int) -> dict[str, float]:
+    """Largest relative differences of M*, forcing and M* u̇ − forcing from Pinocchio's CRBA and RNEA."""
     m = dm.model
-    assert len(dm.speeds) == ref.model.nv
-    names = {b.coordinates[0].name: j for b in m.bodies if b.joint.__class__.__name__ in ("Revolute", "Prismatic")
-             for j in [ref.model.names[k] for k in range(1, ref.model.njoints)] if urdf_name(j) == b.coordinates[0].name}
+    names = {c: j for c in dm.coordinates for j in [ref.model.names[k] for k in range(1, ref.model.njoints)]
+             if urdf_name(j) == c}
     assert len(names) == len(dm.speeds) - (6 if ref.floating_base else 0)
     c_root = np.array(getattr(m, "urdf_root_offset", sp.zeros(3, 1)), dtype=float).ravel()
     p = dm.default_parameters
-    rng = np.random.default_rng(12)
+    rng = np.random.default_rng(seed)
     worst = {"M*": 0.0, "forcing": 0.0, "generalized forces": 0.0}
-    for _ in range(N_STATES):
+    for _ in range(n_states):
         q, u, ud = _random_state(dm, rng)
-        qp, v_u, T, P = None, None, None, None
         qp, v, T, P = ref.state(dm.coordinates, dm.speeds, q, u, names, c_root)
         v_u = P @ v  # Pinocchio's v in our speed order
         assert np.allclose(T @ v_u, u, atol=1e-12)
@@ -215,8 +211,48 @@ def test_robot_against_pinocchio(name):
         worst["M*"] = max(worst["M*"], _relative(T.T @ M @ T, M_pin))
         worst["forcing"] = max(worst["forcing"], _relative(T.T @ (M @ Td @ v_u - f), nle_pin))
         worst["generalized forces"] = max(worst["generalized forces"], _relative(T.T @ (M @ ud - f), tau_pin))
+    return worst
+
+
+@needs_pin
+@pytest.mark.parametrize("name", list(ROBOTS))
+def test_robot_against_pinocchio(name):
+    dm, ref = _robot(name)
+    assert len(dm.speeds) == ref.model.nv
+    worst = _worst_against_pinocchio(dm, ref, N_STATES, seed=12)
     print(f"{name}: worst relative differences from Pinocchio over {N_STATES} states: {worst}")
     assert max(worst.values()) <= TOL, worst
+
+
+CART = """<robot name="cart">
+  <link name="rail"/>
+  <link name="cart"><inertial><origin xyz="0.05 0.02 -0.01" rpy="0.2 -0.1 0.4"/><mass value="3.5"/>
+    <inertia ixx="0.08" ixy="0.004" ixz="-0.002" iyy="0.1" iyz="0.001" izz="0.12"/></inertial></link>
+  <link name="pole"><inertial><origin xyz="0 0.01 -0.4" rpy="0 0 0"/><mass value="0.7"/>
+    <inertia ixx="0.03" ixy="0" ixz="0" iyy="0.031" iyz="0" izz="0.002"/></inertial></link>
+  <link name="slider"><inertial><origin xyz="0 0 0.1"/><mass value="0.4"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial></link>
+  <joint name="track" type="prismatic"><parent link="rail"/><child link="cart"/>
+    <origin xyz="0.1 -0.2 0.5" rpy="0.3 0.2 -0.5"/><axis xyz="0.6 0.8 0"/><limit effort="1" velocity="1"/></joint>
+  <joint name="hinge" type="continuous"><parent link="cart"/><child link="pole"/>
+    <origin xyz="0.02 0.1 -0.05" rpy="0 0.7 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="sleeve" type="prismatic"><parent link="pole"/><child link="slider"/>
+    <origin xyz="0 0 -0.6" rpy="1.1 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+</robot>
+"""
+
+
+@needs_pin
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_prismatic_joints_and_oblique_frames_against_pinocchio(tmp_path, floating):
+    """Prismatic joints on oblique axes, rotated joint origins and inertial frames, exact and float numbers."""
+    path = tmp_path / "cart.urdf"
+    path.write_text(CART)
+    ref = PinocchioRobot(str(path), floating)
+    for exact in (True, False):
+        dm = derive(Model.from_urdf(path, floating_base=floating, exact=exact))
+        worst = _worst_against_pinocchio(dm, ref, 10, seed=4)
+        assert max(worst.values()) <= TOL, (exact, worst)
 
 
 @needs_pin
