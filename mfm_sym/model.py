@@ -553,6 +553,9 @@ class Model:
             name = j.coordinate
             if not isinstance(name, str) or not name.isidentifier():
                 raise ModelError(f"{where}: joint coordinate must be an identifier, got {name!r}")
+            if name in _RESERVED:
+                raise ModelError(f"{where}: {name!r} cannot name a joint coordinate (it is the time, a constant "
+                                 "or a function of formulas)")
             if any(s.name in (name, name + "_dot") for s in self.coordinates + self.speeds):
                 raise ModelError(f"{where}: duplicate coordinate name {name!r}")
             q = sp.Symbol(name, real=True)
@@ -594,7 +597,12 @@ class Model:
             raise ModelError(str(exc)) from None
         if len(n) != d:
             raise ModelError(f"model {self.name!r}: gravity direction needs {d} components")
-        self.gravity = self._expr(g, "gravity") * n
+        g = self._expr(g, "gravity")
+        state = g.free_symbols & (set(self.coordinates) | set(self.speeds))
+        if state:
+            raise ModelError(f"model {self.name!r}: gravity {g} uses the coordinates or speeds "
+                             f"{sorted(map(str, state))}; give it a parameter name of its own")
+        self.gravity = g * n
 
     def add_force(self, body: str, force: Sequence, point: Sequence | None = None, name: str = "") -> None:
         """A force with inertial components applied at ``point`` (body components, from C^(α))."""

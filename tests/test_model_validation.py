@@ -212,3 +212,12 @@ def test_parameters_in_model_order_and_in_generated_c():
 def test_actuator_name_is_an_identifier():
     with pytest.raises(ModelError, match="identifier"):
         _pendulum().add_actuator("bob", "tau 1")
+
+
+def test_reserved_coordinate_names_and_state_in_gravity():
+    with pytest.raises(ModelError, match="'t' cannot name a joint coordinate"):
+        Model("m").add_body("a", mass=1, inertia=(1, 1, 1), joint=Revolute("t"))
+    m = Model("m")
+    m.add_body("a", mass=1, inertia=(1, 1, 1), joint=Revolute("g"))
+    with pytest.raises(ModelError, match="gravity g uses the coordinates or speeds"):
+        m.set_gravity("g")

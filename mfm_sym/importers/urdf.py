@@ -360,7 +360,10 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
             sub = rest[1:] if rest.startswith("_") else ""
             model.latex_names[s] = f"{head}^{{({a})}}" + (f"_{{{sub}}}" if sub else "")
     if gravity:
-        model.set_gravity("g")
+        try:
+            model.set_gravity("g")
+        except ModelError as exc:
+            raise URDFError(f"{label}: {exc} (a joint called 'g'; import with gravity=False)") from None
         defaults["g"] = 9.81
     model.default_parameters = defaults
     return model
