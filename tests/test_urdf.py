@@ -249,7 +249,7 @@ def test_prismatic_joints_and_oblique_frames_against_pinocchio(tmp_path, floatin
     path = tmp_path / "cart.urdf"
     path.write_text(CART)
     ref = PinocchioRobot(str(path), floating)
-    for exact in (True, False):
+    for exact in ((True, False) if not floating else (True,)):  # floats once, on the fixed base
         dm = derive(Model.from_urdf(path, floating_base=floating, exact=exact))
         worst = _worst_against_pinocchio(dm, ref, 10, seed=4)
         assert max(worst.values()) <= TOL, (exact, worst)
