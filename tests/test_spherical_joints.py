@@ -119,3 +119,28 @@ def test_spherical_needs_3d():
     m.add_body("a", mass=1, inertia=1, joint=Revolute("q"))
     with pytest.raises(ModelError, match="Spherical joint needs a 3D model"):
         m.add_body("b", mass=1, inertia=1, parent="a", joint=Spherical())
+
+
+def test_generated_python_with_a_ball_joint_inside(tmp_path):
+    """The generated code (M*, forcing, q̇, rhs, RK4 and SO(3) steps) agrees with the engine."""
+    import importlib.util
+
+    from mfm_sym.codegen import generate_source
+    from mfm_sym.codegen.checking import compare_with_reference, sample_inputs
+
+    dm = derived(False)
+    (name, text), = generate_source(dm, "python").items()
+    path = tmp_path / name
+    path.write_text(text)
+    spec = importlib.util.spec_from_file_location("generated_ball", path)
+    g = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(g)
+    samples = sample_inputs(dm, 5, seed=3)
+    results = []
+    for s in samples:
+        y, named = list(s.q) + list(s.u), dict(zip(g.PARAMETERS, s.p))
+        results.append({"prescribed": g.prescribed(s.t, s.p), "mass_matrix": g.mass_matrix(s.t, s.q, s.p),
+                        "forcing": g.forcing(s.t, s.q, s.u, s.p), "qdot": g.qdot(s.t, s.q, s.u, s.p),
+                        "rhs": g.rhs(s.t, y, named), "rk4_step": g.rk4_step(s.t, y, s.dt, s.p),
+                        "so3_step": g.so3_step(s.t, y, s.dt, s.p)})
+    compare_with_reference(dm, samples, results, 1e-12)
