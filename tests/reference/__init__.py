@@ -1,7 +1,9 @@
 """Independent references for the tests, and random physically valid states and parameters.
 
 :mod:`reference.kane_models` re-derives every ready model with ``sympy.physics.mechanics``
-(Kane's method) without using :mod:`mfm_sym`'s kinematics or kinetics. This module draws the
+(Kane's method) without using :mod:`mfm_sym`'s kinematics or kinetics (and the systems of
+``test_spherical_joints.py`` and ``test_joint_orientation.py``); :mod:`reference.pinocchio_models`
+reads URDF robots with Pinocchio and maps its state to ours. This module draws the
 random inputs the comparisons run on:
 
 * parameters by name: masses m… > 0, principal moments J…1, J…2, J…3 (or A, A, C) that satisfy
