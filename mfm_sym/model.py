@@ -65,18 +65,17 @@ _RESERVED = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc", "asi
                        "sinh", "cosh", "tanh", "exp", "log", "ln", "sqrt", "abs", "arcsin", "arccos", "arctan"})
 
 
-def parse_formula(text: str, where: str, names: dict[str, sp.Symbol] | None = None) -> sp.Expr:
+def parse_formula(text: str, where: str) -> sp.Expr:
     """A formula such as ``"L1 - c1"`` or ``"m1*L1^2/12"``, parsed without eval.
 
     The same parser as model files (:func:`mfm_sym.exercises.safe_parse.parse_answer`: a tokenizer
-    and parser); every name in the text becomes a real symbol of that name (``names`` maps a name to
-    the symbol to use instead), ``t`` is the time and ``pi`` the constant.
+    and parser); every name in the text becomes the real symbol of that name, ``t`` is the time and
+    ``pi`` the constant.
     """
     from .exercises.safe_parse import AnswerError, parse_answer
 
     vocabulary = {n: sp.Symbol(n, real=True) for n in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text)
                   if n not in _RESERVED}
-    vocabulary.update({n: s for n, s in (names or {}).items() if n in vocabulary})
     if re.search(r"\bt\b", text):
         vocabulary["t"] = t
     try:
@@ -554,6 +553,9 @@ class Model:
             name = j.coordinate
             if not isinstance(name, str) or not name.isidentifier():
                 raise ModelError(f"{where}: joint coordinate must be an identifier, got {name!r}")
+            if name in _RESERVED:
+                raise ModelError(f"{where}: {name!r} cannot name a joint coordinate (it is the time, a constant "
+                                 "or a function of formulas)")
             if any(s.name in (name, name + "_dot") for s in self.coordinates + self.speeds):
                 raise ModelError(f"{where}: duplicate coordinate name {name!r}")
             q = sp.Symbol(name, real=True)
@@ -595,7 +597,12 @@ class Model:
             raise ModelError(str(exc)) from None
         if len(n) != d:
             raise ModelError(f"model {self.name!r}: gravity direction needs {d} components")
-        self.gravity = self._expr(g, "gravity") * n
+        g = self._expr(g, "gravity")
+        state = g.free_symbols & (set(self.coordinates) | set(self.speeds))
+        if state:
+            raise ModelError(f"model {self.name!r}: gravity {g} uses the coordinates or speeds "
+                             f"{sorted(map(str, state))}; give it a parameter name of its own")
+        self.gravity = g * n
 
     def add_force(self, body: str, force: Sequence, point: Sequence | None = None, name: str = "") -> None:
         """A force with inertial components applied at ``point`` (body components, from C^(α))."""
