@@ -92,3 +92,26 @@ def test_rates_typed_as_d_names_are_told_their_real_name():
     assert v.status == "incorrect"
     v = ex.check("[m l dtheta, 0]", "N_star_qdot")
     assert v.status == "invalid" and "theta_dot or θ̇" in v.message and "did you mean" not in v.message
+
+
+def _displayed_forms(meaning: str) -> list[str]:
+    """The symbol as the list of names shows it: the whole meaning ("J₂", "ω^(1)_3"), the part
+    before a comma ("ω_1, the body component ..."), or the last word ("the joint angle θ1")."""
+    forms = [meaning, meaning.split(",")[0]]
+    if "/" not in meaning:
+        forms.append(meaning.split()[-1])
+    return [f for f in dict.fromkeys(forms)
+            if len(f) <= 2 or any(not c.isascii() or c.isdigit() or c in "_^" for c in f)]
+
+
+@pytest.mark.parametrize("exercise_id", list_exercises())
+def test_the_displayed_form_of_every_name_is_read_as_that_name(exercise_id):
+    for seed in SEEDS:
+        ex = exercise(exercise_id, seed)
+        for info in ex._symbol_info:
+            for form in _displayed_forms(info.meaning):
+                try:
+                    name = canonical_name(form)
+                except ValueError:
+                    continue  # not a single name (ξ(0), dω^(1)_1/dt): the ASCII names are listed beside it
+                assert ex.vocabulary.symbols.get(name) == info.quantity, (info.name, info.meaning, form)

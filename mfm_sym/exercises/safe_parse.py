@@ -35,7 +35,8 @@ so ``m(g+a)`` is an error (``m`` is not a function: write ``m*(g+a)`` or ``m (g+
 Spellings of names: a subscript may be written ``J2``, ``J_2``, ``J₂`` or, in LaTeX, ``J_{2}``;
 ``\\dot{\\theta}_1`` and ``\\dot\\theta`` are rates (:func:`spellings` lists every form of a name and
 :func:`display_name` the displayed one).  The book's column ``{a, b, c}`` is ``[a, b, c]`` and
-``{a}`` groups (``\\{a, b, c\\}`` too); a transpose is ``Aᵀ``, ``A^T``, ``A^{T}`` or ``transpose(A)`` (``^T`` is a power
+``{a}`` groups (``\\{a, b, c\\}`` too); a frame label as in the book, ``ω^(1)_3`` or
+``R^{(1)}_{32}``, is part of the name (``omega1_3``, ``R1_32``); a transpose is ``Aᵀ``, ``A^T``, ``A^{T}`` or ``transpose(A)`` (``^T`` is a power
 only when ``T`` is one of the exercise's names and the base is a scalar).  An answer wrapped in
 ``$…$``, ``$$…$$``, ``\\(…\\)`` or ``\\[…\\]`` is unwrapped (positions stay those of the typed
 text); inside, ``\\frac{a}{b}``, ``\\sqrt{x}``, ``\\left( … \\right)``, ``\\cdot``, ``\\times`` and
@@ -554,6 +555,20 @@ def _brace_subscript(text: str, j: int) -> int:
     return k + 1 if k > j + 2 and k < len(text) and text[k] == "}" else 0
 
 
+def _frame_label(text: str, j: int) -> tuple[int, str] | None:
+    """At ``^(1)_`` or ``^{(1)}_`` after a name (the book's frame label, as in ω^(1)_3 or
+    R^(1)_32): the index of the ``_`` and the label's digits, else None."""
+    for opening, closing in (("^(", ")_"), ("^{(", ")}_")):
+        if text.startswith(opening, j):
+            k = j + len(opening)
+            start = k
+            while k < len(text) and text[k] in _DIGITS:
+                k += 1
+            if k > start and text.startswith(closing, k):
+                return k + len(closing) - 1, text[start:k]
+    return None
+
+
 def _scan_name(text: str, i: int, accents: bool = True) -> tuple[int, str]:
     n = len(text)
     parts: list[str] = []
@@ -570,6 +585,12 @@ def _scan_name(text: str, i: int, accents: bool = True) -> tuple[int, str]:
         if end:
             parts.append("_" + text[j + 2 : end - 1])
             j = end
+            previous_was_subscript = False
+            continue
+        label = _frame_label(text, j) if c == "^" else None
+        if label is not None:
+            j, digits = label
+            parts.append(digits)
             previous_was_subscript = False
             continue
         if c in _NAME_CHARS:
@@ -805,6 +826,8 @@ def spellings(name: str) -> list[str]:
         if digits and dot:
             out += [f"{head}{dot}_{digits}"]
         out += [display_name(name)]
+        if digits:  # the displayed form with plain digits: θ̇1, J2
+            out += [display_name(name)[: -len(digits)] + digits]
         if greek:
             out += [f"{greek}{sub}{dot}"]
         if dot:

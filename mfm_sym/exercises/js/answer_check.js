@@ -354,6 +354,19 @@
     return k > j + 2 && k < cs.length && cs[k] === "}" ? k + 1 : 0;
   }
 
+  // ^(1)_ or ^{(1)}_ after a name (the book's frame label): [index of the "_", digits], else null
+  function frameLabel(cs, j) {
+    var forms = [["^(", ")_"], ["^{(", ")}_"]];
+    for (var f = 0; f < forms.length; f++) {
+      if (!startsWithAt(cs, forms[f][0], j)) { continue; }
+      var k = j + forms[f][0].length;
+      var start = k;
+      while (k < cs.length && isDigit(cs[k])) { k += 1; }
+      if (k > start && startsWithAt(cs, forms[f][1], k)) { return [k + forms[f][1].length - 1, cs.slice(start, k).join("")]; }
+    }
+    return null;
+  }
+
   function scanName(cs, i, accents) {
     var n = cs.length;
     var parts = [];
@@ -371,6 +384,13 @@
       if (braceEnd) {
         parts.push("_" + cs.slice(j + 2, braceEnd - 1).join(""));
         j = braceEnd;
+        previousWasSubscript = false;
+        continue;
+      }
+      var label = c === "^" ? frameLabel(cs, j) : null;
+      if (label !== null) {
+        j = label[0];
+        parts.push(label[1]);
         previousWasSubscript = false;
         continue;
       }

@@ -48,7 +48,7 @@ def cross_product(d: Draw) -> Spec:
     b = sp.Matrix([symbol(n) for n in ("x", "y", "z")])
     prompt = (f"With $a = {vec(*a)}$ and $b = (x,\\ y,\\ z)^T$, compute $\\tilde a\\, b$ (which equals "
               "$a \\times b$).")
-    syms = [info("x", "b₁"), info("y", "b₂"), info("z", "b₃")]
+    syms = [info("x", "b₁", aliases=("b1",)), info("y", "b₂", aliases=("b2",)), info("z", "b₃", aliases=("b3",))]
     return Spec(prompt, [Part("a_tilde_b", sp.ImmutableMatrix(tilde(a) * b), "the column $\\tilde a b$ (3×1)")],
                 syms, {"a": [int(c) for c in a]})
 

@@ -33,7 +33,7 @@ def symbols(rotation: bool = False, xdot: bool = False, offsets: bool = False, j
     if rotation:
         out += rotation_entries("R1_", "R^(1)_{ij}")
     if xdot:
-        out += [info(f"xdot1_{k}", f"ẋ^(1)_{k}", aliases=(f"xdot{k}", f"x_dot_{k}")) for k in (1, 2, 3)]
+        out += [info(f"xdot1_{k}", f"ẋ^(1)_{k}", aliases=(f"xdot{k}", f"x_dot_{k}", f"x_dot1_{k}")) for k in (1, 2, 3)]
     out += [info(f"omega1_{k}", f"ω^(1)_{k}", aliases=(f"omega_{k}", f"omega{k}")) for k in (1, 2, 3)]
     if joints:
         out += [info("phi", "the crane angle φ"), info("phi_dot", "φ̇"), info("xi", "the boom angle ξ"), info("xi_dot", "ξ̇")]
@@ -104,6 +104,7 @@ def crane_moment(d: Draw) -> Spec:
                         "boom and the opposite moment to the crane (Eq. 54). The ship also carries an external moment "
                         "$M^{(w)} = (M_{w1}, M_{w2}, M_{w3})^T$ (ship components). Each moment is written in the "
                         f"components of the body it acts on. Give the total moment on the {name}, in its own components.")
-    syms = [info("phi", "φ"), info("xi", "ξ"), info("Mc", "the crane motor's moment M_c"),
-            info("Mb", "the boom motor's moment M_b")] + [info(f"Mw{k}", f"M_w{k}") for k in (1, 2, 3)]
+    syms = [info("phi", "φ"), info("xi", "ξ"), info("Mc", "the crane motor's moment M_c", aliases=("M_c",)),
+            info("Mb", "the boom motor's moment M_b", aliases=("M_b",))] + [
+            info(f"Mw{k}", f"M_w{k}", aliases=(f"M_w{k}",)) for k in (1, 2, 3)]
     return Spec(prompt, [Part("moment", M, "the moment (3×1)")], syms, {"body": body})

@@ -77,12 +77,12 @@ def _setting(massless_crane: bool, luffing: bool) -> str:
 def _symbols(massless_crane: bool, luffing: bool, accelerations: bool) -> list:
     out = [info(f"omega1_{k}", f"ω^(1)_{k}", aliases=(f"omega_{k}", f"omega{k}")) for k in (1, 2, 3)]
     if accelerations:
-        out += [info(f"omega1_{k}_dot", f"dω^(1)_{k}/dt", aliases=(f"omega_{k}_dot", f"omega{k}_dot")) for k in (1, 2, 3)]
+        out += [info(f"omega1_{k}_dot", f"dω^(1)_{k}/dt", aliases=(f"omega_{k}_dot", f"omega{k}_dot", f"omega_dot1_{k}")) for k in (1, 2, 3)]
     out += [info("phi", "φ"), info("phi_dot", "φ̇"), info("xi", "ξ")]
     if luffing:
         out += [info("xi_dot", "ξ̇"), info("xi_ddot", "ξ̈")]
     bodies = (1, 3) if massless_crane else (1, 2, 3)
-    out += [info(f"J{b}{k}", f"J^({b})_{k}", positive=True) for b in bodies for k in (1, 2, 3)]
+    out += [info(f"J{b}{k}", f"J^({b})_{k}", positive=True, aliases=(f"J{b}_{k}",)) for b in bodies for k in (1, 2, 3)]
     return out
 
 

@@ -43,9 +43,9 @@ def _symbols(rotation: bool, damping: bool) -> list:
     out = []
     if rotation:
         out += rotation_entries("R1_")
-    out += [info(n, meaning, positive=True) for n, meaning in
+    out += [info(n, meaning, positive=True, aliases=(meaning,) if "_" in meaning else ()) for n, meaning in
             (("m1", "m₁"), ("m2", "m₂"), ("m3", "m₃"), ("g", "g"), ("GMt", "GM_t"), ("GMl", "GM_l"))]
-    out.append(info("hs", "the switch h_s"))
+    out.append(info("hs", "the switch h_s", aliases=("h_s",)))
     if damping:
         out += [info(f"omega1_{k}", f"ω_{k}", aliases=(f"omega_{k}", f"omega{k}")) for k in (1, 2, 3)]
         out += [info(n, n, positive=True) for n in ("c_roll", "c_pitch", "c_yaw")]
