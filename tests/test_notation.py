@@ -115,3 +115,31 @@ def test_the_displayed_form_of_every_name_is_read_as_that_name(exercise_id):
                 except ValueError:
                     continue  # not a single name (ξ(0), dω^(1)_1/dt): the ASCII names are listed beside it
                 assert ex.vocabulary.symbols.get(name) == info.quantity, (info.name, info.meaning, form)
+
+
+# R = cof(R) on SO(3): each entry is the cofactor of its place
+_COFACTORS = {(i, j): ((i % 3 + 1, j % 3 + 1), ((i + 1) % 3 + 1, (j + 1) % 3 + 1),
+                       (i % 3 + 1, (j + 1) % 3 + 1), ((i + 1) % 3 + 1, j % 3 + 1))
+              for i in (1, 2, 3) for j in (1, 2, 3)}
+
+
+@pytest.mark.parametrize("exercise_id", [i for i in list_exercises() if exercise(i, 0).rotations])
+def test_keys_rewritten_with_rotation_identities_are_correct(exercise_id):
+    ex = exercise(exercise_id, 0)
+    (group,) = ex.rotations
+    name = {(i + 1, j + 1): ex.vocabulary.name_of(group[i][j]) for i in range(3) for j in range(3)}
+
+    def cofactor(i, j, sign="-"):
+        (a, b), (c, d), (e, f), (g, h) = _COFACTORS[(i, j)]
+        return f"({name[a, b]}*{name[c, d]} {sign} {name[e, f]}*{name[g, h]})"
+
+    for part in ex.parts:
+        key = ex.answer_text(part)
+        used = [(i, j) for (i, j), n in name.items() if n in {t.text for t in _tokenize(key, _LIMITS)}]
+        assert used, (exercise_id, part)
+        rewritten = _rewrite(key, {name[ij]: cofactor(*ij) for ij in used})
+        assert ex.check(rewritten, part, timeout=30).status == "correct", rewritten[:200]
+        unit = " * (" + " + ".join(f"{name[k, 1]}^2" for k in (1, 2, 3)) + ")"  # a column of R has length 1
+        assert ex.check(_rewrite(key, {name[used[0]]: name[used[0]] + unit}), part, timeout=30).status == "correct"
+        wrong = _rewrite(key, {name[used[0]]: cofactor(*used[0], sign="+")})
+        assert ex.check(wrong, part, timeout=30).status == "incorrect", wrong[:200]
