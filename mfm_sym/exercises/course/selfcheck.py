@@ -63,7 +63,7 @@ def check_notebook(path: "str | Path") -> list[str]:
     return lines
 
 
-def _find_sheet(student: str) -> "Path | None":
+def _find_sheet(student: "str | None") -> "Path | None":
     candidates = []
     for env in ("JPY_SESSION_NAME", "__vsc_ipynb_file__"):
         value = os.environ.get(env)
@@ -84,15 +84,15 @@ def _find_sheet(student: str) -> "Path | None":
             meta = json.loads(path.read_text(encoding="utf-8")).get("metadata", {})
         except (OSError, UnicodeDecodeError, json.JSONDecodeError, AttributeError):
             continue
-        if isinstance(meta.get("mfm_exercises"), dict) and meta["mfm_exercises"].get("student") == student:
+        if isinstance(meta.get("mfm_exercises"), dict) and student in (None, meta["mfm_exercises"].get("student")):
             mine.append(path)
     candidates += sorted(mine, key=lambda p: p.stat().st_mtime, reverse=True)
     return next((p for p in candidates if p.is_file()), None)
 
 
-def check_my_answers(student: str, path: "str | Path | None" = None) -> None:
+def check_my_answers(student: "str | None", path: "str | Path | None" = None) -> None:
     """Print the self-check of the saved sheet of ``student`` (found in the current folder unless
-    ``path`` is given)."""
+    ``path`` is given; ``None``: the newest sheet there)."""
     sheet = Path(path) if path is not None else _find_sheet(student)
     if sheet is None:
         print("Could not find your saved sheet in this folder: save the notebook (Ctrl-S) and run this cell again.")

@@ -17,7 +17,8 @@ variant seed.
 Answer cells are Markdown cells tagged ``mfm-answer:<exercise id>:<part>`` holding a fenced
 block, so that ``m*g*l`` shows as typed (not as italics); they carry nbgrader metadata
 (``solution`` + ``grade`` cells whose ``grade_id`` is ``answer_<exercise>_<k>``, the k-th part, so
-the ids are the same for every variant).  The last cell runs
+the ids are the same for every variant).  The other cells are read-only in Jupyter and carry no
+nbgrader metadata (each student's prompt is their own variant).  The last cell runs
 :func:`~mfm_sym.exercises.course.selfcheck.check_my_answers`: it parses each saved answer and
 reports notation errors with their position, never whether an answer is right.
 """
@@ -135,9 +136,9 @@ def _notebook(title: str, student: Student, variants: list, names: dict):
                                     "parts": {ex.id: ex.parts for _, ex in variants}, "names": names}
 
     def locked(cell, gid: str):
-        cell.metadata.update({"deletable": False, "editable": False,
-                              "nbgrader": {"grade": False, "solution": False, "locked": True, "schema_version": 3,
-                                           "grade_id": gid}})
+        # Jupyter keeps these cells from being edited; they carry no nbgrader metadata, because each
+        # student's prompt is their own variant (nbgrader would overwrite it with the source's)
+        cell.metadata.update({"deletable": False, "editable": False, "mfm_cell": gid})
         return cell
 
     nb.cells.append(locked(v4.new_markdown_cell(_heading(title, student) + "\n\n" + _INSTRUCTIONS), "heading"))
