@@ -194,6 +194,32 @@ def cmd_feedback(args) -> int:
     return 0
 
 
+@_guard
+def cmd_nbgrader(args) -> int:
+    from pathlib import Path
+
+    from .course import graders
+
+    if args.step == "source":
+        out = graders.nbgrader_source(args.target, args.course)
+        print(f"wrote {out}; now run 'nbgrader generate_assignment {out.parent.name}' in {args.course}")
+        return 0
+    db_url = args.db or f"sqlite:///{(Path(args.course) / 'gradebook.db').resolve()}"
+    with _gradebook(args) as gb:
+        n = graders.to_nbgrader(gb, args.target, db_url)
+    print(f"wrote {n} score(s) of {args.target} into {db_url}")
+    return 0
+
+
+@_guard
+def cmd_otter(args) -> int:
+    from .course import graders
+
+    out = graders.otter_autograder(args.dir, args.out)
+    print(f"wrote {out}; grade a submission with: otter run -a {out} SUBMISSION.ipynb")
+    return 0
+
+
 def register(subparsers) -> None:
     """Add ``exercises`` with its subcommands to the ``mfm`` parser's ``subparsers``."""
     parser_class = getattr(subparsers, "_parser_class", argparse.ArgumentParser)
@@ -294,6 +320,26 @@ def register(subparsers) -> None:
     q.add_argument("--key", action="store_true", help="also show the expected answers")
     gradebook_option(q)
     q.set_defaults(handler=cmd_feedback)
+
+
+    q = sub.add_parser("nbgrader", help="nbgrader: its source notebook, and the mfm scores into its gradebook",
+                       description="'source DIR --course C' writes C/source/<name>/<name>.ipynb for nbgrader's "
+                                   "generate_assignment; 'scores NAME --course C' writes the gradebook's points "
+                                   "as the manual scores of the answer cells in nbgrader's database (after "
+                                   "nbgrader autograde).")
+    q.add_argument("step", choices=("source", "scores"))
+    q.add_argument("target", metavar="DIR|NAME", help="source: the assignment folder; scores: its name")
+    q.add_argument("--course", required=True, metavar="DIR", help="the nbgrader course folder")
+    q.add_argument("--db", metavar="URL", help="nbgrader's database (default: sqlite:///COURSE/gradebook.db)")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_nbgrader)
+
+    q = sub.add_parser("otter", help="an otter-grader autograder zip for an assignment",
+                       description="Write an otter-grader autograder zip with one test per part; the tests read "
+                                   "each answer as text and check it against the student's own variant.")
+    q.add_argument("dir", metavar="DIR", help="the folder written by 'mfm exercises generate'")
+    q.add_argument("--out", required=True, metavar="ZIP")
+    q.set_defaults(handler=cmd_otter)
 
 
 def _help(parser) -> int:
