@@ -19,15 +19,34 @@ __all__ = ["syntax_problem", "check_notebook", "check_my_answers"]
 
 def syntax_problem(text: str, names: "list[str]", limits: "Mapping | None" = None) -> "str | None":
     """``None`` if ``text`` reads as an answer using only ``names``, else the parser's message
-    (with the character position).  Only the notation is checked."""
+    (with the character position and a caret under it).  Only the notation is checked.
+
+    >>> syntax_problem("m*g*l", ["m", "g", "l"]) is None
+    True
+    >>> print(syntax_problem("m*g*ll", ["m", "g", "l"]).splitlines()[-2:])
+    ['    m*g*ll', '        ^']
+    """
     import sympy as sp
 
-    from ..safe_parse import AnswerError, Limits, parse_answer
+    from ..safe_parse import AnswerError, Limits, Vocabulary, parse_answer
 
-    vocabulary = {n: sp.Symbol(n) for n in names}
     lim = Limits(**{k: v for k, v in (limits or {}).items() if k in Limits.__dataclass_fields__})
     try:
-        parse_answer(text, vocabulary, limits=lim)
+        vocabulary = Vocabulary.build({n: sp.Symbol(n) for n in names}, limits=lim)
+    except ValueError as exc:  # a damaged sheet
+        return f"the sheet's list of names cannot be read ({exc})"
+    try:
+        from ..syntax_check import syntax_check
+    except ImportError:  # the checker's own syntax check is not there: the same parser, directly
+        syntax_check = None
+    try:
+        if syntax_check is not None:
+            problems = syntax_check(text, vocabulary)
+            if not problems:
+                return None
+            first = problems[0]
+            return str(first) + "".join("\n    " + line for line in first.pointer.splitlines())
+        parse_answer(text, vocabulary)
     except AnswerError as exc:
         if exc.position is None:
             return str(exc)
