@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import builtins
+import contextlib
 from pathlib import Path
 
 import nbformat
@@ -39,3 +41,24 @@ def key(manifest: dict, sid: str) -> dict:
     """{(exercise id, part): the typed key} of a student."""
     info = manifest["students"][sid]
     return {(e, p): exercise(e, info["variants"][e]).answer_text(p) for e in info["variants"] for p in info["parts"][e]}
+
+
+@contextlib.contextmanager
+def eval_exec_trap(markers=("pwned", "__import__", "__subclasses__")):
+    """Record every eval/exec of text that contains a hostile marker (the list yielded must stay empty)."""
+    calls: list = []
+    real_eval, real_exec = builtins.eval, builtins.exec
+
+    def trap(name, real):
+        def wrapped(*args, **kwargs):
+            source = args[0] if args else ""
+            if isinstance(source, str) and any(h in source for h in markers):
+                calls.append((name, source[:80]))
+            return real(*args, **kwargs)
+        return wrapped
+
+    builtins.eval, builtins.exec = trap("eval", real_eval), trap("exec", real_exec)
+    try:
+        yield calls
+    finally:
+        builtins.eval, builtins.exec = real_eval, real_exec

@@ -6,7 +6,6 @@ Every answer a student gave is graded exactly once, and nothing a student wrote 
 
 from __future__ import annotations
 
-import builtins
 import csv
 import json
 import os
@@ -16,7 +15,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_helpers import fill, key
+from course_helpers import eval_exec_trap, fill, key
 from mfm_sym.cli import main
 from mfm_sym.exercises.course.selfcheck import check_notebook
 
@@ -79,23 +78,9 @@ def course(tmp_path_factory):
             (subs / "notes.ipynb").write_text("{}")
         (root / "collected" / "week2" / "s003.ipynb").write_text('{"cells": [')  # week 2: malformed JSON
         del given["week2", "s003"]
-        calls = []
-        real_eval, real_exec = builtins.eval, builtins.exec
-
-        def trap(name, real):
-            def wrapped(*args, **kwargs):
-                src = args[0] if args else ""
-                if isinstance(src, str) and any(h in src for h in ("pwned", "__import__", "__subclasses__")):
-                    calls.append((name, src[:80]))
-                return real(*args, **kwargs)
-            return wrapped
-
-        builtins.eval, builtins.exec = trap("eval", real_eval), trap("exec", real_exec)
-        try:
+        with eval_exec_trap() as calls:
             for week in ("week1", "week2"):
                 assert mfm("grade", week, "--submissions", f"collected/{week}") == 0
-        finally:
-            builtins.eval, builtins.exec = real_eval, real_exec
     finally:
         os.chdir(cwd)
     return root, manifests, keys, given, calls

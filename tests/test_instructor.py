@@ -4,7 +4,6 @@ class (correct, partly wrong, malformed, hostile, huge and missing submissions) 
 
 from __future__ import annotations
 
-import builtins
 import csv
 import json
 from pathlib import Path
@@ -12,6 +11,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from course_helpers import eval_exec_trap
 from mfm_sym.cli import main
 from mfm_sym.exercises import exercise
 from mfm_sym.exercises.bank import variant_seed
@@ -169,22 +169,8 @@ def graded(assignment, tmp_path_factory):
     # a stray file that matches nobody
     (subs / "unknown_person.ipynb").write_text("{}")
     out_csv = root / "grades.csv"
-    calls = []
-    real_eval, real_exec = builtins.eval, builtins.exec
-
-    def trap(name, real):
-        def wrapped(*args, **kwargs):
-            source = args[0] if args else ""
-            if isinstance(source, str) and any(h in source for h in ("pwned", "__import__", "__subclasses__")):
-                calls.append((name, source[:80]))
-            return real(*args, **kwargs)
-        return wrapped
-
-    builtins.eval, builtins.exec = trap("eval", real_eval), trap("exec", real_exec)
-    try:
+    with eval_exec_trap() as calls:
         code = main(["exercises", "grade", str(out), "--submissions", str(subs), "--out", str(out_csv)])
-    finally:
-        builtins.eval, builtins.exec = real_eval, real_exec
     assert code == 0
     with out_csv.open() as fh:
         rows = list(csv.DictReader(fh))

@@ -255,6 +255,15 @@ def register(subparsers) -> None:
     def gradebook_option(q, default="gradebook.sqlite in the current folder"):
         q.add_argument("--gradebook", metavar="FILE", help=f"the SQLite gradebook (default: {default})")
 
+    def selection_options(q, several_students: bool):
+        if several_students:
+            q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
+        else:
+            q.add_argument("--student", metavar="ID", help="only this student")
+        q.add_argument("--exercise", metavar="ID", help="only this exercise")
+        q.add_argument("--part", metavar="PART", help="only this part (name or number from 1)")
+        q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+
     q = sub.add_parser("grade", help="grade submitted notebooks into the gradebook",
                        description="Read each submitted notebook's answers (answer cells or an answers = {...} "
                                    "cell, never executed), check every part, and store per-part scores with "
@@ -264,10 +273,7 @@ def register(subparsers) -> None:
                    "by the student id in the notebook, the file name, or nbgrader's <id>/<assignment>/ folders)")
     gradebook_option(q, "gradebook.sqlite next to DIR")
     q.add_argument("--out", metavar="CSV", help="also write per-part grades (and <name>_totals.csv)")
-    q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
-    q.add_argument("--exercise", metavar="ID", help="only this exercise")
-    q.add_argument("--part", metavar="PART", help="only this part (name or number from 1)")
-    q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+    selection_options(q, several_students=True)
     q.set_defaults(handler=cmd_grade)
 
     q = sub.add_parser("regrade", help="grade again one student, exercise or part",
@@ -275,11 +281,8 @@ def register(subparsers) -> None:
                                    "(or --submissions); other rows and every override are left as they are.")
     q.add_argument("assignment", metavar="ASSIGNMENT", help="the assignment's name (its folder name)")
     gradebook_option(q)
-    q.add_argument("--student", metavar="ID")
-    q.add_argument("--exercise", metavar="ID")
-    q.add_argument("--part", metavar="PART", help="a part name or number from 1")
     q.add_argument("--submissions", metavar="DIR", help="another folder of submissions")
-    q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+    selection_options(q, several_students=False)
     q.set_defaults(handler=cmd_regrade)
 
     q = sub.add_parser("override", help="set one part's points by hand, with a reason",
