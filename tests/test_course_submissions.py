@@ -147,3 +147,11 @@ def test_renamed_and_duplicate_files_are_matched_by_the_notebook(sheet, tmp_path
     assert found["s1"].path == new
     assert any("graded the newest" in p and "lovelace_1234_5678_s1.ipynb" in p for p in problems)
     assert read_notebook(new).student == "s1"
+
+
+def test_irregular_answers_cell_is_read_within_a_budget(sheet, tmp_path):
+    root, path, k = sheet
+    hostile = "answers[\n" * 1500 + "answers = {'ch04.pendulum.B:B': 'l'}\n"
+    nb = read_notebook(fill(path, {}, tmp_path / "s1.ipynb", [hostile]))
+    assert any("not plain Python" in n for n in nb.notes)
+    assert any("too irregular" in n for n in nb.notes)

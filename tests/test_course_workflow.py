@@ -74,8 +74,11 @@ def course(tmp_path_factory):
             # s005: hostile text in every answer cell
             given[week, "s005"] = {p: HOSTILE[i % len(HOSTILE)] for i, p in enumerate(k["s005"])}
             fill(sheets / "s005.ipynb", given[week, "s005"], subs / "s005.ipynb")
-            # s006 hands in nothing; a stray file matches nobody
+            # s006 hands in nothing (in week 1, a copy of s001's sheet under s006's name); a stray file
             (subs / "notes.ipynb").write_text("{}")
+            if week == "week1":
+                copy = fill(sheets / "s001.ipynb", k["s001"], subs / "s006.ipynb")
+                os.utime(copy, (2_000_000, 2_000_000))
         (root / "collected" / "week2" / "s003.ipynb").write_text('{"cells": [')  # week 2: malformed JSON
         del given["week2", "s003"]
         with eval_exec_trap() as calls:
@@ -147,6 +150,7 @@ def test_queue_override_and_regrade(course, capsys):
         queue = capsys.readouterr().out
         assert "invalid   week1 emmy@uni.example" in queue and "notes.ipynb" in queue
         assert "error     week2 s003" in queue
+        assert "s006.ipynb: the file name says 's006' but the notebook was generated for 's001'" in queue
         (e0, p0) = next(iter(keys["week1"]["emmy@uni.example"]))
         assert mfm("override", "week1", "--student", "emmy@uni.example", "--exercise", e0, "--part", p0,
                    "--points", "1", "--reason", "answer given as a Python name; accepted after talking") == 0
@@ -235,3 +239,17 @@ def test_html_sheet_uses_the_vendored_mathjax(course):
     page = (root / "week1" / "students" / "s001.html").read_text()
     assert 'src="../mathjax/tex-chtml-full.js"' in page and "\\(" in page
     assert (root / "week1" / "mathjax" / "tex-chtml-full.js").is_file()
+
+
+def test_gradebook_mistakes_are_refused(course, tmp_path, capsys):
+    root, *_ = course
+    assert mfm("queue", "--gradebook", tmp_path / "none.sqlite") == 2
+    assert "no gradebook here" in capsys.readouterr().err and not (tmp_path / "none.sqlite").exists()
+    other = tmp_path / "week1"  # another assignment of the same name, generated with another seed
+    assert mfm("generate", "--set", root / "week1.toml", "--roster", root / "roster.csv", "--seed", 99,
+               "--out", other) == 0
+    assert mfm("grade", other, "--submissions", root / "collected" / "week1", "--gradebook",
+               root / "gradebook.sqlite") == 2
+    assert "another seed" in capsys.readouterr().err
+    assert mfm("regrade", "week9", "--gradebook", root / "gradebook.sqlite") == 2
+    assert "no assignment 'week9'" in capsys.readouterr().err

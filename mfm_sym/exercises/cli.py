@@ -59,7 +59,7 @@ def cmd_show(args) -> int:
 def _gradebook(args):
     from .course.gradebook import DEFAULT_NAME, Gradebook
 
-    return Gradebook(args.gradebook or DEFAULT_NAME)
+    return Gradebook(args.gradebook or DEFAULT_NAME, create=False)
 
 
 def _guard(fn):

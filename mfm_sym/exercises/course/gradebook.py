@@ -80,10 +80,13 @@ class Gradebook:
     """A course's gradebook file (created on first use).  Use as a context manager, or call
     :meth:`close`."""
 
-    def __init__(self, path: "str | Path"):
+    def __init__(self, path: "str | Path", create: bool = True):
         self.path = Path(path)
         if self.path.exists() and self.path.is_dir():
             raise InstructorError(f"{self.path}: is a folder, not a gradebook file")
+        if not create and not self.path.is_file():
+            raise InstructorError(f"{self.path}: no gradebook here (it is written by 'mfm exercises grade'; "
+                                  "pass --gradebook FILE)")
         self.path.parent.mkdir(parents=True, exist_ok=True)
         try:
             self.db = sqlite3.connect(str(self.path))
@@ -117,6 +120,13 @@ class Gradebook:
             where = os.path.relpath(folder.resolve(), self.path.resolve().parent)
         except ValueError:  # another drive
             where = str(folder.resolve())
+        known = self.db.execute("SELECT folder, manifest FROM assignments WHERE name=?", (name,)).fetchone()
+        if known is not None and json.loads(known["manifest"]).get("seed") != manifest.get("seed"):
+            graded = self.db.execute("SELECT COUNT(*) FROM grades WHERE assignment=?", (name,)).fetchone()[0]
+            if graded:
+                raise InstructorError(f"{folder}: the gradebook already holds an assignment {name!r} generated with "
+                                      f"another seed (from {known['folder']}); rename the folder or use another "
+                                      "gradebook")
         with self.db:
             position = self.db.execute("SELECT COALESCE(MAX(position), 0) + 1 FROM assignments").fetchone()[0]
             self.db.execute(
@@ -266,8 +276,9 @@ def grade_assignment(gb: Gradebook, assignment_dir: "str | Path", submissions_di
         gb.db.execute("UPDATE assignments SET submissions=? WHERE name=?", (str(submissions.resolve()), name))
         if full:
             gb.db.execute("DELETE FROM problems WHERE assignment=?", (name,))
-            gb.db.executemany("INSERT INTO problems VALUES (?, ?)",
-                              [(name, p) for p in problems if not any(p in f.notes for f in found.values())])
+            unmatched = [p for p in problems if not any(p in f.notes for f in found.values())]
+            conflicts = [c for f in found.values() for c in f.conflicts]
+            gb.db.executemany("INSERT INTO problems VALUES (?, ?)", [(name, p) for p in unmatched + conflicts])
         for sid in chosen:
             info = roster[sid]
             rows = _selected(manifest, info, exercise_id, part)
@@ -374,7 +385,7 @@ def clear_override(gb: Gradebook, assignment: str, student: str, exercise_id: st
 
 def queue(gb: Gradebook, assignment: "str | None" = None) -> list[dict]:
     """What needs a person: invalid, undecided and error parts without an override, then the
-    files of each assignment that matched no student."""
+    files of each assignment that matched no student or whose name and notebook disagree."""
     names = [assignment] if assignment else gb.assignments()
     out = []
     for name in names:

@@ -139,6 +139,8 @@ def _answer_tag(meta: Mapping) -> "tuple[str, str] | None":
 
 # ------------------------------------------------------------------------------------ answers cells
 
+_HELP_LINE = re.compile(r"^\??[\w.]+\?{1,2}$")  # IPython's help: name? or ?name
+_PARSE_BUDGET = 2_000_000  # characters re-parsed while looking for answers statements in a broken cell
 _MENTIONS_ANSWERS = re.compile(r"^\s*answers\s*(?::[^=\n]*)?(=|\[|\.update\b)", re.M)
 
 
@@ -148,7 +150,7 @@ def _python_lines(source: str) -> list[str]:
     out = []
     for k, line in enumerate(lines):
         s = line.strip()
-        if s.startswith(("%", "!")) or (s.endswith("?") and not s.startswith("#")) or (k == 0 and s.startswith("%%")):
+        if s.startswith(("%", "!")) or _HELP_LINE.match(s):
             out.append("")
         else:
             out.append(line)
@@ -167,10 +169,17 @@ def _parse_statements(source: str, where: str) -> tuple[list[ast.stmt], list[str
                      f"({type(exc).__name__}); the answers statements were read on their own")
     body: list[ast.stmt] = []
     starts = [k for k, ln in enumerate(lines) if _MENTIONS_ANSWERS.match(ln) and not ln[:1].isspace()]
+    budget = _PARSE_BUDGET
     for k in starts:
         for j in range(k + 1, min(len(lines), k + 400) + 1):
+            chunk = "\n".join(lines[k:j])
+            budget -= len(chunk)
+            if budget < 0:
+                notes.append(f"{where}: too irregular to read further; the answers statements from line {k + 1} "
+                             "on were not read")
+                return body, notes
             try:
-                tree = ast.parse("\n".join(lines[k:j]))
+                tree = ast.parse(chunk)
             except (SyntaxError, ValueError, RecursionError, MemoryError):
                 continue
             body += [ast.increment_lineno(s, k) for s in tree.body]
@@ -397,6 +406,7 @@ class SubmissionFile:
     mtime: float
     sha256: str
     notes: list[str] = field(default_factory=list)
+    conflicts: list[str] = field(default_factory=list)  #: name and notebook disagree: a person should look
 
 
 def _claimed_student(path: Path, max_bytes: int) -> "str | None":
@@ -448,12 +458,12 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
         rel = path.relative_to(root)
         claimed = _claimed_student(path, max_bytes)
         named = _name_match(path, root, roster)
-        notes = []
+        notes, conflicts = [], []
         if claimed in roster:
             sid = claimed
             if named is not None and named != claimed:
-                notes.append(f"{rel}: the file name says {named!r} but the notebook was generated for {claimed!r}; "
-                             f"graded as {claimed!r}")
+                conflicts.append(f"{rel}: the file name says {named!r} but the notebook was generated for "
+                                 f"{claimed!r}; graded as {claimed!r}")
             elif named is None:
                 notes.append(f"{rel}: matched to {claimed!r} by the student id recorded in the notebook")
         elif named is not None:
@@ -465,7 +475,7 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             problems.append(f"{rel}: matches no student of the roster (no roster id in the notebook's metadata, "
                             "the file name or a folder name); not graded")
             continue
-        by_student.setdefault(sid, []).append((path, notes))
+        by_student.setdefault(sid, []).append((path, notes + conflicts, conflicts))
     found: dict[str, SubmissionFile] = {}
     for sid, files in by_student.items():
         def mtime(p: Path) -> float:
@@ -474,8 +484,9 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             except OSError:
                 return 0.0
         files.sort(key=lambda f: (mtime(f[0]), str(f[0])))
-        path, notes = files[-1]
-        sub = SubmissionFile(sid, path, mtime(path), _digest(path), list(notes))
+        path, notes, _ = files[-1]
+        sub = SubmissionFile(sid, path, mtime(path), _digest(path), list(notes),
+                             [c for f in files for c in f[2]])
         if len(files) > 1:
             older = ", ".join(str(f[0].relative_to(root)) for f in files[:-1])
             sub.notes.append(f"{len(files)} files for {sid}: graded the newest, {path.relative_to(root)}; "
