@@ -219,7 +219,7 @@ def test_feedback_files_per_student(course, tmp_path):
     assert "__import__(&#x27;os&#x27;)" in hostile and "__import__('os')" not in hostile
 
 
-def test_sheet_self_check_reports_notation_only(course, tmp_path):
+def test_sheet_self_check_reports_notation_only(course, tmp_path, monkeypatch, capsys):
     root, manifests, keys, _, _ = course
     sheet = root / "week1" / "students" / "s002.ipynb"
     answers = {p: t for p, t in keys["week1"]["s002"].items()}
@@ -232,6 +232,16 @@ def test_sheet_self_check_reports_notation_only(course, tmp_path):
     assert "correct" not in lines and "incorrect" not in lines
     nb = nbformat.read(str(sheet), as_version=4)
     assert "check_my_answers('s002')" in nb.cells[-1].source
+    # the cell as the student runs it: the saved sheet is found in the notebook's folder
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("JPY_SESSION_NAME", raising=False)
+    from mfm_sym.exercises.course.selfcheck import check_my_answers
+
+    check_my_answers("s002")
+    out = capsys.readouterr().out
+    assert out.startswith("Self-check of s002.ipynb") and "unknown name 'thetta'" in out
+    check_my_answers("s001")
+    assert "Could not find your saved sheet" in capsys.readouterr().out
 
 
 def test_html_sheet_uses_the_vendored_mathjax(course):

@@ -93,11 +93,11 @@ def export(gb: Gradebook, fmt: str, out: "str | Path", assignments: "Sequence[st
                     for sid, name in students if sid in scores]
     elif fmt == "parts":
         header = ["assignment", "student_id", "name", "exercise_id", "part", "points", "max_points", "status",
-                  "auto_points", "override_reason", "answer_from", "note", "feedback"]
+                  "auto_points", "override_reason", "answer", "answer_from", "note", "feedback"]
         names_of = dict(students)
         rows = [[r["assignment"], r["student"], names_of.get(r["student"], ""), r["exercise"], r["part"],
                  r["points"], r["max_points"], r["status"], r["auto_points"], r["override_reason"] or "",
-                 r["answer_from"], r["note"], r["feedback"]] for a in names for r in gb.rows(a)]
+                 r["answer"] or "", r["answer_from"], r["note"], r["feedback"]] for a in names for r in gb.rows(a)]
     else:
         header = ["assignment", "student_id", "name", "points", "max_points", "submission", "note"]
         rows = [[a, t["student_id"], t["name"], t["points"], t["max_points"], t["submission"], t["note"]]

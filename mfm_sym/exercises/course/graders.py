@@ -48,6 +48,16 @@ def _assignment_name(assignment_dir: Path, manifest: dict) -> str:
     return manifest.get("name") or assignment_dir.resolve().name
 
 
+def _same_cells_for_everyone(manifest: dict) -> None:
+    """nbgrader and otter need one cell per part for every student: the number of parts of each
+    exercise must not depend on the variant."""
+    for entry in manifest["exercises"]:
+        counts = {len(info["parts"][entry["id"]]) for info in manifest["students"].values()}
+        if len(counts) > 1:
+            raise InstructorError(f"{entry['id']}: the variants have {sorted(counts)} parts, so one nbgrader or "
+                                  "otter notebook cannot serve every student; leave it out of this set")
+
+
 def nbgrader_source(assignment_dir: "str | Path", course_dir: "str | Path") -> Path:
     """Write nbgrader's ``source/<name>/<name>.ipynb`` for the assignment in ``assignment_dir``."""
     import nbformat
@@ -55,6 +65,7 @@ def nbgrader_source(assignment_dir: "str | Path", course_dir: "str | Path") -> P
     assignment_dir = Path(assignment_dir)
     manifest = load_manifest(assignment_dir)
     name = _assignment_name(assignment_dir, manifest)
+    _same_cells_for_everyone(manifest)
     first = next(iter(manifest["students"]))
     nb = nbformat.read(str(assignment_dir / "students" / f"{first}.ipynb"), as_version=4)
     nb = copy.deepcopy(nb)
@@ -119,6 +130,7 @@ def otter_autograder(assignment_dir: "str | Path", out_zip: "str | Path") -> Pat
 
     assignment_dir = Path(assignment_dir)
     manifest = load_manifest(assignment_dir)
+    _same_cells_for_everyone(manifest)
     first = next(iter(manifest["students"]))
     out_zip = Path(out_zip).resolve()
     with tempfile.TemporaryDirectory() as tmp:
