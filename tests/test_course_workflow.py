@@ -194,7 +194,7 @@ def test_exports_import_as_is_and_hold_no_formula(course, tmp_path):
                          "Week 2: rigid bodies"]
     assert canvas[1][0].strip() == "Points Possible" and float(canvas[1][5]) > 0
     by_login = {r[3]: r for r in canvas[2:]}
-    assert set(by_login) == set(manifests["week1"]["students"])
+    assert set(by_login) == set(manifests["week1"]["students"]) and all(r[1] == r[2] == "" for r in canvas[2:])
     assert float(by_login["s001"][5]) == float(canvas[1][5])
     assert moodle[0][:3] == ["ID number", "Email address", "Full name"]
     emmy = next(r for r in moodle[1:] if r[0] == "emmy@uni.example")

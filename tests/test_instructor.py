@@ -255,6 +255,13 @@ def test_email_logins_are_student_ids(tmp_path):
     path = tmp_path / "r.csv"
     path.write_text("email,name\nada@uni.example,Ada\nbob.smith+x@uni.example,Bob\n")
     assert [s.id for s in read_roster(path)] == ["ada@uni.example", "bob.smith+x@uni.example"]
+    # a Canvas gradebook export, as Canvas writes it, and a Moodle participants list
+    path.write_text("Student,ID,SIS User ID,SIS Login ID,Section,Week 1\n    Points Possible,,,,,10\n"
+                    '"Lovelace, Ada",1234,s001,ada@uni.example,A,\n"Noether, Emmy",1235,s002,emmy@uni.example,A,\n')
+    assert [(s.id, s.name) for s in read_roster(path)] == [("ada@uni.example", "Lovelace, Ada"),
+                                                           ("emmy@uni.example", "Noether, Emmy")]
+    path.write_text("First name,Surname,Email address\nAda,Lovelace,ada@uni.example\n")
+    assert [(s.id, s.name) for s in read_roster(path)] == [("ada@uni.example", "Ada Lovelace")]
 
 
 def test_nbgrader_layout_is_graded(assignment, tmp_path):

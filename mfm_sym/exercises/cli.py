@@ -175,7 +175,7 @@ def cmd_export(args) -> int:
     from .course.exports import export
 
     with _gradebook(args) as gb:
-        out = export(gb, args.format, args.out, args.assignment or None)
+        out = export(gb, args.format, args.out, args.assignment or None, canvas_id=args.canvas_id)
     print(f"wrote {out} ({args.format})")
     return 0
 
@@ -311,6 +311,8 @@ def register(subparsers) -> None:
     q.add_argument("--format", required=True, choices=("canvas", "moodle", "parts", "totals"))
     q.add_argument("--out", required=True, metavar="CSV")
     q.add_argument("--assignment", action="append", metavar="NAME", help="only these assignments (repeatable)")
+    q.add_argument("--canvas-id", choices=("sis_login", "sis_user"), default="sis_login",
+                   help="Canvas: the roster ids are SIS Login IDs (default) or SIS User IDs")
     gradebook_option(q)
     q.set_defaults(handler=cmd_export)
 

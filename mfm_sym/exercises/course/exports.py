@@ -1,8 +1,9 @@
 """Gradebook exports that an LMS imports as they are, and plain CSVs of the grades.
 
 * **Canvas** (Grades → Import): columns ``Student, ID, SIS User ID, SIS Login ID, Section``, then
-  one column per assignment; the second row is ``Points Possible``.  Canvas matches a row by
-  ``SIS Login ID`` (our student id: the LMS login, e-mail logins included) when ``ID`` is empty.
+  one column per assignment; the second row is ``Points Possible``.  The roster id goes in
+  ``SIS Login ID`` (logins, e-mail logins included; the default) or ``SIS User ID``, and Canvas
+  matches the row by it (``ID``, Canvas's own number, is left empty).
 * **Moodle** (Grades → Import → CSV file): ``ID number, Email address, Full name``, then one
   column per assignment (``<title> (points)``); map *ID number* (or *Email address*) to the user
   and each assignment column to its grade item in the import form.
@@ -69,8 +70,13 @@ def _score_table(gb: Gradebook, assignments: Sequence[str]) -> tuple[dict, dict]
     return scores, possible
 
 
-def export(gb: Gradebook, fmt: str, out: "str | Path", assignments: "Sequence[str] | None" = None) -> Path:
-    """Write the gradebook as ``fmt`` (one of :data:`FORMATS`) to ``out``."""
+def export(gb: Gradebook, fmt: str, out: "str | Path", assignments: "Sequence[str] | None" = None, *,
+           canvas_id: str = "sis_login") -> Path:
+    """Write the gradebook as ``fmt`` (one of :data:`FORMATS`) to ``out``.  ``canvas_id`` says
+    which Canvas column the roster ids are: ``sis_login`` (logins, e-mail logins included) or
+    ``sis_user`` (SIS user ids); the other Canvas id columns are left empty."""
+    if canvas_id not in ("sis_login", "sis_user"):
+        raise InstructorError(f"export: canvas_id must be 'sis_login' or 'sis_user', not {canvas_id!r}")
     if fmt not in FORMATS:
         raise InstructorError(f"export: unknown format {fmt!r}; choose from {', '.join(FORMATS)}")
     names = list(assignments) if assignments else gb.assignments()
@@ -85,8 +91,8 @@ def export(gb: Gradebook, fmt: str, out: "str | Path", assignments: "Sequence[st
         if fmt == "canvas":
             header = ["Student", "ID", "SIS User ID", "SIS Login ID", "Section"] + [gb.title(a) for a in names]
             rows = [["    Points Possible", "", "", "", ""] + [possible[a] for a in names]]
-            rows += [[name or sid, "", sid, sid, ""] + [scores[sid].get(a, "") for a in names]
-                     for sid, name in students if sid in scores]
+            rows += [[name or sid, "", sid if canvas_id == "sis_user" else "", sid if canvas_id == "sis_login" else "",
+                      ""] + [scores[sid].get(a, "") for a in names] for sid, name in students if sid in scores]
         else:
             header = ["ID number", "Email address", "Full name"] + [f"{gb.title(a)} ({possible[a]:g})" for a in names]
             rows = [[sid, sid if "@" in sid else "", name or sid] + [scores[sid].get(a, "") for a in names]

@@ -23,6 +23,7 @@ from pathlib import Path
 
 from ..bank import exercise
 from .gradebook import Gradebook
+from .inputs import InstructorError
 from .sheets import page_html, vendored_mathjax
 
 __all__ = ["write_feedback", "FeedbackFiles"]
@@ -134,6 +135,9 @@ def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *, stu
     title = gb.title(assignment)
     totals = {t["student_id"]: t for t in gb.totals(assignment)}
     files = FeedbackFiles([], [], source is not None)
+    unknown = [s for s in (students or []) if s not in totals]
+    if unknown:
+        raise InstructorError(f"{assignment}: no student {', '.join(map(repr, unknown))} in this assignment")
     for sid in (students or list(totals)):
         total = totals[sid]
         who = f"{total['name']} ({sid})" if total["name"] else sid

@@ -14,9 +14,12 @@ student got).
 (or ``exercises = ["ch04.pendulum.B", ...]``), or plain text with one id per line, optionally
 followed by the points per part; ``#`` starts a comment.
 
-*Roster*: CSV with a header; the column ``id`` (or ``student_id``, ``login``, ``email``) holds
-the ids: letters, digits, ``.``, ``_``, ``-``, ``+`` and one ``@`` (LMS e-mail logins), at most
-128 characters; ``name`` is optional.
+*Roster*: CSV with a header; the column ``id`` (or ``student_id``, ``login``, ``username``,
+``email``, ``email address``) holds the ids: letters, digits, ``.``, ``_``, ``-``, ``+`` and one
+``@`` (LMS e-mail logins), at most 128 characters; ``name`` (or ``full name``, ``student``, or
+``first name`` with ``surname``/``last name``) is optional.  A Canvas gradebook export can be
+read as it is: its ``SIS Login ID`` is the id, and rows without one (``Points Possible``) are
+skipped.
 """
 
 from __future__ import annotations
@@ -41,7 +44,8 @@ __all__ = ["InstructorError", "SetItem", "AssignmentSet", "Student", "read_set",
 
 MANIFEST_FORMAT = "mfm-assignment/1"
 _STUDENT_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]{0,127}$|^[A-Za-z0-9][A-Za-z0-9._+-]*@[A-Za-z0-9][A-Za-z0-9.-]*$")
-_ID_COLUMNS = ("id", "student_id", "login", "email")
+_ID_COLUMNS = ("id", "student_id", "login", "username", "email", "email address")
+_CANVAS_LOGIN = "sis login id"  # a Canvas gradebook export: its "ID" column is Canvas's own number
 
 
 class InstructorError(ValueError):
@@ -150,8 +154,15 @@ def read_set(path: "str | Path") -> AssignmentSet:
     return AssignmentSet(title, tuple(items))
 
 
+def _name(row: dict) -> str:
+    for column in ("name", "full name", "student"):
+        if row.get(column):
+            return row[column]
+    return " ".join(filter(None, [row.get("first name", ""), row.get("surname") or row.get("last name", "")]))
+
+
 def read_roster(path: "str | Path") -> list[Student]:
-    """Read the roster CSV (column ``id``, ``student_id``, ``login`` or ``email``; optional ``name``)."""
+    """Read the roster CSV (see the module docstring for the columns)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8-sig")
@@ -159,22 +170,23 @@ def read_roster(path: "str | Path") -> list[Student]:
         raise InstructorError(f"{path}: cannot read the roster ({exc})") from None
     reader = csv.DictReader(io.StringIO(text))
     header = [h.strip().lower() for h in (reader.fieldnames or [])]
-    key = next((c for c in _ID_COLUMNS if c in header), None)
+    canvas = _CANVAS_LOGIN in header
+    key = _CANVAS_LOGIN if canvas else next((c for c in _ID_COLUMNS if c in header), None)
     if key is None:
         raise InstructorError(f"{path}: the roster needs a header with a column 'id' (or 'student_id', 'login', "
-                              f"'email'); got {header}")
+                              f"'username', 'email'); got {header}")
     students: list[Student] = []
     seen: set[str] = set()
     for n, row in enumerate(reader, 2):
         row = {(k or "").strip().lower(): (v or "").strip() for k, v in row.items() if k is not None}
         sid = row.get(key, "")
-        if not sid and not any(row.values()):
+        if not sid and (canvas or not any(row.values())):
             continue
         check_student_id(sid, f"{path}:{n}")
         if sid in seen:
             raise InstructorError(f"{path}:{n}: student id {sid!r} appears twice")
         seen.add(sid)
-        students.append(Student(sid, row.get("name", "")))
+        students.append(Student(sid, _name(row)))
     if not students:
         raise InstructorError(f"{path}: the roster lists no students")
     return students
