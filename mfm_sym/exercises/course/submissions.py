@@ -463,7 +463,7 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             sid = claimed
             if named is not None and named != claimed:
                 conflicts.append(f"{rel}: the file name says {named!r} but the notebook was generated for "
-                                 f"{claimed!r}; graded as {claimed!r}")
+                                 f"{claimed!r}; it counts as a submission of {claimed!r}")
             elif named is None:
                 notes.append(f"{rel}: matched to {claimed!r} by the student id recorded in the notebook")
         elif named is not None:
@@ -491,6 +491,6 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             older = ", ".join(str(f[0].relative_to(root)) for f in files[:-1])
             sub.notes.append(f"{len(files)} files for {sid}: graded the newest, {path.relative_to(root)}; "
                              f"not graded: {older}")
-        problems += sub.notes
+        problems += sub.notes + [c for c in sub.conflicts if c not in sub.notes]
         found[sid] = sub
     return found, problems
