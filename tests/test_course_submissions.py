@@ -70,6 +70,7 @@ def test_one_non_literal_value_costs_that_part_only(sheet, tmp_path):
     ("import numpy as np\nx = (1,\n", ""),          # a syntax error before
     ("", "\nprint(answers[\n"),                      # and after
     ("%%time\n", "\nhelp?"),
+    ("if True:\n    ", ""),                       # inside a block
 ])
 def test_answers_cell_that_is_not_plain_python_is_still_read(sheet, tmp_path, prefix, suffix):
     root, path, k = sheet

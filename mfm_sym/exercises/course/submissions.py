@@ -278,10 +278,21 @@ class _AnswersReader:
             self.mapping(ast.Call(ast.Name("dict"), node.value.args, node.value.keywords))
 
 
+def _in_order(statements: Iterable[ast.stmt]) -> Iterable[ast.stmt]:
+    """The statements and those nested in blocks (``if``, ``with``, ``for``, ``try``, ``def``), in
+    source order: an answer typed inside a block is still an answer."""
+    for node in statements:
+        yield node
+        for name in ("body", "orelse", "finalbody"):
+            yield from _in_order(getattr(node, name, None) or [])
+        for handler in getattr(node, "handlers", None) or []:
+            yield from _in_order(handler.body)
+
+
 def _answers_cell(source: str, where: str, order: int) -> tuple[list[Candidate], list[str]]:
     statements, notes = _parse_statements(source, where)
     reader = _AnswersReader(source, where, order)
-    for node in statements:
+    for node in _in_order(statements):
         reader.statement(node)
     return reader.found, notes + reader.notes
 
