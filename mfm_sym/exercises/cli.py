@@ -223,10 +223,12 @@ def cmd_otter(args) -> int:
 def register(subparsers) -> None:
     """Add ``exercises`` with its subcommands to the ``mfm`` parser's ``subparsers``."""
     parser_class = getattr(subparsers, "_parser_class", argparse.ArgumentParser)
-    p = subparsers.add_parser("exercises", help="the exercise bank: list, show, generate sheets, grade",
+    p = subparsers.add_parser("exercises", help="the exercise bank and a course's workflow: sheets, grading, "
+                                               "gradebook, feedback, LMS export",
                               description="Auto-graded exercises: list the bank, generate one variant per student "
-                                          "with answer keys, and grade the submitted notebooks (answers are read "
-                                          "as text and never run).")
+                                          "with answer keys, grade the submitted notebooks into a gradebook "
+                                          "(answers are read as text and never run), regrade, override, feedback "
+                                          "and LMS export. The workflow: exercises/README.md.")
     sub = p.add_subparsers(title="exercise commands", dest="exercises_command", metavar="COMMAND",
                            parser_class=parser_class)
     p.set_defaults(handler=lambda args: _help(p))
