@@ -21,25 +21,12 @@ import tempfile
 import time
 from pathlib import Path
 
-import nbformat
-
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from mfm_sym.exercises import exercise  # noqa: E402
 from mfm_sym.exercises.course.gradebook import Gradebook, grade_assignment  # noqa: E402
-from mfm_sym.exercises.course.sheets import generate  # noqa: E402
-from mfm_sym.exercises.course.submissions import ANSWER_TAG  # noqa: E402
-
-
-def _submit(sheet: Path, out: Path, answers: dict) -> None:
-    nb = nbformat.read(str(sheet), as_version=4)
-    for cell in nb.cells:
-        for tag in cell.metadata.get("tags", []):
-            if tag.startswith(ANSWER_TAG + ":"):
-                ex_id, _, part = tag[len(ANSWER_TAG) + 1:].rpartition(":")
-                cell.source = f"```\n{answers[(ex_id, part)]}\n```"
-    nbformat.write(nb, str(out))
+from mfm_sym.exercises.course.sheets import fill_sheet, generate  # noqa: E402
 
 
 def main() -> None:
@@ -64,7 +51,7 @@ def main() -> None:
                 for p in names:
                     answers[(ex_id, p)] = ex.answer_text(p) if k % 2 == 0 else f"2*({ex.answer_text(p)})"
                     parts += 1
-            _submit(root / "hw" / "students" / f"{sid}.ipynb", root / "in" / f"{sid}.ipynb", answers)
+            fill_sheet(root / "hw" / "students" / f"{sid}.ipynb", answers, root / "in" / f"{sid}.ipynb")
         times = []
         for _ in range(args.repeat):
             with Gradebook(root / "gradebook.sqlite") as gb:

@@ -6,35 +6,19 @@ import builtins
 import contextlib
 from pathlib import Path
 
-import nbformat
-
 from mfm_sym.exercises import exercise
-from mfm_sym.exercises.course.submissions import ANSWER_TAG
+from mfm_sym.exercises.course.sheets import fill_sheet
+from mfm_sym.exercises.course.submissions import answer_tag_of
 
 
 def answer_cells(nb) -> dict:
     """{(exercise id, part): the answer cell} of a sheet."""
-    out = {}
-    for cell in nb.cells:
-        for tag in cell.metadata.get("tags", []):
-            if tag.startswith(ANSWER_TAG + ":"):
-                ex_id, _, part = tag[len(ANSWER_TAG) + 1:].rpartition(":")
-                out[(ex_id, part)] = cell
-    return out
+    return {answer_tag_of(c.metadata): c for c in nb.cells if answer_tag_of(c.metadata)}
 
 
 def fill(sheet: Path, answers: dict, out: Path, extra_cells=(), fence: bool = True) -> Path:
-    """Copy ``sheet`` to ``out`` with the answer cells of ``answers`` typed in (inside the fence
-    the sheet offers), and code cells ``extra_cells`` appended."""
-    nb = nbformat.read(str(sheet), as_version=4)
-    cells = answer_cells(nb)
-    for key, text in answers.items():
-        cells[key].source = f"```\n{text}\n```" if fence else text
-    for source in extra_cells:
-        nb.cells.append(nbformat.v4.new_code_cell(source))
-    out.parent.mkdir(parents=True, exist_ok=True)
-    nbformat.write(nb, str(out))
-    return out
+    """Copy ``sheet`` to ``out`` with the answer cells of ``answers`` typed in, as a student would."""
+    return fill_sheet(sheet, answers, out, extra_cells, fence)
 
 
 def key(manifest: dict, sid: str) -> dict:

@@ -244,6 +244,16 @@ def test_sheet_self_check_reports_notation_only(course, tmp_path, monkeypatch, c
     assert "Could not find your saved sheet" in capsys.readouterr().out
 
 
+def test_dry_run_on_the_filled_in_keys_gives_full_marks(course, tmp_path):
+    root, manifests, *_ = course
+    assert mfm("grade", root / "week2", "--submissions", root / "week2" / "keys", "--gradebook",
+               tmp_path / "dry.sqlite") == 0
+    rows = sqlite3.connect(str(tmp_path / "dry.sqlite")).execute("SELECT status, COUNT(*) FROM grades "
+                                                                  "GROUP BY status").fetchall()
+    assert rows == [("correct", sum(len(p) for i in manifests["week2"]["students"].values()
+                                    for p in i["parts"].values()))]
+
+
 def test_html_sheet_uses_the_vendored_mathjax(course):
     root, *_ = course
     page = (root / "week1" / "students" / "s001.html").read_text()

@@ -12,6 +12,7 @@ import nbformat
 import pytest
 
 from course_helpers import eval_exec_trap
+from mfm_sym.exercises.course.sheets import fill_sheet
 from mfm_sym.cli import main
 from mfm_sym.exercises import exercise
 from mfm_sym.exercises.bank import variant_seed
@@ -43,14 +44,7 @@ def assignment(tmp_path_factory):
 
 
 def _fill(nb_path: Path, answers: dict, out: Path) -> None:
-    nb = nbformat.read(str(nb_path), as_version=4)
-    for cell in nb.cells:
-        for tag in cell.metadata.get("tags", []):
-            if tag.startswith(ANSWER_TAG + ":"):
-                ex_id, _, part = tag[len(ANSWER_TAG) + 1:].rpartition(":")
-                if (ex_id, part) in answers:
-                    cell.source = answers[(ex_id, part)]
-    nbformat.write(nb, str(out))
+    fill_sheet(nb_path, answers, out, fence=False)  # typed over the fence, as a student may
 
 
 def _key(manifest, sid):

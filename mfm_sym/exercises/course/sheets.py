@@ -8,6 +8,7 @@ HTML), the answer keys and the manifest that grading needs.
     students/<id>.md       the same sheet as Markdown
     students/<id>.html     the same sheet as a web page (math by the vendored MathJax in ../mathjax/)
     keys/<id>.md           the answer key (LaTeX and the typed answer)
+    keys/<id>.ipynb        the sheet filled in with the key: a dry run of grading gives full marks
     mathjax/               a copy of the book's vendored MathJax (nothing is loaded from a CDN)
 
 A student's variant of an exercise is :func:`~mfm_sym.exercises.bank.variant_seed` of (seed,
@@ -34,7 +35,8 @@ from ..bank import exercise, variant_seed
 from .inputs import MANIFEST_FORMAT, InstructorError, SetItem, Student, read_roster, read_set
 from .submissions import ANSWER_TAG, PLACEHOLDER
 
-__all__ = ["generate", "GenerationResult", "answer_tag", "grade_id", "vendored_mathjax", "SELF_CHECK_SOURCE"]
+__all__ = ["generate", "GenerationResult", "answer_tag", "grade_id", "vendored_mathjax", "SELF_CHECK_SOURCE",
+           "fill_sheet"]
 
 _INSTRUCTIONS = (
     "Type each answer inside the grey box of the cell below its part, replacing `YOUR ANSWER HERE`, in the "
@@ -220,8 +222,31 @@ def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_d
                                              encoding="utf-8")
         key_path = out / "keys" / f"{student.id}.md"
         key_path.write_text(_key_markdown(assignment.title, student, variants), encoding="utf-8")
-        result.files += [Path(str(base) + s) for s in (".ipynb", ".md", ".html")] + [key_path]
+        key_nb = fill_sheet(str(base) + ".ipynb", {(ex.id, p): ex.answer_text(p) for _, ex in variants
+                                                   for p in ex.parts}, out / "keys" / f"{student.id}.ipynb")
+        result.files += [Path(str(base) + s) for s in (".ipynb", ".md", ".html")] + [key_path, key_nb]
     manifest_path = out / "manifest.json"
     manifest_path.write_text(json.dumps(manifest, indent=1, sort_keys=True), encoding="utf-8")
     result.files.append(manifest_path)
     return result
+
+
+def fill_sheet(sheet: "str | Path", answers: dict, out: "str | Path", extra_code_cells=(), fence: bool = True) -> Path:
+    """Write ``out``: the sheet ``sheet`` with ``answers`` ({(exercise id, part): text}) typed into
+    its answer cells as a student would (inside the fenced block unless ``fence`` is false), and
+    code cells ``extra_code_cells`` appended: a reference submission to try the grading on."""
+    import nbformat
+
+    from .submissions import answer_tag_of
+
+    nb = nbformat.read(str(sheet), as_version=4)
+    for cell in nb.cells:
+        key = answer_tag_of(cell.metadata)
+        if key in answers:
+            cell.source = f"```\n{answers[key]}\n```" if fence else answers[key]
+    for source in extra_code_cells:
+        nb.cells.append(nbformat.v4.new_code_cell(source))
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, str(out))
+    return out

@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 __all__ = ["ANSWER_TAG", "PLACEHOLDER", "SubmissionError", "Candidate", "Choice", "Notebook", "read_notebook",
-           "choose_answers", "SubmissionFile", "find_submissions", "answer_cell_text", "MAX_BYTES"]
+           "choose_answers", "SubmissionFile", "find_submissions", "answer_cell_text", "answer_tag_of", "MAX_BYTES"]
 
 ANSWER_TAG = "mfm-answer"
 PLACEHOLDER = "YOUR ANSWER HERE"
@@ -124,7 +124,8 @@ def answer_cell_text(source: str) -> str:
     return text
 
 
-def _answer_tag(meta: Mapping) -> "tuple[str, str] | None":
+def answer_tag_of(meta: Mapping) -> "tuple[str, str] | None":
+    """(exercise id, part) of an answer cell from its metadata, or None."""
     tags = meta.get("tags") if isinstance(meta.get("tags"), list) else []
     for tag in tags:
         if isinstance(tag, str) and tag.startswith(ANSWER_TAG + ":"):
@@ -328,7 +329,7 @@ def notebook_from_bytes(data: bytes) -> Notebook:
         if not isinstance(cell, dict):
             continue
         meta = cell.get("metadata") if isinstance(cell.get("metadata"), dict) else {}
-        key = _answer_tag(meta)
+        key = answer_tag_of(meta)
         try:
             source = _cell_source(cell)
         except SubmissionError:
