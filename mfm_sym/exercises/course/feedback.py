@@ -20,6 +20,7 @@ import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 from ..bank import exercise
 from .gradebook import Gradebook
@@ -122,8 +123,8 @@ def _html(title: str, who: str, total: dict, parts: list[dict], note: str, mathj
     return page_html(f"{title}: feedback", "\n".join(body), mathjax)
 
 
-def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *, students=None,
-                   with_key: bool = False) -> FeedbackFiles:
+def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *,
+                   students: "Sequence[str] | None" = None, with_key: bool = False) -> FeedbackFiles:
     """Write ``<out_dir>/<assignment>/<id>.md`` and ``.html`` for each student (all by default)."""
     out = Path(out_dir)
     folder = out / assignment

@@ -32,7 +32,7 @@ import os
 import sqlite3
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Sequence
 
 from ..bank import exercise
 from .inputs import InstructorError, load_manifest
@@ -159,7 +159,8 @@ class Gradebook:
     def students(self) -> list[tuple[str, str]]:
         return [(r["id"], r["name"]) for r in self.db.execute("SELECT id, name FROM students ORDER BY id")]
 
-    def log(self, action: str, assignment=None, student=None, exercise_id=None, part=None, detail: str = "") -> None:
+    def log(self, action: str, assignment: "str | None" = None, student: "str | None" = None,
+            exercise_id: "str | None" = None, part: "str | None" = None, detail: str = "") -> None:
         self.db.execute("INSERT INTO log VALUES (?, ?, ?, ?, ?, ?, ?)",
                         (_now(), action, assignment, student, exercise_id, part, detail))
 
@@ -398,6 +399,3 @@ def queue(gb: Gradebook, assignment: "str | None" = None) -> list[dict]:
                  "why": p} for p in gb.problems(name)]
     return out
 
-
-def students_of(gb: Gradebook, assignment: str) -> Iterable[str]:
-    return list(gb.manifest(assignment)["students"])
