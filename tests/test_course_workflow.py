@@ -154,6 +154,12 @@ def test_queue_override_and_regrade(course, capsys):
         (e0, p0) = next(iter(keys["week1"]["emmy@uni.example"]))
         assert mfm("override", "week1", "--student", "emmy@uni.example", "--exercise", e0, "--part", p0,
                    "--points", "1", "--reason", "answer given as a Python name; accepted after talking") == 0
+        args = ["week1", "--student", "emmy@uni.example", "--exercise", e0, "--part", p0]
+        assert mfm("override", *args, "--clear") == 0 and "override removed" in capsys.readouterr().out
+        assert mfm("override", *args, "--clear") == 0 and "there was no override" in capsys.readouterr().out
+        assert mfm("override", *args, "--points", "1") == 2 and "--reason" in capsys.readouterr().err
+        assert mfm("override", *args, "--points", "1", "--reason", "answer given as a Python name; accepted "
+                   "after talking") == 0
         assert mfm("override", "week1", "--student", "s003", "--exercise", e0, "--part", p0, "--points", "7",
                    "--reason", "x") == 2  # more than the part is worth
         assert "points must be from 0 to" in capsys.readouterr().err
