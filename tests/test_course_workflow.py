@@ -6,7 +6,6 @@ Every answer a student gave is graded exactly once, and nothing a student wrote 
 
 from __future__ import annotations
 
-import builtins
 import csv
 import json
 import os
@@ -16,7 +15,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from course_helpers import fill, key
+from course_helpers import eval_exec_trap, fill, key
 from mfm_sym.cli import main
 from mfm_sym.exercises.course.selfcheck import check_notebook
 
@@ -75,27 +74,16 @@ def course(tmp_path_factory):
             # s005: hostile text in every answer cell
             given[week, "s005"] = {p: HOSTILE[i % len(HOSTILE)] for i, p in enumerate(k["s005"])}
             fill(sheets / "s005.ipynb", given[week, "s005"], subs / "s005.ipynb")
-            # s006 hands in nothing; a stray file matches nobody
+            # s006 hands in nothing (in week 1, a copy of s001's sheet under s006's name); a stray file
             (subs / "notes.ipynb").write_text("{}")
+            if week == "week1":
+                copy = fill(sheets / "s001.ipynb", k["s001"], subs / "s006.ipynb")
+                os.utime(copy, (2_000_000, 2_000_000))
         (root / "collected" / "week2" / "s003.ipynb").write_text('{"cells": [')  # week 2: malformed JSON
         del given["week2", "s003"]
-        calls = []
-        real_eval, real_exec = builtins.eval, builtins.exec
-
-        def trap(name, real):
-            def wrapped(*args, **kwargs):
-                src = args[0] if args else ""
-                if isinstance(src, str) and any(h in src for h in ("pwned", "__import__", "__subclasses__")):
-                    calls.append((name, src[:80]))
-                return real(*args, **kwargs)
-            return wrapped
-
-        builtins.eval, builtins.exec = trap("eval", real_eval), trap("exec", real_exec)
-        try:
+        with eval_exec_trap() as calls:
             for week in ("week1", "week2"):
                 assert mfm("grade", week, "--submissions", f"collected/{week}") == 0
-        finally:
-            builtins.eval, builtins.exec = real_eval, real_exec
     finally:
         os.chdir(cwd)
     return root, manifests, keys, given, calls
@@ -162,9 +150,16 @@ def test_queue_override_and_regrade(course, capsys):
         queue = capsys.readouterr().out
         assert "invalid   week1 emmy@uni.example" in queue and "notes.ipynb" in queue
         assert "error     week2 s003" in queue
+        assert "s006.ipynb: the file name says 's006' but the notebook was generated for 's001'" in queue
         (e0, p0) = next(iter(keys["week1"]["emmy@uni.example"]))
         assert mfm("override", "week1", "--student", "emmy@uni.example", "--exercise", e0, "--part", p0,
                    "--points", "1", "--reason", "answer given as a Python name; accepted after talking") == 0
+        args = ["week1", "--student", "emmy@uni.example", "--exercise", e0, "--part", p0]
+        assert mfm("override", *args, "--clear") == 0 and "override removed" in capsys.readouterr().out
+        assert mfm("override", *args, "--clear") == 0 and "there was no override" in capsys.readouterr().out
+        assert mfm("override", *args, "--points", "1") == 2 and "--reason" in capsys.readouterr().err
+        assert mfm("override", *args, "--points", "1", "--reason", "answer given as a Python name; accepted "
+                   "after talking") == 0
         assert mfm("override", "week1", "--student", "s003", "--exercise", e0, "--part", p0, "--points", "7",
                    "--reason", "x") == 2  # more than the part is worth
         assert "points must be from 0 to" in capsys.readouterr().err
@@ -205,7 +200,7 @@ def test_exports_import_as_is_and_hold_no_formula(course, tmp_path):
                          "Week 2: rigid bodies"]
     assert canvas[1][0].strip() == "Points Possible" and float(canvas[1][5]) > 0
     by_login = {r[3]: r for r in canvas[2:]}
-    assert set(by_login) == set(manifests["week1"]["students"])
+    assert set(by_login) == set(manifests["week1"]["students"]) and all(r[1] == r[2] == "" for r in canvas[2:])
     assert float(by_login["s001"][5]) == float(canvas[1][5])
     assert moodle[0][:3] == ["ID number", "Email address", "Full name"]
     emmy = next(r for r in moodle[1:] if r[0] == "emmy@uni.example")
@@ -230,7 +225,7 @@ def test_feedback_files_per_student(course, tmp_path):
     assert "__import__(&#x27;os&#x27;)" in hostile and "__import__('os')" not in hostile
 
 
-def test_sheet_self_check_reports_notation_only(course, tmp_path):
+def test_sheet_self_check_reports_notation_only(course, tmp_path, monkeypatch, capsys):
     root, manifests, keys, _, _ = course
     sheet = root / "week1" / "students" / "s002.ipynb"
     answers = {p: t for p, t in keys["week1"]["s002"].items()}
@@ -243,6 +238,26 @@ def test_sheet_self_check_reports_notation_only(course, tmp_path):
     assert "correct" not in lines and "incorrect" not in lines
     nb = nbformat.read(str(sheet), as_version=4)
     assert "check_my_answers('s002')" in nb.cells[-1].source
+    # the cell as the student runs it: the saved sheet is found in the notebook's folder
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("JPY_SESSION_NAME", raising=False)
+    from mfm_sym.exercises.course.selfcheck import check_my_answers
+
+    check_my_answers("s002")
+    out = capsys.readouterr().out
+    assert out.startswith("Self-check of s002.ipynb") and "unknown name 'thetta'" in out
+    check_my_answers("s001")
+    assert "Could not find your saved sheet" in capsys.readouterr().out
+
+
+def test_dry_run_on_the_filled_in_keys_gives_full_marks(course, tmp_path):
+    root, manifests, *_ = course
+    assert mfm("grade", root / "week2", "--submissions", root / "week2" / "keys", "--gradebook",
+               tmp_path / "dry.sqlite") == 0
+    rows = sqlite3.connect(str(tmp_path / "dry.sqlite")).execute("SELECT status, COUNT(*) FROM grades "
+                                                                  "GROUP BY status").fetchall()
+    assert rows == [("correct", sum(len(p) for i in manifests["week2"]["students"].values()
+                                    for p in i["parts"].values()))]
 
 
 def test_html_sheet_uses_the_vendored_mathjax(course):
@@ -250,3 +265,17 @@ def test_html_sheet_uses_the_vendored_mathjax(course):
     page = (root / "week1" / "students" / "s001.html").read_text()
     assert 'src="../mathjax/tex-chtml-full.js"' in page and "\\(" in page
     assert (root / "week1" / "mathjax" / "tex-chtml-full.js").is_file()
+
+
+def test_gradebook_mistakes_are_refused(course, tmp_path, capsys):
+    root, *_ = course
+    assert mfm("queue", "--gradebook", tmp_path / "none.sqlite") == 2
+    assert "no gradebook here" in capsys.readouterr().err and not (tmp_path / "none.sqlite").exists()
+    other = tmp_path / "week1"  # another assignment of the same name, generated with another seed
+    assert mfm("generate", "--set", root / "week1.toml", "--roster", root / "roster.csv", "--seed", 99,
+               "--out", other) == 0
+    assert mfm("grade", other, "--submissions", root / "collected" / "week1", "--gradebook",
+               root / "gradebook.sqlite") == 2
+    assert "another seed" in capsys.readouterr().err
+    assert mfm("regrade", "week9", "--gradebook", root / "gradebook.sqlite") == 2
+    assert "no assignment 'week9'" in capsys.readouterr().err

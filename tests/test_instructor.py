@@ -4,7 +4,6 @@ class (correct, partly wrong, malformed, hostile, huge and missing submissions) 
 
 from __future__ import annotations
 
-import builtins
 import csv
 import json
 from pathlib import Path
@@ -12,6 +11,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from course_helpers import eval_exec_trap
+from mfm_sym.exercises.course.sheets import fill_sheet
 from mfm_sym.cli import main
 from mfm_sym.exercises import exercise
 from mfm_sym.exercises.bank import variant_seed
@@ -43,14 +44,7 @@ def assignment(tmp_path_factory):
 
 
 def _fill(nb_path: Path, answers: dict, out: Path) -> None:
-    nb = nbformat.read(str(nb_path), as_version=4)
-    for cell in nb.cells:
-        for tag in cell.metadata.get("tags", []):
-            if tag.startswith(ANSWER_TAG + ":"):
-                ex_id, _, part = tag[len(ANSWER_TAG) + 1:].rpartition(":")
-                if (ex_id, part) in answers:
-                    cell.source = answers[(ex_id, part)]
-    nbformat.write(nb, str(out))
+    fill_sheet(nb_path, answers, out, fence=False)  # typed over the fence, as a student may
 
 
 def _key(manifest, sid):
@@ -169,22 +163,8 @@ def graded(assignment, tmp_path_factory):
     # a stray file that matches nobody
     (subs / "unknown_person.ipynb").write_text("{}")
     out_csv = root / "grades.csv"
-    calls = []
-    real_eval, real_exec = builtins.eval, builtins.exec
-
-    def trap(name, real):
-        def wrapped(*args, **kwargs):
-            source = args[0] if args else ""
-            if isinstance(source, str) and any(h in source for h in ("pwned", "__import__", "__subclasses__")):
-                calls.append((name, source[:80]))
-            return real(*args, **kwargs)
-        return wrapped
-
-    builtins.eval, builtins.exec = trap("eval", real_eval), trap("exec", real_exec)
-    try:
+    with eval_exec_trap() as calls:
         code = main(["exercises", "grade", str(out), "--submissions", str(subs), "--out", str(out_csv)])
-    finally:
-        builtins.eval, builtins.exec = real_eval, real_exec
     assert code == 0
     with out_csv.open() as fh:
         rows = list(csv.DictReader(fh))
@@ -269,6 +249,13 @@ def test_email_logins_are_student_ids(tmp_path):
     path = tmp_path / "r.csv"
     path.write_text("email,name\nada@uni.example,Ada\nbob.smith+x@uni.example,Bob\n")
     assert [s.id for s in read_roster(path)] == ["ada@uni.example", "bob.smith+x@uni.example"]
+    # a Canvas gradebook export, as Canvas writes it, and a Moodle participants list
+    path.write_text("Student,ID,SIS User ID,SIS Login ID,Section,Week 1\n    Points Possible,,,,,10\n"
+                    '"Lovelace, Ada",1234,s001,ada@uni.example,A,\n"Noether, Emmy",1235,s002,emmy@uni.example,A,\n')
+    assert [(s.id, s.name) for s in read_roster(path)] == [("ada@uni.example", "Lovelace, Ada"),
+                                                           ("emmy@uni.example", "Noether, Emmy")]
+    path.write_text("First name,Surname,Email address\nAda,Lovelace,ada@uni.example\n")
+    assert [(s.id, s.name) for s in read_roster(path)] == [("ada@uni.example", "Ada Lovelace")]
 
 
 def test_nbgrader_layout_is_graded(assignment, tmp_path):

@@ -59,7 +59,7 @@ def cmd_show(args) -> int:
 def _gradebook(args):
     from .course.gradebook import DEFAULT_NAME, Gradebook
 
-    return Gradebook(args.gradebook or DEFAULT_NAME)
+    return Gradebook(args.gradebook or DEFAULT_NAME, create=False)
 
 
 def _guard(fn):
@@ -175,7 +175,7 @@ def cmd_export(args) -> int:
     from .course.exports import export
 
     with _gradebook(args) as gb:
-        out = export(gb, args.format, args.out, args.assignment or None)
+        out = export(gb, args.format, args.out, args.assignment or None, canvas_id=args.canvas_id)
     print(f"wrote {out} ({args.format})")
     return 0
 
@@ -194,13 +194,41 @@ def cmd_feedback(args) -> int:
     return 0
 
 
+@_guard
+def cmd_nbgrader(args) -> int:
+    from pathlib import Path
+
+    from .course import graders
+
+    if args.step == "source":
+        out = graders.nbgrader_source(args.target, args.course)
+        print(f"wrote {out}; now run 'nbgrader generate_assignment {out.parent.name}' in {args.course}")
+        return 0
+    db_url = args.db or f"sqlite:///{(Path(args.course) / 'gradebook.db').resolve()}"
+    with _gradebook(args) as gb:
+        n = graders.to_nbgrader(gb, args.target, db_url)
+    print(f"wrote {n} score(s) of {args.target} into {db_url}")
+    return 0
+
+
+@_guard
+def cmd_otter(args) -> int:
+    from .course import graders
+
+    out = graders.otter_autograder(args.dir, args.out)
+    print(f"wrote {out}; grade a submission with: otter run -a {out} SUBMISSION.ipynb")
+    return 0
+
+
 def register(subparsers) -> None:
     """Add ``exercises`` with its subcommands to the ``mfm`` parser's ``subparsers``."""
     parser_class = getattr(subparsers, "_parser_class", argparse.ArgumentParser)
-    p = subparsers.add_parser("exercises", help="the exercise bank: list, show, generate sheets, grade",
+    p = subparsers.add_parser("exercises", help="the exercise bank and a course's workflow: sheets, grading, "
+                                               "gradebook, feedback, LMS export",
                               description="Auto-graded exercises: list the bank, generate one variant per student "
-                                          "with answer keys, and grade the submitted notebooks (answers are read "
-                                          "as text and never run).")
+                                          "with answer keys, grade the submitted notebooks into a gradebook "
+                                          "(answers are read as text and never run), regrade, override, feedback "
+                                          "and LMS export. The workflow: exercises/README.md.")
     sub = p.add_subparsers(title="exercise commands", dest="exercises_command", metavar="COMMAND",
                            parser_class=parser_class)
     p.set_defaults(handler=lambda args: _help(p))
@@ -229,6 +257,15 @@ def register(subparsers) -> None:
     def gradebook_option(q, default="gradebook.sqlite in the current folder"):
         q.add_argument("--gradebook", metavar="FILE", help=f"the SQLite gradebook (default: {default})")
 
+    def selection_options(q, several_students: bool):
+        if several_students:
+            q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
+        else:
+            q.add_argument("--student", metavar="ID", help="only this student")
+        q.add_argument("--exercise", metavar="ID", help="only this exercise")
+        q.add_argument("--part", metavar="PART", help="only this part (name or number from 1)")
+        q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+
     q = sub.add_parser("grade", help="grade submitted notebooks into the gradebook",
                        description="Read each submitted notebook's answers (answer cells or an answers = {...} "
                                    "cell, never executed), check every part, and store per-part scores with "
@@ -238,10 +275,7 @@ def register(subparsers) -> None:
                    "by the student id in the notebook, the file name, or nbgrader's <id>/<assignment>/ folders)")
     gradebook_option(q, "gradebook.sqlite next to DIR")
     q.add_argument("--out", metavar="CSV", help="also write per-part grades (and <name>_totals.csv)")
-    q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
-    q.add_argument("--exercise", metavar="ID", help="only this exercise")
-    q.add_argument("--part", metavar="PART", help="only this part (name or number from 1)")
-    q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+    selection_options(q, several_students=True)
     q.set_defaults(handler=cmd_grade)
 
     q = sub.add_parser("regrade", help="grade again one student, exercise or part",
@@ -249,11 +283,8 @@ def register(subparsers) -> None:
                                    "(or --submissions); other rows and every override are left as they are.")
     q.add_argument("assignment", metavar="ASSIGNMENT", help="the assignment's name (its folder name)")
     gradebook_option(q)
-    q.add_argument("--student", metavar="ID")
-    q.add_argument("--exercise", metavar="ID")
-    q.add_argument("--part", metavar="PART", help="a part name or number from 1")
     q.add_argument("--submissions", metavar="DIR", help="another folder of submissions")
-    q.add_argument("--timeout", type=float, default=3.0, help="seconds per answer at most (default 3)")
+    selection_options(q, several_students=False)
     q.set_defaults(handler=cmd_regrade)
 
     q = sub.add_parser("override", help="set one part's points by hand, with a reason",
@@ -282,6 +313,8 @@ def register(subparsers) -> None:
     q.add_argument("--format", required=True, choices=("canvas", "moodle", "parts", "totals"))
     q.add_argument("--out", required=True, metavar="CSV")
     q.add_argument("--assignment", action="append", metavar="NAME", help="only these assignments (repeatable)")
+    q.add_argument("--canvas-id", choices=("sis_login", "sis_user"), default="sis_login",
+                   help="Canvas: the roster ids are SIS Login IDs (default) or SIS User IDs")
     gradebook_option(q)
     q.set_defaults(handler=cmd_export)
 
@@ -294,6 +327,26 @@ def register(subparsers) -> None:
     q.add_argument("--key", action="store_true", help="also show the expected answers")
     gradebook_option(q)
     q.set_defaults(handler=cmd_feedback)
+
+
+    q = sub.add_parser("nbgrader", help="nbgrader: its source notebook, and the mfm scores into its gradebook",
+                       description="'source DIR --course C' writes C/source/<name>/<name>.ipynb for nbgrader's "
+                                   "generate_assignment; 'scores NAME --course C' writes the gradebook's points "
+                                   "as the manual scores of the answer cells in nbgrader's database (after "
+                                   "nbgrader autograde).")
+    q.add_argument("step", choices=("source", "scores"))
+    q.add_argument("target", metavar="DIR|NAME", help="source: the assignment folder; scores: its name")
+    q.add_argument("--course", required=True, metavar="DIR", help="the nbgrader course folder")
+    q.add_argument("--db", metavar="URL", help="nbgrader's database (default: sqlite:///COURSE/gradebook.db)")
+    gradebook_option(q)
+    q.set_defaults(handler=cmd_nbgrader)
+
+    q = sub.add_parser("otter", help="an otter-grader autograder zip for an assignment",
+                       description="Write an otter-grader autograder zip with one test per part; the tests read "
+                                   "each answer as text and check it against the student's own variant.")
+    q.add_argument("dir", metavar="DIR", help="the folder written by 'mfm exercises generate'")
+    q.add_argument("--out", required=True, metavar="ZIP")
+    q.set_defaults(handler=cmd_otter)
 
 
 def _help(parser) -> int:

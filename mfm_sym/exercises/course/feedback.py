@@ -20,9 +20,11 @@ import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 from ..bank import exercise
 from .gradebook import Gradebook
+from .inputs import InstructorError
 from .sheets import page_html, vendored_mathjax
 
 __all__ = ["write_feedback", "FeedbackFiles"]
@@ -121,8 +123,8 @@ def _html(title: str, who: str, total: dict, parts: list[dict], note: str, mathj
     return page_html(f"{title}: feedback", "\n".join(body), mathjax)
 
 
-def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *, students=None,
-                   with_key: bool = False) -> FeedbackFiles:
+def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *,
+                   students: "Sequence[str] | None" = None, with_key: bool = False) -> FeedbackFiles:
     """Write ``<out_dir>/<assignment>/<id>.md`` and ``.html`` for each student (all by default)."""
     out = Path(out_dir)
     folder = out / assignment
@@ -134,6 +136,9 @@ def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *, stu
     title = gb.title(assignment)
     totals = {t["student_id"]: t for t in gb.totals(assignment)}
     files = FeedbackFiles([], [], source is not None)
+    unknown = [s for s in (students or []) if s not in totals]
+    if unknown:
+        raise InstructorError(f"{assignment}: no student {', '.join(map(repr, unknown))} in this assignment")
     for sid in (students or list(totals)):
         total = totals[sid]
         who = f"{total['name']} ({sid})" if total["name"] else sid

@@ -19,15 +19,34 @@ __all__ = ["syntax_problem", "check_notebook", "check_my_answers"]
 
 def syntax_problem(text: str, names: "list[str]", limits: "Mapping | None" = None) -> "str | None":
     """``None`` if ``text`` reads as an answer using only ``names``, else the parser's message
-    (with the character position).  Only the notation is checked."""
+    (with the character position and a caret under it).  Only the notation is checked.
+
+    >>> syntax_problem("m*g*l", ["m", "g", "l"]) is None
+    True
+    >>> print(syntax_problem("m*g*ll", ["m", "g", "l"]).splitlines()[-2:])
+    ['    m*g*ll', '        ^']
+    """
     import sympy as sp
 
-    from ..safe_parse import AnswerError, Limits, parse_answer
+    from ..safe_parse import AnswerError, Limits, Vocabulary, parse_answer
 
-    vocabulary = {n: sp.Symbol(n) for n in names}
     lim = Limits(**{k: v for k, v in (limits or {}).items() if k in Limits.__dataclass_fields__})
     try:
-        parse_answer(text, vocabulary, limits=lim)
+        vocabulary = Vocabulary.build({n: sp.Symbol(n) for n in names}, limits=lim)
+    except ValueError as exc:  # a damaged sheet
+        return f"the sheet's list of names cannot be read ({exc})"
+    try:
+        from ..syntax_check import syntax_check
+    except ImportError:  # the checker's own syntax check is not there: the same parser, directly
+        syntax_check = None
+    try:
+        if syntax_check is not None:
+            problems = syntax_check(text, vocabulary)
+            if not problems:
+                return None
+            first = problems[0]
+            return str(first) + "".join("\n    " + line for line in first.pointer.splitlines())
+        parse_answer(text, vocabulary)
     except AnswerError as exc:
         if exc.position is None:
             return str(exc)
@@ -63,7 +82,7 @@ def check_notebook(path: "str | Path") -> list[str]:
     return lines
 
 
-def _find_sheet(student: str) -> "Path | None":
+def _find_sheet(student: "str | None") -> "Path | None":
     candidates = []
     for env in ("JPY_SESSION_NAME", "__vsc_ipynb_file__"):
         value = os.environ.get(env)
@@ -84,15 +103,15 @@ def _find_sheet(student: str) -> "Path | None":
             meta = json.loads(path.read_text(encoding="utf-8")).get("metadata", {})
         except (OSError, UnicodeDecodeError, json.JSONDecodeError, AttributeError):
             continue
-        if isinstance(meta.get("mfm_exercises"), dict) and meta["mfm_exercises"].get("student") == student:
+        if isinstance(meta.get("mfm_exercises"), dict) and student in (None, meta["mfm_exercises"].get("student")):
             mine.append(path)
     candidates += sorted(mine, key=lambda p: p.stat().st_mtime, reverse=True)
     return next((p for p in candidates if p.is_file()), None)
 
 
-def check_my_answers(student: str, path: "str | Path | None" = None) -> None:
+def check_my_answers(student: "str | None", path: "str | Path | None" = None) -> None:
     """Print the self-check of the saved sheet of ``student`` (found in the current folder unless
-    ``path`` is given)."""
+    ``path`` is given; ``None``: the newest sheet there)."""
     sheet = Path(path) if path is not None else _find_sheet(student)
     if sheet is None:
         print("Could not find your saved sheet in this folder: save the notebook (Ctrl-S) and run this cell again.")

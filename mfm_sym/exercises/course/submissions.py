@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 __all__ = ["ANSWER_TAG", "PLACEHOLDER", "SubmissionError", "Candidate", "Choice", "Notebook", "read_notebook",
-           "choose_answers", "SubmissionFile", "find_submissions", "answer_cell_text", "MAX_BYTES"]
+           "choose_answers", "SubmissionFile", "find_submissions", "answer_cell_text", "answer_tag_of", "MAX_BYTES"]
 
 ANSWER_TAG = "mfm-answer"
 PLACEHOLDER = "YOUR ANSWER HERE"
@@ -124,7 +124,8 @@ def answer_cell_text(source: str) -> str:
     return text
 
 
-def _answer_tag(meta: Mapping) -> "tuple[str, str] | None":
+def answer_tag_of(meta: Mapping) -> "tuple[str, str] | None":
+    """(exercise id, part) of an answer cell from its metadata, or None."""
     tags = meta.get("tags") if isinstance(meta.get("tags"), list) else []
     for tag in tags:
         if isinstance(tag, str) and tag.startswith(ANSWER_TAG + ":"):
@@ -139,6 +140,8 @@ def _answer_tag(meta: Mapping) -> "tuple[str, str] | None":
 
 # ------------------------------------------------------------------------------------ answers cells
 
+_HELP_LINE = re.compile(r"^\??[\w.]+\?{1,2}$")  # IPython's help: name? or ?name
+_PARSE_BUDGET = 2_000_000  # characters re-parsed while looking for answers statements in a broken cell
 _MENTIONS_ANSWERS = re.compile(r"^\s*answers\s*(?::[^=\n]*)?(=|\[|\.update\b)", re.M)
 
 
@@ -148,7 +151,7 @@ def _python_lines(source: str) -> list[str]:
     out = []
     for k, line in enumerate(lines):
         s = line.strip()
-        if s.startswith(("%", "!")) or (s.endswith("?") and not s.startswith("#")) or (k == 0 and s.startswith("%%")):
+        if s.startswith(("%", "!")) or _HELP_LINE.match(s):
             out.append("")
         else:
             out.append(line)
@@ -167,10 +170,17 @@ def _parse_statements(source: str, where: str) -> tuple[list[ast.stmt], list[str
                      f"({type(exc).__name__}); the answers statements were read on their own")
     body: list[ast.stmt] = []
     starts = [k for k, ln in enumerate(lines) if _MENTIONS_ANSWERS.match(ln) and not ln[:1].isspace()]
+    budget = _PARSE_BUDGET
     for k in starts:
         for j in range(k + 1, min(len(lines), k + 400) + 1):
+            chunk = "\n".join(lines[k:j])
+            budget -= len(chunk)
+            if budget < 0:
+                notes.append(f"{where}: too irregular to read further; the answers statements from line {k + 1} "
+                             "on were not read")
+                return body, notes
             try:
-                tree = ast.parse("\n".join(lines[k:j]))
+                tree = ast.parse(chunk)
             except (SyntaxError, ValueError, RecursionError, MemoryError):
                 continue
             body += [ast.increment_lineno(s, k) for s in tree.body]
@@ -269,10 +279,21 @@ class _AnswersReader:
             self.mapping(ast.Call(ast.Name("dict"), node.value.args, node.value.keywords))
 
 
+def _in_order(statements: Iterable[ast.stmt]) -> Iterable[ast.stmt]:
+    """The statements and those nested in blocks (``if``, ``with``, ``for``, ``try``, ``def``), in
+    source order: an answer typed inside a block is still an answer."""
+    for node in statements:
+        yield node
+        for name in ("body", "orelse", "finalbody"):
+            yield from _in_order(getattr(node, name, None) or [])
+        for handler in getattr(node, "handlers", None) or []:
+            yield from _in_order(handler.body)
+
+
 def _answers_cell(source: str, where: str, order: int) -> tuple[list[Candidate], list[str]]:
     statements, notes = _parse_statements(source, where)
     reader = _AnswersReader(source, where, order)
-    for node in statements:
+    for node in _in_order(statements):
         reader.statement(node)
     return reader.found, notes + reader.notes
 
@@ -308,7 +329,7 @@ def notebook_from_bytes(data: bytes) -> Notebook:
         if not isinstance(cell, dict):
             continue
         meta = cell.get("metadata") if isinstance(cell.get("metadata"), dict) else {}
-        key = _answer_tag(meta)
+        key = answer_tag_of(meta)
         try:
             source = _cell_source(cell)
         except SubmissionError:
@@ -397,6 +418,7 @@ class SubmissionFile:
     mtime: float
     sha256: str
     notes: list[str] = field(default_factory=list)
+    conflicts: list[str] = field(default_factory=list)  #: name and notebook disagree: a person should look
 
 
 def _claimed_student(path: Path, max_bytes: int) -> "str | None":
@@ -448,12 +470,12 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
         rel = path.relative_to(root)
         claimed = _claimed_student(path, max_bytes)
         named = _name_match(path, root, roster)
-        notes = []
+        notes, conflicts = [], []
         if claimed in roster:
             sid = claimed
             if named is not None and named != claimed:
-                notes.append(f"{rel}: the file name says {named!r} but the notebook was generated for {claimed!r}; "
-                             f"graded as {claimed!r}")
+                conflicts.append(f"{rel}: the file name says {named!r} but the notebook was generated for "
+                                 f"{claimed!r}; it counts as a submission of {claimed!r}")
             elif named is None:
                 notes.append(f"{rel}: matched to {claimed!r} by the student id recorded in the notebook")
         elif named is not None:
@@ -465,7 +487,7 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             problems.append(f"{rel}: matches no student of the roster (no roster id in the notebook's metadata, "
                             "the file name or a folder name); not graded")
             continue
-        by_student.setdefault(sid, []).append((path, notes))
+        by_student.setdefault(sid, []).append((path, notes + conflicts, conflicts))
     found: dict[str, SubmissionFile] = {}
     for sid, files in by_student.items():
         def mtime(p: Path) -> float:
@@ -474,12 +496,13 @@ def find_submissions(folder: "str | Path", roster: Iterable[str], max_bytes: int
             except OSError:
                 return 0.0
         files.sort(key=lambda f: (mtime(f[0]), str(f[0])))
-        path, notes = files[-1]
-        sub = SubmissionFile(sid, path, mtime(path), _digest(path), list(notes))
+        path, notes, _ = files[-1]
+        sub = SubmissionFile(sid, path, mtime(path), _digest(path), list(notes),
+                             [c for f in files for c in f[2]])
         if len(files) > 1:
             older = ", ".join(str(f[0].relative_to(root)) for f in files[:-1])
             sub.notes.append(f"{len(files)} files for {sid}: graded the newest, {path.relative_to(root)}; "
                              f"not graded: {older}")
-        problems += sub.notes
+        problems += sub.notes + [c for c in sub.conflicts if c not in sub.notes]
         found[sid] = sub
     return found, problems
