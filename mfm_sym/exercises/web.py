@@ -204,7 +204,7 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3) -> dict:
         parts = []
         for name in ex.parts:
             part = ex.part(name)
-            label = f"**{name}**: {part.ask}" if part.ask else f"**{name}**"
+            label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
             parts.append({"name": name, "box_html": _box_html(name, markdown_to_html(label)), "expected": ex.export(name)})
         out.append({"seed": s, "prompt_html": markdown_to_html(ex.prompt), "parts": parts})
     return {"exercise": exercise_id, "variants": out}
