@@ -27,7 +27,7 @@ from mfm_sym.model import t as T
 from mfm_sym import printing
 from mfm_sym.printing import NotationPrinter
 
-__all__ = ["dot_latex", "show", "equation", "equation_blocks", "draw_frame", "draw_vector", "inline_math", "show_step",
+__all__ = ["dot_latex", "show", "equation", "equation_blocks", "draw_frame", "draw_vector", "tidy", "inline_math", "show_step",
            "show_model", "show_eq", "html_table", "show_table"]
 
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot"}
@@ -85,7 +85,7 @@ def equation_blocks(lhs: str, *rhs, names: dict | None = None) -> list[str]:
     :func:`mfm_sym.printing.display_blocks` (broken over lines, long matrices entry by entry,
     repeated parts named, a zero difference as ``= 0 ✓``).
     """
-    parts = [lhs] + [r if isinstance(r, str) else dot_latex(r) for r in rhs]
+    parts = [lhs] + [r if isinstance(r, str) else dot_latex(r, symbol_names=names or {}) for r in rhs]
     if not rhs or isinstance(rhs[-1], str):
         return [" = ".join(parts)]
     return printing.display_blocks(" = ".join(parts[:-1]), _as_symbols(rhs[-1]), names)
@@ -103,6 +103,19 @@ def show(lhs: str, *rhs, names: dict | None = None) -> None:
 
     for block in equation_blocks(lhs, *rhs, names=names):
         display(Math(block))
+
+
+def tidy(expr, angles):
+    """For display only: expand, then write sin(q)**2 as 1 - cos(q)**2 for each angle q."""
+    def one(e):
+        e = sp.expand(e)
+        for q in angles:
+            sin_q = sp.sin(q)
+            e = sp.expand(e.replace(
+                lambda x: x.is_Pow and x.base == sin_q and x.exp.is_Integer and x.exp >= 2,
+                lambda x: sin_q ** (x.exp % 2) * (1 - sp.cos(q) ** 2) ** (x.exp // 2)))
+        return sp.factor_terms(e)
+    return expr.applyfunc(one) if isinstance(expr, sp.MatrixBase) else one(expr)
 
 
 def inline_math(text: str) -> str:
