@@ -88,7 +88,12 @@ def equation_blocks(lhs: str, *rhs, names: dict | None = None) -> list[str]:
     parts = [lhs] + [r if isinstance(r, str) else dot_latex(r, symbol_names=names or {}) for r in rhs]
     if not rhs or isinstance(rhs[-1], str):
         return [" = ".join(parts)]
-    return printing.display_blocks(" = ".join(parts[:-1]), _as_symbols(rhs[-1]), names)
+    prefix = " = ".join(parts[:-1])
+    if len(parts) > 2 and printing.tex_width(prefix) > printing.COLUMN_EM / 2:
+        # a long chain: its middle members on their own lines, then the result
+        chain = [f"{parts[0]} &= {parts[1]}"] + [f"&= {p}" for p in parts[2:-1]]
+        return printing.aligned_blocks(chain) + printing.display_blocks(lhs, _as_symbols(rhs[-1]), names)
+    return printing.display_blocks(prefix, _as_symbols(rhs[-1]), names)
 
 
 def equation(lhs: str, *rhs) -> str:

@@ -337,6 +337,10 @@ def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
     vector = 1 in expr.shape
     symmetric = expr.is_square and expr == expr.T
     rows, zeros = [], []
+    first = lhs.split(" = ")[0]
+    if first != lhs or tex_width(first) > 8:       # a chain or a long name: say what is listed, then name entries briefly
+        rows.append(f"&{lhs}\\ \\text{{entry by entry:}}" if tex_width(lhs) < width - 8 else "&\\text{entry by entry:}")
+        lhs = first if tex_width(first) <= 8 else ""
     for i in range(expr.shape[0]):
         for j in range(expr.shape[1]):
             if symmetric and j < i:
