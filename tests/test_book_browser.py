@@ -95,6 +95,9 @@ MEASURE_WIDTHS = r"""(() => {
     const item = items.find(m => m.typesetRoot === node);
     return item ? item.math : (node.textContent || '');
   };
+  // MathJax's assistive MathML is invisible but widens scrollWidth: leave it out while measuring
+  const assistive = [...document.querySelectorAll('mjx-assistive-mml')];
+  assistive.forEach(e => e.style.setProperty('display', 'none', 'important'));
   const wide = [];
   const check = (what, node, width) => {
     if (width > column + 1) wide.push({what, width: Math.round(width), text: texOf(node).slice(0, 120)});
@@ -111,6 +114,7 @@ MEASURE_WIDTHS = r"""(() => {
     check(e.tagName.toLowerCase() === 'img' ? 'image' : 'output', e,
           Math.max(e.scrollWidth, e.getBoundingClientRect().width));
   });
+  assistive.forEach(e => e.style.removeProperty('display'));
   return {column, wide};
 })()"""
 
