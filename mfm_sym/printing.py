@@ -130,7 +130,7 @@ def equation(lhs: str, rhs: str) -> str:
 
 #: width of the book's text column in the units of :func:`tex_width` (the column is 676 px at a
 #: 1280 px window, one unit typesets as about 18.4 px; the rest is a margin for the estimate)
-COLUMN_EM = 34.0
+COLUMN_EM = 33.0
 CHECK = "\\;\\checkmark"
 
 
@@ -272,6 +272,9 @@ def _entry_name(lhs: str, index: str) -> str:
     return f"\\left({lhs}\\right)_{{{index}}}" if lhs else f"({index})"
 
 
+#: a column of more rows than this is listed entry by entry (short entries several to a line)
+TALL_ROWS = 9
+
 #: characters of LaTeX per displayed block (MathJax stops at 5 kB of input per formula)
 BLOCK_CHARS = 4000
 
@@ -297,7 +300,8 @@ def display_blocks(lhs: str, expr, names: Mapping | None = None, width: float = 
         tail = CHECK if "-" in lhs else ""
         return [f"{lhs} = 0{tail}" if lhs else "0"]
     whole = latex(expr, names)
-    if width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
+    tall = isinstance(expr, sp.MatrixBase) and expr.rows > TALL_ROWS
+    if not tall and width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
         return [f"{lhs} = {whole}" if lhs else whole]
     listing, defs = expr, []
     if where:
@@ -332,11 +336,11 @@ def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
     if not isinstance(expr, sp.MatrixBase):
         return broken_lines(lhs, expr, names, width)
     whole = latex_matrix(expr, names)
-    if width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
+    if expr.rows <= TALL_ROWS and width_of(expr, whole, names) + tex_width(lhs) + 1.5 <= width:
         return [f"{lhs} &= {whole}"]
     vector = 1 in expr.shape
     symmetric = expr.is_square and expr == expr.T
-    rows, zeros = [], []
+    rows, zeros, packed = [], [], []
     first = lhs.split(" = ")[0]
     if first != lhs or tex_width(first) > 8:       # a chain or a long name: say what is listed, then name entries briefly
         rows.append(f"&{lhs}\\ \\text{{entry by entry:}}" if tex_width(lhs) < width - 8 else "&\\text{entry by entry:}")
@@ -349,7 +353,14 @@ def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
             if expr[i, j] == 0:
                 zeros.append(index)
                 continue
+            short = f"{_entry_name(lhs, index)} = {_doprint(expr[i, j], names)}"
+            if tex_width(short) <= 0.4 * width:              # short entries share a line
+                packed.append(short)
+                continue
+            rows.extend(_pack(packed, width))
+            packed = []
             rows.extend(broken_lines(_entry_name(lhs, index), expr[i, j], names, width))
+    rows.extend(_pack(packed, width))
     if symmetric:
         rows.insert(0, f"&\\text{{symmetric; entries on and above the diagonal:}}")
     if zeros:
@@ -358,6 +369,18 @@ def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
         else:
             rows.append(f"&{_entry_name(lhs, 'i')} = 0\\ \\text{{for}}\\ i = {', '.join(zeros)}")
     return rows
+
+
+def _pack(entries: list[str], width: float) -> list[str]:
+    """Short ``name = value`` entries, several to a line, separated by commas."""
+    lines, cur = [], ""
+    for e in entries:
+        if cur and tex_width(cur + ",\\quad " + e) > 0.9 * width:
+            lines.append(cur + ",")
+            cur = e
+        else:
+            cur = f"{cur},\\quad {e}" if cur else e
+    return ["&" + ln for ln in lines + ([cur] if cur else [])]
 
 
 #: sub-expressions repeated in a long result are named when at least this large (operations)
