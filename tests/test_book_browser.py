@@ -258,3 +258,34 @@ def test_screenshots_were_saved(rendered):
         shot = SCREENSHOTS / f"{name}.png"
         assert shot.is_file() and shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", shot
         assert shot.stat().st_size > 10_000, f"{shot} looks blank"
+
+
+def test_the_width_and_leak_checks_catch_what_they_look_for(html, browser):
+    """A page of the built book with its article replaced by known faults: the checks must see them."""
+    source = (html / "ch03_rotations_2d.html").read_text(encoding="utf8")
+    start = source.index('<article class="bd-article">')
+    end = source.index("</article>", start)
+    wide = r"\left[\begin{matrix}" + " & ".join([r"\sin{\left(\theta_{1} + \theta_{2} \right)}"] * 14) + r"\end{matrix}\right]"
+    faults = (f'<div class="math notranslate nohighlight">\\[{wide}\\]</div>'
+              f'<div class="math notranslate nohighlight">\\[x = 1\\]</div>'
+              "<p>a leaked \\tilde\\omega and a name theta_dot in the text</p>"
+              '<div class="cell_output"><div class="output"><pre>' + "long line " * 200 + "</pre></div></div>")
+    page = html / "_width_check.html"
+    page.write_text(source[:start] + '<article class="bd-article">' + faults + source[end:], encoding="utf8")
+    try:
+        target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        session = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        browser.send("Page.enable", session=session)
+        browser.send("Emulation.setDeviceMetricsOverride",
+                     {"width": 1280, "height": 1000, "deviceScaleFactor": 1, "mobile": False}, session)
+        browser.send("Page.navigate", {"url": page.as_uri()}, session)
+        browser.wait_for_event("Page.loadEventFired")
+        assert browser.evaluate(session, WAIT_FOR_MATHJAX) == "typeset"
+        report = browser.evaluate(session, INSPECT_PAGE)
+        widths = browser.evaluate(session, MEASURE_WIDTHS)
+        browser.send("Target.closeTarget", {"targetId": target})
+    finally:
+        page.unlink()
+    assert {"\\tilde", "\\omega", "theta_dot"} <= set(report["rawCommands"]), report["rawCommands"]
+    assert [w["what"] for w in widths["wide"]] == ["equation"], widths     # the printed text wraps
+    assert widths["wide"][0]["width"] > widths["column"] and "sin" in widths["wide"][0]["text"]
