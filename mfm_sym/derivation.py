@@ -6,8 +6,11 @@ The steps follow thesis section 3 and appendix F: E^(α/p), E^(α) (Eq. 7–8), 
 (Eq. 54), {F*} (Eq. 57), Hamilton's principle (Eq. 58–59) and M* q̈ + N* q̇ = F* (Eq. 61).
 
 Each step keeps its title, thesis equation number, a one-line explanation and the sympy
-object; it renders as LaTeX, a compilable ``.tex`` document and Markdown, and displays as math
-in Jupyter. Heavy objects (Ḃ, N*) are computed only when a step is rendered.
+object (``Step.obj``, as computed); it is shown simplified for reading (``Step.shown``: expanded,
+trigsimp, collected by products of velocities, within a time budget per step, cached) and
+rendered as LaTeX blocks that fit a text column (``Step.blocks``), a compilable ``.tex``
+document and Markdown. The last step writes Eq. (61) out row by row. Heavy objects (Ḃ, N*) are
+computed only when a step is rendered.
 
 >>> from mfm_sym import derive, models
 >>> dm = derive(models.planar_pendulum())
