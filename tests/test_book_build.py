@@ -165,6 +165,14 @@ def test_no_page_loads_anything_from_another_host(html):
             assert not _is_external(url), f"{css.name} loads {url}"
 
 
+def test_every_page_uses_the_book_stylesheet(html):
+    """book/vendor/mfm_book.css (printed text wraps, computed tables fit the column) is linked from every page."""
+    for path in [html / f"{name}.html" for name in builder.toc_files()]:
+        links = [link.get("href", "") for link in _soup(path).find_all("link", rel="stylesheet")]
+        assert any(urlsplit(h).path.endswith("_static/mfm_book.css") for h in links), f"{path.name}: {links}"
+    assert "white-space: pre-wrap" in (html / "_static" / "mfm_book.css").read_text(encoding="utf8")
+
+
 def test_mathjax_is_the_vendored_locked_version_and_loaded_from_the_book(html):
     lock = json.loads((REPO / "package-lock.json").read_text(encoding="utf8"))
     locked = lock["packages"]["node_modules/mathjax"]["version"]
