@@ -245,7 +245,7 @@ def broken_lines(lhs: str, expr, names: Mapping | None = None, width: float = CO
     head = f"{lhs} &= " if lhs else "&"
     avail = width - tex_width(lhs) - 1.5
     if avail < width / 2:                   # a long left-hand side: the result starts below it
-        rows = [f"{lhs} &= {{}}"] if lhs else []
+        rows = [f"&{lhs} = {{}}"] if lhs else []          # in the second column, so that lines start at the left
         lines = _fill(_pieces(expr, names, width - 2), width - 2)
         return rows + ["&\\quad " + ln for ln in lines]
     lines = _fill(_pieces(expr, names, avail), avail)
@@ -307,6 +307,16 @@ def display_blocks(lhs: str, expr, names: Mapping | None = None, width: float = 
     if where:
         listing, defs = _named_repeats(expr)
     rows = _rows(lhs, listing, names, width)
+    for _ in range(4):      # a piece that cannot break (a sum under a root, in a denominator): name that sum
+        if all(tex_width(r) <= width + 1 for r in rows):
+            break
+        inner = _unbreakable_sums(listing, names, width)
+        if not inner:
+            break
+        kappa = sp.Symbol(f"kappa_{len(defs) + 1}")
+        defs.append((kappa, inner))
+        listing = listing.xreplace({inner: kappa})
+        rows = _rows(lhs, listing, names, width)
     if defs:
         rows.append("&\\text{where}")
         for sym, value in defs:
@@ -369,6 +379,18 @@ def _rows(lhs: str, expr, names: Mapping, width: float) -> list[str]:
         else:
             rows.append(f"&{_entry_name(lhs, 'i')} = 0\\ \\text{{for}}\\ i = {', '.join(zeros)}")
     return rows
+
+
+def _unbreakable_sums(expr, names: Mapping, width: float):
+    """The widest sum that sits where a line cannot break (under a root, in a denominator, in a function)."""
+    found = []
+    for node in sp.preorder_traversal(expr):
+        if isinstance(node, sp.Pow) and not (node.exp.is_Integer and node.exp > 0):
+            found += [node.base] if isinstance(node.base, sp.Add) else []
+        elif isinstance(node, sp.Function):
+            found += [a for a in node.args if isinstance(a, sp.Add)]
+    found = [f for f in found if tex_width(_doprint(f, names)) > width / 3]
+    return max(found, key=lambda f: tex_width(_doprint(f, names))) if found else None
 
 
 def _pack(entries: list[str], width: float) -> list[str]:
