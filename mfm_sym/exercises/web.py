@@ -241,7 +241,7 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3, reveal_after
         parts = []
         for name in ex.parts:
             part = ex.part(name)
-            label = f"**{name}**: {part.ask}" if part.ask else f"**{name}**"
+            label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
             entry = {"name": name, "box_html": _box_html(name, markdown_to_html(label), reveal_after is not None),
                      "expected": ex.export(name)}
             if reveal_after is not None:
