@@ -250,7 +250,7 @@ def test_invalid_value_is_reported_next_to_its_field_and_the_run_goes_on(browser
     assert browser.problems(session) == []
 
 
-@pytest.mark.parametrize("width", [700, 820])
+@pytest.mark.parametrize("width", [640, 676, 820])  # 676: the book's column at 1280 px
 def test_embedded_size_shows_scene_and_panel(browser, built, width):
     """At the size the book embeds the page (its column at a 1280 px window, webview.EMBED_HEIGHT tall)
     the scene and the panel sit side by side, and the controls, period line, read-outs and plot are visible."""
