@@ -134,7 +134,7 @@ class ConvergenceReport:
     nearby: Run  #: the tight run started with ω1(0) larger by ``delta``
     delta: float
     nearby_departure: float
-    lyapunov: float  #: finite-time exponent of the nearby start, 1/s
+    lyapunov: float  #: finite-time exponent of the nearby start, 1/s (fitted until it departs)
     lyapunov_window: tuple[float, float]
 
     @property
@@ -152,12 +152,14 @@ def convergence_report(case: Case, steps: Sequence[float] = (0.05, 0.025), rtol:
     fixed = {float(dt): simplified_run(replace(case, dt=float(dt)), torques=False) for dt in steps}
     w0 = case.omega0
     near = converged_run(replace(case, omega0=(w0[0] + delta, w0[1], w0[2])), rtol / 10, rtol / 100)
-    window = (max(lyapunov_window[0], case.t_start), min(lyapunov_window[1], case.t_end))
+    # the exponent is the slope while the separation is still small: the window ends where the nearby start departs
+    nearby_departure = departure_time(tight, near)
+    window = (max(lyapunov_window[0], case.t_start), min(lyapunov_window[1], case.t_end, nearby_departure))
     return ConvergenceReport(
         case=case, converged=conv, tighter=tight, rtol=rtol,
         tolerance_horizon=departure_time(tight, conv), tolerance_max_difference=max_difference(tight, conv),
         fixed_step=fixed, departures={dt: departure_time(tight, r) for dt, r in fixed.items()},
-        nearby=near, delta=delta, nearby_departure=departure_time(tight, near),
+        nearby=near, delta=delta, nearby_departure=nearby_departure,
         lyapunov=finite_time_lyapunov(tight, near, window), lyapunov_window=window,
     )
 
