@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
-from .thesis.beyond import AFLOAT_NOTES, afloat_parameters, derived_at_sea, roll_natural_period
+from .thesis.beyond import AFLOAT_NOTES, afloat_parameters, derived_at_sea
 from .thesis.parameters import THESIS
 
 if TYPE_CHECKING:  # pragma: no cover

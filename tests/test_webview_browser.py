@@ -171,6 +171,19 @@ def test_generated_integrator_matches_python_to_1e_9_over_60_s(browser, built):
     assert np.max(np.abs(R.T @ R - np.eye(3))) < 1e-12  # R stays on SO(3)
 
 
+def test_page_reproduces_chapter_13s_run(browser, built):
+    """The page's defaults are chapter 13's parameters and its step is lie-rk4: run headless with the
+    chapter's Δt = 0.05 s it reproduces mfm_sym.thesis.beyond.at_sea_run (the chapter's full run) at 60 s."""
+    from mfm_sym.thesis import beyond
+
+    session = _open_ready(browser, built["plain"].as_uri())
+    js = browser.evaluate(session, "window.mfmTest.simulate(60, 0.05)")
+    chapter = beyond.at_sea_run(t_end=60.0, dt=0.05, torques=False)
+    assert np.abs(chapter.angles[-1]).max() > 5e-3
+    np.testing.assert_allclose([js["roll"], js["pitch"], js["yaw"]], chapter.angles[-1], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(js["x"], chapter.x[-1], rtol=0, atol=1e-9)
+
+
 def test_generated_step_is_the_scheme_it_says(browser, built):
     """The page's step is Python's lie-rk4 (Runge–Kutta–Munthe-Kaas, mfm_sym.simulation.integrators),
     step for step, with the package's lambdified equations: agreement to round-off over 80 steps."""
