@@ -309,6 +309,12 @@ def test_open_in_new_tab_button(browser, built, tmp_path):
                 opened = info
         assert opened is not None, "no new tab opened"
         browser.tabs.append(opened["targetId"])
+        url = opened["url"]
+        while not url.startswith("blob:") and time.monotonic() < deadline:  # the new tab navigates to the page
+            time.sleep(0.2)
+            url = next(t["url"] for t in browser.send("Target.getTargets")["targetInfos"]
+                       if t["targetId"] == opened["targetId"])
+        assert url.startswith("blob:"), url
         browser.drain(1.0)
         assert browser.problems(session) == []
     finally:
