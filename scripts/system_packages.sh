@@ -7,6 +7,7 @@ set -euo pipefail
 need=()
 command -v gcc >/dev/null 2>&1 || need+=(gcc libc6-dev)
 command -v node >/dev/null 2>&1 || need+=(nodejs)
+command -v npm >/dev/null 2>&1 || need+=(npm)  # book/build.py: npm ci for the pinned Pyodide
 command -v pdflatex >/dev/null 2>&1 || need+=(texlive-latex-base)
 command -v chromium >/dev/null 2>&1 || need+=(chromium)
 command -v octave-cli >/dev/null 2>&1 || need+=(octave)

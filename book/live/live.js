@@ -302,6 +302,7 @@
           this.output.append(node);
         }
         await typeset(node);
+        this.seconds = (performance.now() - started) / 1000;   // request, rendering and typesetting
         this.setStatus(`${state === "done" ? "done" : "error"} in ${((performance.now() - started) / 1000).toFixed(1)} s`);
       } catch (error) {
         if (!(error instanceof LiveError)) throw error;

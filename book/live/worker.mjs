@@ -86,7 +86,9 @@ onmessage = async (event) => {
     const py = await ready;
     let result;
     if (kind === "run") {
+      const started = performance.now();
       result = callPython(py, "R.run_cell(LIVE_ARGS)", source);
+      result.ms = performance.now() - started;
     } else if (kind === "simulate") {
       const setup = callPython(py, "R.simulation_setup(LIVE_ARGS)", source);
       const started = performance.now();

@@ -1,0 +1,153 @@
+"""Live cells in the browser: cold load of Python in the page, and the ship–crane derivation there.
+
+Serves a built book (``book/build.py``; ``--only ch04_pendulum`` is enough, every page carries its
+live cell) with Python's ``http.server`` on 127.0.0.1, opens chapter 11 in headless Chromium with
+a fresh profile (an empty HTTP cache) for every repeat, and times
+
+* page: navigation to the load event (the static page, MathJax not included);
+* cold load: a new Web Worker to Pyodide with sympy, mpmath and mfm_sym imported (``MFMLive.loadedIn``);
+* ship–crane in the page: Run on chapter 11's unedited live cell (``models.ship_crane()``, every step
+  of the derivation rendered), once in Python (the worker's own time) and until the page shows
+  it typeset (request, rendering and MathJax);
+* ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
+  process, for the ratio.
+
+Run:  python book/build.py --only ch04_pendulum && python benchmarks/bench_live.py [--repeat 1]
+      [--html book/_build/html] [--out benchmarks/results]
+Writes live.json and live.md to the output folder.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import http.server
+import json
+import platform
+import statistics
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+from chromium import CHROMIUM, Chromium  # noqa: E402
+
+_CPYTHON = r"""
+import importlib.util, json, sys, time
+spec = importlib.util.spec_from_file_location("runner", sys.argv[1])
+runner = importlib.util.module_from_spec(spec); spec.loader.exec_module(runner)
+source = open(sys.argv[2], encoding="utf8").read()
+t0 = time.perf_counter(); result = runner.run_cell(source); elapsed = time.perf_counter() - t0
+assert result["ok"], result.get("error")
+print(json.dumps({"seconds": elapsed, "steps": len(result["steps"])}))
+"""
+
+
+class _Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def _wait(browser: Chromium, session: str, expression: str, timeout: float) -> None:
+    deadline = time.monotonic() + timeout
+    while not browser.evaluate(session, expression):
+        if time.monotonic() > deadline:
+            raise TimeoutError(expression)
+        time.sleep(0.1)
+
+
+def measure(url: str) -> dict:
+    browser = Chromium(CHROMIUM)
+    try:
+        t0 = time.perf_counter()
+        session = browser.open(url)
+        page = time.perf_counter() - t0
+        browser.evaluate(session, "MFMLive.cells[0].open(), 1")
+        source = browser.evaluate(session, "MFMLive.cells[0].editor.value")
+        browser.evaluate(session, "MFMLive.cells[0].editor.value = 'model = models.planar_pendulum()'; "
+                                  "MFMLive.cells[0].runButton.click(); 1")
+        _wait(browser, session, "!MFMLive.cells[0].busy", 600)
+        assert browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live") == "done"
+        cold = browser.evaluate(session, "MFMLive.loadedIn")
+        browser.evaluate(session, f"MFMLive.cells[0].editor.value = {json.dumps(source)}; "
+                                  "MFMLive.cells[0].runButton.click(); 1")
+        _wait(browser, session, "!MFMLive.cells[0].busy", 1200)
+        state = browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live")
+        assert state == "done", browser.evaluate(session, "MFMLive.cells[0].output.innerText.slice(0, 500)")
+        python = browser.evaluate(session, "MFMLive.cells[0].result.ms") / 1000
+        shown = browser.evaluate(session, "MFMLive.cells[0].seconds")
+        steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
+        return {"page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
+                "steps": steps, "source": source}
+    finally:
+        browser.close()
+
+
+def cpython(source: str) -> dict:
+    cell = ROOT / "benchmarks" / "results" / ".ship_crane_cell.py"
+    cell.parent.mkdir(parents=True, exist_ok=True)
+    cell.write_text(source, encoding="utf8")
+    try:
+        proc = subprocess.run([sys.executable, "-c", _CPYTHON, str(ROOT / "book" / "live" / "runner.py"), str(cell)],
+                              capture_output=True, text=True, check=True, env={"PYTHONPATH": str(ROOT)})
+    finally:
+        cell.unlink()
+    return json.loads(proc.stdout.splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--html", type=Path, default=ROOT / "book" / "_build" / "html")
+    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    args = ap.parse_args()
+    if CHROMIUM is None:
+        raise SystemExit("headless Chromium is needed (Debian: apt-get install -y chromium)")
+    if not (args.html / "_static" / "live" / "manifest.json").is_file():
+        raise SystemExit(f"no live cells in {args.html}: build first, python book/build.py --only ch04_pendulum")
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(args.html)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{httpd.server_address[1]}/ch11_ship_crane.html"
+    runs = []
+    for k in range(args.repeat):
+        runs.append(measure(url))
+        print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, ship–crane "
+              f"{runs[-1]['ship_crane_python_s']:.1f} s in Python, {runs[-1]['ship_crane_shown_s']:.1f} s until shown",
+              flush=True)
+    httpd.shutdown()
+    native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
+    keys = ("page_s", "cold_load_s", "ship_crane_python_s", "ship_crane_shown_s")
+    row = {key: statistics.median(r[key] for r in runs) for key in keys}
+    row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
+    row["cpython_ship_crane_s"] = statistics.median(native)
+    row["pyodide_over_cpython"] = row["ship_crane_python_s"] / row["cpython_ship_crane_s"]
+    row["steps"] = runs[0]["steps"]
+    print(f"CPython {row['cpython_ship_crane_s']:.1f} s; Pyodide/CPython {row['pyodide_over_cpython']:.1f}")
+    meta = {"python": platform.python_version(), "machine": platform.machine(), "processor": platform.processor(),
+            "repeat": args.repeat, "chromium": subprocess.run([CHROMIUM, "--version"], capture_output=True,
+                                                               text=True).stdout.strip(),
+            "command": "python benchmarks/bench_live.py"}
+    manifest = json.loads((args.html / "_static" / "live" / "manifest.json").read_text(encoding="utf8"))
+    meta |= {"pyodide": manifest["pyodide"], "wheels": manifest["wheels"]}
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "live.json").write_text(json.dumps({"meta": meta, "row": row}, indent=2) + "\n")
+
+    def cell(key: str) -> str:
+        return f"{row[key]:.1f} [{row[key + '_min']:.1f}–{row[key + '_max']:.1f}]"
+
+    lines = ["| measure | seconds (median [min–max]) |", "|---|---|",
+             f"| page load (static page) | {cell('page_s')} |",
+             f"| cold load: Pyodide + sympy + mpmath + mfm_sym in a new worker | {cell('cold_load_s')} |",
+             f"| ship–crane derivation in the page, Python ({row['steps']} steps) | {cell('ship_crane_python_s')} |",
+             f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
+             f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
+             f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |"]
+    (args.out / "live.md").write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
