@@ -79,7 +79,7 @@ sphinx:
       - sphinx_book_theme
       - sphinx_exercise
     html_static_path: [vendor]
-    # Live cells (book/live/README section in book/README.md): book/build.py copies live.js, the
+    # Live cells ("Live cells" in book/README.md): book/build.py copies live.js, the
     # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.
     html_js_files: [[live/live.js, {defer: defer}]]
     html_css_files: [live/live.css]

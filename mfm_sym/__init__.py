@@ -11,6 +11,11 @@ Layout (one module per stage of the derivation):
 * :mod:`mfm_sym.printing` — LaTeX and Markdown in the thesis's notation;
 * :mod:`mfm_sym.numeric` — lambdified M*, forcing, rhs, energy, momenta;
 * :mod:`mfm_sym.models` — ready models (pendulums, rigid body, heavy top, ship–crane).
+
+The symbolic core (the modules above but :mod:`mfm_sym.numeric`, and :mod:`mfm_sym.codegen`)
+needs sympy alone: numpy and scipy are imported when numbers are first asked for
+(``DerivedModel.numeric``), with a clear message where they are missing, so the core also runs
+in the online book's in-page Python, which has no numpy.
 """
 
 from . import models

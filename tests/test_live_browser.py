@@ -292,6 +292,14 @@ def test_nothing_left_the_local_host_and_the_console_is_clean(browser, page, ser
     assert [p for s in sessions for p in browser.problems(s) if not p.startswith("log (network)")] == []
 
 
+@pytest.mark.parametrize("chapter", ["ch03_rotations_2d", "ch04_pendulum", "ch05_planar_multibody", "ch07_se3_chains",
+                                     "ch08_variations_hamilton", "ch09_rigid_body", "ch10_heavy_top", "ch11_ship_crane"])
+def test_every_deriving_chapter_page_has_its_live_cell_and_the_loader(html, chapter):
+    page = (html / f"{chapter}.html").read_text(encoding="utf8")
+    assert page.count("tag_live-model") == 1
+    assert '<script defer="defer" src="_static/live/live.js' in page and "_static/live/live.css" in page
+
+
 def test_from_file_url_the_button_says_why_it_is_unavailable(browser, html):
     session = browser.open((html / "ch04_pendulum.html").as_uri())
     button = browser.evaluate(session, "(() => { const b = document.querySelector('.live-open'); "
