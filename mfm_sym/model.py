@@ -334,17 +334,17 @@ class Model:
         if J != J.T:
             raise ModelError(f"{where}: inertia matrix is not symmetric: {J.tolist()}")
         if all(v.is_number for v in J):
-            import numpy as np
+            import mpmath  # sympy's own dependency, so the check also runs where numpy does not
 
-            Jn = np.array(J.tolist(), dtype=float)
-            eig = np.linalg.eigvalsh(Jn)
-            scale = max(1.0, float(np.max(np.abs(eig))))
-            if eig.min() < -1e-12 * scale:
+            Jn = mpmath.matrix([[float(v) for v in row] for row in J.tolist()])
+            eig = sorted(float(e) for e in mpmath.eigsy(Jn, eigvals_only=True))
+            scale = max(1.0, max(abs(e) for e in eig))
+            if eig[0] < -1e-12 * scale:
                 raise ModelError(
-                    f"{where}: inertia is not positive definite (eigenvalues {np.round(eig, 12).tolist()})"
+                    f"{where}: inertia is not positive definite (eigenvalues {[round(e, 12) for e in eig]})"
                 )
-            if r == 3 and eig.max() > 0:
-                a, b, c = sorted(eig)
+            if r == 3 and eig[-1] > 0:
+                a, b, c = eig
                 if a + b < c * (1 - 1e-9):
                     raise ModelError(
                         f"{where}: principal moments {[a, b, c]} violate the triangle inequality "

@@ -253,6 +253,8 @@ def test_change_the_boom_axis_derive_and_simulate_in_the_page(browser, page):
     (CRANE.replace("joint=Revolute(\"phi\", axis=(0, 0, 1))", "joint=\"hinge\"").format(axis="(0, 1, 0)"),
      ["ModelError", "'hinge' is not a joint", "line 2"]),
     (CRANE.format(axis="(1, 1, 0)"), ["ModelError", "not a unit vector", "1.41421", "line 4"]),
+    (CRANE.replace('("J31", "J32", "J33")', "(1, 1, 5)").format(axis="(0, 1, 0)"),
+     ["ModelError", "triangle inequality", "line 4"]),  # a numeric check, which must not need numpy
 ])
 def test_a_students_mistake_shows_the_packages_message(browser, page, source, words):
     assert _run(browser, page, source) == "error"

@@ -173,6 +173,45 @@ def test_simulation_setup_is_the_generated_javascript_with_the_packages_paramete
         _runner().simulation_setup("x = 1")
 
 
+RUN_CELLS = r'''
+import importlib.util, json, sys
+spec = importlib.util.spec_from_file_location("runner", sys.argv[1])
+runner = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(runner)
+sources = json.loads(open(sys.argv[2], encoding="utf8").read())
+results = [runner.run_cell(source) for source in sources]
+loaded = sorted(m for m in sys.modules if m.split(".")[0] in ("numpy", "scipy", "matplotlib"))
+print(json.dumps({"results": results, "loaded": loaded}))
+'''
+
+#: model cells a student might write that reach the model's numeric checks (numeric inertia)
+NUMERIC_CHECKS = [
+    PENDULUM.format(dim=3, inertia="(1, 2, 3)", joint='Revolute("q", axis=(0, 1, 0))', cm='(0, 0, "-l")'),
+    PENDULUM.format(dim=3, inertia="((2, 1, 0), (1, 2, 0), (0, 0, 3))", joint="Spherical()", cm='(0, 0, "-l")'),
+    PENDULUM.format(dim=3, inertia="(1, 1, 5)", joint='Revolute("q")', cm='(0, 0, "-l")'),
+    PENDULUM.format(dim=3, inertia="((1, 2, 0), (2, 1, 0), (0, 0, 1))", joint='Revolute("q")', cm='(0, 0, "-l")'),
+    PENDULUM.format(dim=2, inertia="-2", joint='Revolute("q")', cm='(0, "-l")'),
+]
+
+
+def test_the_runner_gives_the_same_without_numpy(tmp_path):
+    """What the page runs (the live cells, numeric inertia checks) needs no numpy and gives the same."""
+    cells = live_cells()
+    sources = [cells[c] for c in ("ch03_rotations_2d", "ch04_pendulum", "ch08_variations_hamilton",
+                                  "ch09_rigid_body", "ch10_heavy_top")] + NUMERIC_CHECKS
+    (tmp_path / "cells.json").write_text(json.dumps(sources), encoding="utf8")
+    args = f"import sys; sys.argv[1:] = [{str(LIVE / 'runner.py')!r}, {str(tmp_path / 'cells.json')!r}]\n"
+    blocked = _python(BLOCK_NUMERIC + args + RUN_CELLS)
+    free = _python(args + RUN_CELLS)
+    assert blocked["loaded"] == []
+    assert blocked["results"] == free["results"]
+    ok = [r["ok"] for r in blocked["results"]]
+    assert ok == [True] * 7 + [False] * 3
+    assert "triangle inequality" in blocked["results"][7]["error"]["message"]
+    assert "eigenvalues [-1.0, 1.0, 3.0]" in blocked["results"][8]["error"]["message"]
+    assert "eigenvalues [-2.0]" in blocked["results"][9]["error"]["message"]
+
+
 def test_mfm_sym_wheel_is_pure_python_and_holds_the_package(tmp_path):
     spec = importlib.util.spec_from_file_location("mfm_book_live_assets", LIVE / "assets.py")
     assets = importlib.util.module_from_spec(spec)
