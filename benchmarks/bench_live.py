@@ -8,7 +8,8 @@ a fresh profile (an empty HTTP cache) for every repeat, and times
 * cold load: a new Web Worker to Pyodide with sympy, mpmath and mfm_sym imported (``MFMLive.loadedIn``);
 * ship–crane in the page: Run on chapter 11's unedited live cell (``models.ship_crane()``, every step
   of the derivation rendered), once in Python (the worker's own time) and until the page shows
-  it typeset (request, rendering and MathJax);
+  it typeset (request, rendering and MathJax), and the longest task on the page's main thread
+  meanwhile (how long the page could not answer: MathJax typesetting one step);
 * ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
   process, for the ratio.
 
@@ -73,6 +74,8 @@ def measure(url: str) -> dict:
         _wait(browser, session, "!MFMLive.cells[0].busy", 600)
         assert browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live") == "done"
         cold = browser.evaluate(session, "MFMLive.loadedIn")
+        browser.evaluate(session, "window.longTasks = []; new PerformanceObserver((list) => list.getEntries()"
+                                  ".forEach((e) => longTasks.push(e.duration))).observe({type: 'longtask'}); 1")
         browser.evaluate(session, f"MFMLive.cells[0].editor.value = {json.dumps(source)}; "
                                   "MFMLive.cells[0].runButton.click(); 1")
         _wait(browser, session, "!MFMLive.cells[0].busy", 1200)
@@ -81,8 +84,9 @@ def measure(url: str) -> dict:
         python = browser.evaluate(session, "MFMLive.cells[0].result.ms") / 1000
         shown = browser.evaluate(session, "MFMLive.cells[0].seconds")
         steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
+        longest = browser.evaluate(session, "Math.max(0, ...longTasks)") / 1000
         return {"page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
-                "steps": steps, "source": source}
+                "longest_task_s": longest, "steps": steps, "source": source}
     finally:
         browser.close()
 
@@ -116,11 +120,12 @@ def main() -> None:
     for k in range(args.repeat):
         runs.append(measure(url))
         print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, ship–crane "
-              f"{runs[-1]['ship_crane_python_s']:.1f} s in Python, {runs[-1]['ship_crane_shown_s']:.1f} s until shown",
+              f"{runs[-1]['ship_crane_python_s']:.1f} s in Python, {runs[-1]['ship_crane_shown_s']:.1f} s until shown, "
+              f"longest main-thread task {runs[-1]['longest_task_s']:.2f} s",
               flush=True)
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
-    keys = ("page_s", "cold_load_s", "ship_crane_python_s", "ship_crane_shown_s")
+    keys = ("page_s", "cold_load_s", "ship_crane_python_s", "ship_crane_shown_s", "longest_task_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
@@ -144,6 +149,7 @@ def main() -> None:
              f"| cold load: Pyodide + sympy + mpmath + mfm_sym in a new worker | {cell('cold_load_s')} |",
              f"| ship–crane derivation in the page, Python ({row['steps']} steps) | {cell('ship_crane_python_s')} |",
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
+             f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
              f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |"]
     (args.out / "live.md").write_text("\n".join(lines) + "\n")

@@ -146,11 +146,16 @@
     return box;
   }
 
-  function typeset(node) {
-    if (window.MathJax && MathJax.typesetPromise) {
-      return MathJax.startup.promise.then(() => MathJax.typesetPromise([node]));
+  /** Typeset block by block, yielding to the page in between, so a long derivation never blocks it. */
+  async function typeset(node, progress) {
+    if (!(window.MathJax && MathJax.typesetPromise)) return;
+    await MathJax.startup.promise;
+    const blocks = node.classList.contains("live-result") ? [...node.children] : [node];
+    for (let k = 0; k < blocks.length; k++) {
+      if (progress) progress(`typesetting ${k + 1}/${blocks.length}…`);
+      await MathJax.typesetPromise([blocks[k]]);
+      await new Promise((resolve) => setTimeout(resolve, 0));
     }
-    return Promise.resolve();
   }
 
   function renderError(error) {
@@ -301,7 +306,8 @@
           this.output.querySelector(".live-simulation")?.remove();
           this.output.append(node);
         }
-        await typeset(node);
+        clearInterval(tick);
+        await typeset(node, (text) => this.setStatus(text));
         this.seconds = (performance.now() - started) / 1000;   // request, rendering and typesetting
         this.setStatus(`${state === "done" ? "done" : "error"} in ${((performance.now() - started) / 1000).toFixed(1)} s`);
       } catch (error) {
