@@ -165,6 +165,7 @@ RENDERED = """(() => {
     latex: steps.map(s => s.querySelector('.live-math').dataset.latex),
     math: out.querySelectorAll('.live-math').length,
     typeset: out.querySelectorAll('.live-math mjx-container').length,
+    deferred: out.querySelectorAll('.live-math.live-deferred').length,
     errors: out.querySelectorAll('mjx-merror').length,
     error: (out.querySelector('.live-error') || {}).textContent || null,
   };
@@ -190,7 +191,7 @@ def _check_derivation_and_simulation(browser, session, source: str, seed: int):
     dm = _python_derivation(source)
     assert shown["titles"] == [s.title + (f" (Eq. {s.eq})" if s.eq else "") for s in dm.derivation.steps]
     assert shown["latex"] == dm.derivation.to_latex()
-    assert shown["math"] == shown["typeset"] > 0 and shown["errors"] == 0
+    assert shown["math"] == shown["typeset"] > 0 and shown["errors"] == 0 and shown["deferred"] == 0
 
     # simulate with random parameters and initial state: the page's generated JS against Python's RK4
     rng = random.Random(seed)
@@ -261,6 +262,22 @@ def test_a_students_mistake_shows_the_packages_message(browser, page, source, wo
     text = browser.evaluate(page, RENDERED)["error"]
     for word in words:
         assert word in text
+
+
+def test_a_large_step_is_typeset_only_on_request(browser, page):
+    browser.evaluate(page, "MFMLive.largeStep = 300, 1")
+    try:
+        assert _run(browser, page, DOUBLE) == "done"
+    finally:
+        browser.evaluate(page, "MFMLive.largeStep = 20000, 1")
+    shown = browser.evaluate(page, RENDERED)
+    assert 0 < shown["deferred"] < shown["math"] and shown["typeset"] == shown["math"] - shown["deferred"]
+    browser.evaluate(page, "MFMLive.cells[0].output.querySelector('.live-typeset').click(), 1")
+    _wait(browser, page, "MFMLive.cells[0].output.querySelectorAll('.live-math.live-deferred mjx-container, "
+                         ".live-math:not(.live-deferred) mjx-container').length > " + str(shown["typeset"]), 30)
+    after = browser.evaluate(page, RENDERED)
+    assert after["deferred"] == shown["deferred"] - 1 and after["typeset"] == shown["typeset"] + 1
+    assert after["latex"] == shown["latex"] and after["errors"] == 0
 
 
 def test_an_endless_loop_is_stopped_the_page_answers_and_python_restarts(browser, page):

@@ -16,6 +16,9 @@
 
   const live = {
     timeoutSeconds: 300,
+    // LaTeX longer than this (characters) is typeset only on request: MathJax lays out a formula on
+    // the page's thread, and the ship–crane's M* and N* (50–70 kB) would hold the page for seconds.
+    largeStep: 20000,
     cells: [],
     worker: null,
     loads: 0,
@@ -31,7 +34,7 @@
     }
     if (typeof Worker !== "function") return "Live cells need Web Workers, which this browser does not offer.";
     if (location.protocol === "file:") {
-      return "Live cells need the book served over HTTP: browsers do not start Web Workers from file:// pages. " +
+      return "Live cells need the book served over HTTP: browsers do not let a file:// page start the Python worker. " +
         "Serve the folder with any static server, e.g. `python -m http.server -d book/_build/html`, and open " +
         "http://localhost:8000/.";
     }
@@ -126,6 +129,20 @@
     return el("div", { class: "math notranslate nohighlight live-math", "data-latex": latex }, `\\[${latex}\\]`);
   }
 
+  function deferredMath(latex) {
+    const math = el("div", { class: "math notranslate nohighlight live-math live-deferred", "data-latex": latex });
+    const button = el("button", { type: "button", class: "live-typeset btn btn-sm" },
+      `Typeset this step (${Math.round(latex.length / 1000)} kB of LaTeX; the page pauses while MathJax lays it out)`);
+    button.addEventListener("click", () => {
+      button.remove();
+      math.classList.remove("live-deferred");
+      math.textContent = `\\[${latex}\\]`;
+      typeset(math);
+    });
+    math.append(button);
+    return math;
+  }
+
   /** The package's Markdown (a summary table, `$$` blocks, paragraphs) as nodes. */
   function markdown(text) {
     const box = el("div", { class: "live-markdown" });
@@ -185,7 +202,7 @@
       const heading = step.title + (step.eq ? ` (Eq. ${step.eq})` : "");
       section.append(el("h4", { "data-title": heading }, ...inline(heading)));
       if (step.explanation) section.append(el("p", {}, ...inline(step.explanation)));
-      section.append(displayMath(step.latex));
+      section.append(step.latex.length > live.largeStep ? deferredMath(step.latex) : displayMath(step.latex));
       out.append(section);
     }
     return out;
