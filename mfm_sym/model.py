@@ -31,7 +31,6 @@ import string
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-import numpy as np
 import sympy as sp
 
 from .lie.symbolic import unit_axis
@@ -51,6 +50,19 @@ __all__ = [
 
 #: The time symbol shared by all models.
 t = sp.Symbol("t", real=True)
+
+
+def _is_ndarray(value) -> bool:
+    """A numpy array, recognised without importing numpy (the symbolic core runs without it)."""
+    return type(value).__module__ == "numpy" and hasattr(value, "tolist") and hasattr(value, "shape")
+
+
+def _symmetric_eigenvalues(J: sp.Matrix) -> list[float]:
+    """Eigenvalues of a numeric symmetric matrix, ascending (mpmath, sympy's own dependency)."""
+    import mpmath
+
+    A = mpmath.matrix([[float(v) for v in J.row(i)] for i in range(J.rows)])
+    return sorted(float(e) for e in mpmath.eigsy(A, eigvals_only=True))
 
 
 class ModelError(ValueError):
@@ -121,9 +133,9 @@ def _as_expr(value, where: str, exact: bool = True) -> sp.Expr:
         if not value.strip():
             raise ModelError(f"{where}: an empty string is not a formula")
         return parse_formula(value, where)
-    if isinstance(value, np.ndarray) and value.shape == ():
+    if _is_ndarray(value) and value.shape == ():
         value = value.item()
-    if isinstance(value, (bool, np.bool_)):
+    if isinstance(value, bool) or type(value).__name__ == "bool_":
         raise ModelError(f"{where}: {value!r} is a boolean, not a number")
     if isinstance(value, numbers.Integral):
         return sp.Integer(int(value))
@@ -420,7 +432,7 @@ class Model:
         return body
 
     def _inertia(self, inertia, where: str) -> sp.Matrix:
-        if isinstance(inertia, np.ndarray):
+        if _is_ndarray(inertia):
             inertia = inertia.tolist()
         elif isinstance(inertia, sp.MatrixBase):
             inertia = inertia.tolist() if inertia.shape == (3, 3) else list(inertia)
@@ -466,15 +478,14 @@ class Model:
                     raise ModelError(f"{where}: inertia matrix is not symmetric: entries ({i + 1},{k + 1}) = "
                                      f"{J[i, k]} and ({k + 1},{i + 1}) = {J[k, i]}")
         if all(v.is_number for v in J):
-            Jn = np.array(J.tolist(), dtype=float)
-            eig = np.linalg.eigvalsh(Jn)
-            scale = max(1.0, float(np.max(np.abs(eig))))
-            if eig.min() < -NUMERIC_TOLERANCE * scale:
+            eig = _symmetric_eigenvalues(J)
+            scale = max(1.0, max(abs(e) for e in eig))
+            if eig[0] < -NUMERIC_TOLERANCE * scale:
                 raise ModelError(
-                    f"{where}: inertia is not positive definite (eigenvalues {np.round(eig, 12).tolist()})"
+                    f"{where}: inertia is not positive definite (eigenvalues {[round(e, 12) for e in eig]})"
                 )
-            if n == 3 and eig.max() > 0:
-                a, b, c = sorted(eig)
+            if n == 3 and eig[-1] > 0:
+                a, b, c = eig
                 if a + b < c * (1 - 1e-9):
                     raise ModelError(
                         f"{where}: principal moments {[a, b, c]} violate the triangle inequality "
@@ -491,7 +502,7 @@ class Model:
     def _axis(self, value, where: str) -> sp.Matrix:
         """Axis components as exact numbers or expressions (floats rationalised; unit length is
         checked by :func:`unit_axis`)."""
-        if isinstance(value, np.ndarray):
+        if _is_ndarray(value):
             value = value.tolist()
         if isinstance(value, str) or not isinstance(value, (list, tuple, sp.MatrixBase)):
             raise ModelError(f"{where}: expected a list of components, got {value!r}")
@@ -502,7 +513,7 @@ class Model:
         """A constant rotation matrix: exact entries are checked exactly, numbers to
         :data:`NUMERIC_TOLERANCE` (floats become exact rationals)."""
         d = self.dim
-        if isinstance(value, np.ndarray):
+        if _is_ndarray(value):
             value = value.tolist()
         rows = value.tolist() if isinstance(value, sp.MatrixBase) else value
         if (not isinstance(rows, (list, tuple)) or len(rows) != d
@@ -510,11 +521,11 @@ class Model:
             raise ModelError(f"{where}: a rotation must be a {d}x{d} matrix, got {value!r}")
         R = sp.Matrix([[self._expr(v, where) for v in row] for row in rows])
         if all(v.is_number for v in R):
-            Rn = np.array(R.tolist(), dtype=float)
-            err = float(np.max(np.abs(Rn.T @ Rn - np.eye(d))))
-            if err > NUMERIC_TOLERANCE or np.linalg.det(Rn) < 0:
-                raise ModelError(f"{where}: not a rotation matrix (max |RᵀR − I| = {err:.3g}, "
-                                 f"det = {np.linalg.det(Rn):.6g})")
+            Rn = sp.Matrix(d, d, [float(v) for v in R])
+            err = max(abs(float(v)) for v in Rn.T * Rn - sp.eye(d))
+            det = float(Rn.det())
+            if err > NUMERIC_TOLERANCE or det < 0:
+                raise ModelError(f"{where}: not a rotation matrix (max |RᵀR − I| = {err:.3g}, det = {det:.6g})")
         elif sp.simplify(R.T * R - sp.eye(d)) != sp.zeros(d, d) or sp.simplify(R.det() - 1) != 0:
             raise ModelError(f"{where}: cannot show that {R.tolist()} is a rotation matrix")
         return R

@@ -165,6 +165,7 @@ RENDERED = """(() => {
     latex: steps.map(s => s.querySelector('.live-math').dataset.latex),
     math: out.querySelectorAll('.live-math').length,
     typeset: out.querySelectorAll('.live-math mjx-container').length,
+    deferred: out.querySelectorAll('.live-math.live-deferred').length,
     errors: out.querySelectorAll('mjx-merror').length,
     error: (out.querySelector('.live-error') || {}).textContent || null,
   };
@@ -190,7 +191,7 @@ def _check_derivation_and_simulation(browser, session, source: str, seed: int):
     dm = _python_derivation(source)
     assert shown["titles"] == [s.title + (f" (Eq. {s.eq})" if s.eq else "") for s in dm.derivation.steps]
     assert shown["latex"] == dm.derivation.to_latex()
-    assert shown["math"] == shown["typeset"] > 0 and shown["errors"] == 0
+    assert shown["math"] == shown["typeset"] > 0 and shown["errors"] == 0 and shown["deferred"] == 0
 
     # simulate with random parameters and initial state: the page's generated JS against Python's RK4
     rng = random.Random(seed)
@@ -253,12 +254,30 @@ def test_change_the_boom_axis_derive_and_simulate_in_the_page(browser, page):
     (CRANE.replace("joint=Revolute(\"phi\", axis=(0, 0, 1))", "joint=\"hinge\"").format(axis="(0, 1, 0)"),
      ["ModelError", "'hinge' is not a joint", "line 2"]),
     (CRANE.format(axis="(1, 1, 0)"), ["ModelError", "not a unit vector", "1.41421", "line 4"]),
+    (CRANE.replace('("J31", "J32", "J33")', "(1, 1, 5)").format(axis="(0, 1, 0)"),
+     ["ModelError", "triangle inequality", "line 4"]),  # a numeric check, which must not need numpy
 ])
 def test_a_students_mistake_shows_the_packages_message(browser, page, source, words):
     assert _run(browser, page, source) == "error"
     text = browser.evaluate(page, RENDERED)["error"]
     for word in words:
         assert word in text
+
+
+def test_a_large_step_is_typeset_only_on_request(browser, page):
+    browser.evaluate(page, "MFMLive.largeStep = 300, 1")
+    try:
+        assert _run(browser, page, DOUBLE) == "done"
+    finally:
+        browser.evaluate(page, "MFMLive.largeStep = 20000, 1")
+    shown = browser.evaluate(page, RENDERED)
+    assert 0 < shown["deferred"] < shown["math"] and shown["typeset"] == shown["math"] - shown["deferred"]
+    browser.evaluate(page, "MFMLive.cells[0].output.querySelector('.live-typeset').click(), 1")
+    _wait(browser, page, "MFMLive.cells[0].output.querySelectorAll('.live-math.live-deferred mjx-container, "
+                         ".live-math:not(.live-deferred) mjx-container').length > " + str(shown["typeset"]), 30)
+    after = browser.evaluate(page, RENDERED)
+    assert after["deferred"] == shown["deferred"] - 1 and after["typeset"] == shown["typeset"] + 1
+    assert after["latex"] == shown["latex"] and after["errors"] == 0
 
 
 def test_an_endless_loop_is_stopped_the_page_answers_and_python_restarts(browser, page):
@@ -290,6 +309,14 @@ def test_nothing_left_the_local_host_and_the_console_is_clean(browser, page, ser
                       and e["params"]["entry"].get("level") == "error" and e["params"]["entry"].get("source") == "network"]
     assert [e for e in network_errors if not e.get("url", "").endswith("/favicon.ico")] == []
     assert [p for s in sessions for p in browser.problems(s) if not p.startswith("log (network)")] == []
+
+
+@pytest.mark.parametrize("chapter", ["ch03_rotations_2d", "ch04_pendulum", "ch05_planar_multibody", "ch07_se3_chains",
+                                     "ch08_variations_hamilton", "ch09_rigid_body", "ch10_heavy_top", "ch11_ship_crane"])
+def test_every_deriving_chapter_page_has_its_live_cell_and_the_loader(html, chapter):
+    page = (html / f"{chapter}.html").read_text(encoding="utf8")
+    assert page.count("tag_live-model") == 1
+    assert '<script defer="defer" src="_static/live/live.js' in page and "_static/live/live.css" in page
 
 
 def test_from_file_url_the_button_says_why_it_is_unavailable(browser, html):
