@@ -176,7 +176,7 @@ def test_missing_parameters_at_call_time(crane):
     del p["m2"], p["Mc"]
     with pytest.raises(ParameterError, match="missing parameter values for m2 .needed by mass_matrix"):
         cm.mass_matrix(0.0, q, p)
-    with pytest.raises(ParameterError, match="missing parameter values for Mc, m2 .needed by forcing"):
+    with pytest.raises(ParameterError, match="missing parameter values for m2, Mc .needed by forcing"):
         cm.forcing(0.0, q, u, p)
     with pytest.raises(ParameterError, match="'m1' = 'heavy' is not a number"):
         cm.mass_matrix(0.0, q, dict(crane[3], m1="heavy"))

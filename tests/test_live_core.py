@@ -167,7 +167,7 @@ def test_simulation_setup_is_the_generated_javascript_with_the_packages_paramete
     source = live_cells()["ch04_pendulum"]
     setup = _runner().simulation_setup(source)
     assert setup["global"] == "MFM_pendulum" and "root.MFM_pendulum = Object.freeze(" in setup["script"]
-    assert 'const PARAMETERS = Object.freeze(["J", "g", "l", "m"]);' in setup["script"]
+    assert 'const PARAMETERS = Object.freeze(["m", "J", "l", "g"]);' in setup["script"]  # model order
     assert setup["parameters"] == {"J": 1.0, "g": 9.81, "l": 1.0, "m": 1.0}
     with pytest.raises(RuntimeError, match="does not derive"):
         _runner().simulation_setup("x = 1")

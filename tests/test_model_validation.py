@@ -97,7 +97,7 @@ def test_each_function_asks_only_for_the_parameters_it_uses():
     p = {n: 1.0 for n in dm.parameters if n not in ("tau1", "tau2", "g")}
     M = dm.mass_matrix(0.0, [0.1, 0.2], p)  # M* depends on neither the motor torques nor g
     assert M.shape == (2, 2)
-    assert dm.numeric.parameters_of("mass_matrix") == sorted(p)
+    assert dm.numeric.parameters_of("mass_matrix") == [n for n in dm.parameters if n in p]  # model order
     with pytest.raises(ParameterError, match="missing parameter values for g, tau1, tau2"):
         dm.forcing(0.0, [0.1, 0.2], [0.0, 0.0], p)
 

@@ -8,8 +8,17 @@
   judging correctness (for a self-check before submission).
 """
 
-# The exercise bank (templates, variants, checking by part) and its browser widgets.
-from .bank import Exercise, Grade, answer_text, exercise, list_exercises  # noqa: E402
-from .syntax_check import SyntaxProblem, syntax_check  # noqa: E402
+from importlib import import_module
 
-__all__ = ["exercise", "list_exercises", "Exercise", "Grade", "answer_text", "syntax_check", "SyntaxProblem"]
+# The bank (templates, variants, checking by part; it needs numpy) is imported on first use, so the
+# safe parser, which model formulas use too, imports with sympy alone.
+_EXPORTS = {"exercise": "bank", "list_exercises": "bank", "Exercise": "bank", "Grade": "bank",
+            "answer_text": "bank", "syntax_check": "syntax_check", "SyntaxProblem": "syntax_check"}
+
+__all__ = list(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        return getattr(import_module(f"{__name__}.{_EXPORTS[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
