@@ -415,8 +415,12 @@ class Exercise:
     def answer_latex(self, part: str | None = None) -> str:
         """The expected answer of ``part`` as LaTeX in the book's notation (``\\dot{\\theta}_{1}``,
         ``J_{2}``; never ``\\theta_{dot}``), for answer keys and revealed answers."""
+        return self.latex(self.part(part).expected)
+
+    def latex(self, expr) -> str:
+        """``expr`` (a key, or a parsed student answer) as LaTeX in the book's notation."""
         names = {q: latex_name(self.vocabulary.name_of(q)) for q in self.vocabulary.quantities}
-        return sp.latex(self.part(part).expected, symbol_names=names, mat_delim="[")
+        return sp.latex(expr, symbol_names=names, mat_delim="[")
 
     def _statement(self, body: str) -> str:
         """The problem, the parts to give, the names allowed and the answer syntax (Markdown)."""

@@ -40,12 +40,12 @@ class FeedbackFiles:
 def _answer_latex(ex_id: str, seed: int, text: "str | None") -> "str | None":
     if not text:
         return None
-    import sympy as sp
 
     from ..safe_parse import AnswerError, parse_answer
 
     try:
-        return sp.latex(parse_answer(text, exercise(ex_id, seed).vocabulary))
+        ex = exercise(ex_id, seed)
+        return ex.latex(parse_answer(text, ex.vocabulary))
     except (AnswerError, ValueError, ArithmeticError, RecursionError):
         return None
 
@@ -63,7 +63,7 @@ def _parts(gb: Gradebook, assignment: str, student: str, with_key: bool) -> list
         if with_key:
             import sympy as sp
 
-            item["key"] = sp.latex(exercise(r["exercise"], r["variant"]).expected(r["part"]))
+            item["key"] = exercise(r["exercise"], r["variant"]).answer_latex(r["part"])
         out.append(item)
     return out
 

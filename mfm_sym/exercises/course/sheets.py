@@ -94,7 +94,7 @@ def _key_markdown(title: str, student: Student, variants: list) -> str:
     for k, (item, ex) in enumerate(variants, 1):
         out += [f"## Exercise {k}: {ex.title} (`{ex.id}`, variant {ex.seed})", "", ex.statement, ""]
         for part in ex.parts:
-            out += [f"**{part}**:", "", f"$$\n{sp.latex(ex.expected(part))}\n$$", "", "```", ex.answer_text(part),
+            out += [f"**{part}**:", "", f"$$\n{ex.answer_latex(part)}\n$$", "", "```", ex.answer_text(part),
                     "```", ""]
     return "\n".join(out)
 
