@@ -25,19 +25,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import time
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Callable
+from typing import Any, Callable
 
 import sympy as sp
 
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model, Spherical
+from .model import Free, Model
 from ._optional import numeric_layer
 from .variations import derive_restriction
-
-if TYPE_CHECKING:  # numpy/scipy are imported only when numbers are asked for
-    from .numeric import NumericModel
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 

@@ -61,7 +61,6 @@ def _parts(gb: Gradebook, assignment: str, student: str, with_key: bool) -> list
         item = dict(r)
         item["latex"] = _answer_latex(r["exercise"], r["variant"], r["answer"])
         if with_key:
-            import sympy as sp
 
             item["key"] = exercise(r["exercise"], r["variant"]).answer_latex(r["part"])
         out.append(item)

@@ -88,7 +88,6 @@ def _sheet_markdown(title: str, student: Student, variants: list) -> str:
 
 
 def _key_markdown(title: str, student: Student, variants: list) -> str:
-    import sympy as sp
 
     out = [_heading(f"{title}: answer key", student), ""]
     for k, (item, ex) in enumerate(variants, 1):
