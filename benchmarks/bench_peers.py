@@ -15,8 +15,9 @@ Franka Panda (7 DOF) and the UR5 on a free-flying base (12 essential velocities)
   (``simulate(..., backend="c")``) and a Python RK4 loop over ``pinocchio.aba``.
 
 Rates are CPU time of this process (``time.process_time``), best of ``--repeat``; ratios are printed
-against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop is not timed: the ``pin`` wheel
-ships Pinocchio's headers but not Eigen's, so no C++ driver can be built from PyPI alone.
+against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop (``pin C++ loop``) is timed by
+``benchmarks/pin_aba_loop.cpp``, built against the headers the ``pin`` wheel ships and Eigen's headers
+from the system (``apt-get install libeigen3-dev``); without them that row stays empty.
 
     python benchmarks/bench_peers.py [--repeat 3] [--json FILE] [--markdown FILE]
 """
@@ -119,6 +120,54 @@ def _mr_arm(name: str):
     return Ms, Gs, np.array(S).T
 
 
+def _pin_cpp_driver() -> Path | None:
+    """Build benchmarks/pin_aba_loop.cpp once (None when the headers or a C++ compiler are missing)."""
+    import shutil
+
+    import pinocchio as pin
+
+    prefix = Path(pin.__file__).resolve().parents[4]  # …/site-packages/cmeel.prefix
+    eigen = Path("/usr/include/eigen3")
+    cxx = shutil.which("g++") or shutil.which("c++")
+    if not (cxx and (prefix / "include" / "pinocchio").is_dir() and eigen.is_dir()):
+        return None
+    out = Path(tempfile.gettempdir()) / "mfm-bench-pin_aba_loop"
+    if not out.exists():
+        src = ROOT / "benchmarks" / "pin_aba_loop.cpp"
+        cmd = [cxx, "-O2", "-DNDEBUG", "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", "-DBOOST_MPL_LIMIT_LIST_SIZE=30",
+               "-DBOOST_MPL_LIMIT_VECTOR_SIZE=30", "-std=c++17", f"-I{prefix / 'include'}", f"-I{eigen}", str(src), "-o", str(out),
+               f"-L{prefix / 'lib'}", "-lpinocchio_default", f"-Wl,-rpath,{prefix / 'lib'}"]
+        if subprocess.run(cmd, capture_output=True).returncode != 0:
+            return None
+    return out
+
+
+def _pin_cpp_rate(driver: Path, pm, QP, VP, repeat: int) -> float:
+    work = Path(tempfile.mkdtemp(prefix="mfm-bench-pin-"))
+    lines = []
+    for j in range(1, pm.njoints):
+        X, Y = pm.jointPlacements[j], pm.inertias[j]
+        kind = 1 if pm.joints[j].shortname() == "JointModelFreeFlyer" else 0
+        I = Y.inertia
+        vals = [pm.parents[j], kind, *X.rotation.reshape(-1), *X.translation, Y.mass, *Y.lever,
+                I[0, 0], I[0, 1], I[0, 2], I[1, 1], I[1, 2], I[2, 2]]
+        lines.append(" ".join(repr(float(v)) if isinstance(v, float) or hasattr(v, "dtype") else str(v) for v in vals))
+    (work / "model.txt").write_text("\n".join(lines) + "\n")
+    (work / "model.txt.gravity").write_text(" ".join(repr(float(g)) for g in pm.gravity.linear) + "\n")
+    np.savetxt(work / "states.txt", np.hstack([QP, VP]))
+    out = subprocess.run([str(driver), str(work / "model.txt"), str(work / "states.txt"), "1"],
+                         capture_output=True, text=True, check=True)
+    # the C++ model is the Python one: the sum of the first accelerations over the states agrees
+    import pinocchio as pin
+
+    pd, tau = pm.createData(), np.zeros(pm.nv)
+    ref = sum(pin.aba(pm, pd, q, v, tau)[0] for q, v in zip(QP, VP))
+    assert abs(float(out.stdout.split()[1]) - ref) <= 1e-5 * max(1.0, abs(ref)), (out.stdout, ref)
+    out = subprocess.run([str(driver), str(work / "model.txt"), str(work / "states.txt"), str(repeat)],
+                         capture_output=True, text=True, check=True)
+    return float(out.stdout.split()[0])
+
+
 def bench_system(name: str, repeat: int) -> dict:
     import modern_robotics as mr
     import pinocchio as pin
@@ -155,6 +204,8 @@ def bench_system(name: str, repeat: int) -> dict:
     k = N_BATCH // 20
     out["batched_lambdify"] = k / _time(lambda: nm.accelerations(T0[:k], Q[:k], U[:k], p), 1)
     out["batched_pin"] = N_BATCH / _time(lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)], repeat)
+    driver = _pin_cpp_driver()
+    out["pin_cpp_loop"] = _pin_cpp_rate(driver, pm, QP, VP, max(3, repeat)) if driver else None
     # the C loop alone: the batch kernel on prepared arrays
     P = np.ascontiguousarray(np.broadcast_to(np.array(cm.parameter_vector(p, 0.0, "accelerations")), (1, len(cm.parameters))))
     ud = np.empty((N_BATCH, len(dm.speeds)))
@@ -206,6 +257,8 @@ def markdown(results: list[dict], header: str) -> str:
         ("single call, `pin.aba`", "single_pin", "rate"), ("single call, `mr.ForwardDynamics`", "single_mr", "rate"),
         ("batch of 10⁴, compiled C", "batched_c", "rate"), ("batch, lambdify (Python loop)", "batched_lambdify", "rate"),
         ("batch, `pin.aba` in a Python loop", "batched_pin", "rate"), ("C loop (kernel only)", "c_loop", "rate"),
+        ("Pinocchio ABA, C++ loop", "pin_cpp_loop", "rate"),
+        ("C loop ÷ Pinocchio's C++ loop", "c_over_cpp", "ratio"),
         ("10⁴ RK4 steps, C loop (s)", "sim_c", "time"), ("10⁴ RK4 steps, lambdify (s)", "sim_lambdify", "time"),
         ("10⁴ RK4 steps, Python loop over `pin.aba` (s)", "sim_pin", "time"),
         ("Model → lambdified, CPU (s)", "setup_lambdify", "time"), ("Model → compiled C, CPU incl. gcc (s)", "setup_c", "time"),
@@ -216,8 +269,12 @@ def markdown(results: list[dict], header: str) -> str:
         cells = []
         for r in results:
             v = r.get(key)
+            if key == "c_over_cpp":
+                v = r["c_loop"] / r["pin_cpp_loop"] if r.get("pin_cpp_loop") else None
             if v is None:
                 cells.append("—")
+            elif kind == "ratio":
+                cells.append(f"{v:.2f}×")
             elif kind == "rate":
                 ratio = v / r["single_pin"]
                 cells.append(f"{_fmt_rate(v)} ({ratio:.2g}× pin)")
