@@ -14,7 +14,8 @@ Franka Panda (7 DOF) and the UR5 on a free-flying base (12 essential velocities)
 * a whole simulation: 10⁴ RK4 steps — mfm_sym's loop in Python (lambdify), its loop in C
   (``simulate(..., backend="c")``) and a Python RK4 loop over ``pinocchio.aba``.
 
-Rates are CPU time of this process (``time.process_time``), best of ``--repeat``; ratios are printed
+Rates are CPU time of this process (``time.process_time``), best of ``--repeat`` rounds in which the
+compared calls alternate (so a change of the machine's load hits them alike); ratios are printed
 against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop (``pin C++ loop``) is timed by
 ``benchmarks/pin_aba_loop.cpp``, built against the headers the ``pin`` wheel ships and Eigen's headers
 from the system (``apt-get install libeigen3-dev``); without them that row stays empty.
@@ -73,16 +74,19 @@ def _fresh_setup(name: str, backend: str) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
-def _rate(fn, n: int, repeat: int) -> float:
-    """Calls per CPU second, best of ``repeat`` runs of ``n`` calls."""
-    fn()  # warm up: functions are built on first use
-    best = float("inf")
+def _rates(fns: dict, counts: dict, repeat: int) -> dict:
+    """Calls per CPU second of several functions, measured in interleaved rounds (so that a change of
+    the machine's load hits all of them alike), best round of each."""
+    for fn in fns.values():
+        fn()  # warm up
+    best = dict.fromkeys(fns, float("inf"))
     for _ in range(repeat):
-        t0 = time.process_time()
-        for _ in range(n):
-            fn()
-        best = min(best, time.process_time() - t0)
-    return n / max(best, 1e-9)
+        for key, fn in fns.items():
+            t0 = time.process_time()
+            for _ in range(counts[key]):
+                fn()
+            best[key] = min(best[key], time.process_time() - t0)
+    return {key: counts[key] / max(best[key], 1e-9) for key in fns}
 
 
 def _time(fn, repeat: int, warm: bool = True) -> float:
@@ -186,24 +190,27 @@ def bench_system(name: str, repeat: int) -> dict:
     qp, vp = ra.pinocchio_state(name, q, u)
     tau = np.zeros(pm.nv)
     out: dict = {"system": name, "dof": len(dm.speeds)}
-    n1 = 2000 * repeat
-    out["single_lambdify"] = _rate(lambda: nm.accelerations(0.0, q, u, p), max(200, n1 // 20), repeat)
-    out["single_c"] = _rate(lambda: cm.accelerations(0.0, q, u, p), n1, repeat)
-    out["single_pin"] = _rate(lambda: pin.aba(pm, pd, qp, vp, tau), n1, repeat)
+    fns = {"single_lambdify": lambda: nm.accelerations(0.0, q, u, p),
+           "single_c": lambda: cm.accelerations(0.0, q, u, p),
+           "single_pin": lambda: pin.aba(pm, pd, qp, vp, tau)}
+    counts = {"single_lambdify": 500, "single_c": 20000, "single_pin": 20000, "single_mr": 100}
     if name in ra.ARMS:
         Ms, Gs, S = _mr_arm(name)
         g = np.array([0, 0, -9.81])
-        out["single_mr"] = _rate(lambda: mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S), 200, repeat)
+        fns["single_mr"] = lambda: mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S)
         err = np.max(np.abs(mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S) - cm.accelerations(0.0, q, u, p)))
         out["mr_difference"] = float(err)
+    out.update(_rates(fns, counts, repeat))
     # batches of states
     Q, U = map(np.array, zip(*[ra.random_state(name, rng) for _ in range(N_BATCH)]))
     QP, VP = map(np.array, zip(*[ra.pinocchio_state(name, a, b) for a, b in zip(Q, U)]))
     T0 = np.zeros(N_BATCH)
-    out["batched_c"] = N_BATCH / _time(lambda: cm.accelerations(T0, Q, U, p), repeat)
     k = N_BATCH // 20
+    batched = _rates({"batched_c": lambda: cm.accelerations(T0, Q, U, p),
+                      "batched_pin": lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)]},
+                     {"batched_c": 1, "batched_pin": 1}, repeat)
+    out.update({key: v * N_BATCH for key, v in batched.items()})
     out["batched_lambdify"] = k / _time(lambda: nm.accelerations(T0[:k], Q[:k], U[:k], p), 1)
-    out["batched_pin"] = N_BATCH / _time(lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)], repeat)
     driver = _pin_cpp_driver()
     out["pin_cpp_loop"] = _pin_cpp_rate(driver, pm, QP, VP, max(3, repeat)) if driver else None
     # the C loop alone: the batch kernel on prepared arrays
