@@ -93,7 +93,8 @@ def library_source(derived, system) -> str:
 def momenta_source(eq: Equations) -> str:
     """A small library of its own for the momenta (built on the first call of ``momenta``)."""
     return "\n".join(["#include <math.h>", "#ifndef M_PI", "#define M_PI 3.14159265358979323846", "#endif",
-                      "#ifndef M_E", "#define M_E 2.71828182845904523536", "#endif", f"#define NQ {eq.nq}", f"#define NU {eq.nf}",
+                      "#ifndef M_E", "#define M_E 2.71828182845904523536", "#endif",
+                      f"#define NQ {eq.nq}", f"#define NU {eq.nf}",
                       _extra_kernel("momenta_rows", [eq.momenta], eq), _MOMENTA_KERNEL]) + "\n"
 
 

@@ -155,10 +155,10 @@ def simulate(
     (``None``: the solver's own steps). ``record_every`` keeps every k-th step.
 
     ``backend="c"`` (the default for a compiled model) compiles the model
-    (:meth:`mfm_sym.DerivedModel.compile`) and runs the whole fixed-step loop (``rk4``, ``midpoint``, ``lie-rk4``) in C in one call, with the same
-    arithmetic and the same result; prescribed motions are compiled in, parameters must be
-    numbers (a Python callable of t is refused). ``solve_ivp`` with ``backend="c"`` calls the
-    compiled right-hand side from scipy.
+    (:meth:`mfm_sym.DerivedModel.compile`) and runs the whole fixed-step loop (``rk4``,
+    ``midpoint``, ``lie-rk4``) in C in one call, with the same arithmetic and the same result;
+    prescribed motions are compiled in, parameters must be numbers (a Python callable of t is
+    refused). ``solve_ivp`` with ``backend="c"`` calls the compiled right-hand side from scipy.
     """
     if method not in METHODS:
         raise SimulationError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
