@@ -14,9 +14,11 @@ Franka Panda (7 DOF) and the UR5 on a free-flying base (12 essential velocities)
 * a whole simulation: 10⁴ RK4 steps — mfm_sym's loop in Python (lambdify), its loop in C
   (``simulate(..., backend="c")``) and a Python RK4 loop over ``pinocchio.aba``.
 
-Rates are CPU time of this process (``time.process_time``), best of ``--repeat``; ratios are printed
-against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop is not timed: the ``pin`` wheel
-ships Pinocchio's headers but not Eigen's, so no C++ driver can be built from PyPI alone.
+Rates are CPU time of this process (``time.process_time``), best of ``--repeat`` rounds in which the
+compared calls alternate (so a change of the machine's load hits them alike); ratios are printed
+against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop (``pin C++ loop``) is timed by
+``benchmarks/pin_aba_loop.cpp``, built against the headers the ``pin`` wheel ships and Eigen's headers
+from the system (``apt-get install libeigen3-dev``); without them that row stays empty.
 
     python benchmarks/bench_peers.py [--repeat 3] [--json FILE] [--markdown FILE]
 """
@@ -72,16 +74,19 @@ def _fresh_setup(name: str, backend: str) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
-def _rate(fn, n: int, repeat: int) -> float:
-    """Calls per CPU second, best of ``repeat`` runs of ``n`` calls."""
-    fn()  # warm up: functions are built on first use
-    best = float("inf")
+def _rates(fns: dict, counts: dict, repeat: int) -> dict:
+    """Calls per CPU second of several functions, measured in interleaved rounds (so that a change of
+    the machine's load hits all of them alike), best round of each."""
+    for fn in fns.values():
+        fn()  # warm up
+    best = dict.fromkeys(fns, float("inf"))
     for _ in range(repeat):
-        t0 = time.process_time()
-        for _ in range(n):
-            fn()
-        best = min(best, time.process_time() - t0)
-    return n / max(best, 1e-9)
+        for key, fn in fns.items():
+            t0 = time.process_time()
+            for _ in range(counts[key]):
+                fn()
+            best[key] = min(best[key], time.process_time() - t0)
+    return {key: counts[key] / max(best[key], 1e-9) for key in fns}
 
 
 def _time(fn, repeat: int, warm: bool = True) -> float:
@@ -119,6 +124,54 @@ def _mr_arm(name: str):
     return Ms, Gs, np.array(S).T
 
 
+def _pin_cpp_driver() -> Path | None:
+    """Build benchmarks/pin_aba_loop.cpp once (None when the headers or a C++ compiler are missing)."""
+    import shutil
+
+    import pinocchio as pin
+
+    prefix = Path(pin.__file__).resolve().parents[4]  # …/site-packages/cmeel.prefix
+    eigen = Path("/usr/include/eigen3")
+    cxx = shutil.which("g++") or shutil.which("c++")
+    if not (cxx and (prefix / "include" / "pinocchio").is_dir() and eigen.is_dir()):
+        return None
+    out = Path(tempfile.gettempdir()) / "mfm-bench-pin_aba_loop"
+    if not out.exists():
+        src = ROOT / "benchmarks" / "pin_aba_loop.cpp"
+        cmd = [cxx, "-O2", "-DNDEBUG", "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", "-DBOOST_MPL_LIMIT_LIST_SIZE=30",
+               "-DBOOST_MPL_LIMIT_VECTOR_SIZE=30", "-std=c++17", f"-I{prefix / 'include'}", f"-I{eigen}", str(src), "-o", str(out),
+               f"-L{prefix / 'lib'}", "-lpinocchio_default", f"-Wl,-rpath,{prefix / 'lib'}"]
+        if subprocess.run(cmd, capture_output=True).returncode != 0:
+            return None
+    return out
+
+
+def _pin_cpp_rate(driver: Path, pm, QP, VP, repeat: int) -> float:
+    work = Path(tempfile.mkdtemp(prefix="mfm-bench-pin-"))
+    lines = []
+    for j in range(1, pm.njoints):
+        X, Y = pm.jointPlacements[j], pm.inertias[j]
+        kind = 1 if pm.joints[j].shortname() == "JointModelFreeFlyer" else 0
+        I = Y.inertia
+        vals = [pm.parents[j], kind, *X.rotation.reshape(-1), *X.translation, Y.mass, *Y.lever,
+                I[0, 0], I[0, 1], I[0, 2], I[1, 1], I[1, 2], I[2, 2]]
+        lines.append(" ".join(repr(float(v)) if isinstance(v, float) or hasattr(v, "dtype") else str(v) for v in vals))
+    (work / "model.txt").write_text("\n".join(lines) + "\n")
+    (work / "model.txt.gravity").write_text(" ".join(repr(float(g)) for g in pm.gravity.linear) + "\n")
+    np.savetxt(work / "states.txt", np.hstack([QP, VP]))
+    out = subprocess.run([str(driver), str(work / "model.txt"), str(work / "states.txt"), "1"],
+                         capture_output=True, text=True, check=True)
+    # the C++ model is the Python one: the sum of the first accelerations over the states agrees
+    import pinocchio as pin
+
+    pd, tau = pm.createData(), np.zeros(pm.nv)
+    ref = sum(pin.aba(pm, pd, q, v, tau)[0] for q, v in zip(QP, VP))
+    assert abs(float(out.stdout.split()[1]) - ref) <= 1e-5 * max(1.0, abs(ref)), (out.stdout, ref)
+    out = subprocess.run([str(driver), str(work / "model.txt"), str(work / "states.txt"), str(repeat)],
+                         capture_output=True, text=True, check=True)
+    return float(out.stdout.split()[0])
+
+
 def bench_system(name: str, repeat: int) -> dict:
     import modern_robotics as mr
     import pinocchio as pin
@@ -137,24 +190,29 @@ def bench_system(name: str, repeat: int) -> dict:
     qp, vp = ra.pinocchio_state(name, q, u)
     tau = np.zeros(pm.nv)
     out: dict = {"system": name, "dof": len(dm.speeds)}
-    n1 = 2000 * repeat
-    out["single_lambdify"] = _rate(lambda: nm.accelerations(0.0, q, u, p), max(200, n1 // 20), repeat)
-    out["single_c"] = _rate(lambda: cm.accelerations(0.0, q, u, p), n1, repeat)
-    out["single_pin"] = _rate(lambda: pin.aba(pm, pd, qp, vp, tau), n1, repeat)
+    fns = {"single_lambdify": lambda: nm.accelerations(0.0, q, u, p),
+           "single_c": lambda: cm.accelerations(0.0, q, u, p),
+           "single_pin": lambda: pin.aba(pm, pd, qp, vp, tau)}
+    counts = {"single_lambdify": 500, "single_c": 20000, "single_pin": 20000, "single_mr": 100}
     if name in ra.ARMS:
         Ms, Gs, S = _mr_arm(name)
         g = np.array([0, 0, -9.81])
-        out["single_mr"] = _rate(lambda: mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S), 200, repeat)
+        fns["single_mr"] = lambda: mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S)
         err = np.max(np.abs(mr.ForwardDynamics(q, u, tau, g, np.zeros(6), Ms, Gs, S) - cm.accelerations(0.0, q, u, p)))
         out["mr_difference"] = float(err)
+    out.update(_rates(fns, counts, repeat))
     # batches of states
     Q, U = map(np.array, zip(*[ra.random_state(name, rng) for _ in range(N_BATCH)]))
     QP, VP = map(np.array, zip(*[ra.pinocchio_state(name, a, b) for a, b in zip(Q, U)]))
     T0 = np.zeros(N_BATCH)
-    out["batched_c"] = N_BATCH / _time(lambda: cm.accelerations(T0, Q, U, p), repeat)
     k = N_BATCH // 20
+    batched = _rates({"batched_c": lambda: cm.accelerations(T0, Q, U, p),
+                      "batched_pin": lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)]},
+                     {"batched_c": 1, "batched_pin": 1}, repeat)
+    out.update({key: v * N_BATCH for key, v in batched.items()})
     out["batched_lambdify"] = k / _time(lambda: nm.accelerations(T0[:k], Q[:k], U[:k], p), 1)
-    out["batched_pin"] = N_BATCH / _time(lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)], repeat)
+    driver = _pin_cpp_driver()
+    out["pin_cpp_loop"] = _pin_cpp_rate(driver, pm, QP, VP, max(3, repeat)) if driver else None
     # the C loop alone: the batch kernel on prepared arrays
     P = np.ascontiguousarray(np.broadcast_to(np.array(cm.parameter_vector(p, 0.0, "accelerations")), (1, len(cm.parameters))))
     ud = np.empty((N_BATCH, len(dm.speeds)))
@@ -206,6 +264,8 @@ def markdown(results: list[dict], header: str) -> str:
         ("single call, `pin.aba`", "single_pin", "rate"), ("single call, `mr.ForwardDynamics`", "single_mr", "rate"),
         ("batch of 10⁴, compiled C", "batched_c", "rate"), ("batch, lambdify (Python loop)", "batched_lambdify", "rate"),
         ("batch, `pin.aba` in a Python loop", "batched_pin", "rate"), ("C loop (kernel only)", "c_loop", "rate"),
+        ("Pinocchio ABA, C++ loop", "pin_cpp_loop", "rate"),
+        ("C loop ÷ Pinocchio's C++ loop", "c_over_cpp", "ratio"),
         ("10⁴ RK4 steps, C loop (s)", "sim_c", "time"), ("10⁴ RK4 steps, lambdify (s)", "sim_lambdify", "time"),
         ("10⁴ RK4 steps, Python loop over `pin.aba` (s)", "sim_pin", "time"),
         ("Model → lambdified, CPU (s)", "setup_lambdify", "time"), ("Model → compiled C, CPU incl. gcc (s)", "setup_c", "time"),
@@ -216,8 +276,12 @@ def markdown(results: list[dict], header: str) -> str:
         cells = []
         for r in results:
             v = r.get(key)
+            if key == "c_over_cpp":
+                v = r["c_loop"] / r["pin_cpp_loop"] if r.get("pin_cpp_loop") else None
             if v is None:
                 cells.append("—")
+            elif kind == "ratio":
+                cells.append(f"{v:.2f}×")
             elif kind == "rate":
                 ratio = v / r["single_pin"]
                 cells.append(f"{_fmt_rate(v)} ({ratio:.2g}× pin)")
