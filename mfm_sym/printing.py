@@ -317,11 +317,12 @@ def display_blocks(lhs: str, expr, names: Mapping | None = None, width: float = 
         defs.append((kappa, inner))
         listing = listing.xreplace({inner: kappa})
         rows = _rows(lhs, listing, names, width)
-    if defs:
-        rows.append("&\\text{where}")
-        for sym, value in defs:
-            rows.extend(broken_lines(_doprint(sym, names), value, names, width))
-    return aligned_blocks(rows)
+    where = ["&\\text{where}"] if defs else []
+    for sym, value in defs:
+        where.extend(broken_lines(_doprint(sym, names), value, names, width))
+    if tex_width(lhs) > width / 4:          # a long left-hand side: the list aligned on its own
+        return aligned_blocks(rows) + aligned_blocks(where)
+    return aligned_blocks(rows + where)
 
 
 def aligned_blocks(rows: list[str]) -> list[str]:
