@@ -413,8 +413,8 @@ _NAMED_MIN_OPS = 6
 def _named_repeats(expr):
     """(expr with repeated sub-expressions replaced by κ₁, κ₂, …, [(κ_k, value)]).
 
-    Only sub-expressions that occur at least twice in the result and have ``_NAMED_MIN_OPS``
-    operations or more are named, so that the "where" list is short.
+    Only sums that occur at least twice in the result and have ``_NAMED_MIN_OPS`` operations or
+    more are named (products are cheap to repeat), so that the "where" list is short.
     """
     entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
     kappa = (sp.Symbol(f"cse_{k}") for k in range(1, 10000))
@@ -427,7 +427,8 @@ def _named_repeats(expr):
     keep, inline = [], {}
     for sym, value in replacements:
         value = value.xreplace(inline)
-        if counts.get(sym, 0) >= 2 and sp.count_ops(value) >= _NAMED_MIN_OPS:
+        is_sum = isinstance(value, sp.Add) or (isinstance(value, sp.Pow) and isinstance(value.base, sp.Add))
+        if counts.get(sym, 0) >= 2 and is_sum and sp.count_ops(value) >= _NAMED_MIN_OPS:
             keep.append((sym, value))
         else:
             inline[sym] = value
