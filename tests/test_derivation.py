@@ -167,3 +167,18 @@ def test_display_blocks_of_long_results_are_short_lines_and_name_repeats_faithfu
 def test_symbol_names_print_in_the_thesis_notation(name, tex):
     assert printing.symbol_latex(name) == tex
     assert printing.latex(sp.Symbol(name, real=True)) == tex
+
+
+def test_exercise_prompts_use_the_thesis_notation():
+    """The bank's prompts print symbols through mfm_sym.printing: no θ_dot, Mc or x_11 in their math."""
+    import re
+
+    from mfm_sym.exercises.bank import exercise, list_exercises
+
+    leaks = {}
+    for eid in list_exercises():
+        text = exercise(eid, 0).prompt
+        found = re.findall(r"[A-Za-z]+_\{d+ot\}|\bMc\b|\bFw_|x_\{\d\d\}", text)
+        if found:
+            leaks[eid] = found
+    assert leaks == {}, leaks

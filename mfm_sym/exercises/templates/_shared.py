@@ -5,14 +5,15 @@ from __future__ import annotations
 import sympy as sp
 
 from ...model import Model
+from ...printing import NotationPrinter
 from ..bank import SymbolInfo, info
 
 _GREEK = {"theta": "θ", "phi": "φ", "xi": "ξ", "psi": "ψ", "omega": "ω", "alpha": "α", "beta": "β", "tau": "τ"}
 
 
 def tex(expr) -> str:
-    """LaTeX of a sympy object, matrices with brackets."""
-    return sp.latex(expr, mat_delim="[")
+    """LaTeX of a sympy object in the thesis notation (mfm_sym.printing), matrices with brackets."""
+    return NotationPrinter({"mat_delim": "["}).doprint(expr)
 
 
 def vec(*components) -> str:

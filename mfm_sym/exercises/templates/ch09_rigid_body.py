@@ -9,7 +9,7 @@ import sympy as sp
 from ...derivation import derive
 from ...model import Free, Model, Spherical
 from ..bank import Draw, Part, Spec, info, symbol, template
-from ._shared import rotation_free, vec
+from ._shared import rotation_free, tex, vec
 
 _MOMENT_SETS = [(2, 3, 4), (1, 2, 2), (3, 4, 5), (2, 2, 3), (4, 5, 6), (2, 5, 6)]  # not all equal
 
@@ -69,7 +69,7 @@ def kinetic_energy(d: Draw) -> Spec:
         a, b = d.integer(1, 2), d.integer(1, 2)
         J = sp.Matrix([[4 * symbol("I0"), -a * symbol("I0"), 0], [-a * symbol("I0"), 5 * symbol("I0"), 0],
                        [0, 0, (3 + b) * symbol("I0")]])
-        jt = sp.latex(J, mat_delim="[")
+        jt = tex(J)
     m = Model("free", dim=3)
     m.add_body("body", mass="m", inertia=J, joint=Free())
     dm = derive(m)
