@@ -317,11 +317,12 @@ def display_blocks(lhs: str, expr, names: Mapping | None = None, width: float = 
         defs.append((kappa, inner))
         listing = listing.xreplace({inner: kappa})
         rows = _rows(lhs, listing, names, width)
-    if defs:
-        rows.append("&\\text{where}")
-        for sym, value in defs:
-            rows.extend(broken_lines(_doprint(sym, names), value, names, width))
-    return aligned_blocks(rows)
+    where = ["&\\text{where}"] if defs else []
+    for sym, value in defs:
+        where.extend(broken_lines(_doprint(sym, names), value, names, width))
+    if tex_width(lhs) > width / 4:          # a long left-hand side: the list aligned on its own
+        return aligned_blocks(rows) + aligned_blocks(where)
+    return aligned_blocks(rows + where)
 
 
 def aligned_blocks(rows: list[str]) -> list[str]:
@@ -412,8 +413,8 @@ _NAMED_MIN_OPS = 6
 def _named_repeats(expr):
     """(expr with repeated sub-expressions replaced by κ₁, κ₂, …, [(κ_k, value)]).
 
-    Only sub-expressions that occur at least twice in the result and have ``_NAMED_MIN_OPS``
-    operations or more are named, so that the "where" list is short.
+    Only sums that occur at least twice in the result and have ``_NAMED_MIN_OPS`` operations or
+    more are named (products are cheap to repeat), so that the "where" list is short.
     """
     entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
     kappa = (sp.Symbol(f"cse_{k}") for k in range(1, 10000))
@@ -426,7 +427,8 @@ def _named_repeats(expr):
     keep, inline = [], {}
     for sym, value in replacements:
         value = value.xreplace(inline)
-        if counts.get(sym, 0) >= 2 and sp.count_ops(value) >= _NAMED_MIN_OPS:
+        is_sum = isinstance(value, sp.Add) or (isinstance(value, sp.Pow) and isinstance(value.base, sp.Add))
+        if counts.get(sym, 0) >= 2 and is_sum and sp.count_ops(value) >= _NAMED_MIN_OPS:
             keep.append((sym, value))
         else:
             inline[sym] = value
