@@ -152,6 +152,8 @@ PENDULUM = 'm = Model("p", dim={dim})\nm.add_body("bob", mass="m", inertia={iner
      "ModelError", ["not a unit vector", "1.41421"], 2),
     ('m = Model("p", dim=2\nm.add_body("b")\n', "SyntaxError", ["never closed"], 1),
     ("x = 1\n", "ModelError", ["built no model"], None),
+    ("raise SystemExit('bye')\n", "SystemExit", ["bye"], 1),
+    ("def f():\n    return f()\nf()\n", "RecursionError", ["maximum recursion depth"], 2),
 ])
 def test_a_students_mistake_gives_the_packages_message_and_the_line(source, kind, words, line):
     result = _runner().run_cell(source)

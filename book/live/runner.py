@@ -10,9 +10,9 @@ under CPython (the tests import it to compare the page with Python).
   ``show_model``). It returns the printed text, the displayed equations and the derivation
   steps of the model the cell built (``Derivation.steps``: title, thesis Eq., explanation,
   LaTeX), or the error with the package's own message and the cell line.
-* :func:`simulation_setup` generates the JavaScript of the last derived model
-  (:func:`mfm_sym.codegen.generate_source`, the code the 3D view runs) with parameter values
-  and an initial state; the worker runs it.
+* :func:`simulation_setup` generates the JavaScript of the cell's model
+  (:func:`mfm_sym.codegen.generate_source`, the code the 3D view runs) with parameter values;
+  the worker sets the initial state and integrates it.
 
 A statement that fails only because it uses a name from an earlier cell of the chapter (not the
 model) is skipped with a note once the model is derived, so an unedited cell runs as printed.
@@ -164,9 +164,9 @@ def run_cell(source: str) -> dict[str, Any]:
                                     and any(isinstance(v, DerivedModel) for v in ns.values()))
                     if not earlier_cell:
                         raise
-                    skipped |= _assigned_names(statement)
                     origin = ("a skipped line" if name in skipped else
                               "an earlier cell of the chapter, which the live cell does not run")
+                    skipped |= _assigned_names(statement)
                     notes.append(f"line {statement.lineno} skipped: it uses {name!r} from {origin}")
         dm = _derived_model(ns)
         if dm is None:
@@ -179,7 +179,7 @@ def run_cell(source: str) -> dict[str, Any]:
         _last.clear()
         _last.update(dm=dm, ns=ns, source=source)
         result["ok"] = True
-    except Exception as error:  # the student's error, shown with the package's own message
+    except (Exception, SystemExit) as error:  # the student's error, shown with the package's own message
         result["error"] = _error(error, source, known)
     result["stdout"] = out.getvalue()
     return result
@@ -194,7 +194,7 @@ def _default_parameters(dm: DerivedModel) -> dict[str, float]:
 
 
 def simulation_setup(source: str, t_end: float = 5.0, dt: float = 0.01) -> dict[str, Any]:
-    """The generated JavaScript of the last derived model, with parameters and an initial state.
+    """The generated JavaScript of the model of cell ``source`` (run again if it was not the last), with parameters.
 
     A ``simulation = {"t_end": .., "dt": .., "parameters": {..}, "q0": [..], "u0": [..]}`` dict in
     the cell overrides the defaults (parameters: the package's defaults for a ready model, else 1
