@@ -256,6 +256,7 @@ def test_change_the_boom_axis_derive_and_simulate_in_the_page(browser, page):
     (CRANE.format(axis="(1, 1, 0)"), ["ModelError", "not a unit vector", "1.41421", "line 4"]),
     (CRANE.replace('("J31", "J32", "J33")', "(1, 1, 5)").format(axis="(0, 1, 0)"),
      ["ModelError", "triangle inequality", "line 4"]),  # a numeric check, which must not need numpy
+    ("def f():\n    return f()\nf()\n", ["RecursionError", "maximum recursion depth", "line 2"]),
 ])
 def test_a_students_mistake_shows_the_packages_message(browser, page, source, words):
     assert _run(browser, page, source) == "error"
