@@ -13,6 +13,10 @@ fast and cross-references between chapters still resolve. Notebook outputs are c
 (``execute_notebooks: cache``): an unchanged notebook is not executed again. The cache keys on
 a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``.
 
+After Sphinx, the live cells' files (book/live: the loader, the worker, Pyodide from npm, the
+sympy/mpmath wheels from PyPI and a wheel of mfm_sym built from the checkout) are copied into
+``_build/html/_static/live`` by ``book/live/assets.py``; see "Live cells" in book/README.md.
+
 The exit status is 0 only if Sphinx reported no warning and no cell failed.
 """
 
