@@ -297,9 +297,21 @@ def test_an_endless_loop_is_stopped_the_page_answers_and_python_restarts(browser
     assert browser.evaluate(page, "MFMLive.loads") == loads + 1
 
 
+def test_the_stop_button_stops_a_running_cell_at_once(browser, page):
+    loads = browser.evaluate(page, "MFMLive.loads")
+    browser.evaluate(page, "MFMLive.cells[0].editor.value = 'while True:\\n    pass\\n'; "
+                           "MFMLive.cells[0].runButton.click(); 1")
+    _wait(browser, page, "MFMLive.cells[0].busy", 10)
+    browser.evaluate(page, "MFMLive.cells[0].stopButton.click(), 1")
+    _wait(browser, page, "!MFMLive.cells[0].busy", 5, "Stop to end the run")
+    assert "stopped: Python was restarted" in browser.evaluate(page, RENDERED)["error"]
+    assert _run(browser, page, DOUBLE) == "done"
+    assert browser.evaluate(page, "MFMLive.loads") == loads + 1
+
+
 def test_nothing_left_the_local_host_and_the_console_is_clean(browser, page, server):
     sessions = _sessions(page)
-    assert len(sessions) >= 3  # the page and two workers (the second after the endless loop)
+    assert len(sessions) >= 4  # the page and three workers (after the endless loop and after Stop)
     requests = [url for s in sessions for url in browser.requests(s)]
     assert [u for u in requests if not u.startswith(server + "/")] == []
     for needed in ("pyodide.asm.wasm", "python_stdlib.zip", "sympy-1.14.0-py3-none-any.whl", "mfm_sym-"):
