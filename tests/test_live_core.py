@@ -133,6 +133,11 @@ def test_live_cell_runs_as_printed_and_gives_the_packages_derivation(chapter):
     assert [s["latex"] for s in result["steps"]] == expected.to_latex()
 
 
+def test_a_ready_models_code_can_be_printed_to_copy_and_edit():
+    result = _runner().run_cell("model = models.planar_pendulum()\nprint(inspect.getsource(models.planar_pendulum))")
+    assert result["ok"] and 'add_body("bob"' in result["stdout"]
+
+
 def test_skipped_lines_are_only_those_needing_an_earlier_cell():
     result = _runner().run_cell(live_cells()["ch08_variations_hamilton"])
     assert result["ok"]

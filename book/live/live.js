@@ -288,7 +288,9 @@
       this.panel = el("div", { class: "live-panel" }, this.editor,
         el("div", { class: "live-buttons" }, this.runButton, this.simButton, this.stopButton, this.resetButton, this.status),
         el("p", { class: "live-hint" }, "Runs in your browser (Pyodide, sympy, mfm_sym; no server). The names of the " +
-          "chapter's first cell are there (sp, Model, Revolute, …, derive, models, t). Simulate uses the package's " +
+          "chapter's first cell are there (sp, Model, Revolute, …, derive, models, t); " +
+          "print(inspect.getsource(models.ship_crane)) shows how a ready model is built, to copy and edit. " +
+          "Simulate uses the package's " +
           "parameters for a ready model, else 1 (g = 9.81); set simulation = {\"t_end\": 5, \"dt\": 0.01, " +
           "\"parameters\": {...}, \"q0\": [...], \"u0\": [...]} in the cell to change them."),
         this.output);

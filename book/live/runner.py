@@ -23,6 +23,7 @@ from __future__ import annotations
 import ast
 import contextlib
 import difflib
+import inspect
 import io
 import math
 import traceback
@@ -69,7 +70,7 @@ class _Display:
 
 
 def _namespace(display: _Display) -> dict[str, Any]:
-    ns: dict[str, Any] = {"__name__": "__live__", "sp": sp, "sympy": sp, "math": math,
+    ns: dict[str, Any] = {"__name__": "__live__", "sp": sp, "sympy": sp, "math": math, "inspect": inspect,
                           "mfm_sym": mfm_sym, "models": models, "printing": printing,
                           "NAMES": display.names, "show": display.show, "eq": display.show,
                           "show_model": display.show_model, "display": display.display}
