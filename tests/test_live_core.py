@@ -133,6 +133,11 @@ def test_live_cell_runs_as_printed_and_gives_the_packages_derivation(chapter):
     assert [s["latex"] for s in result["steps"]] == expected.to_latex()
 
 
+def test_a_ready_models_code_can_be_printed_to_copy_and_edit():
+    result = _runner().run_cell("model = models.planar_pendulum()\nprint(inspect.getsource(models.planar_pendulum))")
+    assert result["ok"] and 'add_body("bob"' in result["stdout"]
+
+
 def test_skipped_lines_are_only_those_needing_an_earlier_cell():
     result = _runner().run_cell(live_cells()["ch08_variations_hamilton"])
     assert result["ok"]
@@ -152,6 +157,8 @@ PENDULUM = 'm = Model("p", dim={dim})\nm.add_body("bob", mass="m", inertia={iner
      "ModelError", ["not a unit vector", "1.41421"], 2),
     ('m = Model("p", dim=2\nm.add_body("b")\n', "SyntaxError", ["never closed"], 1),
     ("x = 1\n", "ModelError", ["built no model"], None),
+    ("raise SystemExit('bye')\n", "SystemExit", ["bye"], 1),
+    ("def f():\n    return f()\nf()\n", "RecursionError", ["maximum recursion depth"], 2),
 ])
 def test_a_students_mistake_gives_the_packages_message_and_the_line(source, kind, words, line):
     result = _runner().run_cell(source)
