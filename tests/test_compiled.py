@@ -214,6 +214,13 @@ def test_nan_states_are_named(crane):
         cm.forcing(0.0, q, ub, p)
     with pytest.raises(StateError, match="t = nan is not finite"):
         cm.forcing(float("nan"), q, u, p)
+    cm.accelerations(0.0, q, u, p)  # the single-state path, warmed with these parameters
+    qn = q.copy()
+    qn[0] = np.nan
+    with pytest.raises(StateError, match=r"q\[x1_1\] = nan is not finite"):
+        cm.accelerations(0.0, qn, u, p)
+    with pytest.raises(StateError, match=r"q\[x1_1\] = nan is not finite"):
+        cm.rhs(0.0, np.concatenate([qn, u]), p)
 
 
 def test_singular_mass_matrix_names_the_speed():

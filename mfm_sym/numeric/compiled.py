@@ -210,11 +210,12 @@ long mfmw_one(long what, double t, const double *q, const double *u, const doubl
     }
 }
 
-/* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU)] */
-long mfmw_call(long what, double t, double *w)
+/* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU) | what | t]
+   (one pointer argument: the cheapest call through an FFI) */
+long mfmw_call(double *w)
 {
-    enum { NA = NU * NU > NY ? NU * NU : NY };
-    return mfmw_one(what, t, w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
+    enum { NA = NU * NU > NY ? NU * NU : NY, END = NQ + NU + NP + NA + NU };
+    return mfmw_one((long)w[END], w[END + 1], w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
 }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
@@ -448,7 +449,7 @@ class CompiledModel(NumericBackend):
         self._np = len(self.parameters)
         self._opt = opt
         call = lib.mfmw_call
-        call.restype, call.argtypes = _I, [_I, _F, _D]
+        call.restype, call.argtypes = _I, [_D]
         self._c_call = call
         self._fast_p: dict = {}
         self._lock = threading.Lock()
@@ -456,7 +457,9 @@ class CompiledModel(NumericBackend):
         nq, nf, npar = self._nq, self._nf, self._np
         self._qshape, self._ushape, self._yshape = (nq,), (nf,), (nq + nf,)
         na = max(nf * nf, nq + nf)
-        self._work = np.zeros(nq + nf + npar + na + nf)
+        self._work = np.zeros(nq + nf + npar + na + nf + 2)
+        self._i_what = nq + nf + npar + na + nf
+        self._i_t = self._i_what + 1
         self._wp = self._work.ctypes.data
         o = nq + nf + npar
         self._slices = (slice(0, nq), slice(nq, nq + nf), slice(nq + nf, o))
@@ -477,18 +480,30 @@ class CompiledModel(NumericBackend):
         if self._loaded is not pv:
             w[sp_] = pv
             self._loaded = pv
-        return self._c_call(what, t_val, self._wp) == -1
+        w[self._i_what] = what
+        w[self._i_t] = t_val
+        return self._c_call(self._wp) == -1
 
     def accelerations(self, t_val, q, u, p):
         # the most frequent call (a forward-dynamics step), written out: the checks of _fast and _run
         hit = self._fast_p.get("accelerations")
         if hit is not None and hit[0] is p and type(q) is np.ndarray and type(u) is np.ndarray \
-                and q.shape == self._qshape and u.shape == self._ushape and q.dtype.kind == "f" \
-                and u.dtype.kind == "f" and isinstance(t_val, (float, int)) \
-                and hit[1] == tuple(map(p.get, self.parameters)):
+                and q.dtype is _F64 and u.dtype is _F64 and q.shape == self._qshape and u.shape == self._ushape \
+                and isinstance(t_val, (float, int)) and hit[1] == tuple(map(p.get, self.parameters)):
             pv = hit[2]
-        else:
-            pv = self._fast("accelerations", t_val, q, u, p, array=True)
+            w, (sq, su, sp_) = self._work, self._slices
+            with self._lock:
+                w[sq] = q
+                w[su] = u
+                if self._loaded is not pv:
+                    w[sp_] = pv
+                    self._loaded = pv
+                w[self._i_what] = 0.0
+                w[self._i_t] = t_val
+                if self._c_call(self._wp) == -1:
+                    return self._a_view.copy()
+            return super().accelerations(t_val, q, u, p)
+        pv = self._fast("accelerations", t_val, q, u, p, array=True)
         if pv is not None:
             with self._lock:
                 if self._run(0, t_val, q, u, pv):
