@@ -177,7 +177,7 @@ def test_exercise_prompts_use_the_thesis_notation():
 
     leaks = {}
     for eid in list_exercises():
-        text = exercise(eid, 0).prompt
+        text = re.sub(r"`[^`]*`", "", exercise(eid, 0).prompt)       # names in code are the names to type
         found = re.findall(r"[A-Za-z]+_\{d+ot\}|\bMc\b|\bFw_|x_\{\d\d\}", text)
         if found:
             leaks[eid] = found
