@@ -107,19 +107,25 @@ def _rational(x: float, where: str) -> sp.Rational:
 
 
 def _normalise_symbols(expr: sp.Expr, where: str, exact: bool = True) -> sp.Expr:
-    """One name, one symbol: every Symbol becomes the real Symbol of its name; Floats become rationals
-    (``exact``)."""
+    """Symbols are real: a Symbol without assumptions becomes the real Symbol of its name (one
+    already known to be real, e.g. ``positive=True``, is kept); Floats become rationals (``exact``).
+    A model then keeps one symbol per name (:meth:`Model._one_symbol_per_name`)."""
     rep: dict = {}
     for s in expr.atoms(sp.Symbol):
         if isinstance(s, sp.Dummy):
             raise ModelError(f"{where}: {s!r} is a Dummy symbol; use a named Symbol or a string")
-        plain = t if s.name == "t" else sp.Symbol(s.name, real=True)
+        plain = t if s.name == "t" else s if s.is_real else sp.Symbol(s.name, real=True)
         if s != plain:
             rep[s] = plain
     if exact:
         for f in expr.atoms(sp.Float):
             rep[f] = _rational(float(f), where)
     return expr.xreplace(rep) if rep else expr
+
+
+def _given_assumptions(s: sp.Symbol) -> str:
+    given = getattr(s, "_assumptions_orig", None) or {}
+    return ", ".join(f"{k}={v}" for k, v in sorted(given.items())) or "no assumptions"
 
 
 def _as_expr(value, where: str, exact: bool = True) -> sp.Expr:
@@ -328,6 +334,7 @@ class Model:
         self.actuators: list[Actuator] = []
         self.prescriptions: dict[sp.Symbol, Prescription] = {}
         self.description = ""
+        self._symbols: dict[str, sp.Symbol] = {}  # one symbol per name (see _one_symbol_per_name)
         #: LaTeX names for symbols, used by the printers (x1_2 → x^{(1)}_{2} and so on)
         self.latex_names: dict[sp.Symbol, str] = {}
         #: default values of parameters by name (set by importers such as :meth:`from_urdf`)
@@ -494,10 +501,28 @@ class Model:
         return J
 
     def _expr(self, value, where: str) -> sp.Expr:
-        return _as_expr(value, where, self.exact)
+        return self._one_symbol_per_name(_as_expr(value, where, self.exact), where)
 
     def _vector(self, value, n: int, where: str) -> sp.Matrix:
-        return _as_vector(value, n, where, self.exact)
+        return self._one_symbol_per_name(_as_vector(value, n, where, self.exact), where)
+
+    def _one_symbol_per_name(self, expr, where: str):
+        """A name means one symbol in a model: the first symbol given for a name is kept (with its
+        assumptions, e.g. ``positive=True``); a later plain real one of that name (a string
+        ``"l"``, ``sp.Symbol("l")``) is that symbol; two symbols of one name with different
+        assumptions are refused here, never met as a crash at evaluation."""
+        rep = {}
+        # symbols with assumptions of their own first, so the order within one expression does not matter
+        for s in sorted(expr.free_symbols, key=lambda s: (s == sp.Symbol(s.name, real=True), s.name)):
+            known = self._symbols.setdefault(s.name, s)
+            if known == s:
+                continue
+            if s == sp.Symbol(s.name, real=True):
+                rep[s] = known
+            else:
+                raise ModelError(f"{where}: the name {s.name!r} means two different symbols in model "
+                                 f"{self.name!r} ({_given_assumptions(known)} and {_given_assumptions(s)}); use one of them")
+        return expr.xreplace(rep) if rep else expr
 
     def _axis(self, value, where: str) -> sp.Matrix:
         """Axis components as exact numbers or expressions (floats rationalised; unit length is

@@ -231,3 +231,15 @@ def test_reserved_coordinate_names_and_state_in_gravity():
     m.add_body("a", mass=1, inertia=(1, 1, 1), joint=Revolute("g"))
     with pytest.raises(ModelError, match="gravity g uses the coordinates or speeds"):
         m.set_gravity("g")
+
+
+def test_a_symbol_keeps_its_assumptions_and_a_name_means_one_symbol():
+    a, l = sp.symbols("a l", positive=True)
+    m = Model("p", dim=2)
+    m.add_body("b", mass="m", inertia="J", joint=Revolute("theta"), cm_offset=(a, -l))
+    m.add_body("c", parent="b", mass="m", inertia="J", joint=Revolute("q"), cm_offset=("l", sp.Symbol("a")))
+    assert [s.name for s in m.parameters].count("l") == 1
+    assert all(s.is_positive for s in m.parameters if s.name in ("a", "l"))
+    with pytest.raises(ModelError, match=r"the name 'a' means two different symbols .*nonnegative=True"):
+        m.add_body("d", parent="c", mass="m", inertia="J", joint=Revolute("r"),
+                   cm_offset=(sp.Symbol("a", nonnegative=True), 0))
