@@ -17,7 +17,7 @@ are kept whole and out of the cse, so each branch is evaluated only when its con
 >>> from mfm_sym import derive, models
 >>> s = System(derive(models.planar_pendulum()))
 >>> [e.name for e in s.coordinates], [e.name for e in s.speeds], [e.name for e in s.parameters]
-(['theta'], ['theta_dot'], ['J', 'g', 'l', 'm'])
+(['theta'], ['theta_dot'], ['m', 'J', 'l', 'g'])
 >>> b = s.block("mass")
 >>> [sym.name for _, _, sym in b.inputs], len(b.outputs)
 (['theta', 'J', 'l', 'm'], 1)
