@@ -20,7 +20,7 @@ are kept whole and out of the cse, so each branch is evaluated only when its con
 (['theta'], ['theta_dot'], ['m', 'J', 'l', 'g'])
 >>> b = s.block("mass")
 >>> [sym.name for _, _, sym in b.inputs], len(b.outputs)
-(['theta', 'J', 'l', 'm'], 1)
+(['theta', 'm', 'J', 'l'], 1)
 """
 
 from __future__ import annotations
