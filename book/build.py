@@ -94,6 +94,9 @@ def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
             raise SystemExit(f"--only: {unknown} not in _toc.yml; choose from {names}")
         skipped = [_source_of(n, book).name for n in names if n not in only]
         config.setdefault("execute", {})["exclude_patterns"] = skipped
+        # the chapters not executed have no glued values: their {glue} roles are left empty, unreported
+        sphinx_config = config.setdefault("sphinx", {}).setdefault("config", {})
+        sphinx_config["suppress_warnings"] = [*sphinx_config.get("suppress_warnings", []), "mystnb.glue"]
     return config
 
 
