@@ -257,3 +257,84 @@ def test_threads_share_a_compiled_model():
     with ThreadPoolExecutor(4) as pool:
         out = list(pool.map(lambda k: cm.accelerations(0.0, Q[k], U[k], p), range(400)))
     np.testing.assert_array_equal(np.array(out), ref)
+
+
+# ---------------------------------------------------------------------------------- bound parameters
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_bound_parameters_agree_with_the_general_path(name):
+    dm, states = _states(name, n=4, seed=5)
+    for backend in (compiled(name), dm.numeric):
+        for t, q, u, p in states:
+            b = backend.bind(p)
+            y = np.concatenate([q, u])
+            pairs = [(b.accelerations(t, q, u), backend.accelerations(t, q, u, dict(p))),
+                     (b.rhs(t, y), backend.rhs(t, y, dict(p))),
+                     (b.mass_matrix(t, q), backend.mass_matrix(t, q, dict(p))),
+                     (b.forcing(t, q, u), backend.forcing(t, q, u, dict(p))),
+                     (b.mass_matrix_and_forcing(t, q, u), backend.mass_matrix_and_forcing(t, q, u, dict(p))),
+                     (b.energy(t, q, u), backend.energy(t, q, u, dict(p)))]
+            for got, ref in pairs:
+                assert relative_error(_flat(got), _flat(ref)) <= TOL, (name, backend.backend)
+            # a batch through the bound object loops in C / numpy and agrees with the single states
+            Q, U = np.tile(q, (3, 1)), np.tile(u, (3, 1))
+            np.testing.assert_allclose(b.accelerations(t, Q, U), np.tile(b.accelerations(t, q, u), (3, 1)),
+                                       rtol=1e-13, atol=1e-13)
+
+
+def test_bound_parameters_refuse_bad_input(crane):
+    cm, q, u, p = crane
+    b = cm.bind(p)
+    b.accelerations(0.0, q, u)  # the fast path, warmed
+    qn = q.copy()
+    qn[0] = np.nan
+    with pytest.raises(StateError, match=r"q\[x1_1\] = nan is not finite"):
+        b.accelerations(0.0, qn, u)
+    with pytest.raises(StateError, match=r"u\[xi_dot\] = inf is not finite"):
+        b.rhs(0.0, np.concatenate([q, u[:-1], [np.inf]]))
+    with pytest.raises(StateError, match="t = nan is not finite"):
+        b.accelerations(float("nan"), q, u)
+    with pytest.raises(StateError, match=r"q needs 14 values .*got shape \(13,\)"):
+        b.accelerations(0.0, q[:-1], u)
+    with pytest.raises(StateError, match=r"q needs 14 values .*got shape \(1, 15\)"):
+        b.accelerations(0.0, np.zeros((1, 15)), u)
+    with pytest.raises(StateError, match=r"y = \[q, u\] needs 22 values"):
+        b.rhs(0.0, np.zeros(21))
+    missing = dict(p)
+    del missing["Mc"]
+    with pytest.raises(ParameterError, match="missing parameter values for Mc .needed by accelerations"):
+        cm.bind(missing).accelerations(0.0, q, u)
+    with pytest.raises(ParameterError, match="'m1' = nan is not finite"):
+        cm.bind(dict(p, m1=float("nan"))).accelerations(0.0, q, u)
+    with pytest.raises(ParameterError, match="must be a dict"):
+        cm.bind([1.0, 2.0])
+    # the values are copied when binding: a later change of the dict is not seen
+    p2 = dict(p)
+    b2 = cm.bind(p2)
+    a = b2.accelerations(0.0, q, u)
+    p2["m1"] *= 2.0
+    np.testing.assert_array_equal(b2.accelerations(0.0, q, u), a)
+    assert not np.allclose(cm.accelerations(0.0, q, u, p2), a)
+
+
+def test_bound_parameters_with_a_callable_take_the_general_path():
+    cm, py = compiled("two_link_arm"), derived("two_link_arm").numeric
+    p = {n: 1.0 for n in cm.parameters}
+    p["tau1"] = lambda t: 2.0 * t
+    q, u = np.array([0.3, -0.4]), np.array([0.1, 0.2])
+    for t in (0.0, 0.5):
+        np.testing.assert_allclose(cm.bind(p).accelerations(t, q, u), py.accelerations(t, q, u, p), rtol=1e-12)
+
+
+def test_threads_share_a_bound_object():
+    from concurrent.futures import ThreadPoolExecutor
+
+    cm = compiled("two_link_arm")
+    b = cm.bind({n: 1.0 for n in cm.parameters})
+    rng = np.random.default_rng(11)
+    Q, U = rng.normal(size=(400, 2)), rng.normal(size=(400, 2))
+    ref = b.accelerations(0.0, Q, U)
+    with ThreadPoolExecutor(4) as pool:
+        out = list(pool.map(lambda k: b.accelerations(0.0, Q[k], U[k]), range(400)))
+    np.testing.assert_array_equal(np.array(out), ref)

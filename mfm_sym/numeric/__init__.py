@@ -13,16 +13,18 @@ Both implement :class:`mfm_sym.numeric.interface.NumericBackend` (the stable int
 * ``p``: a dict of parameter values by name; a value may also be a callable of t; each function
   asks only for the parameters it uses (``parameters_of("mass_matrix")``);
 * ``mass_matrix(t, q, p) @ u̇ = forcing(t, q, u, p)``;
-* a batch: ``q`` of shape (N, n_q), ``u`` (N, n_u), ``t`` a number or (N,) → outputs with a leading N.
+* a batch: ``q`` of shape (N, n_q), ``u`` (N, n_u), ``t`` a number or (N,) → outputs with a leading N;
+* ``bind(p)``: the same functions with the parameters fixed (``b.accelerations(t, q, u)``), the
+  fastest way to call the compiled backend one state at a time.
 
 The symbolic expressions both backends evaluate are in :mod:`mfm_sym.numeric.equations`.
 """
 
 from .equations import Equations
-from .interface import NumericBackend, ParameterError, SingularMassMatrixError, StateError
+from .interface import BoundParameters, NumericBackend, ParameterError, SingularMassMatrixError, StateError
 from .lambdified import LambdifiedModel, NumericModel
 
-__all__ = ["NumericModel", "LambdifiedModel", "CompiledModel", "NumericBackend", "Equations",
+__all__ = ["NumericModel", "LambdifiedModel", "CompiledModel", "NumericBackend", "BoundParameters", "Equations",
            "SingularMassMatrixError", "ParameterError", "StateError", "BuildError", "CompilerNotFoundError",
            "compile_model"]
 

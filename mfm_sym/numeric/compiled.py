@@ -26,9 +26,9 @@ from ..model import t
 from ..progress import stage
 from .build import build_library
 from .equations import Equations
-from .interface import NumericBackend, ParameterError, StateError
+from .interface import BoundParameters, NumericBackend, ParameterError, StateError
 
-__all__ = ["CompiledModel", "compile_model", "SIMULATION_METHODS"]
+__all__ = ["CompiledModel", "CompiledBound", "compile_model", "SIMULATION_METHODS"]
 
 #: the fixed-step methods the library integrates in C, by code
 SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
@@ -37,6 +37,8 @@ _D = ctypes.c_void_p
 _I = ctypes.c_long
 _F = ctypes.c_double
 _F64 = np.dtype(np.float64)
+_ND = np.ndarray
+_T = (float, int, np.float64)  # the types of t the fast path takes
 
 
 def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
@@ -211,12 +213,22 @@ long mfmw_one(long what, double t, const double *q, const double *u, const doubl
 }
 
 /* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU) | what | t]
-   (one pointer argument: the cheapest call through an FFI) */
+   (one pointer argument: the cheapest call through an FFI); _accelerations and _rhs: what fixed */
+static long call_work(long what, double *w)
+{
+    enum { NA = NU * NU > NY ? NU * NU : NY, END = NQ + NU + NP + NA + NU };
+    return mfmw_one(what, w[END + 1], w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
+}
+
 long mfmw_call(double *w)
 {
     enum { NA = NU * NU > NY ? NU * NU : NY, END = NQ + NU + NP + NA + NU };
-    return mfmw_one((long)w[END], w[END + 1], w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
+    return call_work((long)w[END], w);
 }
+
+long mfmw_call_accelerations(double *w) { return call_work(0, w); }
+
+long mfmw_call_rhs(double *w) { return call_work(4, w); }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
 {
@@ -464,7 +476,13 @@ class CompiledModel(NumericBackend):
         o = nq + nf + npar
         self._slices = (slice(0, nq), slice(nq, nq + nf), slice(nq + nf, o))
         self._sa, self._sb = slice(o, o + na), slice(o + na, o + na + nf)
-        self._a_view = self._work[o: o + nf]
+        self._last_bound = None
+        one = ctypes.PyDLL(str(self.path))  # single states: a call this short is cheaper holding the GIL
+        self._c_one = {}
+        for what in ("accelerations", "rhs"):
+            f = getattr(one, "mfmw_call_" + what)
+            f.restype, f.argtypes = _I, [_D]
+            self._c_one[what] = f
 
     # ------------------------------------------------------------------ one state from Python, fast
     # A call with t a number, q and u numeric vectors of the right length and the parameter dict of
@@ -484,31 +502,31 @@ class CompiledModel(NumericBackend):
         w[self._i_t] = t_val
         return self._c_call(self._wp) == -1
 
+    def bind(self, p) -> "CompiledBound":
+        """The numeric functions with the parameters ``p`` fixed (:meth:`NumericBackend.bind`); its
+        ``accelerations(t, q, u)`` and ``rhs(t, y)`` are the fastest single-state calls from Python."""
+        return CompiledBound(self, p)
+
+    def _bound(self, p):
+        """The bound functions of the parameter dict of this call (kept for the next call while the
+        same dict holds the same values), or None for a dict with callables or not a dict."""
+        last = self._last_bound
+        if last is not None and last.source is p and last.p == p:
+            return last
+        if type(p) is not dict or any(callable(v) for v in p.values()):
+            return None
+        b = CompiledBound(self, p)
+        b.source = p
+        self._last_bound = b
+        return b
+
     def accelerations(self, t_val, q, u, p):
-        # the most frequent call (a forward-dynamics step), written out: the checks of _fast and _run
-        hit = self._fast_p.get("accelerations")
-        if hit is not None and hit[0] is p and type(q) is np.ndarray and type(u) is np.ndarray \
-                and q.dtype is _F64 and u.dtype is _F64 and q.shape == self._qshape and u.shape == self._ushape \
-                and isinstance(t_val, (float, int)) and hit[1] == tuple(map(p.get, self.parameters)):
-            pv = hit[2]
-            w, (sq, su, sp_) = self._work, self._slices
-            with self._lock:
-                w[sq] = q
-                w[su] = u
-                if self._loaded is not pv:
-                    w[sp_] = pv
-                    self._loaded = pv
-                w[self._i_what] = 0.0
-                w[self._i_t] = t_val
-                if self._c_call(self._wp) == -1:
-                    return self._a_view.copy()
-            return super().accelerations(t_val, q, u, p)
-        pv = self._fast("accelerations", t_val, q, u, p, array=True)
-        if pv is not None:
-            with self._lock:
-                if self._run(0, t_val, q, u, pv):
-                    return self._a_view.copy()
-        return super().accelerations(t_val, q, u, p)
+        b = self._bound(p)
+        return b.accelerations(t_val, q, u) if b is not None else super().accelerations(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        b = self._bound(p)
+        return b.rhs(t_val, y) if b is not None else super().rhs(t_val, y, p)
 
     def mass_matrix(self, t_val, q, p):
         pv = self._fast("mass_matrix", t_val, q, None, p, array=True)
@@ -534,16 +552,6 @@ class CompiledModel(NumericBackend):
                     w, n = self._work, self._nf
                     return w[self._sa][: n * n].reshape(n, n).copy(), w[self._sb].copy()
         return super().mass_matrix_and_forcing(t_val, q, u, p)
-
-    def rhs(self, t_val, y, p):
-        if type(y) is np.ndarray and y.shape == self._yshape:
-            q, u = y[: self._nq], y[self._nq:]
-            pv = self._fast("rhs", t_val, q, u, p, array=True)
-            if pv is not None:
-                with self._lock:
-                    if self._run(4, t_val, q, u, pv):
-                        return self._work[self._sa][: self._nq + self._nf].copy()
-        return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels
 
@@ -640,6 +648,73 @@ class CompiledModel(NumericBackend):
             raise SingularMassMatrixError(f"model {self.model.name!r}: at t = {t_fail[0]:.6g} " +
                                           self.explain_singular(float(t_fail[0]), z[: self._nq], p))
         return ts, zs, n
+
+
+class CompiledBound(BoundParameters):
+    """The compiled functions with the parameters fixed (:meth:`CompiledModel.bind`).
+
+    ``accelerations(t, q, u)`` and ``rhs(t, y)`` of one state — t a number, q, u (or y) float64
+    vectors of the right length — copy the state into this object's work buffer, which holds the
+    parameter vector since binding, and call C with its address (which checks that the inputs are
+    finite); under a lock, so that threads may share the object. Anything else, and any error
+    (missing parameters, a NaN, a singular M*), takes the general path, which checks and explains.
+    """
+
+    source = None  # the dict bound, when the backend keeps this object for calls with that dict
+
+    def __init__(self, backend: CompiledModel, p):
+        super().__init__(backend, p)
+        nq, nf = backend._nq, backend._nf
+        self._qs, self._us, self._ys = (nq,), (nf,), (nq + nf,)
+        self._ok = set()
+        if not any(callable(v) for v in self.p.values()):
+            for fn in ("accelerations", "rhs"):
+                try:
+                    pv = backend.parameter_vector(self.p, 0.0, fn)
+                except ParameterError:
+                    continue
+                self._ok.add(fn)
+        w = self._w = np.zeros(len(backend._work))
+        if self._ok:
+            w[backend._slices[2]] = pv
+        self._q, self._u, self._y = w[:nq], w[nq: nq + nf], w[: nq + nf]
+        o = backend._sa.start
+        self._a, self._ay = w[o: o + nf], w[o: o + nq + nf]
+        self._it = backend._i_t
+        self._wp = w.ctypes.data
+        self._lock = threading.Lock()
+        self._c_acc = backend._c_one["accelerations"] if "accelerations" in self._ok else None
+        self._c_rhs = backend._c_one["rhs"] if "rhs" in self._ok else None
+
+    def accelerations(self, t_val, q, u) -> np.ndarray:
+        c = self._c_acc
+        if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
+                and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._q[...] = q
+                self._u[...] = u
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._a.copy()
+            finally:
+                lock.release()
+        return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
+
+    def rhs(self, t_val, y) -> np.ndarray:
+        c = self._c_rhs
+        if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._y[...] = y
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._ay.copy()
+            finally:
+                lock.release()
+        return NumericBackend.rhs(self.backend, t_val, y, self.p)
 
 
 def compile_model(derived, *, cache_dir=None, opt: str = "-O2") -> CompiledModel:

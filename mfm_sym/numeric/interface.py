@@ -23,7 +23,7 @@ from scipy.linalg.lapack import dpotrs as _potrs
 from ..model import Free, Spherical
 from .equations import Equations
 
-__all__ = ["NumericBackend", "SingularMassMatrixError", "ParameterError", "StateError"]
+__all__ = ["NumericBackend", "BoundParameters", "SingularMassMatrixError", "ParameterError", "StateError"]
 
 
 class SingularMassMatrixError(np.linalg.LinAlgError):
@@ -167,6 +167,13 @@ class NumericBackend:
         self._fast_p[function] = (p, tuple(map(p.get, self.parameters)), pv)
         return pv
 
+
+    def bind(self, p: Mapping[str, float]) -> "BoundParameters":
+        """The numeric functions with the parameter values ``p`` fixed: ``b = backend.bind(p)``, then
+        ``b.accelerations(t, q, u)``, ``b.rhs(t, y)``, … (the same calls without ``p``, the same checks
+        and errors). ``p`` is copied: bind again after changing a value. The compiled backend gives
+        single states a faster path this way (see :class:`mfm_sym.numeric.compiled.CompiledModel`)."""
+        return BoundParameters(self, p)
 
     # ------------------------------------------------------------------ argument assembly
     def _batch(self, function: str, t_val, q, u, p, *, need_q: bool = True, need_u: bool = True):
@@ -427,6 +434,48 @@ class NumericBackend:
             elif b.coordinates and b.coordinates[0] not in self.model.prescriptions:
                 out.append(0.0)
         return np.array(out)
+
+
+class BoundParameters:
+    """A backend's numeric functions with the parameter values fixed (:meth:`NumericBackend.bind`)."""
+
+    def __init__(self, backend: NumericBackend, p: Mapping[str, float]):
+        if not isinstance(p, Mapping):
+            raise ParameterError(f"model {backend.model.name!r}: parameters must be a dict of values by name, "
+                                 f"got {type(p).__name__}")
+        self.backend = backend
+        #: the bound values (a copy of the dict given)
+        self.p: dict = dict(p)
+
+    def mass_matrix(self, t_val, q) -> np.ndarray:
+        return self.backend.mass_matrix(t_val, q, self.p)
+
+    def forcing(self, t_val, q, u) -> np.ndarray:
+        return self.backend.forcing(t_val, q, u, self.p)
+
+    def mass_matrix_and_forcing(self, t_val, q, u) -> tuple[np.ndarray, np.ndarray]:
+        return self.backend.mass_matrix_and_forcing(t_val, q, u, self.p)
+
+    def qdot(self, t_val, q, u) -> np.ndarray:
+        return self.backend.qdot(t_val, q, u, self.p)
+
+    def accelerations(self, t_val, q, u) -> np.ndarray:
+        return self.backend.accelerations(t_val, q, u, self.p)
+
+    def rhs(self, t_val, y) -> np.ndarray:
+        return self.backend.rhs(t_val, y, self.p)
+
+    def inverse_dynamics(self, t_val, q, u, u_dot) -> np.ndarray:
+        return self.backend.inverse_dynamics(t_val, q, u, u_dot, self.p)
+
+    def energy(self, t_val, q, u):
+        return self.backend.energy(t_val, q, u, self.p)
+
+    def momenta(self, t_val, q, u) -> tuple[np.ndarray, np.ndarray]:
+        return self.backend.momenta(t_val, q, u, self.p)
+
+    def joint_forces(self, t_val, q, u) -> dict[str, float]:
+        return self.backend.joint_forces(t_val, q, u, self.p)
 
 
 def _is_batch(a) -> bool:
