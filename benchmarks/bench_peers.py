@@ -7,7 +7,8 @@ Franka Panda (7 DOF) and the UR5 on a free-flying base (12 essential velocities)
   accelerations, lambdified (derive + lambdify) and compiled (derive + C generation + build, in a
   fresh cache folder), each in a fresh Python process;
 * single call from Python: forward dynamics u̇ = f(t, q, u) per second — ``dm.numeric.accelerations``
-  (lambdify), ``dm.compile().accelerations`` (C), ``pinocchio.aba``, ``modern_robotics.ForwardDynamics``;
+  (lambdify), ``dm.compile().accelerations`` (C, with the parameter dict, and through
+  ``dm.compile().bind(p)``), ``pinocchio.aba``, ``modern_robotics.ForwardDynamics``;
 * batched: N = 10⁴ states in one call (the compiled backend loops in C; lambdify and the peers loop
   in Python);
 * C loop: the same batch, counting only the time in C (the kernel loops over the states);
@@ -189,11 +190,13 @@ def bench_system(name: str, repeat: int) -> dict:
     q, u = ra.random_state(name, rng)
     qp, vp = ra.pinocchio_state(name, q, u)
     tau = np.zeros(pm.nv)
+    bound = cm.bind(p)
     out: dict = {"system": name, "dof": len(dm.speeds)}
     fns = {"single_lambdify": lambda: nm.accelerations(0.0, q, u, p),
            "single_c": lambda: cm.accelerations(0.0, q, u, p),
+           "single_c_bound": lambda: bound.accelerations(0.0, q, u),
            "single_pin": lambda: pin.aba(pm, pd, qp, vp, tau)}
-    counts = {"single_lambdify": 500, "single_c": 20000, "single_pin": 20000, "single_mr": 100}
+    counts = {"single_lambdify": 500, "single_c": 20000, "single_c_bound": 20000, "single_pin": 20000, "single_mr": 100}
     if name in ra.ARMS:
         Ms, Gs, S = _mr_arm(name)
         g = np.array([0, 0, -9.81])
@@ -261,6 +264,7 @@ def _fmt_rate(r: float) -> str:
 def markdown(results: list[dict], header: str) -> str:
     rows = [
         ("single call, lambdify", "single_lambdify", "rate"), ("single call, compiled C", "single_c", "rate"),
+        ("single call, compiled C, `cm.bind(p)`", "single_c_bound", "rate"),
         ("single call, `pin.aba`", "single_pin", "rate"), ("single call, `mr.ForwardDynamics`", "single_mr", "rate"),
         ("batch of 10⁴, compiled C", "batched_c", "rate"), ("batch, lambdify (Python loop)", "batched_lambdify", "rate"),
         ("batch, `pin.aba` in a Python loop", "batched_pin", "rate"), ("C loop (kernel only)", "c_loop", "rate"),

@@ -521,11 +521,15 @@ class CompiledModel(NumericBackend):
         return b
 
     def accelerations(self, t_val, q, u, p):
-        b = self._bound(p)
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
         return b.accelerations(t_val, q, u) if b is not None else super().accelerations(t_val, q, u, p)
 
     def rhs(self, t_val, y, p):
-        b = self._bound(p)
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
         return b.rhs(t_val, y) if b is not None else super().rhs(t_val, y, p)
 
     def mass_matrix(self, t_val, q, p):
