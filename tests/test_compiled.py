@@ -338,3 +338,47 @@ def test_threads_share_a_bound_object():
     with ThreadPoolExecutor(4) as pool:
         out = list(pool.map(lambda k: b.accelerations(0.0, Q[k], U[k]), range(400)))
     np.testing.assert_array_equal(np.array(out), ref)
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_batches_two_states_at_a_time_agree_with_single_states(name):
+    # the batch kernels evaluate states in pairs (two doubles per vector instruction), the last of
+    # an odd batch alone; the single-state path is the scalar code
+    dm, states = _states(name, n=5, seed=7)
+    c = compiled(name)
+    assert "dynamics2(" in c.source, "the two-state kernel is missing"
+    T = np.array([s[0] for s in states])
+    Q, U = np.array([s[1] for s in states]), np.array([s[2] for s in states])
+    p = states[0][3]
+    A, Y = c.accelerations(T, Q, U, p), c.rhs(T, np.hstack([Q, U]), p)
+    for k in range(len(T)):
+        assert relative_error(A[k], c.accelerations(T[k], Q[k], U[k], p)) <= 1e-14, (name, k)
+        assert relative_error(Y[k], c.rhs(T[k], np.concatenate([Q[k], U[k]]), p)) <= 1e-14, (name, k)
+        assert relative_error(A[k], dm.numeric.accelerations(T[k], Q[k], U[k], p)) <= TOL, (name, k)
+
+
+def test_two_state_kernel_is_left_out_where_the_code_branches():
+    from mfm_sym.codegen import system_of
+    from mfm_sym.numeric.compiled import two_lane_dynamics
+
+    system = system_of(derived("planar_pendulum"))
+    assert two_lane_dynamics(system) is not None
+    # a piecewise definition (a branch in C) keeps the batch kernels scalar
+    import dataclasses
+
+    import sympy as sp
+
+    from mfm_sym.codegen.system import Definition
+
+    d0 = system.block("mass", "forcing", "qdot").definitions
+    x = sp.Symbol("x")
+    pw = Definition(sp.Symbol("<pwtest>"), sp.Piecewise((x, x > 0), (0, True)), "piecewise")
+
+    class Branching:
+        def block(self, *groups):
+            return dataclasses.replace(system.block(*groups), definitions=(pw, *d0))
+
+        def __getattr__(self, a):
+            return getattr(system, a)
+
+    assert two_lane_dynamics(Branching()) is None

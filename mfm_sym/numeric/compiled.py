@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import re
 import threading
 
 import numpy as np
@@ -85,11 +86,72 @@ def library_source(derived, system) -> str:
     if nc:
         parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
     parts.append(_extra_kernel("energy_parts", [eq.energy_parts], eq))
+    parts.append(two_lane_dynamics(system) or "")
     parts.append(_KERNELS.replace("PREFIX", pre))
     if nc:
         parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
     parts.append(_LOOPS.replace("PREFIX", pre))
     return "\n".join(parts) + "\n"
+
+
+#: the C functions a two-lane kernel applies lane by lane (anything else keeps the batch kernels scalar)
+_LANE_FUNCTIONS = {"sin": 1, "cos": 1, "tan": 1, "sqrt": 1, "exp": 1, "log": 1, "fabs": 1, "asin": 1, "acos": 1,
+                   "atan": 1, "sinh": 1, "cosh": 1, "tanh": 1, "cbrt": 1, "pow": 2, "atan2": 2, "hypot": 2,
+                   "fmin": 2, "fmax": 2}
+
+
+def two_lane_dynamics(system) -> str | None:
+    """``dynamics2``: the M*, forcing and q̇ of ``dynamics`` for two states at once in GCC vector
+    types (two doubles per SSE2 instruction; the same operations in the same order, lane by lane),
+    or None when the code has branches or functions this cannot take (the batch kernels then stay
+    scalar)."""
+    from ..codegen.c import _Writer
+
+    w = _Writer(system)
+    b = system.block("mass", "forcing", "qdot")
+    if any(d.kind == "piecewise" for d in b.definitions):
+        return None
+    # the names of this function (second-lane arrays, the lanes' times), clear of the model's
+    taken = set(w.names._used)
+    if taken & ({"v2d", "V2"} | {f"l_{fn}" for fn in _LANE_FUNCTIONS}):
+        return None
+
+    def free(base: str) -> str:
+        while base in taken:
+            base += "_"
+        taken.add(base)
+        return base
+
+    arg = {a: (free(a + "1") if a == "t" else a, free(a + "2")) for a in ("t", "q", "u", "p", "m", "f", "qd")}
+    r_ = free("r_")
+    body = [f"    const v2d {w.names[sym]} = {{{array}[{i}], {arg[array][1]}[{i}]}};" for array, i, sym in b.inputs]
+    if b.uses_t:
+        body.append(f"    const v2d t = {{{arg['t'][0]}, {arg['t'][1]}}};")
+    body += [f"    const v2d {w.names[d.symbol]} = V2({w.expr(d.expr)});" for d in b.definitions]
+    for array, group in (("m", "mass"), ("f", "forcing"), ("qd", "qdot")):
+        body += [f"    {{ const v2d {r_} = V2({w.expr(e)}); {array}[{k}] = {r_}[0]; {arg[array][1]}[{k}] = {r_}[1]; }}"
+                 for k, e in enumerate(b.outputs[group])]
+    text = "\n".join(body)
+    calls = set(re.findall(r"\b([A-Za-z_]\w*)\s*\(", text)) - {"V2"}
+    if not calls <= set(_LANE_FUNCTIONS) or any(c in text for c in "?<>!&|"):
+        return None
+    lane = []
+    for fn, n in sorted(_LANE_FUNCTIONS.items()):
+        a = ", ".join(f"v2d x{j}" for j in range(n))
+        lane.append(f"static inline v2d l_{fn}({a}) {{ v2d r = {{"
+                    + ", ".join(f"{fn}({', '.join(f'x{j}[{i}]' for j in range(n))})" for i in range(2)) + "}; return r; }")
+    macros = [f"#define {fn}({', '.join(f'a{j}' for j in range(n))}) l_{fn}({', '.join(f'V2(a{j})' for j in range(n))})"
+              for fn, n in sorted(_LANE_FUNCTIONS.items())]
+    return "\n".join([
+        "#if defined(__GNUC__) && !defined(__TINYC__)", "#define MFMW_TWO_LANES 1",
+        "typedef double v2d __attribute__((vector_size(16)));",
+        "/* a number or a pair as a pair (-0.0 + x is x, signed zeros included) */",
+        "#define V2(x) ((v2d){-0.0, -0.0} + (x))", *lane, *macros,
+        f"static void dynamics2(double {arg['t'][0]}, double {arg['t'][1]}, "
+        + ", ".join(f"const double *{a}, const double *{arg[a][1]}" for a in ("q", "u", "p")) + ", "
+        + ", ".join(f"double *{a}, double *{arg[a][1]}" for a in ("m", "f", "qd")) + ")",
+        "{", "    " + " ".join(f"(void){n};" for a in ("t", "q", "u", "p") for n in arg[a]), text, "}",
+        *[f"#undef {fn}" for fn in sorted(_LANE_FUNCTIONS)], "#endif", ""])
 
 
 def momenta_source(eq: Equations) -> str:
@@ -125,13 +187,23 @@ void mfmw_mass(long n, const double *t, const double *q, const double *p, long p
     for (k = 0; k < n; ++k) PREFIX_mass_matrix(t[k], q + k * NQ, p + k * ps, M + k * NU * NU);
 }
 
-/* u' for each state; returns -1, or the first state at which M* is not positive definite */
+/* u' for each state; returns -1, or the first state at which M* is not positive definite
+   (states in pairs through dynamics2 where the model's code allows) */
 long mfmw_accelerations(long n, const double *t, const double *q, const double *u, const double *p, long ps,
                         double *ud)
 {
     double m[NU * (NU + 1) / 2], f[NU], qd[NQ > 0 ? NQ : 1];
-    long k;
-    for (k = 0; k < n; ++k) {
+    long k = 0;
+#ifdef MFMW_TWO_LANES
+    double m2[NU * (NU + 1) / 2], f2[NU], qd2[NQ > 0 ? NQ : 1];
+    for (; k + 1 < n; k += 2) {
+        dynamics2(t[k], t[k + 1], q + k * NQ, q + (k + 1) * NQ, u + k * NU, u + (k + 1) * NU, p + k * ps,
+                  p + (k + 1) * ps, m, m2, f, f2, qd, qd2);
+        if (solve(m, f, ud + k * NU) != 0) return k;
+        if (solve(m2, f2, ud + (k + 1) * NU) != 0) return k + 1;
+    }
+#endif
+    for (; k < n; ++k) {
         dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, qd);
         if (solve(m, f, ud + k * NU) != 0) return k;
     }
@@ -141,8 +213,18 @@ long mfmw_accelerations(long n, const double *t, const double *q, const double *
 long mfmw_rhs(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *yd)
 {
     double m[NU * (NU + 1) / 2], f[NU];
-    long k;
-    for (k = 0; k < n; ++k) {
+    long k = 0;
+#ifdef MFMW_TWO_LANES
+    double m2[NU * (NU + 1) / 2], f2[NU];
+    for (; k + 1 < n; k += 2) {
+        double *out = yd + k * NY, *out2 = yd + (k + 1) * NY;
+        dynamics2(t[k], t[k + 1], q + k * NQ, q + (k + 1) * NQ, u + k * NU, u + (k + 1) * NU, p + k * ps,
+                  p + (k + 1) * ps, m, m2, f, f2, out, out2);
+        if (solve(m, f, out + NQ) != 0) return k;
+        if (solve(m2, f2, out2 + NQ) != 0) return k + 1;
+    }
+#endif
+    for (; k < n; ++k) {
         double *out = yd + k * NY;
         dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, out);
         if (solve(m, f, out + NQ) != 0) return k;
