@@ -772,6 +772,8 @@ class CompiledBound(BoundParameters):
         self._c_acc = backend._c_one["accelerations"] if "accelerations" in self._ok else None
         self._c_rhs = backend._c_one["rhs"] if "rhs" in self._ok else None
 
+    # accelerations and rhs are written out alike rather than through a shared helper: a further
+    # Python call would cost a tenth of the whole call
     def accelerations(self, t_val, q, u) -> np.ndarray:
         c = self._c_acc
         if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
