@@ -346,7 +346,9 @@ def test_batches_two_states_at_a_time_agree_with_single_states(name):
     # an odd batch alone; the single-state path is the scalar code
     dm, states = _states(name, n=5, seed=7)
     c = compiled(name)
-    assert "dynamics2(" in c.source, "the two-state kernel is missing"
+    # every ready model but the one with a branch (a piecewise prescribed motion) has the kernel
+    branches = name == "simplified_ship_crane_boom_rate"
+    assert ("#define MFMW_TWO_LANES 1" in c.source) is not branches
     T = np.array([s[0] for s in states])
     Q, U = np.array([s[1] for s in states]), np.array([s[2] for s in states])
     p = states[0][3]
@@ -361,24 +363,19 @@ def test_two_state_kernel_is_left_out_where_the_code_branches():
     from mfm_sym.codegen import system_of
     from mfm_sym.numeric.compiled import two_lane_dynamics
 
-    system = system_of(derived("planar_pendulum"))
-    assert two_lane_dynamics(system) is not None
-    # a piecewise definition (a branch in C) keeps the batch kernels scalar
-    import dataclasses
+    assert two_lane_dynamics(system_of(derived("planar_pendulum"))) is not None
+    system = system_of(derived("simplified_ship_crane_boom_rate"))
+    assert any(d.kind == "piecewise" for d in system.block("mass", "forcing", "qdot").definitions)
+    assert two_lane_dynamics(system) is None
 
-    import sympy as sp
 
-    from mfm_sym.codegen.system import Definition
+def test_a_compiler_refusing_the_two_state_kernel_still_builds(tmp_path, monkeypatch):
+    from mfm_sym.numeric import compiled as cmod
 
-    d0 = system.block("mass", "forcing", "qdot").definitions
-    x = sp.Symbol("x")
-    pw = Definition(sp.Symbol("<pwtest>"), sp.Piecewise((x, x > 0), (0, True)), "piecewise")
-
-    class Branching:
-        def block(self, *groups):
-            return dataclasses.replace(system.block(*groups), definitions=(pw, *d0))
-
-        def __getattr__(self, a):
-            return getattr(system, a)
-
-    assert two_lane_dynamics(Branching()) is None
+    monkeypatch.setattr(cmod, "two_lane_dynamics", lambda system: "#define MFMW_TWO_LANES 1\nstatic void dynamics2(void) { not C }\n")
+    dm = derive(models.planar_pendulum())
+    c = dm.compile(cache_dir=tmp_path)
+    assert "#define MFMW_TWO_LANES" not in c.source
+    p = {"m": 1.0, "J": 0.1, "l": 0.5, "g": 9.81}
+    Q, U = np.array([[0.1], [0.2], [0.3]]), np.array([[0.0], [1.0], [-1.0]])
+    np.testing.assert_allclose(c.accelerations(0.0, Q, U, p), dm.numeric.accelerations(0.0, Q, U, p), rtol=1e-12)

@@ -25,7 +25,7 @@ import sympy as sp
 from ..codegen.printers import printer
 from ..model import t
 from ..progress import stage
-from .build import build_library
+from .build import BuildError, build_library
 from .equations import Equations
 from .interface import BoundParameters, NumericBackend, ParameterError, StateError
 
@@ -67,8 +67,9 @@ def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
     return "\n".join(out)
 
 
-def library_source(derived, system) -> str:
-    """One C99 translation unit: the generated header and source, then the batch kernels and loops."""
+def library_source(derived, system, two_lanes: bool = True) -> str:
+    """One C99 translation unit: the generated header and source, then the batch kernels and loops
+    (with ``two_lanes``, the two-state kernel where the model's code allows)."""
     from ..codegen.c import c_prefix, generate_c
 
     files = generate_c(system)
@@ -86,7 +87,7 @@ def library_source(derived, system) -> str:
     if nc:
         parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
     parts.append(_extra_kernel("energy_parts", [eq.energy_parts], eq))
-    parts.append(two_lane_dynamics(system) or "")
+    parts.append((two_lane_dynamics(system) if two_lanes else None) or "")
     parts.append(_KERNELS.replace("PREFIX", pre))
     if nc:
         parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
@@ -519,9 +520,16 @@ class CompiledModel(NumericBackend):
             system = system_of(derived)
             source = library_source(derived, system)
         self.source = source
+        lib_name = "mfm_" + "".join(c if c.isalnum() else "_" for c in name)
         with stage(f"model {name!r}: compile C ({opt})"):
-            self.path, self.built = build_library(source, "mfm_" + "".join(c if c.isalnum() else "_" for c in name),
-                                                  cache_dir=cache_dir, opt=opt)
+            try:
+                self.path, self.built = build_library(source, lib_name, cache_dir=cache_dir, opt=opt)
+            except BuildError as exc:
+                # a compiler that refuses the vector extension still gets the scalar library
+                if "#define MFMW_TWO_LANES" not in source or not str(exc).startswith("compiling the C code"):
+                    raise
+                self.source = source = library_source(derived, system, two_lanes=False)
+                self.path, self.built = build_library(source, lib_name, cache_dir=cache_dir, opt=opt)
         lib = ctypes.CDLL(str(self.path))
         self._lib = lib
         sig = {
