@@ -8,8 +8,12 @@ it once per source (:mod:`mfm_sym.numeric.build`, cached on disk) and loads it w
 :mod:`ctypes` — the standard library's FFI: every entry point takes doubles, ints and pointers to
 double arrays, which ctypes passes without a compile step of its own or a further dependency.
 
-Everything the C reads is checked in Python first (shapes, finite values, parameters), so bad
-input raises an error naming what is wrong; the C itself reports a singular M* by index.
+Batches of accelerations and rhs go through a two-state copy of the dynamics in GCC vector types
+where the model's code has no branches. Single states go through :meth:`CompiledModel.bind` (also
+used, for the last parameter dict, by ``accelerations`` and ``rhs``): a work buffer that holds the
+parameters, one pointer argument to C, which checks that the inputs are finite. Anything else is
+checked in Python first (shapes, finite values, parameters), so bad input raises an error naming
+what is wrong; the C itself reports a singular M* by index.
 """
 
 from __future__ import annotations
