@@ -8,14 +8,19 @@ it once per source (:mod:`mfm_sym.numeric.build`, cached on disk) and loads it w
 :mod:`ctypes` — the standard library's FFI: every entry point takes doubles, ints and pointers to
 double arrays, which ctypes passes without a compile step of its own or a further dependency.
 
-Everything the C reads is checked in Python first (shapes, finite values, parameters), so bad
-input raises an error naming what is wrong; the C itself reports a singular M* by index.
+Batches of accelerations and rhs go through a two-state copy of the dynamics in GCC vector types
+where the model's code has no branches. Single states go through :meth:`CompiledModel.bind` (also
+used, for the last parameter dict, by ``accelerations`` and ``rhs``): a work buffer that holds the
+parameters, one pointer argument to C, which checks that the inputs are finite. Anything else is
+checked in Python first (shapes, finite values, parameters), so bad input raises an error naming
+what is wrong; the C itself reports a singular M* by index.
 """
 
 from __future__ import annotations
 
 import ctypes
 import itertools
+import re
 import threading
 
 import numpy as np
@@ -24,11 +29,11 @@ import sympy as sp
 from ..codegen.printers import printer
 from ..model import t
 from ..progress import stage
-from .build import build_library
+from .build import BuildError, build_library
 from .equations import Equations
-from .interface import NumericBackend, ParameterError, StateError
+from .interface import BoundParameters, NumericBackend, ParameterError, StateError
 
-__all__ = ["CompiledModel", "compile_model", "SIMULATION_METHODS"]
+__all__ = ["CompiledModel", "CompiledBound", "compile_model", "SIMULATION_METHODS"]
 
 #: the fixed-step methods the library integrates in C, by code
 SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
@@ -37,6 +42,8 @@ _D = ctypes.c_void_p
 _I = ctypes.c_long
 _F = ctypes.c_double
 _F64 = np.dtype(np.float64)
+_ND = np.ndarray
+_T = (float, int, np.float64)  # the types of t the fast path takes
 
 
 def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
@@ -64,8 +71,9 @@ def _extra_kernel(name: str, groups: list[list[sp.Expr]], eq: Equations) -> str:
     return "\n".join(out)
 
 
-def library_source(derived, system) -> str:
-    """One C99 translation unit: the generated header and source, then the batch kernels and loops."""
+def library_source(derived, system, two_lanes: bool = True) -> str:
+    """One C99 translation unit: the generated header and source, then the batch kernels and loops
+    (with ``two_lanes``, the two-state kernel where the model's code allows)."""
     from ..codegen.c import c_prefix, generate_c
 
     files = generate_c(system)
@@ -83,11 +91,72 @@ def library_source(derived, system) -> str:
     if nc:
         parts.append(_extra_kernel("joint_rows", [eq.joint], eq))
     parts.append(_extra_kernel("energy_parts", [eq.energy_parts], eq))
+    parts.append((two_lane_dynamics(system) if two_lanes else None) or "")
     parts.append(_KERNELS.replace("PREFIX", pre))
     if nc:
         parts.append(_JOINT_KERNEL.replace("PREFIX", pre))
     parts.append(_LOOPS.replace("PREFIX", pre))
     return "\n".join(parts) + "\n"
+
+
+#: the C functions a two-lane kernel applies lane by lane (anything else keeps the batch kernels scalar)
+_LANE_FUNCTIONS = {"sin": 1, "cos": 1, "tan": 1, "sqrt": 1, "exp": 1, "log": 1, "fabs": 1, "asin": 1, "acos": 1,
+                   "atan": 1, "sinh": 1, "cosh": 1, "tanh": 1, "cbrt": 1, "pow": 2, "atan2": 2, "hypot": 2,
+                   "fmin": 2, "fmax": 2}
+
+
+def two_lane_dynamics(system) -> str | None:
+    """``dynamics2``: the M*, forcing and q̇ of ``dynamics`` for two states at once in GCC vector
+    types (two doubles per SSE2 instruction; the same operations in the same order, lane by lane),
+    or None when the code has branches or functions this cannot take (the batch kernels then stay
+    scalar)."""
+    from ..codegen.c import _Writer
+
+    w = _Writer(system)
+    b = system.block("mass", "forcing", "qdot")
+    if any(d.kind == "piecewise" for d in b.definitions):
+        return None
+    # the names of this function (second-lane arrays, the lanes' times), clear of the model's
+    taken = set(w.names._used)
+    if taken & ({"v2d", "V2"} | {f"l_{fn}" for fn in _LANE_FUNCTIONS}):
+        return None
+
+    def free(base: str) -> str:
+        while base in taken:
+            base += "_"
+        taken.add(base)
+        return base
+
+    arg = {a: (free(a + "1") if a == "t" else a, free(a + "2")) for a in ("t", "q", "u", "p", "m", "f", "qd")}
+    r_ = free("r_")
+    body = [f"    const v2d {w.names[sym]} = {{{array}[{i}], {arg[array][1]}[{i}]}};" for array, i, sym in b.inputs]
+    if b.uses_t:
+        body.append(f"    const v2d t = {{{arg['t'][0]}, {arg['t'][1]}}};")
+    body += [f"    const v2d {w.names[d.symbol]} = V2({w.expr(d.expr)});" for d in b.definitions]
+    for array, group in (("m", "mass"), ("f", "forcing"), ("qd", "qdot")):
+        body += [f"    {{ const v2d {r_} = V2({w.expr(e)}); {array}[{k}] = {r_}[0]; {arg[array][1]}[{k}] = {r_}[1]; }}"
+                 for k, e in enumerate(b.outputs[group])]
+    text = "\n".join(body)
+    calls = set(re.findall(r"\b([A-Za-z_]\w*)\s*\(", text)) - {"V2"}
+    if not calls <= set(_LANE_FUNCTIONS) or any(c in text for c in "?<>!&|"):
+        return None
+    lane = []
+    for fn, n in sorted(_LANE_FUNCTIONS.items()):
+        a = ", ".join(f"v2d x{j}" for j in range(n))
+        lane.append(f"static inline v2d l_{fn}({a}) {{ v2d r = {{"
+                    + ", ".join(f"{fn}({', '.join(f'x{j}[{i}]' for j in range(n))})" for i in range(2)) + "}; return r; }")
+    macros = [f"#define {fn}({', '.join(f'a{j}' for j in range(n))}) l_{fn}({', '.join(f'V2(a{j})' for j in range(n))})"
+              for fn, n in sorted(_LANE_FUNCTIONS.items())]
+    return "\n".join([
+        "#if defined(__GNUC__) && !defined(__TINYC__)", "#define MFMW_TWO_LANES 1",
+        "typedef double v2d __attribute__((vector_size(16)));",
+        "/* a number or a pair as a pair (-0.0 + x is x, signed zeros included) */",
+        "#define V2(x) ((v2d){-0.0, -0.0} + (x))", *lane, *macros,
+        f"static void dynamics2(double {arg['t'][0]}, double {arg['t'][1]}, "
+        + ", ".join(f"const double *{a}, const double *{arg[a][1]}" for a in ("q", "u", "p")) + ", "
+        + ", ".join(f"double *{a}, double *{arg[a][1]}" for a in ("m", "f", "qd")) + ")",
+        "{", "    " + " ".join(f"(void){n};" for a in ("t", "q", "u", "p") for n in arg[a]), text, "}",
+        *[f"#undef {fn}" for fn in sorted(_LANE_FUNCTIONS)], "#endif", ""])
 
 
 def momenta_source(eq: Equations) -> str:
@@ -123,13 +192,23 @@ void mfmw_mass(long n, const double *t, const double *q, const double *p, long p
     for (k = 0; k < n; ++k) PREFIX_mass_matrix(t[k], q + k * NQ, p + k * ps, M + k * NU * NU);
 }
 
-/* u' for each state; returns -1, or the first state at which M* is not positive definite */
+/* u' for each state; returns -1, or the first state at which M* is not positive definite
+   (states in pairs through dynamics2 where the model's code allows) */
 long mfmw_accelerations(long n, const double *t, const double *q, const double *u, const double *p, long ps,
                         double *ud)
 {
     double m[NU * (NU + 1) / 2], f[NU], qd[NQ > 0 ? NQ : 1];
-    long k;
-    for (k = 0; k < n; ++k) {
+    long k = 0;
+#ifdef MFMW_TWO_LANES
+    double m2[NU * (NU + 1) / 2], f2[NU], qd2[NQ > 0 ? NQ : 1];
+    for (; k + 1 < n; k += 2) {
+        dynamics2(t[k], t[k + 1], q + k * NQ, q + (k + 1) * NQ, u + k * NU, u + (k + 1) * NU, p + k * ps,
+                  p + (k + 1) * ps, m, m2, f, f2, qd, qd2);
+        if (solve(m, f, ud + k * NU) != 0) return k;
+        if (solve(m2, f2, ud + (k + 1) * NU) != 0) return k + 1;
+    }
+#endif
+    for (; k < n; ++k) {
         dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, qd);
         if (solve(m, f, ud + k * NU) != 0) return k;
     }
@@ -139,8 +218,18 @@ long mfmw_accelerations(long n, const double *t, const double *q, const double *
 long mfmw_rhs(long n, const double *t, const double *q, const double *u, const double *p, long ps, double *yd)
 {
     double m[NU * (NU + 1) / 2], f[NU];
-    long k;
-    for (k = 0; k < n; ++k) {
+    long k = 0;
+#ifdef MFMW_TWO_LANES
+    double m2[NU * (NU + 1) / 2], f2[NU];
+    for (; k + 1 < n; k += 2) {
+        double *out = yd + k * NY, *out2 = yd + (k + 1) * NY;
+        dynamics2(t[k], t[k + 1], q + k * NQ, q + (k + 1) * NQ, u + k * NU, u + (k + 1) * NU, p + k * ps,
+                  p + (k + 1) * ps, m, m2, f, f2, out, out2);
+        if (solve(m, f, out + NQ) != 0) return k;
+        if (solve(m2, f2, out2 + NQ) != 0) return k + 1;
+    }
+#endif
+    for (; k < n; ++k) {
         double *out = yd + k * NY;
         dynamics(t[k], q + k * NQ, u + k * NU, p + k * ps, m, f, out);
         if (solve(m, f, out + NQ) != 0) return k;
@@ -211,12 +300,22 @@ long mfmw_one(long what, double t, const double *q, const double *u, const doubl
 }
 
 /* mfmw_one on a work buffer [q (NQ) | u (NU) | p (NP) | a (max(NU*NU, NY)) | b (NU) | what | t]
-   (one pointer argument: the cheapest call through an FFI) */
+   (one pointer argument: the cheapest call through an FFI); _accelerations and _rhs: what fixed */
+static long call_work(long what, double *w)
+{
+    enum { NA = NU * NU > NY ? NU * NU : NY, END = NQ + NU + NP + NA + NU };
+    return mfmw_one(what, w[END + 1], w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
+}
+
 long mfmw_call(double *w)
 {
     enum { NA = NU * NU > NY ? NU * NU : NY, END = NQ + NU + NP + NA + NU };
-    return mfmw_one((long)w[END], w[END + 1], w, w + NQ, w + NQ + NU, w + NQ + NU + NP, w + NQ + NU + NP + NA);
+    return call_work((long)w[END], w);
 }
+
+long mfmw_call_accelerations(double *w) { return call_work(0, w); }
+
+long mfmw_call_rhs(double *w) { return call_work(4, w); }
 
 void mfmw_prescribed(long n, const double *t, const double *p, long ps, double *out)
 {
@@ -425,9 +524,16 @@ class CompiledModel(NumericBackend):
             system = system_of(derived)
             source = library_source(derived, system)
         self.source = source
+        lib_name = "mfm_" + "".join(c if c.isalnum() else "_" for c in name)
         with stage(f"model {name!r}: compile C ({opt})"):
-            self.path, self.built = build_library(source, "mfm_" + "".join(c if c.isalnum() else "_" for c in name),
-                                                  cache_dir=cache_dir, opt=opt)
+            try:
+                self.path, self.built = build_library(source, lib_name, cache_dir=cache_dir, opt=opt)
+            except BuildError as exc:
+                # a compiler that refuses the vector extension still gets the scalar library
+                if "#define MFMW_TWO_LANES" not in source or not str(exc).startswith("compiling the C code"):
+                    raise
+                self.source = source = library_source(derived, system, two_lanes=False)
+                self.path, self.built = build_library(source, lib_name, cache_dir=cache_dir, opt=opt)
         lib = ctypes.CDLL(str(self.path))
         self._lib = lib
         sig = {
@@ -464,7 +570,13 @@ class CompiledModel(NumericBackend):
         o = nq + nf + npar
         self._slices = (slice(0, nq), slice(nq, nq + nf), slice(nq + nf, o))
         self._sa, self._sb = slice(o, o + na), slice(o + na, o + na + nf)
-        self._a_view = self._work[o: o + nf]
+        self._last_bound = None
+        one = ctypes.PyDLL(str(self.path))  # single states: a call this short is cheaper holding the GIL
+        self._c_one = {}
+        for what in ("accelerations", "rhs"):
+            f = getattr(one, "mfmw_call_" + what)
+            f.restype, f.argtypes = _I, [_D]
+            self._c_one[what] = f
 
     # ------------------------------------------------------------------ one state from Python, fast
     # A call with t a number, q and u numeric vectors of the right length and the parameter dict of
@@ -484,31 +596,35 @@ class CompiledModel(NumericBackend):
         w[self._i_t] = t_val
         return self._c_call(self._wp) == -1
 
+    def bind(self, p) -> "CompiledBound":
+        """The numeric functions with the parameters ``p`` fixed (:meth:`NumericBackend.bind`); its
+        ``accelerations(t, q, u)`` and ``rhs(t, y)`` are the fastest single-state calls from Python."""
+        return CompiledBound(self, p)
+
+    def _bound(self, p):
+        """The bound functions of the parameter dict of this call (kept for the next call while the
+        same dict holds the same values), or None for a dict with callables or not a dict."""
+        last = self._last_bound
+        if last is not None and last.source is p and last.p == p:
+            return last
+        if type(p) is not dict or any(callable(v) for v in p.values()):
+            return None
+        b = CompiledBound(self, p)
+        b.source = p
+        self._last_bound = b
+        return b
+
     def accelerations(self, t_val, q, u, p):
-        # the most frequent call (a forward-dynamics step), written out: the checks of _fast and _run
-        hit = self._fast_p.get("accelerations")
-        if hit is not None and hit[0] is p and type(q) is np.ndarray and type(u) is np.ndarray \
-                and q.dtype is _F64 and u.dtype is _F64 and q.shape == self._qshape and u.shape == self._ushape \
-                and isinstance(t_val, (float, int)) and hit[1] == tuple(map(p.get, self.parameters)):
-            pv = hit[2]
-            w, (sq, su, sp_) = self._work, self._slices
-            with self._lock:
-                w[sq] = q
-                w[su] = u
-                if self._loaded is not pv:
-                    w[sp_] = pv
-                    self._loaded = pv
-                w[self._i_what] = 0.0
-                w[self._i_t] = t_val
-                if self._c_call(self._wp) == -1:
-                    return self._a_view.copy()
-            return super().accelerations(t_val, q, u, p)
-        pv = self._fast("accelerations", t_val, q, u, p, array=True)
-        if pv is not None:
-            with self._lock:
-                if self._run(0, t_val, q, u, pv):
-                    return self._a_view.copy()
-        return super().accelerations(t_val, q, u, p)
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
+        return b.accelerations(t_val, q, u) if b is not None else super().accelerations(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
+        return b.rhs(t_val, y) if b is not None else super().rhs(t_val, y, p)
 
     def mass_matrix(self, t_val, q, p):
         pv = self._fast("mass_matrix", t_val, q, None, p, array=True)
@@ -534,16 +650,6 @@ class CompiledModel(NumericBackend):
                     w, n = self._work, self._nf
                     return w[self._sa][: n * n].reshape(n, n).copy(), w[self._sb].copy()
         return super().mass_matrix_and_forcing(t_val, q, u, p)
-
-    def rhs(self, t_val, y, p):
-        if type(y) is np.ndarray and y.shape == self._yshape:
-            q, u = y[: self._nq], y[self._nq:]
-            pv = self._fast("rhs", t_val, q, u, p, array=True)
-            if pv is not None:
-                with self._lock:
-                    if self._run(4, t_val, q, u, pv):
-                        return self._work[self._sa][: self._nq + self._nf].copy()
-        return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels
 
@@ -640,6 +746,75 @@ class CompiledModel(NumericBackend):
             raise SingularMassMatrixError(f"model {self.model.name!r}: at t = {t_fail[0]:.6g} " +
                                           self.explain_singular(float(t_fail[0]), z[: self._nq], p))
         return ts, zs, n
+
+
+class CompiledBound(BoundParameters):
+    """The compiled functions with the parameters fixed (:meth:`CompiledModel.bind`).
+
+    ``accelerations(t, q, u)`` and ``rhs(t, y)`` of one state — t a number, q, u (or y) float64
+    vectors of the right length — copy the state into this object's work buffer, which holds the
+    parameter vector since binding, and call C with its address (which checks that the inputs are
+    finite); under a lock, so that threads may share the object. Anything else, and any error
+    (missing parameters, a NaN, a singular M*), takes the general path, which checks and explains.
+    """
+
+    source = None  # the dict bound, when the backend keeps this object for calls with that dict
+
+    def __init__(self, backend: CompiledModel, p):
+        super().__init__(backend, p)
+        nq, nf = backend._nq, backend._nf
+        self._qs, self._us, self._ys = (nq,), (nf,), (nq + nf,)
+        self._ok = set()
+        if not any(callable(v) for v in self.p.values()):
+            for fn in ("accelerations", "rhs"):
+                try:
+                    pv = backend.parameter_vector(self.p, 0.0, fn)
+                except ParameterError:
+                    continue
+                self._ok.add(fn)
+        w = self._w = np.zeros(len(backend._work))
+        if self._ok:
+            w[backend._slices[2]] = pv
+        self._q, self._u, self._y = w[:nq], w[nq: nq + nf], w[: nq + nf]
+        o = backend._sa.start
+        self._a, self._ay = w[o: o + nf], w[o: o + nq + nf]
+        self._it = backend._i_t
+        self._wp = w.ctypes.data
+        self._lock = threading.Lock()
+        self._c_acc = backend._c_one["accelerations"] if "accelerations" in self._ok else None
+        self._c_rhs = backend._c_one["rhs"] if "rhs" in self._ok else None
+
+    # accelerations and rhs are written out alike rather than through a shared helper: a further
+    # Python call would cost a tenth of the whole call
+    def accelerations(self, t_val, q, u) -> np.ndarray:
+        c = self._c_acc
+        if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
+                and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._q[...] = q
+                self._u[...] = u
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._a.copy()
+            finally:
+                lock.release()
+        return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
+
+    def rhs(self, t_val, y) -> np.ndarray:
+        c = self._c_rhs
+        if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._y[...] = y
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._ay.copy()
+            finally:
+                lock.release()
+        return NumericBackend.rhs(self.backend, t_val, y, self.p)
 
 
 def compile_model(derived, *, cache_dir=None, opt: str = "-O2") -> CompiledModel:
