@@ -22,7 +22,7 @@ def derived(name: str):
 
 _CALLS = ("The generated functions take `mass_matrix(t, q, p)` and `forcing(t, q, u, p)`: `q` holds the free "
           "configuration (`DerivedModel.coordinates`: a free or spherical base gives its position, then $R$ row by "
-          "row), `u` the free essential velocities (`DerivedModel.speeds`) and `p` the parameters sorted by name "
+          "row), `u` the free essential velocities (`DerivedModel.speeds`) and `p` the parameters in the model's order "
           "(`DerivedModel.parameters`). The state is `y = [q, u]`.")
 
 
