@@ -122,14 +122,16 @@ def test_non_writable_cache_folder_is_a_clear_error(tmp_path):
     ro.mkdir()
     ro.chmod(0o500)
     try:
-        if os.access(ro, os.W_OK):  # pragma: no cover - running as root
-            pytest.skip("the folder stays writable for this user (root)")
+        if os.access(ro, os.W_OK):  # root writes anywhere on a normal file system: use one it cannot write
+            ro = Path("/proc/self")
+            if not ro.is_dir() or os.access(ro, os.W_OK):
+                pytest.skip("no folder here that this user (root) cannot write")
         with pytest.raises(BuildError, match="not a writable folder.*MFM_CACHE_DIR"):
             derive(models.planar_pendulum()).compile(cache_dir=ro)
         with pytest.raises(BuildError, match="cannot create the cache folder"):
             derive(models.planar_pendulum()).compile(cache_dir=ro / "sub")
     finally:
-        ro.chmod(0o700)
+        (tmp_path / "ro").chmod(0o700)
 
 
 def test_cache_folder_that_is_a_file_is_a_clear_error(tmp_path):
