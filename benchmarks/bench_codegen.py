@@ -49,7 +49,7 @@ from sympy.physics.mechanics import KanesMethod, Point, ReferenceFrame, RigidBod
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mfm_sym import derive, models  # noqa: E402
+from mfm_sym import derive, external_tools, models  # noqa: E402
 from mfm_sym.codegen import generate, system_of  # noqa: E402
 from mfm_sym.codegen.checking import sample_inputs, so3_step_reference  # noqa: E402
 from mfm_sym.thesis.parameters import model_parameters  # noqa: E402
@@ -250,8 +250,8 @@ def build_c(dm, y0, p, folder: Path) -> Path:
               .replace("{P0}", "{" + (", ".join(repr(float(v)) for v in p) or "0") + "}"))
     (folder / "driver.c").write_text(driver)
     exe = folder / "bench"
-    subprocess.run([shutil.which("gcc") or "gcc", "-O2", "-std=c99", "-D_POSIX_C_SOURCE=199309L", "-Wall", "-Wextra",
-                    "-Werror", "-o", str(exe), str(folder / "driver.c"), str(src), "-lm"], check=True)
+    external_tools.run("gcc", ["-O2", "-std=c99", "-D_POSIX_C_SOURCE=199309L", "-Wall", "-Wextra",
+                              "-Werror", "-o", str(exe), str(folder / "driver.c"), str(src), "-lm"], check=True)
     return exe
 
 
@@ -392,7 +392,7 @@ def thesis_run(work: Path) -> dict:
 
 
 def machine() -> dict:
-    gcc = subprocess.run([shutil.which("gcc") or "gcc", "--version"], capture_output=True, text=True).stdout.splitlines()
+    gcc = external_tools.run("gcc", ["--version"]).stdout.splitlines()
     cpu = platform.processor() or platform.machine()
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -459,7 +459,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", type=Path, help="write the results as JSON here")
     ap.add_argument("--markdown", type=Path, help="write a Markdown summary here")
     args = ap.parse_args(argv)
-    if shutil.which("gcc") is None:
+    if external_tools.find("gcc") is None:
         print("gcc is needed for the C column", file=sys.stderr)
         return 2
     names = ([] if args.no_ship_crane else ["ship_crane"]) + [f"chain{n}" for n in range(args.links[0], args.links[1] + 1)]

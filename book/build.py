@@ -17,6 +17,9 @@ After Sphinx, the live cells' files (book/live: the loader, the worker, Pyodide 
 sympy/mpmath wheels from PyPI and a wheel of mfm_sym built from the checkout) are copied into
 ``_build/html/_static/live`` by ``book/live/assets.py``; see "Live cells" in book/README.md.
 
+Jupyter Book and every program it starts run in :func:`mfm_sym.external_tools.environment`:
+a home folder of their own, so nothing a user's home folder holds (or lacks) changes the build.
+
 The exit status is 0 only if Sphinx reported no warning and no cell failed.
 """
 
@@ -32,6 +35,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
+
+from mfm_sym import external_tools
 
 BOOK = Path(__file__).resolve().parent
 
@@ -81,7 +86,7 @@ def _warm_up_matplotlib() -> None:
     book's ``stderr_output: warn`` would turn into a build warning.
     """
     subprocess.run([sys.executable, "-c", "import matplotlib.pyplot"], stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, check=False)
+                   stderr=subprocess.DEVNULL, check=False, env=external_tools.environment())
 
 
 def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
@@ -119,8 +124,10 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
         config_path.write_text(yaml.safe_dump(config_for(only, book)), encoding="utf8")
         command += ["build", str(book), "--path-output", str(output), "--config", str(config_path),
                     "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
+        # the kernels, matplotlib and IPython get a home folder of their own: no user's start-up
+        # files, kernel specs or caches change what the book shows
         proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              text=True)
+                              text=True, env=external_tools.environment())
     log, html = proc.stdout, output / "_build" / "html"
     if (book / "live").is_dir() and html.is_dir():
         log += f"live cells: staged in {_live_assets().stage(html, output / '_build' / '.live_cache')}\n"

@@ -15,21 +15,18 @@ import subprocess
 import tempfile
 import time
 
+from mfm_sym import external_tools
+
 
 def find_chromium() -> str | None:
-    """The Chromium executable on PATH, or None."""
-    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
+    """The Chromium executable (``mfm_sym.external_tools``), or None."""
+    return external_tools.find("chromium")
 
 
 CHROMIUM = find_chromium()
 SKIP_REASON = "headless Chromium is not installed (Debian: apt-get install -y chromium)"
-BASE_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-              "--disable-background-networking", "--disable-component-update", "--disable-sync",
-              "--disable-extensions"]
+#: the flags of every start: headless, no background connections, no crash reporter, no user state
+BASE_FLAGS = [*external_tools.TOOLS["chromium"].flags, "--disable-dev-shm-usage"]
 #: WebGL in headless Chromium needs the SwiftShader software renderer
 WEBGL_FLAGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
 
@@ -53,7 +50,7 @@ class Chromium:
              f"--window-size={window[0]},{window[1]}", f"--user-data-dir={self.profile}",
              "--remote-debugging-pipe", "about:blank"],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-            preexec_fn=wire_pipes, close_fds=False)
+            preexec_fn=wire_pipes, close_fds=False, env=external_tools.environment())
         os.close(to_browser_r)
         os.close(from_browser_w)
         self._buffer = b""

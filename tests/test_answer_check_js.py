@@ -7,7 +7,6 @@ from __future__ import annotations
 import importlib.util
 import json
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -15,6 +14,7 @@ import pytest
 import sympy as sp
 
 import mfm_sym.exercises as exercises
+from mfm_sym import external_tools
 from mfm_sym.exercises.equivalence import check_equivalent, export_for_browser
 from mfm_sym.exercises.safe_parse import (
     DEFAULT_FUNCTIONS,
@@ -34,7 +34,7 @@ def _load_hostile_inputs():
     return module.load_hostile_inputs()
 
 
-NODE = shutil.which("node")
+NODE = external_tools.find("node")
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is not installed: the browser checker runs in node here")
 
 JS_DIR = Path(exercises.__file__).parent / "js"

@@ -23,13 +23,13 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from mfm_sym import derive
+from mfm_sym import derive, external_tools
 from mfm_sym.codegen import generate, generate_source
 from mfm_sym.codegen.checking import CHECK_MODELS, compare_with_reference, sample_inputs
 from mfm_sym.lie.numeric import rot1, rot2, rot3, tilde
 from mfm_sym.thesis.parameters import model_parameters
 
-GCC = shutil.which("gcc")
+GCC = external_tools.find("gcc")
 pytestmark = pytest.mark.skipif(GCC is None, reason="gcc is not installed: the generated C cannot be compiled")
 
 CFLAGS = ["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-fPIC", "-shared"]

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import re
-import shutil
 import subprocess
 from functools import lru_cache
 from pathlib import Path
@@ -24,12 +23,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mfm_sym import derive
+from mfm_sym import derive, external_tools
 from mfm_sym.codegen import generate, generate_source
 from mfm_sym.codegen.checking import CHECK_MODELS, compare_with_reference, sample_inputs
 from mfm_sym.lie.numeric import rot1, rot2, rot3
 
-NODE = shutil.which("node") or ("/usr/bin/node" if Path("/usr/bin/node").exists() else None)
+NODE = external_tools.find("node")
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is not installed: the generated JavaScript cannot be run")
 
 TOLERANCE = 1e-12

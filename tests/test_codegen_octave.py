@@ -14,7 +14,6 @@ The tests that run Octave are skipped when ``octave-cli`` is not installed (Debi
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 from functools import lru_cache
 from pathlib import Path
@@ -22,12 +21,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mfm_sym import derive
+from mfm_sym import derive, external_tools
 from mfm_sym.codegen import generate, generate_source
 from mfm_sym.codegen.checking import CHECK_MODELS, compare_with_reference, sample_inputs
 from mfm_sym.lie.numeric import rot1, rot2, rot3
 
-OCTAVE = shutil.which("octave-cli")
+OCTAVE = external_tools.find("octave")
 needs_octave = pytest.mark.skipif(
     OCTAVE is None, reason="octave-cli is not installed (Debian package 'octave'): the generated .m files cannot be run")
 
@@ -51,8 +50,7 @@ def matrix(rows, ncols: int) -> str:
 def octave(folder: Path, script: str) -> subprocess.CompletedProcess:
     path = folder / "driver_script.m"
     path.write_text(script)
-    return subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "--no-history", str(path)],
-                          capture_output=True, text=True, timeout=600, cwd=str(folder))
+    return external_tools.run("octave", [str(path)], timeout=600, cwd=str(folder))
 
 
 @needs_octave

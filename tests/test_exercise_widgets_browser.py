@@ -22,11 +22,12 @@ import pytest
 from chromium import CHROMIUM, SKIP_REASON, Chromium
 
 import mfm_sym.exercises as exercises
+from mfm_sym import external_tools
 from mfm_sym.exercises import exercise, list_exercises
 from mfm_sym.exercises.bank import answer_text
 from mfm_sym.exercises.web import browser_widget, checker_script_html, standalone_page, widget_html
 
-NODE = shutil.which("node")
+NODE = external_tools.find("node")
 RUNNER = Path(exercises.__file__).parent / "js" / "run_checks.js"
 
 

@@ -9,13 +9,11 @@ from the thesis. They agree to the rounding of the printed coefficients.
 from __future__ import annotations
 
 import math
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
-from mfm_sym import models
+from mfm_sym import external_tools, models
 from mfm_sym.lie import numeric as lnum
 from mfm_sym.thesis import appendix_d as ad
 from mfm_sym.thesis import parameters as P
@@ -568,7 +566,7 @@ def test_parameters_record_sources_and_the_js_digit_swap():
 # The MATLAB of appendix D, run by Octave (whose element-wise broadcasting and assignment rules
 # match MATLAB's for numeric arrays). The expressions are the printed ones, whitespace removed,
 # with the transcription judgements of mfm_sym.thesis.appendix_d applied as explicit edits.
-_OCTAVE = shutil.which("octave")
+_OCTAVE = external_tools.find("octave")
 needs_octave = pytest.mark.skipif(
     _OCTAVE is None, reason="GNU Octave is not installed; these tests only cross-check the MATLAB semantics"
 )
@@ -636,11 +634,8 @@ def _octave(tmp_path, files: dict[str, str], script: str) -> str:
     for name, body in files.items():
         (tmp_path / name).write_text(body)
     (tmp_path / "check_appendix_d.m").write_text(script)
-    run = subprocess.run(
-        [_OCTAVE, "--no-gui", "--quiet", "--norc", "--no-window-system", "check_appendix_d.m"],
-        cwd=tmp_path, capture_output=True, text=True, timeout=120,
-    )
-    assert run.returncode == 0, run.stderr
+    run = external_tools.run("octave", ["check_appendix_d.m"], cwd=tmp_path, timeout=120)
+    assert run.returncode == 0 and not run.stderr, run.stderr
     return run.stdout
 
 

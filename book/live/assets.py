@@ -21,6 +21,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from mfm_sym import external_tools
+
 LIVE = Path(__file__).resolve().parent
 REPO = LIVE.parents[1]
 SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py")
@@ -30,7 +32,8 @@ PYODIDE_FILES = ("pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_s
 
 
 def _run(command: list[str], cwd: Path = REPO) -> None:
-    proc = subprocess.run(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.run(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          env=external_tools.environment())
     if proc.returncode:
         raise SystemExit(f"live assets: {' '.join(command)} failed:\n{proc.stdout[-3000:]}")
 
@@ -51,10 +54,9 @@ def pyodide_folder(repo: Path = REPO) -> Path:
         return json.loads(meta.read_text(encoding="utf8"))["version"] if meta.is_file() else None
 
     if installed() != wanted:
-        npm = shutil.which("npm")
-        if npm is None:
+        if external_tools.find("npm") is None:
             raise SystemExit("live assets: npm is needed to install the pinned Pyodide (Debian: apt-get install npm)")
-        _run([npm, "ci", "--ignore-scripts", "--no-audit", "--no-fund"], repo)
+        _run(external_tools.command("npm", "ci", "--ignore-scripts"), repo)
     if installed() != wanted:
         raise SystemExit(f"live assets: node_modules/pyodide is {installed()}, package-lock.json pins {wanted}")
     return folder
