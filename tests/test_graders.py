@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from course_helpers import fill, key
+from mfm_sym import external_tools
 from mfm_sym.cli import main
 from mfm_sym.exercises.course.gradebook import Gradebook
 
@@ -31,7 +32,13 @@ def _missing(module: str) -> bool:
 @pytest.fixture
 def tool_env(monkeypatch):
     """The tools run in this process with this Python's scripts on PATH (nbgrader calls alembic),
-    and the kernels they start import this checkout's mfm_sym."""
+    the kernels they start import this checkout's mfm_sym, and their home and XDG folders are
+    mfm_sym.external_tools' own (no user's Jupyter, nbgrader or otter configuration is read)."""
+    for key, value in external_tools.environment({}).items():
+        if key == "HOME" or key.startswith("XDG_"):
+            monkeypatch.setenv(key, value)
+    monkeypatch.delenv("JUPYTER_CONFIG_DIR", raising=False)
+    monkeypatch.delenv("JUPYTER_DATA_DIR", raising=False)
     monkeypatch.setenv("PATH", str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(REPO), os.environ.get("PYTHONPATH")])))
 
