@@ -7,8 +7,8 @@ messages, exceptions and every request the page makes. WebGL in headless Chromiu
 SwiftShader software renderer (``--use-angle=swiftshader --enable-unsafe-swiftshader``).
 A screenshot is kept in ``artifacts/screenshots/``.
 
-Needs Debian's ``chromium`` package (``apt-get install -y chromium``) and Node.js with npm to
-build the page (``apt-get install -y nodejs npm``); skipped only when one of them is absent.
+Needs Debian's ``chromium`` package (``apt-get install -y chromium``); skipped only when it is
+absent. Building the page needs no Node.js (the bundle ships in the package).
 """
 
 from __future__ import annotations
@@ -19,7 +19,6 @@ import http.server
 import io
 import json
 import math
-import shutil
 import threading
 import time
 from pathlib import Path
@@ -34,14 +33,10 @@ REPO = Path(__file__).resolve().parents[1]
 SCREENSHOTS = REPO / "artifacts" / "screenshots"
 
 
-pytestmark = [
-    pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON),
-    pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None,
-                       reason="building the page needs Node.js and npm (Debian: apt-get install -y nodejs npm)"),
-]
+pytestmark = [pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)]
 
 WINDOW = (1280, 800)
-PANEL_WIDTH = 350  # px, web/src/style.css #panel
+PANEL_WIDTH = 350  # px, mfm_sym/web/src/style.css #panel
 
 
 # ------------------------------------------------------------------ a minimal DevTools client
