@@ -231,3 +231,56 @@ def test_codegen_in_each_language_and_compile(installed):
     assert any(n.endswith(".c") for n in files["c"]) and any(n.endswith(".h") for n in files["c"])
     assert any(n.endswith(".mjs") for n in files["js"]) and any(n.endswith(".js") for n in files["js"])
     assert any(n.endswith(".m") for n in files["octave"])
+
+
+def test_exercises_generate_and_grade_a_roster_of_two(installed):
+    """s001 hands in the answer key (full marks), s002 a wrong B (no marks): both graded from the installed package."""
+    course = installed.work / "course"
+    course.mkdir()
+    (course / "roster.csv").write_text("id,name\ns001,Ada Lovelace\ns002,Carl Friedrich Gauss\n", encoding="utf-8")
+    (course / "week1.toml").write_text('title = "Smoke"\n\n[[exercise]]\nid = "ch04.pendulum.B"\n', encoding="utf-8")
+    installed.run(["mfm", "exercises", "generate", "--set", "course/week1.toml", "--roster", "course/roster.csv",
+                   "--seed", "7", "--out", "course/week1"])
+    sheets = course / "week1" / "students"
+    assert sorted(p.name for p in sheets.iterdir()) == [f"s00{k}.{ext}" for k in (1, 2) for ext in ("html", "ipynb", "md")]
+    collected = course / "collected"
+    collected.mkdir()
+    shutil.copy2(course / "week1" / "keys" / "s001.ipynb", collected / "s001.ipynb")
+    wrong = json.loads((course / "week1" / "keys" / "s002.ipynb").read_text(encoding="utf-8"))
+    answers = [c for c in wrong["cells"] if "mfm_exercises" in c["metadata"]]
+    assert len(answers) == 1
+    answers[0]["source"] = "```\n[0, 0, 1]\n```"
+    (collected / "s002.ipynb").write_text(json.dumps(wrong), encoding="utf-8")
+    installed.run(["mfm", "exercises", "grade", "course/week1", "--submissions", "course/collected", "--out",
+                   "course/grades.csv"])
+    totals = {r["student_id"]: (float(r["points"]), float(r["max_points"]))
+              for r in csv.DictReader(open(course / "grades_totals.csv", encoding="utf-8"))}
+    assert totals == {"s001": (1.0, 1.0), "s002": (0.0, 1.0)}
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
+def test_3d_page_written_without_node_and_opened_in_chromium(installed):
+    """The page is written with only the new environment on PATH (no node, npm or anything else), opened from
+    file:// in headless Chromium: it renders, fetches nothing, logs no error, and its integrator agrees with the
+    installed package's Python lie-rk4 run over 10 s to 1e-9 rad."""
+    installed.run([str(installed.python), "-m", "mfm_sym.webview", "build", "site"], path=str(installed.bin))
+    installed.run([str(installed.python), "-m", "mfm_sym.webview", "export", "run.json", "--t-end", "10",
+                   "--dt", "0.01"], path=str(installed.bin))
+    page = installed.work / "site" / "index.html"
+    python_run = json.loads((installed.work / "run.json").read_text(encoding="utf-8"))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("HOME", str(installed.home))  # Chromium keeps nothing in the caller's home either
+        browser = Chromium(CHROMIUM, WEBGL_FLAGS, window=(1280, 800))
+    try:
+        session = browser.open(page.as_uri())
+        browser.wait_until(session, "!!(window.mfmTest && window.mfmTest.framesRendered > 10)", what="10 frames")
+        js = browser.evaluate(session, "window.mfmTest.simulate(10, 0.01)")
+        problems, urls = browser.problems(session), browser.requests(session)
+    finally:
+        browser.close()
+    assert problems == []
+    assert urls and all(u.startswith(("file://", "data:", "blob:")) for u in urls), urls
+    assert js["steps"] == 1000 and python_run["t"][-1] == pytest.approx(10.0)
+    expected = [python_run[k][-1] for k in ("roll", "pitch", "yaw")]
+    assert max(map(abs, expected)) > 1e-3, "the reference run barely moves; the comparison would be weak"
+    np.testing.assert_allclose([js["roll"], js["pitch"], js["yaw"]], expected, rtol=0, atol=1e-9)
