@@ -234,7 +234,7 @@ def roll_natural_period(parameters: Mapping[str, float] | None = None, theta: fl
     of the forcing of :meth:`DerivedModel.forcing`), and the roll inertia is M*_ω1ω1 less its
     coupling to the free translations (the Schur complement over ẋ^(1): the ship rolls about the
     common centre of mass, since nothing holds it sideways). T = 2π √(J/k). Neither water's added
-    mass nor damping is included. The same recipe runs in the 3D view (``web/src/engine.js``).
+    mass nor damping is included. The same recipe runs in the 3D view (``mfm_sym/web/src/engine.js``).
     """
     p = afloat_parameters() if parameters is None else {**afloat_parameters(), **parameters}
     p.update(phi_rate=0.0, A=0.0)
