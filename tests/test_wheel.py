@@ -43,6 +43,9 @@ PAGE_FILES = ("mfm_sym/web/src/index.html", "mfm_sym/web/src/style.css", "mfm_sy
 
 
 def _run(cmd: list[str], cwd: Path, env: dict | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
+    """``cmd`` in ``cwd``; without ``env``, the caller's environment less PYTHONPATH (which may point at a checkout)."""
+    if env is None:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
     assert proc.returncode == 0, f"{' '.join(map(str, cmd))} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n" \
                                  f"{proc.stderr[-3000:]}"
@@ -90,6 +93,10 @@ def installed(tmp_path_factory) -> Installed:
     for name in DIST_SOURCES:
         src = REPO / name
         (shutil.copytree(src, source / name, ignore=ignore) if src.is_dir() else shutil.copy2(src, source / name))
+    # what `npm ci` leaves in a checkout (not copied: too big): must stay out of the distributions
+    stray = source / "mfm_sym" / "web" / "node_modules" / "three" / "build" / "three.module.js"
+    stray.parent.mkdir(parents=True)
+    stray.write_text("// installed by npm ci\n", encoding="utf-8")
     sdist = _run([sys.executable, "-W", "always", "-c",
                   f"from setuptools import build_meta; print(build_meta.build_sdist({str(dist)!r}))"], source)
     wheel = _run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps", "--no-build-isolation", "--no-index",
@@ -101,10 +108,11 @@ def installed(tmp_path_factory) -> Installed:
     _run([sys.executable, "-m", "venv", "--without-pip", str(inst.venv)], inst.root)
     site = Path(_run([str(inst.python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                      inst.root).stdout.strip())
+    _run([sys.executable, "-m", "pip", "--python", str(inst.python), "install", "-q", "--no-deps", "--no-index",
+          "--ignore-installed", str(inst.wheel)], inst.root)
+    # after the install, so pip sees an empty environment (not the checkout's editable install among the shared ones)
     shared = dict.fromkeys([sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]])
     (site / "shared_dependencies.pth").write_text("".join(f"{p}\n" for p in shared), encoding="utf-8")
-    _run([sys.executable, "-m", "pip", "--python", str(inst.python), "install", "-q", "--no-deps", "--no-index",
-          str(inst.wheel)], inst.root)
     return inst
 
 
