@@ -230,10 +230,20 @@ def test_codegen_in_each_language_and_compile(installed):
         cm = dm.compile()
         print("error:compiled", np.max(np.abs(cm.rhs(0.3, y, p) - ref)))
         print("error:moving", np.max(np.abs(ref)))
-    """).stdout
-    errors = {k[len("error:"):]: float(v) for k, v in (line.split() for line in out.splitlines()
-                                                        if line.startswith("error:"))}
+        print("case:", json.dumps({"y": y.tolist(), "p": p, "ref": ref.tolist()}))
+    """.replace("import importlib.util, sys", "import importlib.util, json, sys")).stdout
+    lines = out.splitlines()
+    errors = {k[len("error:"):]: float(v) for k, v in (line.split() for line in lines if line.startswith("error:"))}
     assert errors["moving"] > 0.1 and errors["python"] < 1e-12 and errors["compiled"] < 1e-12, errors
+    case = json.loads(next(line for line in lines if line.startswith("case:"))[len("case:"):])
+    node = shutil.which("node")
+    if node:  # the ES module, run by Node.js (tests/test_codegen_js.py covers it in depth)
+        (mjs,) = (installed.work / "gen_js").glob("*.mjs")
+        driver = (f"import * as m from {json.dumps(mjs.as_uri())};\n"
+                  f"const c = {json.dumps(case)};\n"
+                  "console.log(JSON.stringify(m.rhs(0.3, c.y, m.parameterVector(c.p))));\n")
+        got = json.loads(installed.run([node, "--input-type=module", "-e", driver]).stdout)
+        np.testing.assert_allclose(got, case["ref"], rtol=0, atol=1e-12)
     files = {lang: sorted(p.name for p in (installed.work / f"gen_{lang}").iterdir())
              for lang in ("python", "c", "js", "octave")}
     assert any(n.endswith(".c") for n in files["c"]) and any(n.endswith(".h") for n in files["c"])
