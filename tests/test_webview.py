@@ -299,8 +299,8 @@ def test_bundle_carries_the_three_js_license():
 
 @NEEDS_NODE
 def test_bundle_rebuilds_byte_for_byte():
-    """``npm ci`` installs the locked versions (from npm's cache when it has them), then the bundle is rebuilt
-    in memory and compared with the shipped one."""
+    """``npm ci`` installs the locked versions (from npm's cache in the checkout's ``.cache/npm`` when it has
+    them, not from the home folder), then the bundle is rebuilt in memory and compared with the shipped one."""
     lock = json.loads((WEB / "package-lock.json").read_text(encoding="utf-8"))
 
     def installed(name: str) -> str | None:
@@ -308,8 +308,9 @@ def test_bundle_rebuilds_byte_for_byte():
         return json.loads(meta.read_text(encoding="utf-8"))["version"] if meta.is_file() else None
 
     if any(installed(n) != lock["packages"][f"node_modules/{n}"]["version"] for n in ("three", "esbuild")):
-        subprocess.run(["npm", "ci", "--ignore-scripts", "--no-audit", "--no-fund", "--prefer-offline"], cwd=WEB,
-                       check=True, capture_output=True, timeout=600)
+        cache = WEB.parents[1] / ".cache" / "npm"
+        subprocess.run(["npm", "ci", "--ignore-scripts", "--no-audit", "--no-fund", "--prefer-offline", "--cache",
+                        str(cache)], cwd=WEB, check=True, capture_output=True, timeout=600)
     proc = subprocess.run(["node", "build.mjs", "--check"], cwd=WEB, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 

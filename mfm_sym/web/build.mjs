@@ -1,6 +1,6 @@
 // Bundle the page's code with three.js into one classic script (IIFE): dist/app.js.
 //
-//   npm ci --ignore-scripts --offline   # once, in this folder: the versions of package-lock.json
+//   npm ci --ignore-scripts --prefer-offline --cache ../../.cache/npm   # once: package-lock.json's versions
 //   node build.mjs                      # writes dist/app.js (commit it)
 //   node build.mjs --check              # exit 1 when dist/app.js is not what the sources give
 //
