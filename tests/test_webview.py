@@ -14,17 +14,15 @@ import hashlib
 import html.parser
 import json
 import math
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
-from mfm_sym import webview
+from mfm_sym import external_tools, webview
 from mfm_sym.webview import WebViewError
 
 WEB = webview.web_source_dir()
-NEEDS_NODE = pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None,
+NEEDS_NODE = pytest.mark.skipif(external_tools.find("node") is None or external_tools.find("npm") is None,
                                 reason="rebuilding the bundle needs Node.js and npm (Debian: apt-get install -y nodejs npm)")
 
 
@@ -309,9 +307,9 @@ def test_bundle_rebuilds_byte_for_byte():
 
     if any(installed(n) != lock["packages"][f"node_modules/{n}"]["version"] for n in ("three", "esbuild")):
         cache = WEB.parents[1] / ".cache" / "npm"
-        subprocess.run(["npm", "ci", "--ignore-scripts", "--no-audit", "--no-fund", "--prefer-offline", "--cache",
-                        str(cache)], cwd=WEB, check=True, capture_output=True, timeout=600)
-    proc = subprocess.run(["node", "build.mjs", "--check"], cwd=WEB, capture_output=True, text=True, timeout=120)
+        external_tools.run("npm", ["ci", "--ignore-scripts", "--prefer-offline", "--cache", str(cache)], cwd=WEB,
+                           check=True, timeout=600)
+    proc = external_tools.run("node", ["build.mjs", "--check"], cwd=WEB, timeout=120)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 

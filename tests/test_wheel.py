@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from mfm_sym import external_tools
 from chromium import CHROMIUM, SKIP_REASON, WEBGL_FLAGS, Chromium
 
 REPO = Path(__file__).resolve().parents[1]
@@ -236,7 +237,7 @@ def test_codegen_in_each_language_and_compile(installed):
     errors = {k[len("error:"):]: float(v) for k, v in (line.split() for line in lines if line.startswith("error:"))}
     assert errors["moving"] > 0.1 and errors["python"] < 1e-12 and errors["compiled"] < 1e-12, errors
     case = json.loads(next(line for line in lines if line.startswith("case:"))[len("case:"):])
-    node = shutil.which("node")
+    node = external_tools.find("node")
     if node:  # the ES module, run by Node.js (tests/test_codegen_js.py covers it in depth)
         (mjs,) = (installed.work / "gen_js").glob("*.mjs")
         driver = (f"import * as m from {json.dumps(mjs.as_uri())};\n"
