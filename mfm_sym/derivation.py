@@ -594,6 +594,13 @@ class DerivedModel:
                               lambda e: ",\\quad ".join(printing.latex(x, names) for x in e)))
         return steps
 
+    # ------------------------------------------------------------------ joint reactions
+    def reaction_forces(self, t, q, u, p, u_dot=None):
+        """Each joint's force and moment on its child body, by body name (:mod:`mfm_sym.reactions`)."""
+        from .reactions import reaction_forces
+
+        return reaction_forces(self, t, q, u, p, u_dot)
+
 
 def derive(model: Model) -> DerivedModel:
     """Derive the MFM equations of motion of ``model`` (see :class:`DerivedModel`)."""

@@ -1,0 +1,245 @@
+"""Joint reaction forces: what [B] projects away, from the motion by Newton–Euler, leaf to root.
+
+Hamilton's principle gives {δX̃}ᵀ({Ḣ} + [D]{H} − {Q}) = 0 (Eq. 59) only for the virtual
+displacements the joints allow, {δX̃} = [B]{δq} (Eq. 53); so {Ḣ} + [D]{H} − {Q} is not zero but
+the column of the loads the joints exert, which [B]ᵀ removes (Eq. 61). Body by body, with the
+accelerations ẍ_C^(α) = d/dt ẋ_C^(α) (inertial) and ω̇^(α) (body) of {Ẍ} = [B]{q̈} + [Ḃ]{q̇}, the
+Newton–Euler residuals
+
+    r_F^(α) = m^(α) ẍ_C^(α) − F^(α)                                (inertial components)
+    r_M^(α) = J^(α) ω̇^(α) + ω̃^(α) J^(α) ω^(α) − M^(α)            (body components, about C^(α))
+
+(F^(α), M^(α): the applied loads of Eq. 54 without the motors) are the loads of the joints on
+body α: its own joint's load λ^(α) = (f^(α), n^(α)) and, with the opposite sign, those of its
+children c. So, from the leaves to the root,
+
+    f^(α) = r_F^(α) + Σ_c f^(c)
+    n^(α) = r_M^(α) + c^(α) × ((R^(α))ᵀ f^(α)) + Σ_c [R^(c/α) n^(c) + ℓ^(c) × ((R^(α))ᵀ f^(c))]
+
+where c^(α) is the child's ``cm_offset`` (the joint point P^(α) sits at −c^(α) from C^(α), body
+components) and ℓ^(c) = s^(c/α) − R^(c/α) c^(c) the joint point of child c seen from C^(α)
+(components of α: the child's ``location``, plus the travel of a prismatic joint).
+
+Conventions of the result: λ^(α) is the load that the parent of α (or the ground) exerts on α
+through joint α, the moment taken about the joint point P^(α); the parent receives −λ^(α). It is
+everything the joint transmits — the constraint load and, along the joint's free directions,
+the drive: a motor's torque, the torque a prescribed motion needs, or zero for an undriven joint
+(:attr:`JointReaction.drive`, the components along the joint's axis; Pinocchio's τ = Sᵀ f). This
+is Pinocchio's ``data.f[i]`` after ``rnea``, expressed in the child frame. A free base has no
+joint and is left out. In 2D the moment is the scalar about e3.
+
+>>> from mfm_sym import derive, models
+>>> dm = derive(models.planar_pendulum())
+>>> lam = dm.reaction_forces(0.0, [0.0], [0.0], {"m": 2.0, "J": 0.1, "l": 0.5, "g": 10.0})["bob"]
+>>> [round(float(v), 9) + 0.0 for v in lam.force_inertial]   # hanging at rest: the pivot carries the weight
+[0.0, 20.0]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import sympy as sp
+
+from .derivation import _acceleration
+from .lie.symbolic import tilde
+from .model import Fixed, Free, Model, ModelError, Prismatic, Revolute, Spherical, t
+
+__all__ = ["JointReactionExpressions", "JointReaction", "ReactionForces", "reaction_expressions",
+           "reaction_forces"]
+
+
+@dataclass
+class JointReactionExpressions:
+    """λ^(α) of one joint as sympy expressions of t, q, q̇, q̈ and the parameters."""
+
+    body: str
+    index: int
+    joint: str  #: "revolute", "prismatic", "spherical" or "fixed"
+    force: sp.Matrix  #: f^(α), inertial components
+    moment: sp.Matrix  #: n^(α) about the joint point, components of body α
+    R: sp.Matrix  #: R^(α)
+    directions: sp.Matrix  #: the joint's free directions S, columns in body-α components of (f, n)
+
+
+def _cross(a: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
+    if len(a) == 2:
+        return sp.Matrix([a[0] * b[1] - a[1] * b[0]])
+    return a.cross(b)
+
+
+def _applied_loads(dm) -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
+    """(F^(α) inertial, M^(α) body about C^(α)) of gravity and the model's loads, without the motors
+    (a motor's torque is part of what its joint transmits)."""
+    m, kin = dm.model, dm.kinematics
+    d, r = m.dim, m.rot_dim
+    out = {b.name: [sp.zeros(d, 1), sp.zeros(r, 1)] for b in m.bodies}
+    for b in m.bodies:
+        if m.gravity is not None:
+            out[b.name][0] += b.mass * m.gravity
+    for ld in m.loads:
+        if ld.kind == "force":
+            out[ld.body][0] += ld.vector
+            if any(c != 0 for c in ld.point):
+                out[ld.body][1] += _cross(ld.point, kin[ld.body].R.T * ld.vector)
+        else:
+            out[ld.body][1] += ld.vector
+    return {n: (F, M) for n, (F, M) in out.items()}
+
+
+def _directions(b, d: int, r: int) -> sp.Matrix:
+    """S: the free directions of a joint as columns of (force; moment) in body components."""
+    j = b.joint
+    if isinstance(j, Revolute):
+        col = sp.zeros(d + r, 1)
+        if d == 2:
+            col[2] = 1
+        else:
+            col[d:, 0] = b.axis
+        return col
+    if isinstance(j, Prismatic):
+        col = sp.zeros(d + r, 1)
+        col[:d, 0] = b.axis
+        return col
+    if isinstance(j, Spherical):
+        return sp.zeros(d, 3).col_join(sp.eye(3))
+    return sp.zeros(d + r, 0)
+
+
+def reaction_expressions(dm) -> list[JointReactionExpressions]:
+    """λ^(α) = (f^(α), n^(α)) of every joint, symbolically, from Newton–Euler leaf to root (see the
+    module docstring); q̈ appears as the symbols of :func:`mfm_sym.derivation._acceleration`
+    (θ̈ as ``theta_ddot``, ω̇ as ``omega1_1_dot``)."""
+    m, kin = dm.model, dm.kinematics
+    d, r = m.dim, m.rot_dim
+    qdd = sp.Matrix([_acceleration(u) for u in m.speeds])
+    acc = kin.B * qdd + kin.Bdot_qdot  # {Ẍ} = [B]{q̈} + [Ḃ]{q̇}
+    loads = _applied_loads(dm)
+    lam: dict[str, tuple[sp.Matrix, sp.Matrix]] = {}
+    out: list[JointReactionExpressions] = []
+    for b, bk in reversed(list(zip(m.bodies, kin.bodies))):
+        rows = kin.body_rows(b.name)
+        a_lin, a_ang = acc[rows, :][:d, :], acc[rows, :][d:, :]
+        F, M = loads[b.name]
+        f = b.mass * a_lin - F
+        n = b.inertia * a_ang - M
+        if d == 3:
+            n += tilde(bk.omega) * (b.inertia * bk.omega)
+        for c in m.children(b.name):
+            fc, nc = lam[c.name]
+            f += fc
+            ck = kin[c.name]
+            joint_point = ck.s_rel - ck.R_rel * c.cm_offset  # ℓ^(c): P^(c) from C^(α), moves with a prismatic joint
+            n += (nc if d == 2 else ck.R_rel * nc) + _cross(joint_point, bk.R.T * fc)
+        n += _cross(b.cm_offset, bk.R.T * f)
+        lam[b.name] = (f, n)
+        if isinstance(b.joint, Free):
+            continue
+        kind = type(b.joint).__name__.lower()
+        out.append(JointReactionExpressions(b.name, b.index, kind, f, n, bk.R, _directions(b, d, r)))
+    return out[::-1]
+
+
+@dataclass
+class JointReaction:
+    """λ^(α) of one joint at one state (arrays (k,)) or a batch (arrays (N, k)), see the module docstring."""
+
+    body: str
+    joint: str
+    force: Any  #: f^(α), components of the child frame
+    moment: Any  #: n^(α) about the joint point, components of the child frame
+    force_inertial: Any  #: f^(α), inertial components
+    moment_inertial: Any  #: n^(α) about the joint point, inertial components
+    drive: Any  #: Sᵀλ: the components along the joint's free directions (motor, prescription, or 0)
+
+
+class ReactionForces:
+    """The lambdified λ^(α) of a derived model (built on first use; see :func:`reaction_forces`)."""
+
+    def __init__(self, dm):
+        self.dm = dm
+        self.model: Model = dm.model
+
+    @cached_property
+    def expressions(self) -> list[JointReactionExpressions]:
+        """The symbolic λ^(α) (:func:`reaction_expressions`)."""
+        return reaction_expressions(self.dm)
+
+    @cached_property
+    def _function(self):
+        from .progress import stage
+
+        m = self.model
+        sub = {}
+        for q, pr in m.prescriptions.items():
+            u = m.speed_of(q)
+            sub.update({q: pr.angle, u: pr.rate, _acceleration(u): pr.acceleration})
+        entries = []
+        for e in self.expressions:
+            entries += [*e.force, *e.moment, *e.R]
+        entries = [sp.sympify(x).xreplace(sub) for x in entries]
+        qdd_free = [_acceleration(u) for u in m.free_speeds]
+        args = [t, *m.free_coordinates, *m.free_speeds, *qdd_free, *m.parameters]
+        stray = set().union(*(x.free_symbols for x in entries)) - set(args) if entries else set()
+        if stray:  # pragma: no cover - a prescription is checked when it is made
+            raise ModelError(f"model {m.name!r}: reaction forces still contain {sorted(map(str, stray))}")
+        with stage(f"model {m.name!r}: lambdify the joint reactions"):
+            return sp.lambdify(args, entries, modules="math", cse=True)
+
+    def __call__(self, t_val, q, u, p, u_dot=None) -> dict[str, JointReaction]:
+        import numpy as np
+
+        dm, m = self.dm, self.model
+        num = dm.numeric
+        Q = np.atleast_2d(np.asarray(q, dtype=float)).reshape(-1, len(dm.coordinates))
+        U = np.atleast_2d(np.asarray(u, dtype=float)).reshape(-1, len(dm.speeds))
+        T = np.asarray(t_val, dtype=float).reshape(-1)
+        batched = np.ndim(q) == 2 or np.ndim(u) == 2 or np.ndim(t_val) == 1
+        N = max(len(Q), len(U), len(T))
+        try:
+            Q, U, T = (np.broadcast_to(A, (N,) + A.shape[1:]) for A in (Q, U, T))
+        except ValueError:
+            raise ModelError(f"reaction_forces({m.name!r}): t, q and u hold different numbers of states "
+                             f"({len(T)}, {len(Q)}, {len(U)})") from None
+        if u_dot is None:
+            A = np.atleast_2d(dm.accelerations(T, Q, U, p)) if dm.speeds else np.zeros((N, 0))
+        else:
+            A = np.broadcast_to(np.atleast_2d(np.asarray(u_dot, dtype=float)).reshape(-1, len(dm.speeds)),
+                                (N, len(dm.speeds)))
+        if not np.all(np.isfinite(A)):
+            raise ModelError(f"reaction_forces({m.name!r}): u_dot holds values that are not finite")
+        f = self._function
+        rows = np.array([f(tv, *qv, *uv, *av, *num.parameter_vector(p, float(tv)))
+                         for tv, qv, uv, av in zip(T.tolist(), Q.tolist(), U.tolist(), A.tolist())], dtype=float)
+        d, r = m.dim, m.rot_dim
+        out: dict[str, JointReaction] = {}
+        k = 0
+        for e in self.expressions:
+            fi, n = rows[:, k:k + d], rows[:, k + d:k + d + r]
+            R = rows[:, k + d + r:k + d + r + d * d].reshape(N, d, d)
+            k += d + r + d * d
+            fb = np.einsum("nji,nj->ni", R, fi)  # (R^(α))ᵀ f
+            ni = n if d == 2 else np.einsum("nij,nj->ni", R, n)
+            S = np.array(e.directions.tolist(), dtype=float).reshape(d + r, -1)
+            drive = np.concatenate([fb, n], axis=1) @ S
+            parts = (fb, n, fi, ni, drive)
+            if not batched:
+                parts = tuple(x[0] for x in parts)
+            out[e.body] = JointReaction(e.body, e.joint, *parts)
+        return out
+
+
+def reaction_forces(dm, t_val, q, u, p, u_dot=None) -> dict[str, JointReaction]:
+    """Each joint's load λ^(α) on its child, by body name, at a state or a batch of states.
+
+    ``t``, ``q``, ``u`` and ``p`` as for :meth:`DerivedModel.accelerations`; the accelerations are
+    the equations of motion's (Eq. 61), or ``u_dot`` (free speeds) when given — then the loads are
+    those of an inverse-dynamics problem (the drives take up whatever the motion needs).
+    Prescribed joints follow their prescriptions. The lambdified function is built once per model.
+    """
+    rf = dm.__dict__.get("_reaction_forces")
+    if rf is None:
+        rf = dm.__dict__["_reaction_forces"] = ReactionForces(dm)
+    return rf(t_val, q, u, p, u_dot)
