@@ -156,7 +156,9 @@ class JointReaction:
 
 
 class ReactionForces:
-    """The lambdified λ^(α) of a derived model (built on first use; see :func:`reaction_forces`)."""
+    """λ^(α) of a derived model, numerically: the body quantities (m, J, c, ẍ_C, ω̇, ω, R^(α), R^(α/p),
+    ℓ, F, M) are lambdified body by body (built on first use) and the leaf-to-root sums of the module
+    docstring run in numpy, so the expressions never nest one body's load inside its parent's."""
 
     def __init__(self, dm):
         self.dm = dm
@@ -164,29 +166,77 @@ class ReactionForces:
 
     @cached_property
     def expressions(self) -> list[JointReactionExpressions]:
-        """The symbolic λ^(α) (:func:`reaction_expressions`)."""
+        """The symbolic λ^(α) (:func:`reaction_expressions`; for display and small models)."""
         return reaction_expressions(self.dm)
 
     @cached_property
     def _function(self):
         from .progress import stage
 
-        m = self.model
+        m, kin = self.model, self.dm.kinematics
+        d, r = m.dim, m.rot_dim
         sub = {}
         for q, pr in m.prescriptions.items():
             u = m.speed_of(q)
             sub.update({q: pr.angle, u: pr.rate, _acceleration(u): pr.acceleration})
+        qdd = sp.Matrix([_acceleration(u) for u in m.speeds])
+        acc = kin.B * qdd + kin.Bdot_qdot  # {Ẍ} = [B]{q̈} + [Ḃ]{q̇}
+        loads = _applied_loads(self.dm)
         entries = []
-        for e in self.expressions:
-            entries += [*e.force, *e.moment, *e.R]
+        for b, bk in zip(m.bodies, kin.bodies):
+            rows = acc[kin.body_rows(b.name), :]
+            F, M = loads[b.name]
+            joint_point = bk.s_rel - bk.R_rel * b.cm_offset
+            entries += [b.mass, *b.inertia, *b.cm_offset, *rows, *bk.omega, *bk.R, *bk.R_rel, *joint_point, *F, *M]
+        self._width = len(entries) // len(m.bodies)
         entries = [sp.sympify(x).xreplace(sub) for x in entries]
-        qdd_free = [_acceleration(u) for u in m.free_speeds]
-        args = [t, *m.free_coordinates, *m.free_speeds, *qdd_free, *m.parameters]
-        stray = set().union(*(x.free_symbols for x in entries)) - set(args) if entries else set()
+        args = [t, *m.free_coordinates, *m.free_speeds, *[_acceleration(u) for u in m.free_speeds], *m.parameters]
+        stray = set().union(*(x.free_symbols for x in entries)) - set(args)
         if stray:  # pragma: no cover - a prescription is checked when it is made
             raise ModelError(f"model {m.name!r}: reaction forces still contain {sorted(map(str, stray))}")
-        with stage(f"model {m.name!r}: lambdify the joint reactions"):
+        with stage(f"model {m.name!r}: lambdify the body accelerations for the joint reactions"):
             return sp.lambdify(args, entries, modules="math", cse=True)
+
+    def _recursion(self, rows):
+        """The leaf-to-root sums (module docstring) on a batch: {body: (f inertial, n body, R)}."""
+        import numpy as np
+
+        m = self.model
+        d, r = m.dim, m.rot_dim
+        N = len(rows)
+        sizes = [("m", 1), ("J", r * r), ("c", d), ("a", d), ("alpha", r), ("w", r), ("R", d * d),
+                 ("Rrel", d * d), ("ell", d), ("F", d), ("M", r)]
+        body = {}
+        for k, b in enumerate(m.bodies):
+            col, vals = k * self._width, {}
+            for key, n in sizes:
+                vals[key] = rows[:, col:col + n]
+                col += n
+            vals["J"] = vals["J"].reshape(N, r, r)
+            vals["R"], vals["Rrel"] = vals["R"].reshape(N, d, d), vals["Rrel"].reshape(N, d, d)
+            body[b.name] = vals
+
+        def cross(a, c):
+            return a[:, :1] * c[:, 1:2] - a[:, 1:2] * c[:, :1] if d == 2 else np.cross(a, c)
+
+        def body_of(R, v):  # (R)ᵀ v
+            return np.einsum("nji,nj->ni", R, v)
+
+        lam = {}
+        for b in reversed(m.bodies):
+            v = body[b.name]
+            f = v["m"] * v["a"] - v["F"]
+            n = np.einsum("nij,nj->ni", v["J"], v["alpha"]) - v["M"]
+            if d == 3:
+                n += np.cross(v["w"], np.einsum("nij,nj->ni", v["J"], v["w"]))
+            for c in m.children(b.name):
+                fc, nc = lam[c.name]
+                f = f + fc
+                nc_here = nc if d == 2 else np.einsum("nij,nj->ni", body[c.name]["Rrel"], nc)
+                n = n + nc_here + cross(body[c.name]["ell"], body_of(v["R"], fc))
+            n = n + cross(v["c"], body_of(v["R"], f))
+            lam[b.name] = (f, n)
+        return {b.name: (*lam[b.name], body[b.name]["R"]) for b in m.bodies}
 
     def __call__(self, t_val, q, u, p, u_dot=None) -> dict[str, JointReaction]:
         import numpy as np
@@ -213,21 +263,21 @@ class ReactionForces:
         f = self._function
         rows = np.array([f(tv, *qv, *uv, *av, *num.parameter_vector(p, float(tv)))
                          for tv, qv, uv, av in zip(T.tolist(), Q.tolist(), U.tolist(), A.tolist())], dtype=float)
+        lam = self._recursion(rows.reshape(N, -1))
         d, r = m.dim, m.rot_dim
         out: dict[str, JointReaction] = {}
-        k = 0
-        for e in self.expressions:
-            fi, n = rows[:, k:k + d], rows[:, k + d:k + d + r]
-            R = rows[:, k + d + r:k + d + r + d * d].reshape(N, d, d)
-            k += d + r + d * d
+        for b in m.bodies:
+            if isinstance(b.joint, Free):
+                continue
+            fi, n, R = lam[b.name]
             fb = np.einsum("nji,nj->ni", R, fi)  # (R^(α))ᵀ f
             ni = n if d == 2 else np.einsum("nij,nj->ni", R, n)
-            S = np.array(e.directions.tolist(), dtype=float).reshape(d + r, -1)
+            S = np.array(_directions(b, d, r).tolist(), dtype=float).reshape(d + r, -1)
             drive = np.concatenate([fb, n], axis=1) @ S
             parts = (fb, n, fi, ni, drive)
             if not batched:
                 parts = tuple(x[0] for x in parts)
-            out[e.body] = JointReaction(e.body, e.joint, *parts)
+            out[b.name] = JointReaction(b.name, type(b.joint).__name__.lower(), *parts)
         return out
 
 
