@@ -297,3 +297,77 @@ def default_initial_state(name: str) -> dict[str, float]:
         "simplified_ship_crane": {},
         "ship_crane_at_sea": {},
     }.get(name, {})
+
+
+# ------------------------------------------------------------------------------------ the payload
+
+
+def ship_crane_payload(spherical_ship: bool = False) -> Model:
+    """The ship–crane afloat (:func:`ship_crane_at_sea`) with a payload (4) on the hoist rope.
+
+    The rope is a rigid link of length ``L_rope`` hanging from a ball joint at the boom tip,
+    at (b1, b2, b3) from the boom's CM (boom frame): the payload's CM sits at −L_rope e3 of its
+    own frame from the tip, so at R^(4/3) = I the rope hangs along −e3 of the boom frame; the
+    payload has mass m4 and principal inertia (J41, J42, J43) about its CM. Essential velocities
+    ẋ^(1), ω^(1) (or ω^(1) alone when ``spherical_ship``) and ω^(4/3) (payload components); φ and ξ
+    are prescribed as in :func:`ship_crane_at_sea`. The displacement Δ = m1 + m2 + m3 + m4 sets the
+    buoyancy and the hydrostatic restoring −hs·Δg·GMt·R32 (roll), +hs·Δg·GMl·R31 (pitch); linear
+    damping acts on ω^(1) only. The rope stays straight (its tension is
+    ``dm.reaction_forces(...)["payload"]``: it must pull, a positive tension, for the model to hold)
+    and neither wind nor water act on the payload.
+    """
+    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
+    m = Model("ship_crane_payload" + ("_pinned" if spherical_ship else ""), dim=3)
+    m.description = "Ship, crane and boom afloat with a payload hanging from the boom tip on a rope."
+    ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
+    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
+               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
+    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
+               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")), cm_offset=("c1", "c2", "c3"))
+    m.add_body("payload", mass="m4", inertia=("J41", "J42", "J43"), parent="boom",
+               joint=Spherical(location=("b1", "b2", "b3")), cm_offset=(0, 0, "-L_rope"))
+    m.latex_names[sym("L_rope")] = "L_{r}"
+    m.set_gravity("g")
+    g, hs = sym("g"), sym("hs")
+    Delta = sym("m1") + sym("m2") + sym("m3") + sym("m4")
+    R = ship.R
+    w = sp.Matrix(ship.speeds[-3:])
+    restoring = sp.Matrix([-hs * Delta * g * sym("GMt") * R[2, 1], hs * Delta * g * sym("GMl") * R[2, 0], 0])
+    damping = sp.Matrix([-sym("c_roll") * w[0], -sym("c_pitch") * w[1], -sym("c_yaw") * w[2]])
+    m.add_moment("ship", list(restoring + damping), name="M^{(h)}")
+    if not spherical_ship:
+        m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * ship.x[2]), name="F_b")
+    m.prescribe("phi", rate=sym("phi_rate"), initial=0)
+    m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+    return m
+
+
+#: The payload's assumed values (t, m): a 40 t load, a 3 m cube, on a 10 m rope from the boom tip.
+PAYLOAD_DEFAULTS: dict[str, float] = {"m4": 40.0, "J41": 60.0, "J42": 60.0, "J43": 60.0, "L_rope": 10.0,
+                                      "b2": 0.0, "b3": 0.0}
+
+
+def ship_crane_payload_parameters(**overrides: float) -> dict[str, float]:
+    """Parameters of :func:`ship_crane_payload` (tonne, metre, second): the ship–crane afloat of
+    :func:`mfm_sym.thesis.beyond.afloat_parameters`, the payload of :data:`PAYLOAD_DEFAULTS`, the
+    boom tip at the end of the uniform boom (b1 = c1: the CM is at half the outreach) and GMt, GMl
+    of the box hull carrying Δ = m1 + m2 + m3 + m4 (:func:`mfm_sym.thesis.beyond.box_hydrostatics`);
+    ``overrides`` by name (the hydrostatics follow an overridden m4)."""
+    from .thesis.beyond import afloat_parameters, box_hydrostatics
+
+    p = afloat_parameters()
+    p.update(PAYLOAD_DEFAULTS)
+    p["b1"] = p["c1"]
+    known = set(p)
+    unknown = [k for k in overrides if k not in known]
+    if unknown:
+        raise ModelError(f"ship_crane_payload_parameters: unknown parameters {unknown}; known: {', '.join(sorted(known))}")
+    p.update({k: float(v) for k, v in overrides.items()})
+    hyd = box_hydrostatics(p["m1"] + p["m2"] + p["m3"] + p["m4"])
+    for name, value in (("GMt", hyd.GM_t), ("GMl", hyd.GM_l)):
+        if name not in overrides:
+            p[name] = value
+    return p
+
+
+__all__ += ["ship_crane_payload", "ship_crane_payload_parameters", "PAYLOAD_DEFAULTS"]
