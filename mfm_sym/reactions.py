@@ -154,6 +154,17 @@ class JointReaction:
     moment_inertial: Any  #: n^(α) about the joint point, inertial components
     drive: Any  #: Sᵀλ: the components along the joint's free directions (motor, prescription, or 0)
 
+    def moment_about(self, point) -> Any:
+        """The moment of λ^(α) about another point of the child, given from the joint point in
+        child components (e.g. a bearing below the joint): n + (P^(α) − point) × f, child components."""
+        import numpy as np
+
+        arm = -np.asarray(point, dtype=float)
+        if np.shape(self.force)[-1] == 2:
+            f = np.asarray(self.force)
+            return self.moment + (arm[0] * f[..., 1:2] - arm[1] * f[..., 0:1])
+        return self.moment + np.cross(arm, self.force)
+
 
 class ReactionForces:
     """λ^(α) of a derived model, numerically: the body quantities (m, J, c, ẍ_C, ω̇, ω, R^(α), R^(α/p),

@@ -50,6 +50,8 @@ def test_compound_pendulum_pivot_force_closed_form():
         c, s = math.cos(th), math.sin(th)
         assert _relative(lam.force_inertial, [c * tangential - s * radial, s * tangential + c * radial]) <= 1e-12
         assert abs(lam.moment[0]) <= 1e-12 * m * g * l and lam.drive.shape == (1,)
+        # about the CM (at −l e2 from the pivot) the pivot force turns the link: J θ̈ (Euler)
+        assert abs(lam.moment_about([0.0, -l])[0] + J * m * g * l * s / (J + m * l * l)) <= 1e-12 * m * g * l
 
 
 def test_simple_pendulum_rope_tension_at_the_bottom():
