@@ -206,3 +206,23 @@ def test_joint_wrenches_agree_with_pinocchio(name, tmp_path_factory):
             worst = max(worst, _relative(ours, theirs))
     print(f"{name}: worst relative difference of the joint wrenches from Pinocchio's: {worst:.1e}")
     assert worst <= TOL
+
+
+def test_symbolic_and_numeric_reactions_agree_in_space():
+    """reaction_expressions (the sums done in sympy) and reaction_forces (done in numpy) on a chain."""
+    from mfm_sym.reactions import reaction_expressions
+    from mfm_sym.derivation import _acceleration
+
+    dm = derive(models.chain(3))
+    p = default_parameters("chain3")
+    exprs = reaction_expressions(dm)
+    m = dm.model
+    args = [*m.coordinates, *m.speeds, *[_acceleration(u) for u in m.speeds], *m.parameters]
+    f = sp.lambdify(args, [[*e.force, *e.moment] for e in exprs], modules="math")
+    rng = np.random.default_rng(9)
+    for _ in range(4):
+        q, u, ud = rng.uniform(-3, 3, 3), rng.normal(size=3), rng.normal(size=3)
+        ref = f(*q, *u, *ud, *(p[s.name] for s in m.parameters))
+        lam = dm.reaction_forces(0.0, q, u, p, u_dot=ud)
+        for e, r in zip(exprs, ref):
+            assert _relative(np.concatenate([lam[e.body].force_inertial, lam[e.body].moment]), r) <= 1e-12
