@@ -254,23 +254,23 @@ class ReactionForces:
 
         dm, m = self.dm, self.model
         num = dm.numeric
-        Q = np.atleast_2d(np.asarray(q, dtype=float)).reshape(-1, len(dm.coordinates))
-        U = np.atleast_2d(np.asarray(u, dtype=float)).reshape(-1, len(dm.speeds))
+        # shapes and values checked as for every numeric function (StateError names what and where)
+        Q = num._array(q, len(dm.coordinates), "q", dm.coordinates)
+        U = num._array(u, len(dm.speeds), "u", dm.speeds)
         T = np.asarray(t_val, dtype=float).reshape(-1)
-        batched = np.ndim(q) == 2 or np.ndim(u) == 2 or np.ndim(t_val) == 1
-        N = max(len(Q), len(U), len(T))
+        batched = np.ndim(q) == 2 or np.ndim(u) == 2 or np.ndim(t_val) == 1 or np.ndim(u_dot) == 2
+        A = None if u_dot is None else num._array(u_dot, len(dm.speeds), "u_dot", dm.speeds)
+        N = max(len(X) for X in (Q, U, T) + ((A,) if A is not None else ()))
         try:
-            Q, U, T = (np.broadcast_to(A, (N,) + A.shape[1:]) for A in (Q, U, T))
+            Q, U, T = (np.broadcast_to(X, (N,) + X.shape[1:]) for X in (Q, U, T))
+            A = None if A is None else np.broadcast_to(A, (N, A.shape[1]))
         except ValueError:
-            raise ModelError(f"reaction_forces({m.name!r}): t, q and u hold different numbers of states "
-                             f"({len(T)}, {len(Q)}, {len(U)})") from None
-        if u_dot is None:
+            raise ModelError(f"reaction_forces({m.name!r}): t, q, u and u_dot hold different numbers of states "
+                             f"({len(T)}, {len(Q)}, {len(U)}{'' if A is None else f', {len(A)}'})") from None
+        if not np.all(np.isfinite(T)):
+            raise ModelError(f"reaction_forces({m.name!r}): t holds values that are not finite")
+        if A is None:
             A = np.atleast_2d(dm.accelerations(T, Q, U, p)) if dm.speeds else np.zeros((N, 0))
-        else:
-            A = np.broadcast_to(np.atleast_2d(np.asarray(u_dot, dtype=float)).reshape(-1, len(dm.speeds)),
-                                (N, len(dm.speeds)))
-        if not np.all(np.isfinite(A)):
-            raise ModelError(f"reaction_forces({m.name!r}): u_dot holds values that are not finite")
         f = self._function
         rows = np.array([f(tv, *qv, *uv, *av, *num.parameter_vector(p, float(tv)))
                          for tv, qv, uv, av in zip(T.tolist(), Q.tolist(), U.tolist(), A.tolist())], dtype=float)

@@ -21,6 +21,7 @@ import sympy as sp
 from mfm_sym import Model, ModelError, derive, models
 from mfm_sym.importers.urdf import urdf_name
 from mfm_sym.models import default_parameters
+from mfm_sym.numeric.interface import StateError
 
 from reference import random_rotation
 from reference.pinocchio_models import PinocchioRobot, pin, robot_file
@@ -107,8 +108,12 @@ def test_bad_input_is_named():
     p = default_parameters("double_pendulum")
     with pytest.raises(ModelError, match="different numbers of states"):
         dm.reaction_forces(np.zeros(3), np.zeros((2, 2)), np.zeros(2), p)
-    with pytest.raises(ModelError, match="not finite"):
+    with pytest.raises(StateError, match=r"u_dot\[theta1_dot\] = nan is not finite"):
         dm.reaction_forces(0.0, [0.1, 0.2], [0.0, 0.0], p, u_dot=[np.nan, 0.0])
+    with pytest.raises(StateError, match=r"q needs 2 values \(theta1, theta2\) per state"):
+        dm.reaction_forces(0.0, [0.1, 0.2, 0.3, 0.4], [0.0, 0.0], p)  # not read as two states
+    with pytest.raises(StateError, match=r"u_dot needs 2 values"):
+        dm.reaction_forces(0.0, [0.1, 0.2], [0.0, 0.0], p, u_dot=[1.0])
     with pytest.raises(Exception, match="missing parameter values for g"):
         dm.reaction_forces(0.0, [0.1, 0.2], [0.0, 0.0], {k: v for k, v in p.items() if k != "g"})
 
