@@ -231,3 +231,23 @@ def test_symbolic_and_numeric_reactions_agree_in_space():
         lam = dm.reaction_forces(0.0, q, u, p, u_dot=ud)
         for e, r in zip(exprs, ref):
             assert _relative(np.concatenate([lam[e.body].force_inertial, lam[e.body].moment]), r) <= 1e-12
+
+
+def test_slew_bearing_at_rest_carries_the_weights_and_their_moment():
+    """Ship upright and still, crane and boom held (φ̇ = 0, A = 0): the crane joint carries the weight
+    (m2 + m3) g and the moment of the boom's weight at r = d + c from it, n = m3 g (r2, −r1, 0); the
+    boom joint carries m3 g and m3 g (c2, −c1, 0) (statics by hand, crane components = inertial)."""
+    dm = derive(models.ship_crane_at_sea())
+    p = default_parameters("ship_crane_at_sea") | {"phi_rate": 0.0, "A": 0.0, "d1": 0.7, "d2": -0.4, "c2": 0.3}
+    q = np.zeros(len(dm.coordinates))
+    q[3:12] = np.eye(3).ravel()
+    zero = np.zeros(len(dm.speeds))
+    lam = dm.reaction_forces(1.3, q, zero, p, u_dot=zero)
+    g, m2, m3 = p["g"], p["m2"], p["m3"]
+    r1, r2 = p["d1"] + p["c1"], p["d2"] + p["c2"]
+    assert np.allclose(lam["crane"].force, [0, 0, (m2 + m3) * g], rtol=0, atol=1e-9)
+    assert np.allclose(lam["crane"].moment, [m3 * g * r2, -m3 * g * r1, 0], rtol=0, atol=1e-8)
+    assert np.allclose(lam["boom"].force, [0, 0, m3 * g], rtol=0, atol=1e-9)
+    assert np.allclose(lam["boom"].moment, [m3 * g * p["c2"], -m3 * g * p["c1"], 0], rtol=0, atol=1e-8)
+    # a ring 8 m below the joint point: the force has no arm (vertical), the moment is unchanged
+    assert np.allclose(lam["crane"].moment_about([0, 0, -8.0]), lam["crane"].moment, atol=1e-8)
