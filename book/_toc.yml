@@ -30,7 +30,8 @@ parts:
     chapters:
       - file: ch12_thesis_simplified_model
       - file: ch13_beyond_the_thesis
-      - file: ch13a_bearing_loads_and_payload
+        sections:
+          - file: ch13a_bearing_loads_and_payload
       - file: ch14_generated_code
       - file: ch16_robots_from_urdf
   - caption: Exercises
