@@ -45,7 +45,7 @@ import sympy as sp
 
 from .derivation import _acceleration
 from .lie.symbolic import tilde
-from .model import Fixed, Free, Model, ModelError, Prismatic, Revolute, Spherical, t
+from .model import Free, Model, ModelError, Prismatic, Revolute, Spherical, t
 
 __all__ = ["JointReactionExpressions", "JointReaction", "ReactionForces", "reaction_expressions",
            "reaction_forces"]
@@ -185,7 +185,6 @@ class ReactionForces:
         from .progress import stage
 
         m, kin = self.model, self.dm.kinematics
-        d, r = m.dim, m.rot_dim
         sub = {}
         for q, pr in m.prescriptions.items():
             u = m.speed_of(q)

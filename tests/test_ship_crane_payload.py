@@ -24,7 +24,7 @@ from scipy.integrate import solve_ivp
 from mfm_sym import derive, models
 
 from reference import random_rotation
-from reference.pinocchio_models import pin, tilde
+from reference.pinocchio_models import pin
 
 TOL = 1e-9
 
