@@ -78,6 +78,9 @@ sphinx:
       - sphinx_design
       - sphinx_book_theme
       - sphinx_exercise
+      - sphinxcontrib.bibtex   # {cite} roles; the works are in references.bib
+    bibtex_bibfiles: [references.bib]
+    bibtex_reference_style: author_year
     html_static_path: [vendor]
     # Live cells ("Live cells" in book/README.md): book/build.py copies live.js, the
     # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.

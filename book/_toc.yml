@@ -35,3 +35,8 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
+  - caption: Reference
+    chapters:
+      - file: glossary
+      - file: references
+      - file: contributing

@@ -207,6 +207,7 @@ def _mini_book(folder: Path, pages: dict[str, str]) -> Path:
     folder.mkdir()
     (folder / "_config.yml").write_text((BOOK / "_config.yml").read_text(encoding="utf8"), encoding="utf8")
     (folder / "vendor").symlink_to(BOOK / "vendor", target_is_directory=True)
+    (folder / "references.bib").symlink_to(BOOK / "references.bib")   # the config's bibtex_bibfiles
     names = list(pages)
     toc = f"format: jb-book\nroot: {names[0]}\n"
     if names[1:]:
