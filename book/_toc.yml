@@ -35,6 +35,7 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
+      - file: projects
   - caption: Reference
     chapters:
       - file: glossary
