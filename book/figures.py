@@ -68,9 +68,11 @@ def ship_crane_geometry(dm, parameters: Mapping[str, float], *, phi_side: float 
     """Side view (x1–x3, at ``phi_side``, ``xi_side``) and top view (x1–x2, at ``phi_top``) of
     ``models.ship_crane()``, labelled with h = s^(2/1), d = s^(3/2), φ, ξ and the body frames.
 
-    ``hull`` is (length, beam, depth) with the ship's centre of mass at mid-depth, ``draft`` the
-    waterline above the keel, ``boom_length`` the length drawn for the boom (centred on its
-    centre of mass, about which it turns in Eq. 24's geometry). Returns the figure.
+    When the boom's E^(3) has an offset ``c1``–``c3`` (``ship_crane(boom_cm_offset=True)``,
+    ``ship_crane_at_sea()``: appendix F's geometry) d ends at the boom's hinge and c goes on to
+    its centre of mass. ``hull`` is (length, beam, depth) with the ship's centre of mass at
+    mid-depth, ``draft`` the waterline above the keel, ``boom_length`` the length drawn for the
+    boom, centred on its centre of mass. Returns the figure.
     """
     import matplotlib.pyplot as plt
 
@@ -88,24 +90,34 @@ def ship_crane_geometry(dm, parameters: Mapping[str, float], *, phi_side: float 
         side.annotate("waterline", (L / 2, draft - D / 2), textcoords="offset points", xytext=(-58, -12),
                       color="C9", fontsize=8)
     ship_x, crane_x, boom_x = (F[n][:3, 3] for n in ("ship", "crane", "boom"))
-    side.plot([crane_x[0]] * 2, [D / 2, boom_x[2]], color="0.35", lw=4, solid_capstyle="butt", zorder=1)
+    boom_symbols = {sym.name for sym in dm.kinematics["boom"].E.free_symbols}
+    offset = {"c1", "c2", "c3"} <= boom_symbols          # appendix F's geometry: hinge, then c
+    d_vec = np.array([float(parameters[f"d{k}"]) for k in (1, 2, 3)])
+    hinge = crane_x + F["crane"][:3, :3] @ d_vec if offset else boom_x
+    side.plot([crane_x[0]] * 2, [D / 2, hinge[2]], color="0.35", lw=4, solid_capstyle="butt", zorder=1)
     if boom_length:
         ends = [boom_x + s * boom_length / 2 * F["boom"][:3, 0] for s in (-1, 1)]
         side.plot([e[0] for e in ends], [e[2] for e in ends], color="0.55", lw=5, zorder=1,
                   solid_capstyle="round")
     _arrow(side, ship_x[[0, 2]], crane_x[[0, 2]], "k", r"$h = s^{(2/1)}$", offset=(-62, -2))
-    _arrow(side, crane_x[[0, 2]], boom_x[[0, 2]], "k", r"$d = s^{(3/2)}$", offset=(-30, 14))
+    if offset:
+        _arrow(side, crane_x[[0, 2]], hinge[[0, 2]], "k", r"$d$", offset=(-16, 0))
+        _arrow(side, hinge[[0, 2]], boom_x[[0, 2]], "k", r"$c$", offset=(-4, 10))
+    else:
+        _arrow(side, crane_x[[0, 2]], boom_x[[0, 2]], "k", r"$d = s^{(3/2)}$", offset=(-30, 14))
     for name, shown in (("ship", (0, 2)), ("crane", (0, 2)), ("boom", (0, 2))):
         _frame(side, F[name], names[name], shown, colors[name], 6.0)
     arc = np.linspace(0, -xi_side, 30)
     r = 9.0
-    side.plot(boom_x[0] + r * np.cos(arc), boom_x[2] + r * np.sin(arc), color=colors["boom"], lw=1)
-    side.annotate(r"$\xi$", (boom_x[0] + r * np.cos(arc[15]), boom_x[2] + r * np.sin(arc[15])),
+    side.plot(hinge[0] + r * np.cos(arc), hinge[2] + r * np.sin(arc), color=colors["boom"], lw=1)
+    side.annotate(r"$\xi$", (hinge[0] + r * np.cos(arc[15]), hinge[2] + r * np.sin(arc[15])),
                   textcoords="offset points", xytext=(5, 0), color=colors["boom"], fontsize=11)
     side.set_title(rf"side: $\varphi = {np.degrees(phi_side):.0f}°$, $\xi = {np.degrees(xi_side):.0f}°$",
                    fontsize=10)
     side.set_xlabel(r"$x_1$ (towards the bow) [m]")
     side.set_ylabel(r"$x_3$ (up) [m]")
+
+    side_top = max(hinge[2], boom_x[2] + (boom_length or 0) / 2 * abs(F["boom"][2, 0]))
 
     # ---- top view
     F = frames_at(dm, parameters, {"phi": phi_top, "xi": 0.0})
@@ -115,7 +127,7 @@ def ship_crane_geometry(dm, parameters: Mapping[str, float], *, phi_side: float 
     if boom_length:
         ends = [boom_x + s * boom_length / 2 * F["boom"][:3, 0] for s in (-1, 1)]
         top.plot([e[0] for e in ends], [e[1] for e in ends], color="0.55", lw=5, solid_capstyle="round")
-    _arrow(top, crane_x[:2], boom_x[:2], "k", r"$d$", offset=(8, -10))
+    _arrow(top, crane_x[:2], boom_x[:2], "k", r"$d + c$" if offset else r"$d$", offset=(8, -10))
     for name, shown in (("ship", (0, 1)), ("crane", (0, 1))):
         _frame(top, F[name], names[name], shown, colors[name], 16.0 if name == "ship" else 7.0)
     arc = np.linspace(0, phi_top, 30)
@@ -130,7 +142,7 @@ def ship_crane_geometry(dm, parameters: Mapping[str, float], *, phi_side: float 
         ax.set_aspect("equal")
         ax.grid(alpha=0.25)
     side.set_xlim(-L / 2 - 3, L / 2 + 3)
-    side.set_ylim(-D / 2 - 3, boom_x[2] + 12)
+    side.set_ylim(-D / 2 - 3, side_top + 8)
     top.set_xlim(-L / 2 - 3, L / 2 + 3)
     top.set_ylim(-B / 2 - 3, B / 2 + 14)
     return fig
