@@ -704,3 +704,20 @@ def test_notation_and_planar_frames_against_numpy():
         tv = rng.uniform(0.2, 3.0)
         ref = np.linalg.inv(E(tv)) @ (E(tv + h) - E(tv - h)) / (2 * h)
         assert np.allclose(_num(ex.expected(), {t: tv}).reshape(3, 3), ref, atol=1e-6)
+
+
+def test_spring_in_Q_against_a_lagrangian_written_from_scratch():
+    # The spring's moment in {Q} gives the same theta_ddot as Lagrange's equation with the spring
+    # in U (and gravity in U too); counting the spring twice is judged wrong.
+    theta, m, J, g, k = sp.symbols("theta m J g k", real=True)
+    for seed in range(6):
+        ex = exercise("ch04.pendulum.spring_in_Q", seed)
+        s = sp.Matrix([parse_answer(c, {n: sp.Symbol(n, real=True) for n in ("a", "l")}) if c != "0" else 0
+                       for c in ex.params["offset"]])
+        x_C = sp.Matrix([[sp.cos(theta), -sp.sin(theta)], [sp.sin(theta), sp.cos(theta)]]) * s
+        U = -m * g * sp.Matrix(ex.params["gravity"]).dot(x_C) + k * theta**2 / 2
+        inertia = J + m * s.dot(s)
+        expected = -U.diff(theta) / inertia
+        assert ex.check(str(expected)).status == "correct", (seed, expected)
+        twice = (-U.diff(theta) - k * theta) / inertia
+        assert ex.check(str(twice)).status == "incorrect", seed

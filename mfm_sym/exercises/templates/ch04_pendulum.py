@@ -138,3 +138,30 @@ def pendulum_steps(d: Draw) -> Spec:
         "$E^{(1)} = \\begin{bmatrix} R & x_C \\\\ 0^T & 1 \\end{bmatrix}$ (Eq. 6)."
     )
     return Spec(prompt, parts, _symbols(offset, True), {"offset": [str(c) for c in offset], "gravity": list(direction)})
+
+
+@lru_cache(maxsize=64)
+def _derived_sprung(offset: tuple, direction: tuple):
+    """derive() of the pendulum with a torsional spring at the pivot, its moment −kθ in {Q}."""
+    m = pendulum(offset, direction)
+    m.add_moment("bob", -symbol("k") * m.symbol("theta"))
+    return derive(m)
+
+
+@template("ch04.pendulum.spring_in_Q", "A spring at the pivot: in U or in {Q}, once",
+          "θ̈ of a pendulum with a torsional spring, the spring's moment in {Q} (not also in U)")
+def pendulum_spring_in_Q(d: Draw) -> Spec:
+    offset = _offset(d)
+    direction, gtex = d.choice(_GRAVITY)
+    dm = _derived_sprung(offset, tuple(direction))
+    Ms, rhs, _ = dm.free_equations()
+    prompt = _setting(offset, gtex) + (
+        " A torsional spring of stiffness $k$ between the ground and the pendulum holds it towards "
+        "$\\theta = 0$. Put the spring's moment $-k\\theta$ into $\\{Q\\}$ together with the weight (so that "
+        "neither load appears in $U$: each load goes into $U$ or into $\\{Q\\}$, never both) and solve "
+        "$[M^*]\\ddot\\theta + [N^*]\\dot\\theta = \\{F^*\\}$ (Eq. 61) for $\\ddot\\theta$."
+    )
+    return Spec(prompt, [Part("theta_ddot", sp.simplify(rhs[0] / Ms[0, 0]),
+                              "$\\ddot\\theta$ as a function of $\\theta$ and the parameters")],
+                [*_symbols(offset, True), info("k", "the spring stiffness k", positive=True)],
+                {"offset": [str(c) for c in offset], "gravity": list(direction)})
