@@ -37,3 +37,9 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
+      - file: projects
+  - caption: Reference
+    chapters:
+      - file: glossary
+      - file: references
+      - file: contributing
