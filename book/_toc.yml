@@ -32,11 +32,17 @@ parts:
       - file: ch13_beyond_the_thesis
         sections:
           - file: ch13a_bearing_loads_and_payload
-      - file: ch14_generated_code
-      - file: ch16_robots_from_urdf
-  - caption: Exercises
+  - caption: Generated code and robots
+    numbered: true
     chapters:
-      - file: ch15_exercise_bank
+      - file: ch14_generated_code
+      - file: ch15_robots_from_urdf
+  - caption: Exercises
+    numbered: true
+    chapters:
+      - file: ch16_exercise_bank
+  - caption: Projects
+    chapters:
       - file: projects
   - caption: Reference
     chapters:

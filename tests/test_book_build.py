@@ -23,11 +23,11 @@ pytest.importorskip("jupyter_book", reason="Jupyter Book 1 is in the book extra 
 REPO = Path(__file__).resolve().parents[1]
 BOOK = REPO / "book"
 def _toc_chapters() -> list[str]:
-    """Every numbered textbook chapter (chNN_*) in the table of contents; ch15 is the bank's listing page."""
+    """Every numbered textbook chapter (chNN_*) in the table of contents, but the bank's listing page."""
     import re
 
     names = re.findall(r"file:\s*(ch\d\d_\w+)", (BOOK / "_toc.yml").read_text(encoding="utf8"))
-    return [n for n in names if int(n[2:4]) <= 14]
+    return [n for n in names if not n.endswith("_exercise_bank")]
 
 
 CHAPTERS = _toc_chapters()
