@@ -61,6 +61,7 @@ _GREEK_NAMES = frozenset(_GREEK_LETTERS.values())
 
 __all__ = [
     "Part",
+    "WrongAnswer",
     "SymbolInfo",
     "Spec",
     "Draw",
@@ -144,6 +145,20 @@ class Part:
     structure: str | None = None
     rtol: float = 1e-8
     points: float = 1.0
+    #: hints (Markdown) shown on request, in order
+    hints: tuple[str, ...] = ()
+    #: named wrong answers: a student whose answer equals one is told its feedback
+    wrong: tuple["WrongAnswer", ...] = ()
+
+
+@dataclass(frozen=True)
+class WrongAnswer:
+    """A typical mistake of a part: its ``name`` (``"B transposed"``), the answer it gives (computed,
+    never typed) and the ``feedback`` a student who gives it is told."""
+
+    name: str
+    answer: "sp.Expr | sp.ImmutableMatrix"
+    feedback: str
 
 
 @dataclass(frozen=True)
@@ -486,6 +501,18 @@ class Exercise:
             hint = self._structure_hint(answer, p)
             if hint:
                 verdict = replace(verdict, hints=verdict.hints + (hint,))
+        if verdict.status == "incorrect" and p.wrong:
+            verdict = self._named_mistake(answer, p, verdict, timeout)
+        return verdict
+
+    def _named_mistake(self, answer, p: Part, verdict: Verdict, timeout: float) -> Verdict:
+        """``verdict`` with the feedback of the first named wrong answer that ``answer`` equals."""
+        for wrong in p.wrong:
+            same = check_equivalent(answer, wrong.answer, self.vocabulary, rtol=p.rtol, n_points=_N_POINTS,
+                                    seed=self.check_seed(p.name), ranges=self.ranges, rotations=self.rotations,
+                                    timeout=timeout)
+            if same.status == "correct":
+                return replace(verdict, message=f"{wrong.feedback} ({verdict.message})", kind=f"named:{wrong.name}")
         return verdict
 
     def _structure_hint(self, answer, p: Part) -> str | None:
@@ -629,3 +656,11 @@ def rotation_entries(prefix: str, meaning: str = "R_{ij}", matrix: str = "R") ->
     ``R_32``, ``R₃₂``), sampled together as a random rotation by the checker."""
     return [info(f"{prefix}{i}{j}", meaning.replace("{ij}", f"{i}{j}"), aliases=(f"R{i}{j}",), rotation=(matrix, i, j))
             for i in (1, 2, 3) for j in (1, 2, 3)]
+
+
+def register_external(tmpl: ExerciseTemplate) -> None:
+    """Register (or replace) an exercise that is not one of the package's templates, such as one read
+    from a course's exercise file (:mod:`mfm_sym.exercises.authoring`); cached variants are dropped."""
+    _load_templates()
+    _REGISTRY[tmpl.id] = tmpl
+    _exercise.cache_clear()
