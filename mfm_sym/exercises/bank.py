@@ -385,6 +385,8 @@ class Exercise:
                 raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
             # the expected answer uses only allowed symbols (raises ValueError naming the others)
             export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges, rotations=self.rotations)
+        #: the problem as the template wrote it (Markdown), without the parts and names appended
+        self.body = spec.prompt.strip()
         self.statement = self._statement(spec.prompt)
         #: Markdown + LaTeX: a title line naming the id and the variant, then :attr:`statement`
         self.prompt = f"**{self.title}** (`{self.id}`, variant {self.seed})\n\n{self.statement}"

@@ -2,9 +2,11 @@
 
 ::
 
-    mfm exercises list [--prefix ch04.] [--long]
+    mfm exercises list [--prefix ch04.] [--long] [--bank DIR]
+    mfm exercises new ID --model MODEL --out DIR
+    mfm exercises check DIR [--seeds N]
     mfm exercises show ID [--seed S] [--key]
-    mfm exercises generate --set FILE --roster roster.csv --seed S --out DIR
+    mfm exercises generate --set FILE --roster roster.csv --seed S --out DIR [--bank DIR] [--pdf]
     mfm exercises grade DIR --submissions DIR [--out grades.csv] [--gradebook FILE]
     mfm exercises regrade ASSIGNMENT [--student ID] [--exercise ID] [--part P]
     mfm exercises override ASSIGNMENT --student ID --exercise ID --part P --points X --reason "..."
@@ -29,8 +31,53 @@ def _error(message: str) -> Exception:
     return CLIError(message)
 
 
+def _banks(args) -> list[str]:
+    """Register the course banks of ``--bank DIR`` (repeatable); returns their exercise ids."""
+    from .authoring import AuthoringError, register_bank
+
+    ids = []
+    for folder in getattr(args, "bank", None) or []:
+        try:
+            ids += register_bank(folder)
+        except AuthoringError as exc:
+            raise _error(str(exc)) from None
+    return ids
+
+
+def cmd_new(args) -> int:
+    from .authoring import AuthoringError
+    from .authoring.starter import new_exercise_file
+
+    try:
+        path = new_exercise_file(args.id, args.model, args.out)
+    except AuthoringError as exc:
+        raise _error(str(exc)) from None
+    print(f"wrote {path}; edit it, then: mfm exercises check {args.out}")
+    return 0
+
+
+def cmd_check(args) -> int:
+    from .authoring.checker import check_bank
+
+    if args.seeds < 1:
+        raise _error("--seeds must be at least 1")
+    reports = check_bank(args.dir, seeds=args.seeds)
+    if not reports:
+        raise _error(f"{args.dir}: no exercise files (TOML files with an [exercise] table)")
+    failed = 0
+    for r in reports:
+        print(r.summary())
+        for problem in r.problems:
+            print(f"  {problem}")
+        failed += not r.ok
+    print(f"{len(reports) - failed} of {len(reports)} exercise file(s) passed")
+    return 1 if failed else 0
+
+
 def cmd_list(args) -> int:
     from .bank import get_template, list_exercises
+
+    _banks(args)
 
     ids = list_exercises(prefix=args.prefix or "")
     if not ids:
@@ -44,6 +91,7 @@ def cmd_list(args) -> int:
 def cmd_show(args) -> int:
     from .bank import BankError, exercise
 
+    _banks(args)
     try:
         ex = exercise(args.id, args.seed)
     except BankError as exc:
@@ -82,7 +130,8 @@ def cmd_generate(args) -> int:
 
     if args.seed < 0:
         raise _error("--seed must be a whole number >= 0")
-    result = generate(args.set, args.roster, args.seed, args.out)
+    _banks(args)
+    result = generate(args.set, args.roster, args.seed, args.out, banks=args.bank or (), pdf=args.pdf)
     n = len(result.manifest["students"])
     print(f"wrote sheets and keys for {n} student(s), {len(result.manifest['exercises'])} exercise(s), to {result.out_dir}")
     print(f"  {result.out_dir / 'manifest.json'} (keep it: grading needs it)")
@@ -117,6 +166,7 @@ def cmd_grade(args) -> int:
     from .course.gradebook import DEFAULT_NAME, Gradebook, grade_assignment
 
     path = args.gradebook or Path(args.dir).resolve().parent / DEFAULT_NAME
+    _banks(args)
     with Gradebook(path) as gb:
         run = grade_assignment(gb, args.dir, args.submissions, students=args.student or None,
                                exercise_id=args.exercise, part=args.part, timeout=args.timeout)
@@ -133,6 +183,7 @@ def cmd_grade(args) -> int:
 def cmd_regrade(args) -> int:
     from .course.gradebook import regrade
 
+    _banks(args)
     with _gradebook(args) as gb:
         run = regrade(gb, args.assignment, student=args.student, exercise_id=args.exercise, part=args.part,
                       submissions_dir=args.submissions, timeout=args.timeout)
@@ -184,6 +235,7 @@ def cmd_export(args) -> int:
 def cmd_feedback(args) -> int:
     from .course.feedback import write_feedback
 
+    _banks(args)
     with _gradebook(args) as gb:
         names = [args.assignment] if args.assignment else gb.assignments()
         for name in names:
@@ -233,15 +285,39 @@ def register(subparsers) -> None:
                            parser_class=parser_class)
     p.set_defaults(handler=lambda args: _help(p))
 
+    def bank_option(q):
+        q.add_argument("--bank", action="append", metavar="DIR", help="a folder of course exercise files, used "
+                       "with the built-in bank (repeatable)")
+
     q = sub.add_parser("list", help="list the exercise ids", description="List the exercise ids of the bank.")
     q.add_argument("--prefix", default="", help="only ids starting with this, e.g. ch04.")
     q.add_argument("--long", action="store_true", help="with a one-line summary each")
+    bank_option(q)
     q.set_defaults(handler=cmd_list)
+
+    q = sub.add_parser("new", help="write a starting exercise file for a model",
+                       description="Write DIR/<name>.toml: an exercise on MODEL (a ready model's name, a model "
+                                   "file or a URDF) asking for [B], [M*] and {F*}, with named wrong answers, "
+                                   "that 'mfm exercises check DIR' passes; edit it from there.")
+    q.add_argument("id", metavar="ID", help="the exercise id, such as course.cart.steps")
+    q.add_argument("--model", required=True, metavar="MODEL", help="ready model name, model .toml or .urdf")
+    q.add_argument("--out", required=True, metavar="DIR", help="the course's exercise folder")
+    q.set_defaults(handler=cmd_new)
+
+    q = sub.add_parser("check", help="check every exercise file of a folder before students see it",
+                       description="For every exercise file and variant: the key is accepted by the grader, "
+                                   "every named wrong answer is rejected with its feedback, the seeds give "
+                                   "distinct variants, the prompt's math renders, and every name of a key is "
+                                   "introduced. Failures name the file, line and part; exit status 1.")
+    q.add_argument("dir", metavar="DIR", help="a folder of exercise files")
+    q.add_argument("--seeds", type=int, default=4, help="variants checked per exercise (default 4)")
+    q.set_defaults(handler=cmd_check)
 
     q = sub.add_parser("show", help="print one variant's prompt", description="Print the prompt of one variant.")
     q.add_argument("id", metavar="ID", help="an exercise id such as ch04.pendulum.B")
     q.add_argument("--seed", type=int, default=0, help="the variant (default 0)")
     q.add_argument("--key", action="store_true", help="also print the answer key")
+    bank_option(q)
     q.set_defaults(handler=cmd_show)
 
     q = sub.add_parser("generate", help="one variant per student: sheets and keys",
@@ -252,6 +328,8 @@ def register(subparsers) -> None:
     q.add_argument("--roster", required=True, metavar="CSV", help="CSV with a column 'id' (and optionally 'name')")
     q.add_argument("--seed", required=True, type=int, help="the assignment's seed (a whole number)")
     q.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    bank_option(q)
+    q.add_argument("--pdf", action="store_true", help="also a PDF sheet per student and one key PDF (pdflatex)")
     q.set_defaults(handler=cmd_generate)
 
     def gradebook_option(q, default="gradebook.sqlite in the current folder"):
@@ -276,6 +354,7 @@ def register(subparsers) -> None:
     gradebook_option(q, "gradebook.sqlite next to DIR")
     q.add_argument("--out", metavar="CSV", help="also write per-part grades (and <name>_totals.csv)")
     selection_options(q, several_students=True)
+    bank_option(q)
     q.set_defaults(handler=cmd_grade)
 
     q = sub.add_parser("regrade", help="grade again one student, exercise or part",
@@ -285,6 +364,7 @@ def register(subparsers) -> None:
     gradebook_option(q)
     q.add_argument("--submissions", metavar="DIR", help="another folder of submissions")
     selection_options(q, several_students=False)
+    bank_option(q)
     q.set_defaults(handler=cmd_regrade)
 
     q = sub.add_parser("override", help="set one part's points by hand, with a reason",
@@ -326,6 +406,7 @@ def register(subparsers) -> None:
     q.add_argument("--student", action="append", metavar="ID", help="only this student (repeatable)")
     q.add_argument("--key", action="store_true", help="also show the expected answers")
     gradebook_option(q)
+    bank_option(q)
     q.set_defaults(handler=cmd_feedback)
 
 

@@ -19,10 +19,12 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-__all__ = ["register_bank", "exercise_files", "course_file", "registered_files"]
+__all__ = ["register_bank", "exercise_files", "course_file", "registered_files", "bank_root"]
 
 #: exercise id → the file it was read from (the latest registration wins)
 _FILES: dict[str, ExerciseFile] = {}
+#: exercise id → the folder it was registered with
+_ROOTS: dict[str, Path] = {}
 
 
 def exercise_files(folder: "str | Path") -> list[ExerciseFile]:
@@ -60,6 +62,7 @@ def register_bank(folder: "str | Path", *, builtin: bool = False) -> list[str]:
                                  "another id")
     for ef in files:
         _FILES[ef.id] = ef
+        _ROOTS[ef.id] = Path(folder).resolve()
         bank.register_external(ef.template())
     return [ef.id for ef in files]
 
@@ -67,6 +70,11 @@ def register_bank(folder: "str | Path", *, builtin: bool = False) -> list[str]:
 def course_file(exercise_id: str) -> "ExerciseFile | None":
     """The exercise file ``exercise_id`` was registered from (None for a Python template)."""
     return _FILES.get(exercise_id)
+
+
+def bank_root(exercise_id: str) -> "Path | None":
+    """The folder ``exercise_id`` was registered with (None for a Python template)."""
+    return _ROOTS.get(exercise_id)
 
 
 def registered_files() -> dict[str, ExerciseFile]:

@@ -11,7 +11,8 @@ student got).
     [[exercise]]
     id = "ch05.cart.derivation"
 
-(or ``exercises = ["ch04.pendulum.B", ...]``), or plain text with one id per line, optionally
+(or ``exercises = ["ch04.pendulum.B", ...]``; ``bank = ["../exercises"]`` adds a course's folders of
+exercise files, relative to the set file, see :mod:`mfm_sym.exercises.authoring`), or plain text with one id per line, optionally
 followed by the points per part; ``#`` starts a comment.
 
 *Roster*: CSV with a header; the column ``id`` (or ``student_id``, ``login``, ``username``,
@@ -102,6 +103,7 @@ def _read_toml_set(path: Path, text: str) -> tuple[str, list[SetItem]]:
     title = data.get("title", path.stem)
     if not isinstance(title, str):
         raise InstructorError(f"{path}: title must be a string")
+    _register_banks(path, data.get("bank", []))
     items = [SetItem(_check_id(ex_id, f"{path}: exercises[{k}]")) for k, ex_id in enumerate(data.get("exercises") or [])]
     for k, entry in enumerate(data.get("exercise") or []):
         where = f"{path}: [[exercise]] #{k + 1}"
@@ -111,10 +113,43 @@ def _read_toml_set(path: Path, text: str) -> tuple[str, list[SetItem]]:
         if unknown:
             raise InstructorError(f"{where}: unknown keys {sorted(unknown)} (allowed: id, points)")
         items.append(SetItem(_check_id(entry["id"], where), _points(entry.get("points", 1), where)))
-    unknown = set(data) - {"title", "exercises", "exercise"}
+    unknown = set(data) - {"title", "exercises", "exercise", "bank"}
     if unknown:
-        raise InstructorError(f"{path}: unknown keys {sorted(unknown)} (allowed: title, exercises, [[exercise]])")
+        raise InstructorError(f"{path}: unknown keys {sorted(unknown)} (allowed: title, bank, exercises, [[exercise]])")
     return title, items
+
+
+def _register_banks(path: Path, folders: object) -> None:
+    """Register the course banks a set file lists (``bank = ["../exercises"]``, relative to it)."""
+    from ..authoring import AuthoringError, register_bank
+
+    if isinstance(folders, str):
+        folders = [folders]
+    if not isinstance(folders, list) or not all(isinstance(f, str) for f in folders):
+        raise InstructorError(f"{path}: bank must be a list of folders of exercise files")
+    for folder in folders:
+        try:
+            register_bank(path.parent / folder)
+        except AuthoringError as exc:
+            raise InstructorError(f"{path}: bank {folder!r}: {exc}") from None
+
+
+def register_manifest_banks(folder: Path, manifest: dict) -> None:
+    """Register the copies of the course banks an assignment was generated with, and check that
+    each course exercise is still the file the sheets were made from."""
+    from ..authoring import AuthoringError, course_file, register_bank
+
+    for rel in manifest.get("banks", []):
+        try:
+            register_bank(folder / rel)
+        except AuthoringError as exc:
+            raise InstructorError(f"{folder / 'manifest.json'}: the assignment's copy of its course bank: {exc}") \
+                from None
+    for exercise_id, sha in manifest.get("exercise_files", {}).items():
+        ef = course_file(exercise_id)
+        if ef is None or ef.sha256 != sha:
+            raise InstructorError(f"{folder}: course exercise {exercise_id!r} is not the file the sheets were "
+                                  "generated from (its copy in the assignment's bank/ folder is missing or changed)")
 
 
 def _read_text_set(path: Path, text: str) -> tuple[str, list[SetItem]]:
@@ -203,4 +238,5 @@ def load_manifest(assignment_dir: "str | Path") -> dict:
         raise InstructorError(f"{path}: not valid JSON ({exc})") from None
     if not isinstance(manifest, dict) or manifest.get("format") != MANIFEST_FORMAT:
         raise InstructorError(f"{path}: not a manifest of format {MANIFEST_FORMAT}")
+    register_manifest_banks(Path(assignment_dir), manifest)
     return manifest

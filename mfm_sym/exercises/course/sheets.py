@@ -10,6 +10,8 @@ HTML), the answer keys and the manifest that grading needs.
     keys/<id>.md           the answer key (LaTeX and the typed answer)
     keys/<id>.ipynb        the sheet filled in with the key: a dry run of grading gives full marks
     mathjax/               a copy of the book's vendored MathJax (nothing is loaded from a CDN)
+    bank/                  copies of the course banks used (grading reads these)
+    pdf/<id>.pdf, key.pdf  with ``pdf=True``: printable sheets and the key (pdflatex)
 
 A student's variant of an exercise is :func:`~mfm_sym.exercises.bank.variant_seed` of (seed,
 student id, exercise id), a SHA-256, so generating again gives the same files.  The sheets show no
@@ -184,12 +186,50 @@ def _copy_mathjax(out: Path) -> "str | None":
     return "../mathjax/tex-chtml-full.js"
 
 
-def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_dir: "str | Path") -> GenerationResult:
-    """Write the sheets (notebook, Markdown, HTML) and the answer key of every student, and the manifest."""
+def _copy_course_banks(assignment, out: Path, manifest: dict) -> None:
+    """Copy the course banks the set uses into ``out/bank/`` (grading reads the copies, so a later
+    edit of a course's file cannot change a variant handed out) and record each file's SHA-256."""
+    from ..authoring.banks import bank_root, course_file
+
+    roots: list[Path] = []
+    for item in assignment.items:
+        ef = course_file(item.exercise_id)
+        if ef is None:
+            continue
+        manifest.setdefault("exercise_files", {})[item.exercise_id] = ef.sha256
+        root = bank_root(item.exercise_id)
+        if root not in roots:
+            roots.append(root)
+    skip = out.resolve()
+    for k, root in enumerate(roots, 1):
+        rel = f"bank/{k}-{root.name}"
+
+        def ignore(folder, names, root=root):
+            return [n for n in names if (Path(folder) / n).resolve() == skip
+                    or ((Path(folder) / n).is_file() and Path(n).suffix.lower() not in (".toml", ".urdf"))]
+
+        shutil.copytree(root, out / rel, ignore=ignore, dirs_exist_ok=True)
+        manifest.setdefault("banks", []).append(rel)
+
+
+def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_dir: "str | Path", *,
+             banks=(), pdf: bool = False) -> GenerationResult:
+    """Write the sheets (notebook, Markdown, HTML) and the answer key of every student, and the manifest.
+
+    ``banks`` are folders of course exercise files (the set file may list more with ``bank = [...]``);
+    ``pdf`` also writes ``pdf/<id>.pdf`` per student and ``pdf/key.pdf`` (pdflatex)."""
     import nbformat
 
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise InstructorError(f"the seed must be a whole number >= 0, not {seed!r}")
+    if banks:
+        from ..authoring import AuthoringError, register_bank
+
+        for folder in banks:
+            try:
+                register_bank(folder)
+            except AuthoringError as exc:
+                raise InstructorError(str(exc)) from None
     assignment = read_set(set_path)
     students = read_roster(roster_path)
     out = Path(out_dir)
@@ -200,10 +240,12 @@ def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_d
     manifest = {"format": MANIFEST_FORMAT, "name": out.resolve().name, "title": assignment.title, "seed": seed,
                 "exercises": [{"id": i.exercise_id, "points": i.points} for i in assignment.items], "students": {}}
     result = GenerationResult(out, manifest)
+    _copy_course_banks(assignment, out, manifest)
     mathjax = _copy_mathjax(out)
     if mathjax is None:
         result.notes.append("the book's vendored MathJax (book/vendor/mathjax) was not found: the HTML sheets show "
                             "math as LaTeX source")
+    printed = []
     for student in students:
         variants: list[tuple[SetItem, object]] = []
         seeds = {}
@@ -224,6 +266,11 @@ def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_d
         key_nb = fill_sheet(str(base) + ".ipynb", {(ex.id, p): ex.answer_text(p) for _, ex in variants
                                                    for p in ex.parts}, out / "keys" / f"{student.id}.ipynb")
         result.files += [Path(str(base) + s) for s in (".ipynb", ".md", ".html")] + [key_path, key_nb]
+        printed.append((student, variants))
+    if pdf:
+        from ..authoring.pdf import write_pdfs
+
+        result.files += write_pdfs(assignment.title, printed, out / "pdf")
     manifest_path = out / "manifest.json"
     manifest_path.write_text(json.dumps(manifest, indent=1, sort_keys=True), encoding="utf-8")
     result.files.append(manifest_path)
