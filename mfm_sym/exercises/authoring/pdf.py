@@ -35,7 +35,8 @@ _PREAMBLE = r"""\documentclass[11pt]{article}
 _UNICODE = {"θ": r"$\theta$", "φ": r"$\varphi$", "ψ": r"$\psi$", "ω": r"$\omega$", "α": r"$\alpha$",
             "β": r"$\beta$", "γ": r"$\gamma$", "ξ": r"$\xi$", "τ": r"$\tau$", "Ω": r"$\Omega$", "π": r"$\pi$",
             "×": r"$\times$", "ᵀ": r"$^T$", "̇": "", "̈": "", "→": r"$\to$", "–": "--", "—": "---", "·": r"$\cdot$",
-            "’": "'", "“": "``", "”": "''", "≥": r"$\geq$", "≤": r"$\leq$", "≠": r"$\neq$", "√": r"$\sqrt{}$"}
+            "’": "'", "“": "``", "”": "''", "≥": r"$\geq$", "≤": r"$\leq$", "≠": r"$\neq$", "√": r"$\sqrt{}$",
+            "²": r"$^2$", "³": r"$^3$", "°": r"$^\circ$"}
 _SUBSCRIPTS = {chr(0x2080 + k): f"$_{k}$" for k in range(10)}
 _ESCAPES = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "#": r"\#", "_": r"\_", "{": r"\{", "}": r"\}",
             "~": r"\textasciitilde{}", "^": r"\textasciicircum{}", "$": r"\$"}
