@@ -114,10 +114,12 @@ def _body_quantity(q: str, spec, dm: DerivedModel):
 
 def _q_ddot(spec, dm: DerivedModel):
     Ms, rhs, _ = dm.free_equations()
-    if Ms.rows > 3:
+    if spec.get("at"):  # the values first: solving a number system is quick
+        Ms, rhs = _substitute(Ms, spec["at"]), _substitute(rhs, spec["at"])
+    elif Ms.rows > 3:
         raise QuantityError("q_ddot is solved symbolically for at most 3 free coordinates; ask for M_star and "
-                            "F_star - N_star_qdot instead")
-    return Ms.LUsolve(rhs).applyfunc(sp.simplify)
+                            "F_star - N_star_qdot instead, or give values in at = { ... }")
+    return Ms.LUsolve(rhs).applyfunc(sp.cancel)
 
 
 def _speed_index(dm: DerivedModel, name: str) -> int:
