@@ -146,8 +146,10 @@ def _check_variant(ef: ExerciseFile, ex: Exercise, report: FileReport) -> None:
                 fail(k, wpath, f"wrong answer {j} ({wrong.name}) cannot be typed with the exercise's names: "
                                f"{verdict.message}")
             elif wrong.feedback not in verdict.message:
-                fail(k, wpath, f"wrong answer {j} ({wrong.name}) is rejected but without its feedback "
-                               f"(an earlier wrong answer matches it, or the grader cannot tell): {verdict.message}")
+                earlier = [f"{i} ({w.name})" for i, w in enumerate(part.wrong[:j - 1], 1) if w.feedback in verdict.message]
+                why = (f"it gives the same answer as wrong answer {earlier[0]}, whose feedback is shown instead"
+                       if earlier else f"the grader cannot tell it: {verdict.message}")
+                fail(k, wpath, f"wrong answer {j} ({wrong.name}) is never told its feedback: {why}")
             elif ex.seed == 0:
                 report.wrong_answers += 1
 
