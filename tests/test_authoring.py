@@ -134,7 +134,6 @@ def test_example_bank_passes_the_checker_and_matches_lagrange():
         ex = bank.exercise(CART, seed)
         seen.add((ex.params["draws"]["rail"]["deg"], ex.params["draws"]["rod"]["y"]))
         Ms, F, N = _lagrange_reference(ex)
-        from mfm_sym.derivation import derive
         from mfm_sym.exercises.authoring.banks import course_file
         from mfm_sym.exercises.authoring.fileformat import _derive, substitute
 

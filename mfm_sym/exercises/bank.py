@@ -271,6 +271,22 @@ def _load_templates() -> None:
             tmpl = getattr(obj, "mfm_template", None)
             if isinstance(getattr(tmpl, "id", None), str) and callable(getattr(tmpl, "build", None)):
                 _REGISTRY.setdefault(tmpl.id, ExerciseTemplate(tmpl.id, tmpl.title, tmpl.summary, tmpl.build))
+    _load_builtin_files()
+
+
+_BUILTIN_FILES: list[str] = []
+
+
+def _load_builtin_files() -> None:
+    """Register the bank's exercises written as exercise files (``mfm_sym/exercises/builtin``), once."""
+    if _BUILTIN_FILES:
+        return
+    _BUILTIN_FILES.append("loading")
+    from pathlib import Path
+
+    from .authoring.banks import register_bank
+
+    _BUILTIN_FILES.extend(register_bank(Path(__file__).with_name("builtin"), builtin=True))
 
 
 def list_exercises(prefix: str = "") -> list[str]:

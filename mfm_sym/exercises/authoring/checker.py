@@ -172,10 +172,10 @@ def _as_displayed(text: str, ex: Exercise) -> str:
 
 
 def _introduced(markdown: str) -> set[str]:
-    """The LaTeX of the math of ``markdown``, without spaces and braces around single tokens
-    (searched for the spellings of each name)."""
+    """The LaTeX of the math of ``markdown`` (searched for the spellings of each name), spacing
+    commands as spaces."""
     segments, _ = math_segments(markdown)
-    return {"\x00" + re.sub(r"\s+", "", tex) for _, tex in segments}
+    return {"\x00" + re.sub(r"\\[,;:! ]", " ", tex) for _, tex in segments}
 
 
 def _is_introduced(name: str, introduced: set[str]) -> bool:
@@ -191,7 +191,7 @@ def _is_introduced(name: str, introduced: set[str]) -> bool:
         compact = re.sub(r"\s+", "", spelling)
         if not compact.isascii():
             continue
-        pattern = re.escape(compact)
+        pattern = r"\s*".join(map(re.escape, compact))
         if compact[-1].isalpha():
             pattern += r"(?![A-Za-z])"
         if compact[0].isalpha():

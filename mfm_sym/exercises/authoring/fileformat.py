@@ -5,6 +5,7 @@ A complete example (``mfm exercises new`` writes one to start from)::
     [exercise]
     id = "course.pendulum.steps"          # letters, digits, '_', at least one '.'
     title = "A pendulum, step by step"
+    params = { sign = "{{sign}}" }        # optional: the variant's choices, as ex.params (default: the draws)
     statement = \"\"\"
     A pendulum (body 1) turns by $\\theta$ about the inertial origin; its centre of mass sits
     at $(0, {{sign}}\\,l)^T$ in its frame. Mass $m$, moment of inertia $J$, gravity $g$ along
@@ -58,7 +59,8 @@ Quantities (:mod:`.quantities`): of a body (``body = "name"``) ``E``, ``E_rel``,
 rows), ``rows = [first, last]``, ``columns = [first, last]`` or ``["theta"]``, ``entry = [i, j]``
 (from 1), ``at = { theta = 0.3 }`` (values put in; with ``kind = "number"`` the key is a number,
 graded with ``tolerance``, relative, default 1e-3), ``simplify`` (auto, none, trigsimp, simplify,
-factor, expand), ``ask`` (Markdown; a default names the quantity).
+factor, expand), ``ask`` (Markdown; a default names the quantity), ``structure`` (rotation, skew,
+spd, frame_connection, omega_matrix: checked on a wrong answer to say what is wrong with it).
 
 Named wrong answers (``[[part.wrong]]``): ``transform`` is one of, or a list of, ``transpose``,
 ``negate``, ``inverse``, ``scale`` (``factor = 2``), ``substitute`` (``substitute = { l = "2*l" }``),
@@ -85,7 +87,7 @@ from typing import Any, Mapping
 
 import sympy as sp
 
-from ..bank import Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
+from ..bank import STRUCTURES, Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
 from ..safe_parse import AnswerError, parse_answer
 from .lines import LineIndex
 from .quantities import (BODY_QUANTITIES, EXPRESSION_TRANSFORMS, MODEL_TRANSFORMS, QUANTITIES, TRANSFORMS,
@@ -100,9 +102,9 @@ __all__ = ["AuthoringError", "ExerciseFile", "read_exercise_file", "parse_exerci
 
 KINDS = ("expression", "matrix", "vector", "rotation", "number")
 _TOP_KEYS = ("exercise", "draw", "model", "names", "part")
-_EXERCISE_KEYS = ("id", "title", "summary", "statement")
+_EXERCISE_KEYS = ("id", "title", "summary", "statement", "params")
 _PART_KEYS = ("name", "ask", "quantity", "body", "rows", "columns", "entry", "coordinate", "step", "at", "kind",
-              "tolerance", "points", "hints", "simplify", "wrong")
+              "structure", "tolerance", "points", "hints", "simplify", "wrong")
 _WRONG_KEYS = ("name", "transform", "feedback", "factor", "substitute", "zero", "use")
 _USE_KEYS = ("quantity", "body", "rows", "columns", "entry", "coordinate", "step")
 _MODEL_REFERENCES = ("file", "urdf", "ready")
@@ -188,7 +190,8 @@ class ExerciseFile:
         derived = _derive(self, data["model"])
         parts = [self._part(k, p, data["model"], derived) for k, p in enumerate(data["part"], 1)]
         symbols = self._symbols(parts, data, derived)
-        return Spec(data["exercise"]["statement"].strip(), parts, symbols, {"draws": values},
+        params = data["exercise"].get("params", {"draws": values})
+        return Spec(data["exercise"]["statement"].strip(), parts, symbols, params,
                     data["exercise"].get("title") or self.id)
 
     def _part(self, k: int, p: dict, model_data: dict, dm):
@@ -210,7 +213,8 @@ class ExerciseFile:
         kind = p.get("kind", "expression")
         ask = p.get("ask") or self._default_ask(p, dm, key)
         rtol = p.get("tolerance", _NUMBER_TOLERANCE if kind == "number" else 1e-8)
-        return Part(p["name"], key, ask, "rotation" if kind == "rotation" else None, float(rtol),
+        structure = p.get("structure") or ("rotation" if kind == "rotation" else None)
+        return Part(p["name"], key, ask, structure, float(rtol),
                     float(p.get("points", 1)), tuple(h.strip() for h in p.get("hints", [])), tuple(wrong))
 
     def _key(self, p: dict, dm):
@@ -565,6 +569,8 @@ class _Structure:
         for key in ("title", "summary"):
             if key in ex and not isinstance(ex[key], str):
                 self.fail(("exercise", key), f"{key} must be a string")
+        if "params" in ex and not isinstance(ex["params"], dict):
+            self.fail(("exercise", "params"), "params must be a table (the variant's choices a gradebook records)")
         self.draws(d.get("draw", {}))
         self.model(d.get("model"))
         names = d.get("names", {})
@@ -651,6 +657,8 @@ class _Structure:
         for key in ("ask", "body", "step", "coordinate", "simplify"):
             if key in p and not isinstance(p[key], str):
                 self.fail((*path, key), f"{key} must be a string", k)
+        if "structure" in p and p["structure"] not in STRUCTURES:
+            self.fail((*path, "structure"), f"structure is one of {', '.join(STRUCTURES)}", k)
         if p.get("simplify", "auto") not in ("auto", "none", "trigsimp", "simplify", "factor", "expand"):
             self.fail((*path, "simplify"), "simplify is one of auto, none, trigsimp, simplify, factor, expand", k)
         if "at" in p and not isinstance(p["at"], dict):

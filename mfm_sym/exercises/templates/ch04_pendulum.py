@@ -61,43 +61,7 @@ def _setting(offset, gravity_tex: str | None) -> str:
     return text
 
 
-@template("ch04.pendulum.B", "The B matrix of a pendulum", "[B] of a pendulum with a random centre-of-mass offset")
-def pendulum_B(d: Draw) -> Spec:
-    offset = _offset(d)
-    dm = _derived(offset, with_gravity=False)
-    prompt = _setting(offset, None) + (
-        "\n\nWith $\\{\\dot X\\} = (\\dot x_{C,1},\\ \\dot x_{C,2},\\ \\omega)^T$ (inertial components of the "
-        "velocity of $C$, then the angular velocity) and $\\{\\dot q\\} = \\dot\\theta$, "
-        "$\\{\\dot X\\} = [B]\\{\\dot q\\}$ (Eq. 32)."
-    )
-    return Spec(prompt, [Part("B", sp.ImmutableMatrix(dm.B), "the 3×1 matrix $[B]$")],
-                [s for s in _symbols(offset, False) if s.name not in ("theta_dot", "m", "J")],
-                {"offset": [str(c) for c in offset]})
-
-
-@template("ch04.pendulum.M_star", "The reduced mass of a pendulum", "M* = BᵀMB of a pendulum with a random offset")
-def pendulum_M_star(d: Draw) -> Spec:
-    offset = _offset(d)
-    dm = _derived(offset, with_gravity=False)
-    prompt = _setting(offset, None) + "\n\nThe mass matrix is $[M] = \\mathrm{diag}(m, m, J)$ (Eq. 40)."
-    syms = [s for s in _symbols(offset, False) if s.name not in ("theta_dot",)]
-    return Spec(prompt, [Part("M_star", sp.trigsimp(dm.M_star[0, 0]), "the $1\\times 1$ reduced mass $[M^*] = [B]^T[M][B]$ (Eq. 61), as a scalar")],
-                syms, {"offset": [str(c) for c in offset]})
-
-
-@template("ch04.pendulum.F_star", "The generalized force of gravity on a pendulum",
-          "F* = BᵀQ of a pendulum, gravity along a random axis")
-def pendulum_F_star(d: Draw) -> Spec:
-    offset = _offset(d)
-    direction, gtex = d.choice(_GRAVITY)
-    dm = _derived(offset, direction)
-    prompt = _setting(offset, gtex) + (
-        "\n\nThe applied loads are $\\{Q\\} = (F_1,\\ F_2,\\ M)^T$: the weight in inertial components and no moment "
-        "about $C$ (Eq. 54)."
-    )
-    syms = [s for s in _symbols(offset, True) if s.name not in ("theta_dot", "J")]
-    return Spec(prompt, [Part("F_star", dm.F_star[0, 0], "the generalized force $\\{F^*\\} = [B]^T\\{Q\\}$ (Eq. 57), a scalar")],
-                syms, {"offset": [str(c) for c in offset], "gravity": list(direction)})
+# ch04.pendulum.B, .M_star and .F_star are exercise files: mfm_sym/exercises/builtin/ch04_pendulum_*.toml
 
 
 @template("ch04.pendulum.theta_ddot", "The equation of motion of a pendulum",

@@ -27,11 +27,6 @@ def _derived(name: str):
     return derive(models.ready_model(name))
 
 
-@lru_cache(maxsize=4)
-def _derived_cart(sign: int):
-    return derive(cart_pendulum(sign))
-
-
 def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
     m = models.double_pendulum()
     syms = coordinate_info(m) if with_speeds else coordinate_info(m)[:2]
@@ -72,6 +67,7 @@ def double_B(d: Draw) -> Spec:
 
 
 def cart_pendulum(offset_sign: int) -> Model:
+    """The cart carrying a pendulum of ``ch05.cart.derivation`` (used by chapter 8's exercises)."""
     m = Model("cart_pendulum", dim=2)
     m.add_body("cart", mass="M", inertia="J0", joint=Prismatic("x", axis=(1, 0)))
     m.add_body("rod", mass="m", inertia="J", parent="cart", joint=Revolute("theta"),
@@ -80,29 +76,7 @@ def cart_pendulum(offset_sign: int) -> Model:
     return m
 
 
-@template("ch05.cart.derivation", "A cart carrying a pendulum, step by step",
-          "[B], M*, N*q̇ and F* of a cart-pendulum (partial credit per step)")
-def cart_derivation(d: Draw) -> Spec:
-    sign = d.choice([-1, 1])
-    dm = _derived_cart(sign)
-    where = "below" if sign < 0 else "above"
-    prompt = ("A cart (body 1, mass $M$, moment of inertia $J_0$) slides by $x$ along $\\mathbf{e}^I_1$; a rod (body 2, "
-              "mass $m$, moment of inertia $J$ about its centre of mass) turns by $\\theta$ about a pin at the cart's "
-              f"centre of mass, with its own centre of mass at $(0, {sign}\\,l)^T$ in the rod's frame ({where} the pin when "
-              "$\\theta = 0$). Gravity $g$ acts along $-\\mathbf{e}^I_2$. Take $\\{\\dot q\\} = (\\dot x, \\dot\\theta)^T$ "
-              "and $\\{\\dot X\\} = (\\dot x_{C_1}, \\omega^{(1)}, \\dot x_{C_2}, \\omega^{(2)})$ (6 rows).")
-    parts = [
-        Part("B", sp.ImmutableMatrix(dm.B), "$[B]$ (6×2)"),
-        Part("M_star", sp.ImmutableMatrix(sp.trigsimp(dm.M_star)), "$[M^*] = [B]^T[M][B]$ (2×2)", "spd"),
-        Part("N_star_qdot", sp.ImmutableMatrix(sp.trigsimp(dm.N_star_qdot)), "$[N^*]\\{\\dot q\\}$ (2×1, Eq. 61)"),
-        Part("F_star", sp.ImmutableMatrix(dm.F_star), "$\\{F^*\\} = [B]^T\\{Q\\}$ (2×1, Eq. 57)"),
-    ]
-    syms = [info("x", "the cart position x"), info("theta", "the rod angle θ"), info("x_dot", "ẋ"),
-            info("theta_dot", "θ̇")] + [info(n, s, positive=True) for n, s in
-                                       (("M", "the cart's mass"), ("J0", "the cart's moment of inertia"),
-                                        ("m", "the rod's mass"), ("J", "the rod's moment of inertia"),
-                                        ("l", "the rod's offset l"), ("g", "gravity"))]
-    return Spec(prompt, parts, syms, {"offset_sign": sign})
+# ch05.cart.derivation is an exercise file: mfm_sym/exercises/builtin/ch05_cart_derivation.toml
 
 
 @template("ch05.arm.joint_torque", "The motor torque of a two-link arm for a prescribed motion",
