@@ -350,3 +350,15 @@ def test_pdf_sheet_has_name_id_numbered_parts_and_boxes():
     assert ex.answer_latex("M_star") not in tex
     assert ex.answer_latex("M_star") in key_latex("Exam", [(Student("s001"), [(SetItem(CART), ex)])])
     assert markdown_to_latex("**a** $x_1$ `t_1` θ̇ ²") == "\\textbf{a} $x_1$ \\texttt{t\\_1} $\\theta$ $^2$"
+
+
+def test_builtin_exercise_files_pass_the_checker():
+    """The bank's own exercise files (the converted templates) pass the same checks; their
+    references (closed forms, Lagrange) are in tests/test_bank.py, run on the same ids."""
+    folder = ROOT / "mfm_sym" / "exercises" / "builtin"
+    reports = check_bank(folder, seeds=3)
+    assert {r.exercise_id for r in reports} >= {"ch04.pendulum.B", "ch04.pendulum.steps", "ch05.cart.derivation"}
+    assert all(r.ok for r in reports), [str(p) for r in reports for p in r.problems]
+    ex = bank.exercise("ch04.pendulum.steps", 1)
+    assert ex.part("E").structure == "frame_connection" and ex.part("Omega").structure == "omega_matrix"
+    assert bank.get_template("ch04.pendulum.B").chapter == "ch04"

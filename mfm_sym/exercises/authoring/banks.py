@@ -25,6 +25,8 @@ __all__ = ["register_bank", "exercise_files", "course_file", "registered_files",
 _FILES: dict[str, ExerciseFile] = {}
 #: exercise id → the folder it was registered with
 _ROOTS: dict[str, Path] = {}
+#: the ids of the package's own exercise files (the built-in bank)
+_BUILTIN: set[str] = set()
 
 
 def exercise_files(folder: "str | Path") -> list[ExerciseFile]:
@@ -57,19 +59,22 @@ def register_bank(folder: "str | Path", *, builtin: bool = False) -> list[str]:
     files = exercise_files(folder)
     known = set(bank.list_exercises())
     for ef in files:
-        if ef.id in known and ef.id not in _FILES and not builtin:
+        if ef.id in known and (ef.id not in _FILES or ef.id in _BUILTIN) and not builtin:
             raise AuthoringError(f"{ef.where(('exercise', 'id'))}: {ef.id!r} is a built-in exercise; choose "
                                  "another id")
     for ef in files:
         _FILES[ef.id] = ef
         _ROOTS[ef.id] = Path(folder).resolve()
+        if builtin:
+            _BUILTIN.add(ef.id)
         bank.register_external(ef.template())
     return [ef.id for ef in files]
 
 
 def course_file(exercise_id: str) -> "ExerciseFile | None":
-    """The exercise file ``exercise_id`` was registered from (None for a Python template)."""
-    return _FILES.get(exercise_id)
+    """The course's exercise file ``exercise_id`` was registered from (None for the built-in bank,
+    Python templates and the package's own exercise files alike)."""
+    return None if exercise_id in _BUILTIN else _FILES.get(exercise_id)
 
 
 def bank_root(exercise_id: str) -> "Path | None":
