@@ -362,3 +362,27 @@ def test_builtin_exercise_files_pass_the_checker():
     ex = bank.exercise("ch04.pendulum.steps", 1)
     assert ex.part("E").structure == "frame_connection" and ex.part("Omega").structure == "omega_matrix"
     assert bank.get_template("ch04.pendulum.B").chapter == "ch04"
+
+
+@pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed: the browser checker runs in node")
+def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
+    """The widget's data holds each named mistake's values (not a formula) at the key's sample points;
+    the browser checker (run in node) finds a mistake there as the Python grader does."""
+    from mfm_sym.exercises.web import widget_data, widget_html
+
+    register_bank(EXAMPLE_BANK)
+    data = widget_data(CART, seed=0, variants=1)
+    part = next(p for p in data["variants"][0]["parts"] if p["name"] == "F_star")
+    assert [w["name"] for w in part["wrong"]] == ["gravity with the wrong sign", "the rod's weight left out"]
+    ex = bank.exercise(CART, 0)
+    mistake = bank.answer_text(-ex.expected("F_star"))
+    assert mistake not in json.dumps(data) and part["wrong"][0]["expected"]["points"] == part["expected"]["points"]
+    runner = Path(bank.__file__).parent / "js" / "run_checks.js"
+    cases = [{"text": mistake, "expected": part["expected"]}, {"text": mistake, "expected": part["wrong"][0]["expected"]},
+             {"text": ex.answer_text("F_star"), "expected": part["wrong"][0]["expected"]}]
+    out = subprocess.run(["node", str(runner)], input=json.dumps({"cases": cases}), capture_output=True, text=True,
+                         timeout=120, cwd=runner.parent, check=True)
+    result = json.loads(out.stdout)
+    assert [v["status"] for v in result["verdicts"]] == ["incorrect", "correct", "incorrect"]
+    assert result["forbidden_calls"] == 0
+    assert "part.wrong[i].feedback" in widget_html(CART, seed=0, variants=1, include_script=True)

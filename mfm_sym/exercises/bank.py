@@ -563,12 +563,13 @@ class Exercise:
                 verdicts[name] = self.check(answers[name], name, timeout=timeout)
         return Grade(self.id, self.seed, verdicts, {n: p.points for n, p in self._parts.items()})
 
-    def export(self, part: str | None = None) -> dict:
+    def export(self, part: str | None = None, answer=None) -> dict:
         """The JSON-able data the browser checker needs for ``part`` (expected values at the
-        same points as :meth:`check` uses; never the formula)."""
+        same points as :meth:`check` uses; never the formula); with ``answer`` (a named wrong
+        answer), that answer's values instead."""
         p = self.part(part)
         return export_for_browser(
-            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
+            p.expected if answer is None else answer, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
         )
 
 

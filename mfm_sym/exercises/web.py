@@ -75,7 +75,17 @@ _CONTROLLER = r"""
     var part = variant.parts.filter(function (p) { return p.name === partName; })[0];
     if (!part) { throw new Error("no part " + partName); }
     if (!root.MFMAnswer) { return { status: "undecided", message: "the answer checker is not loaded on this page", entries: [], hints: [] }; }
-    return root.MFMAnswer.check(text, part.expected);
+    var v = root.MFMAnswer.check(text, part.expected);
+    if (v.status === "incorrect" && part.wrong) {  // a named mistake: its feedback first
+      for (var i = 0; i < part.wrong.length; i++) {
+        if (root.MFMAnswer.check(text, part.wrong[i].expected).status === "correct") {
+          v.message = part.wrong[i].feedback + " (" + v.message + ")";
+          v.kind = "named:" + part.wrong[i].name;
+          break;
+        }
+      }
+    }
+    return v;
   }
   function bind(container, box) {
     var name = box.getAttribute("data-part");
@@ -244,6 +254,9 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3, reveal_after
             label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
             entry = {"name": name, "box_html": _box_html(name, markdown_to_html(label), reveal_after is not None),
                      "expected": ex.export(name)}
+            if part.wrong:  # named mistakes: their values, to tell their feedback
+                entry["wrong"] = [{"name": w.name, "feedback": w.feedback, "expected": ex.export(name, w.answer)}
+                                  for w in part.wrong]
             if reveal_after is not None:
                 entry["answer"] = {"text": ex.answer_text(name), "latex": ex.answer_latex(name)}
             parts.append(entry)
