@@ -206,7 +206,7 @@ def test_checker_passes_a_good_file_and_names_file_line_part_of_each_failure(tmp
 
     constant = PENDULUM.replace('cm_offset = [0, "-{{k}}*l"]', 'cm_offset = [0, "-l"]')
     problems = _problems(_write(tmp_path / "constant", constant).parent, seeds=3)
-    assert any("all give the same variant" in p for p in problems)
+    assert any("seeds 0..14 all give the same variant" in p for p in problems), problems
 
 
 @pytest.mark.parametrize("change, expected", [

@@ -6,7 +6,8 @@ For each exercise file and each of ``seeds`` variants:
 * each part's key, typed as text, is accepted by the real grader, also with every name written
   as the prompt shows it (``θ̇``, ``J₂``);
 * every named wrong answer is rejected, and with its feedback;
-* the seeds give more than one variant when the file draws anything;
+* the seeds give more than one variant when the file draws anything (when the seeds checked
+  happen to coincide, a few more are tried before this is reported);
 * the prompt renders: its math is valid for the book's MathJax (statement, questions, hints,
   feedback);
 * every name of a key is introduced: written in the statement's or the question's math, or given
@@ -28,6 +29,8 @@ from .fileformat import AuthoringError, ExerciseFile
 from .latex_check import latex_problems, math_segments
 
 __all__ = ["Problem", "FileReport", "check_bank", "check_file"]
+
+_MORE_SEEDS = 12  # seeds tried beyond the checked ones before "the draws change nothing" is reported
 
 
 @dataclass(frozen=True)
@@ -96,9 +99,15 @@ def check_file(ef: ExerciseFile, seeds: int = 4) -> FileReport:
             break
     report.distinct = len(fingerprints)
     if not report.problems and ef.draws and seeds > 1 and report.distinct < 2:
-        report.problems.append(Problem(str(ef.path), ef.lines.find(("draw",)), None,
-                                       f"the {seeds} seeds checked all give the same variant: the draws change "
-                                       "nothing in the statement or the keys"))
+        for seed in range(seeds, seeds + _MORE_SEEDS):  # a few draws may coincide by chance: look further
+            ex = Exercise(ef.template(), seed)
+            fingerprints.add((ex.statement, tuple(answer_text(ex.expected(p)) for p in ex.parts)))
+            if len(fingerprints) > 1:
+                break
+        if len(fingerprints) < 2:
+            report.problems.append(Problem(str(ef.path), ef.lines.find(("draw",)), None,
+                                           f"the seeds 0..{seeds + _MORE_SEEDS - 1} all give the same variant: the "
+                                           "draws change nothing in the statement or the keys"))
     return report
 
 

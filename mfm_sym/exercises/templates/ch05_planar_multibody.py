@@ -37,33 +37,7 @@ def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
     return syms
 
 
-@lru_cache(maxsize=1)
-def _simplified_M_star() -> sp.Matrix:
-    return _derived("double_pendulum").M_star.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
-
-
-@template("ch05.double.M_star_entry", "An entry of the double pendulum's M*", "one entry of BᵀMB of a double pendulum")
-def double_M_star_entry(d: Draw) -> Spec:
-    i, j = d.choice([(1, 1), (1, 2), (2, 1), (2, 2)])
-    dm = _derived("double_pendulum")
-    entry = _simplified_M_star()[i - 1, j - 1]
-    prompt = _DOUBLE + f"\n\nWith $\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$, give the entry $({i},{j})$ of $[M^*] = [B]^T[M][B]$ (Eq. 61)."
-    syms = [s for s in _double_symbols(gravity=False) if not s.name.endswith("_dot")]
-    return Spec(prompt, [Part("M_star_entry", entry, f"$M^*_{{{i}{j}}}$")], syms, {"entry": [i, j]})
-
-
-@template("ch05.double.B", "The B matrix of a double pendulum", "the 6×2 [B] of a double pendulum (Eq. 32-33)")
-def double_B(d: Draw) -> Spec:
-    body = d.choice([1, 2])
-    dm = _derived("double_pendulum")
-    rows = dm.kinematics.body_rows(f"link{body}")
-    B = sp.ImmutableMatrix(sp.trigsimp(dm.B[rows, :]))
-    prompt = _DOUBLE + (f"\n\n$\\{{\\dot X\\}} = [B]\\{{\\dot q\\}}$ with $\\{{\\dot X\\}} = (\\dot x_{{C_1}}, \\omega^{{(1)}}, "
-                        f"\\dot x_{{C_2}}, \\omega^{{(2)}})$ (inertial velocity components, then the angular velocity) and "
-                        f"$\\{{\\dot q\\}} = (\\dot\\theta_1, \\dot\\theta_2)^T$. Give the three rows of $[B]$ that belong to "
-                        f"body {body} ($\\dot x_{{C_{body}}}$ and $\\omega^{{({body})}}$).")
-    syms = [s for s in _double_symbols(gravity=False) if s.name in ("theta1", "theta2", "l1", "l2", "L1")]
-    return Spec(prompt, [Part("B_block", B, f"the 3×2 block of rows of body {body}")], syms, {"body": body})
+# ch05.double.M_star_entry and ch05.double.B are exercise files: mfm_sym/exercises/builtin/ch05_double_*.toml
 
 
 def cart_pendulum(offset_sign: int) -> Model:
