@@ -319,6 +319,8 @@ def test_set_file_bank_generate_grade_regrade_and_pdf(tmp_path):
     for pdf in ("s001.pdf", "key.pdf"):
         assert (course / "week1" / "pdf" / pdf).read_bytes()[:5] == b"%PDF-"
     assert course / "week1" / "pdf" / "s001.pdf" in result.files
+    assert manifest["exercises"][0]["part_points"] == {"B_rod": 1, "M_star": 2, "F_star": 2, "x_ddot": 1}
+    assert "Points: B_rod 1, M_star 2, F_star 2, x_ddot 1" in (course / "week1" / "students" / "s001.md").read_text()
 
     # the instructor edits the course file afterwards: grading uses the assignment's copy
     original = course / "exercises" / "cart_incline_pendulum.toml"
@@ -329,7 +331,8 @@ def test_set_file_bank_generate_grade_regrade_and_pdf(tmp_path):
     shutil.copy(course / "week1" / "keys" / "s001.ipynb", submissions / "s001.ipynb")
     with Gradebook(tmp_path / "gb.sqlite") as gb:
         run = grade_assignment(gb, course / "week1", submissions)
-        assert gb.totals(run.assignment)[0]["points"] == 5  # the set's points per part, as for built-ins
+        # the set's points per part times each part's points in the file (1, 2, 2, 1), plus 1 for ch04
+        assert gb.totals(run.assignment)[0]["points"] == 7 and gb.totals(run.assignment)[0]["max_points"] == 7
         again = regrade(gb, run.assignment, exercise_id=CART, part="F_star")
         assert again.graded == [("s001", CART, "F_star")]
     copy = course / "week1" / "bank" / "1-exercises" / "cart_incline_pendulum.toml"

@@ -245,7 +245,7 @@ def _selected(manifest: dict, info: dict, exercise_id, part) -> list[tuple[int, 
                 continue
             if part is not None and p != part and str(k) != str(part):
                 continue
-            out.append((position, ex_id, p, float(entry["points"])))
+            out.append((position, ex_id, p, float(entry["points"]) * float(entry.get("part_points", {}).get(p, 1))))
     return out
 
 

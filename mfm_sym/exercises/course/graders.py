@@ -137,10 +137,10 @@ def otter_autograder(assignment_dir: "str | Path", out_zip: "str | Path") -> Pat
         tests = Path(tmp) / "tests"
         tests.mkdir()
         for entry in manifest["exercises"]:
-            for k, _ in enumerate(manifest["students"][first]["parts"][entry["id"]], 1):
+            for k, part in enumerate(manifest["students"][first]["parts"][entry["id"]], 1):
                 test = copy.deepcopy(_OK_TEST)
                 test["name"] = f"{entry['id']} part {k}"
-                test["points"] = entry["points"]
+                test["points"] = entry["points"] * entry.get("part_points", {}).get(part, 1)
                 test["suites"][0]["cases"][0]["code"] = (
                     ">>> from mfm_sym.exercises.course.graders import otter_verdict\n"
                     f">>> otter_verdict({entry['id']!r}, {k})\n'correct'")
