@@ -335,6 +335,23 @@ def test_set_file_bank_generate_grade_regrade_and_pdf(tmp_path):
         assert gb.totals(run.assignment)[0]["points"] == 7 and gb.totals(run.assignment)[0]["max_points"] == 7
         again = regrade(gb, run.assignment, exercise_id=CART, part="F_star")
         assert again.graded == [("s001", CART, "F_star")]
+    # otter-grader: the autograder carries the course bank; its verdict registers it from there
+    import zipfile
+
+    from mfm_sym.exercises.course.graders import otter_autograder, otter_verdict
+
+    zip_path = otter_autograder(course / "week1", tmp_path / "autograder.zip")
+    otter_dir = tmp_path / "otter"
+    with zipfile.ZipFile(zip_path) as zf:
+        assert "files/bank/1-exercises/cart_incline_pendulum.toml" in zf.namelist()
+        for name in zf.namelist():
+            if name.startswith("files/"):
+                target = otter_dir / name[len("files/"):]
+                target.parent.mkdir(parents=True, exist_ok=True)
+                target.write_bytes(zf.read(name))
+    shutil.copy(course / "week1" / "keys" / "s001.ipynb", otter_dir / "s001.ipynb")
+    del bank._REGISTRY[CART]
+    assert otter_verdict(CART, 3, otter_dir) == "correct"
     copy = course / "week1" / "bank" / "1-exercises" / "cart_incline_pendulum.toml"
     copy.write_text(copy.read_text().replace("rises at", "goes up at"))
     with Gradebook(tmp_path / "gb2.sqlite") as gb, pytest.raises(InstructorError, match="not the file the sheets"):

@@ -32,6 +32,7 @@ from __future__ import annotations
 import copy
 import json
 import os
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -146,12 +147,16 @@ def otter_autograder(assignment_dir: "str | Path", out_zip: "str | Path") -> Pat
                     f">>> otter_verdict({entry['id']!r}, {k})\n'correct'")
                 (tests / f"{grade_id(entry['id'], k)}.py").write_text(f"OK_FORMAT = True\n\ntest = {test!r}\n")
         (Path(tmp) / "mfm_manifest.json").write_text(json.dumps(manifest), encoding="utf-8")
+        files = ["mfm_manifest.json"]
+        if manifest.get("banks"):  # the course exercises' files, next to the manifest
+            shutil.copytree(assignment_dir / "bank", Path(tmp) / "bank")
+            files.append("bank")
         out_zip.parent.mkdir(parents=True, exist_ok=True)
         here = os.getcwd()
         os.chdir(tmp)  # otter generate keeps the files' paths relative to the current folder
         try:
             otter_generate(tests_dir=str(tests), output_path=str(out_zip), no_config=True, no_requirements=True,
-                           no_environment=True, files=["mfm_manifest.json"])
+                           no_environment=True, files=files)
         finally:
             os.chdir(here)
     return out_zip
@@ -167,6 +172,10 @@ def otter_verdict(exercise_id: str, k: int, folder: "str | Path" = ".") -> str:
     if manifest_path is None or len(notebooks) != 1:
         return "error: expected one notebook and mfm_manifest.json in the submission folder"
     manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
+    if manifest.get("banks"):  # course exercises: their files came in the autograder's bank/
+        from .inputs import register_manifest_banks
+
+        register_manifest_banks(manifest_path.parent, manifest)
     nb = read_notebook(notebooks[0])
     info = manifest["students"].get(nb.student or "")
     if info is None:
