@@ -335,6 +335,11 @@ def test_set_file_bank_generate_grade_regrade_and_pdf(tmp_path):
         assert gb.totals(run.assignment)[0]["points"] == 7 and gb.totals(run.assignment)[0]["max_points"] == 7
         again = regrade(gb, run.assignment, exercise_id=CART, part="F_star")
         assert again.graded == [("s001", CART, "F_star")]
+        from mfm_sym.exercises.course.feedback import write_feedback
+
+        del bank._REGISTRY[CART]  # a new session: feedback reads the assignment's copy by itself
+        written = write_feedback(gb, run.assignment, tmp_path / "feedback", with_key=True)
+        assert "A cart with a pendulum on an inclined rail" in written.markdown[0].read_text()
     # otter-grader: the autograder carries the course bank; its verdict registers it from there
     import zipfile
 

@@ -133,6 +133,11 @@ def write_feedback(gb: Gradebook, assignment: str, out_dir: "str | Path", *,
         shutil.copytree(source, out / "mathjax", dirs_exist_ok=True)
     mathjax = "../mathjax/tex-chtml-full.js" if source is not None else None
     title = gb.title(assignment)
+    manifest = gb.manifest(assignment)
+    if manifest.get("banks"):  # course exercises: read from the assignment's copy of their files
+        from .inputs import register_manifest_banks
+
+        register_manifest_banks(gb.folder(assignment), manifest)
     totals = {t["student_id"]: t for t in gb.totals(assignment)}
     files = FeedbackFiles([], [], source is not None)
     unknown = [s for s in (students or []) if s not in totals]
