@@ -411,3 +411,12 @@ def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
     assert [v["status"] for v in result["verdicts"]] == ["incorrect", "correct", "incorrect"]
     assert result["forbidden_calls"] == 0
     assert "part.wrong[i].feedback" in widget_html(CART, seed=0, variants=1, include_script=True)
+
+
+def test_pdf_refuses_tex_that_reads_or_writes_files():
+    from mfm_sym.exercises.authoring.pdf import PDFError, markdown_to_latex
+
+    for bad in ("$\\input{/etc/hostname}$", "$$\\immediate\\write18{ls}$$", "$\\catcode`\\{=12$", "$\\def\\x{1}$"):
+        with pytest.raises(PDFError, match="which a sheet does not typeset"):
+            markdown_to_latex("A statement " + bad)
+    assert markdown_to_latex("$\\dot\\theta \\in \\mathbb{R}$, $\\det R = 1$") == "$\\dot\\theta \\in \\mathbb{R}$, $\\det R = 1$"

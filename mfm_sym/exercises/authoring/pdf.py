@@ -62,15 +62,28 @@ def _text(s: str) -> str:
 _INLINE = re.compile(r"\$\$(.+?)\$\$|\$([^$]+?)\$|`([^`]*)`|\*\*(.+?)\*\*|\*(\S(?:.*?\S)?)\*", re.S)
 
 
+#: TeX primitives that read or write files or redefine the input: never passed on from a statement
+_FORBIDDEN = re.compile(r"\\(input|include|InputIfFileExists|openin|openout|read|readline|write|immediate|"
+                        r"newwrite|newread|catcode|def|edef|gdef|xdef|let|csname|expandafter|special|"
+                        r"directlua|pdfprimitive|usepackage|documentclass|begin\s*\{\s*document)(?![A-Za-z])")
+
+
+def _math(tex: str) -> str:
+    bad = _FORBIDDEN.search(tex)
+    if bad:
+        raise PDFError(f"the math {tex.strip()[:60]!r} uses \\{bad.group(1)}, which a sheet does not typeset")
+    return tex
+
+
 def _inline(s: str) -> str:
     out, pos = [], 0
     for m in _INLINE.finditer(s):
         out.append(_text(s[pos:m.start()]))
         display, math, code, bold, emph = m.groups()
         if display is not None:
-            out.append(f"\\[{display}\\]")
+            out.append(f"\\[{_math(display)}\\]")
         elif math is not None:
-            out.append(f"${math}$")
+            out.append(f"${_math(math)}$")
         elif code is not None:
             out.append(f"\\texttt{{{_text(code)}}}")
         elif bold is not None:
@@ -143,7 +156,7 @@ def key_latex(title: str, printed) -> str:
         for k, (item, ex) in enumerate(variants, 1):
             out += [f"\\subsection*{{Exercise {k}: {_text(ex.title)} (\\texttt{{{_text(ex.id)}}}, variant {ex.seed})}}"]
             for j, part in enumerate(ex.parts, 1):
-                out += [f"\\textbf{{{k}.{j}}} ({_text(part)}):", "\\begin{align*}", ex.answer_latex(part),
+                out += [f"\\textbf{{{k}.{j}}} ({_text(part)}):", "\\begin{align*}", _math(ex.answer_latex(part)),
                         "\\end{align*}"]
     out.append("\\end{document}")
     return "\n".join(out) + "\n"
