@@ -420,3 +420,59 @@ def test_pdf_refuses_tex_that_reads_or_writes_files():
         with pytest.raises(PDFError, match="which a sheet does not typeset"):
             markdown_to_latex("A statement " + bad)
     assert markdown_to_latex("$\\dot\\theta \\in \\mathbb{R}$, $\\det R = 1$") == "$\\dot\\theta \\in \\mathbb{R}$, $\\det R = 1$"
+
+
+QUANTITY_PARTS = '''
+[[part]]
+name = "energy"
+quantity = "energy"
+[[part]]
+name = "tau"
+quantity = "joint_force"
+coordinate = "theta"
+[[part]]
+name = "omega"
+quantity = "omega"
+body = "bob"
+[[part]]
+name = "xdot"
+quantity = "xdot"
+body = "bob"
+kind = "vector"
+[[part]]
+name = "Q2"
+quantity = "step"
+step = "Applied forces and moments"
+entry = 2
+[[part]]
+name = "L_num"
+quantity = "lagrangian"
+kind = "number"
+at = { theta = 0.5, theta_dot = 2, m = 1.5, J = 0.1, l = 0.5, g = 9.81 }
+'''
+
+
+def test_quantities_by_name_against_closed_forms(tmp_path):
+    """Energy, joint force, ω, ẋ, a derivation step's entry and a number at given values of a
+    pendulum with its centre of mass at (0, −k l), against the textbook closed forms."""
+    text = PENDULUM.replace("Mass $m$", "Rate $\\\\dot\\\\theta$, torque $\\\\tau$. Mass $m$") + QUANTITY_PARTS
+    register_bank(_write(tmp_path, text).parent)
+    assert _problems(tmp_path) == []
+    th, thd, thdd, m, J, l, g = (_sym(n) for n in ("theta", "theta_dot", "theta_ddot", "m", "J", "l", "g"))
+    for seed in range(3):
+        ex = bank.exercise("course.pendulum.steps", seed)
+        k = ex.params["draws"]["k"]
+        r = k * l
+        closed = {
+            "energy": (J + m * r**2) * thd**2 / 2 - m * g * r * sp.cos(th),
+            "tau": (J + m * r**2) * thdd + m * g * r * sp.sin(th),
+            "omega": thd,
+            "xdot": sp.Matrix([r * thd * sp.cos(th), r * thd * sp.sin(th)]),
+            "Q2": -m * g,
+        }
+        for part, expected in closed.items():
+            assert sp.simplify(sp.Matrix([ex.expected(part)]) - sp.Matrix([expected])).is_zero_matrix, (part, seed)
+            assert ex.check(bank.answer_text(expected), part).status == "correct"
+        at = {th: 0.5, thd: 2, m: 1.5, J: 0.1, l: 0.5, g: 9.81}
+        lagrangian = float((((J + m * r**2) * thd**2 / 2 + m * g * r * sp.cos(th))).xreplace(at))
+        assert float(ex.expected("L_num")) == pytest.approx(lagrangian, rel=1e-12)

@@ -22,19 +22,19 @@ class QuantityError(ValueError):
     """A quantity that cannot be computed as asked (the message says why; the caller adds where)."""
 
 
-#: quantities of one body α (``body = "name"``): LaTeX label, thesis equation
+#: quantities of one body α (``body = "name"``): LaTeX label (<a> the body, <p> its parent), thesis equation
 BODY_QUANTITIES: dict[str, tuple[str, str]] = {
-    "E": ("E^{({a})}", "6-8"),
-    "E_rel": ("E^{({a}/{p})}", "7"),
-    "R": ("R^{({a})}", "6"),
-    "R_rel": ("R^{({a}/{p})}", "7"),
-    "x": ("x_C^{({a})}", "6"),
-    "Omega": ("\\Omega^{({a})}", "11"),
-    "omega": ("\\omega^{({a})}", "15-28"),
-    "omega_rel": ("\\omega^{({a}/{p})}", "22"),
-    "omega_tilde": ("\\tilde{{\\omega}}^{({a})}", "13"),
-    "xdot": ("\\dot{{x}}_C^{({a})}", "16-30"),
-    "v": ("(R^{({a})})^T\\dot{{x}}_C^{({a})}", "11"),
+    "E": ("E^{(<a>)}", "6-8"),
+    "E_rel": ("E^{(<a>/<p>)}", "7"),
+    "R": ("R^{(<a>)}", "6"),
+    "R_rel": ("R^{(<a>/<p>)}", "7"),
+    "x": ("x_C^{(<a>)}", "6"),
+    "Omega": ("\\Omega^{(<a>)}", "11"),
+    "omega": ("\\omega^{(<a>)}", "15-28"),
+    "omega_rel": ("\\omega^{(<a>/<p>)}", "22"),
+    "omega_tilde": ("\\tilde{\\omega}^{(<a>)}", "13"),
+    "xdot": ("\\dot{x}_C^{(<a>)}", "16-30"),
+    "v": ("(R^{(<a>)})^T\\dot{x}_C^{(<a>)}", "11"),
 }
 
 #: quantities of the whole model: LaTeX label, thesis equation
@@ -77,7 +77,7 @@ def describe(spec: Mapping[str, Any], dm: DerivedModel) -> str:
     if q in BODY_QUANTITIES:
         b = dm.model.body(spec["body"])
         parent = dm.model.body(b.parent).index if b.parent else "I"
-        return BODY_QUANTITIES[q][0].format(a=b.index, p=parent)
+        return BODY_QUANTITIES[q][0].replace("<a>", str(b.index)).replace("<p>", str(parent))
     if q == "step":
         return dm.derivation.find(spec["step"]).lhs
     return MODEL_QUANTITIES[q][0]
