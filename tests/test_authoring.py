@@ -476,3 +476,16 @@ def test_quantities_by_name_against_closed_forms(tmp_path):
         at = {th: 0.5, thd: 2, m: 1.5, J: 0.1, l: 0.5, g: 9.81}
         lagrangian = float((((J + m * r**2) * thd**2 / 2 + m * g * r * sp.cos(th))).xreplace(at))
         assert float(ex.expected("L_num")) == pytest.approx(lagrangian, rel=1e-12)
+
+
+def test_new_exercise_on_a_urdf_passes_the_checker(tmp_path):
+    from mfm_sym.exercises.authoring.starter import new_exercise_file
+
+    text = (Path(__file__).with_name("test_urdf.py")).read_text(encoding="utf-8")
+    urdf = text[text.index('TWO_LINKS = """') + len('TWO_LINKS = """'):]
+    (tmp_path / "arm.urdf").write_text(urdf[:urdf.index('"""')], encoding="utf-8")
+    path = new_exercise_file("course.arm.steps", str(tmp_path / "arm.urdf"), tmp_path / "bank")
+    assert 'urdf = "../arm.urdf"' in path.read_text()
+    assert _problems(tmp_path / "bank", seeds=1) == []
+    with pytest.raises(AuthoringError, match="exists already"):
+        new_exercise_file("course.arm.steps", str(tmp_path / "arm.urdf"), tmp_path / "bank")

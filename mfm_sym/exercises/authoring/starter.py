@@ -67,6 +67,10 @@ def new_exercise_file(exercise_id: str, model: str, out_dir: "str | Path") -> Pa
     if m.gravity is not None:
         lines += ["", "Gravity acts on every body."]
     statement = "\n".join(lines)
+    meanings = [f'{q.name} = "the joint coordinate {q.name} of body {b.index} ({b.name})"'
+                for b in m.bodies for q in b.coordinates]
+    meanings += [f'{n} = {{ meaning = "the parameter {n}", positive = true }}' for n in params]
+    names_table = "\n".join(meanings)
     parts = ['''[[part]]
 name = "B"
 quantity = "B"
@@ -112,8 +116,8 @@ statement = {_toml_string(statement)}
 [model]
 {reference}
 
-# [names]                     # meanings of the names the students type
-# m = "the mass of body 1"
+[names]                       # meanings of the names the students type (edit them)
+{names_table}
 
 ''' + "\n".join(parts)
     path.write_text(text, encoding="utf-8")
