@@ -9,7 +9,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ...derivation import derive
-from ...model import Model, Prismatic, Revolute, t
+from ...model import t
 from ... import models
 from ..bank import Draw, Part, Spec, info, symbol, template
 from ._shared import coordinate_info, tex, vec
@@ -38,16 +38,6 @@ def _double_symbols(with_speeds: bool = True, gravity: bool = True) -> list:
 
 
 # ch05.double.M_star_entry and ch05.double.B are exercise files: mfm_sym/exercises/builtin/ch05_double_*.toml
-
-
-def cart_pendulum(offset_sign: int) -> Model:
-    """The cart carrying a pendulum of ``ch05.cart.derivation`` (used by chapter 8's exercises)."""
-    m = Model("cart_pendulum", dim=2)
-    m.add_body("cart", mass="M", inertia="J0", joint=Prismatic("x", axis=(1, 0)))
-    m.add_body("rod", mass="m", inertia="J", parent="cart", joint=Revolute("theta"),
-               cm_offset=(0, offset_sign * symbol("l")))
-    m.set_gravity("g")
-    return m
 
 
 # ch05.cart.derivation is an exercise file: mfm_sym/exercises/builtin/ch05_cart_derivation.toml

@@ -6,14 +6,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...derivation import derive
 from ...kinetics import Kinetics
 from ...kinematics import Kinematics
 from ...lie.symbolic import rot1, rot2, rot3
 from ...variations import delta_Pi, derive_restriction
 from ..bank import Draw, Part, Spec, info, symbol, template
 from ._shared import tex, vec
-from .ch05_planar_multibody import cart_pendulum
 from .ch07_chains import _axes, _describe, _joint_symbols, chain
 
 _ROT = {1: rot1, 2: rot2, 3: rot3}
@@ -69,16 +67,4 @@ def D_block(d: Draw) -> Spec:
     return Spec(prompt, [Part("D2", block, "the 3×3 block", "skew")], _joint_symbols(2), {"axes": axes})
 
 
-@template("ch08.hamilton.velocity_term", "The velocity term of a cart-pendulum", "N*q̇ = Bᵀ(MḂ + DMB)q̇ (Eq. 61)")
-def velocity_term(d: Draw) -> Spec:
-    sign = d.choice([-1, 1])
-    dm = derive(cart_pendulum(sign))
-    N = sp.ImmutableMatrix(sp.trigsimp(dm.N_star_qdot))
-    prompt = ("A cart (mass $M$) slides by $x$ along $\\mathbf{e}^I_1$ and carries a rod (mass $m$, moment of inertia $J$) "
-              f"pinned at the cart's centre of mass, with the rod's centre of mass at $(0, {sign}\\,l)^T$ in the rod's frame. "
-              "With $\\{\\dot q\\} = (\\dot x, \\dot\\theta)^T$, Hamilton's principle gives "
-              "$[M^*]\\{\\ddot q\\} + [N^*]\\{\\dot q\\} = \\{F^*\\}$ (Eq. 61). Give the velocity term $[N^*]\\{\\dot q\\}$.")
-    syms = [info("theta", "θ"), info("x_dot", "ẋ"), info("theta_dot", "θ̇"), info("x", "x"),
-            info("M", "the cart's mass", True), info("m", "the rod's mass", True), info("l", "l", True),
-            info("J", "the rod's moment of inertia", True), info("J0", "the cart's moment of inertia", True)]
-    return Spec(prompt, [Part("N_star_qdot", N, "$[N^*]\\{\\dot q\\}$ (2×1)")], syms, {"offset_sign": sign})
+# ch08.hamilton.velocity_term is an exercise file: mfm_sym/exercises/builtin/ch08_hamilton_velocity_term.toml
