@@ -410,7 +410,8 @@ def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
     result = json.loads(out.stdout)
     assert [v["status"] for v in result["verdicts"]] == ["incorrect", "correct", "incorrect"]
     assert result["forbidden_calls"] == 0
-    assert "part.wrong[i].feedback" in widget_html(CART, seed=0, variants=1, include_script=True)
+    page = widget_html(CART, seed=0, variants=1, include_script=True)
+    assert "part.wrong[i].feedback" in page and "mfm-hint-button" in page and "moves with the cart" in page
 
 
 def test_pdf_refuses_tex_that_reads_or_writes_files():

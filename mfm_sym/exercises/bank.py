@@ -530,7 +530,7 @@ class Exercise:
                                     seed=self.check_seed(p.name), ranges=self.ranges, rotations=self.rotations,
                                     timeout=timeout)
             if same.status == "correct":
-                return replace(verdict, message=f"{wrong.feedback} ({verdict.message})", kind=f"named:{wrong.name}")
+                return replace(verdict, message=f"{wrong.feedback} ({verdict.message})")
         return verdict
 
     def _structure_hint(self, answer, p: Part) -> str | None:

@@ -80,7 +80,6 @@ _CONTROLLER = r"""
       for (var i = 0; i < part.wrong.length; i++) {
         if (root.MFMAnswer.check(text, part.wrong[i].expected).status === "correct") {
           v.message = part.wrong[i].feedback + " (" + v.message + ")";
-          v.kind = "named:" + part.wrong[i].name;
           break;
         }
       }
@@ -289,11 +288,15 @@ def widget_html(exercise_id: str, seed: int = 0, variants: int = 3, include_scri
                 hint: str | None = None, reveal_after: int | None = None) -> str:
     """The widget as an HTML fragment (with the checker script inlined when ``include_script``).
 
-    ``hint`` (Markdown with math, written by the author) is shown behind a *Hint* button;
+    ``hint`` (Markdown with math, written by the author; by default the parts' ``hints`` of an
+    exercise file) is shown behind a *Hint* button;
     ``reveal_after`` offers *Show answer* on a part after that many checked, not correct attempts
     (the answer is then in the page's data: leave it ``None`` where answers must stay hidden)."""
     data = widget_data(exercise_id, seed, variants, reveal_after)
     first = data["variants"][0]
+    if hint is None:  # the hints an exercise file gives its parts
+        ex = exercise(exercise_id, seed)
+        hint = "\n\n".join(f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints) or None
     uid = "mfm-ex-" + hashlib.sha256(f"{exercise_id}|{seed}|{variants}".encode()).hexdigest()[:12]
     parts = [
         checker_script_html() if include_script else "",

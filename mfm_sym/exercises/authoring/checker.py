@@ -173,7 +173,7 @@ _TOKEN_END = r"(?![A-Za-z0-9_])"
 def _as_displayed(text: str, ex: Exercise) -> str:
     """``text`` with every name written as the prompt's list of names shows it (θ̇, J₂)."""
     names = sorted(ex.vocabulary.symbols, key=len, reverse=True)
-    shown = {n: display_name(n) for n in names if n in {i.name for i in ex._symbol_info}}
+    shown = {n: display_name(n) for n in names if n in ex.symbols}
     if not shown:
         return text
     pattern = re.compile(r"(?<![A-Za-z0-9_])(" + "|".join(map(re.escape, shown)) + r")" + _TOKEN_END)
