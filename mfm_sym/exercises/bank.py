@@ -61,6 +61,7 @@ _GREEK_NAMES = frozenset(_GREEK_LETTERS.values())
 
 __all__ = [
     "Part",
+    "WrongAnswer",
     "SymbolInfo",
     "Spec",
     "Draw",
@@ -144,6 +145,20 @@ class Part:
     structure: str | None = None
     rtol: float = 1e-8
     points: float = 1.0
+    #: hints (Markdown) shown on request, in order
+    hints: tuple[str, ...] = ()
+    #: named wrong answers: a student whose answer equals one is told its feedback
+    wrong: tuple["WrongAnswer", ...] = ()
+
+
+@dataclass(frozen=True)
+class WrongAnswer:
+    """A typical mistake of a part: its ``name`` (``"B transposed"``), the answer it gives (computed,
+    never typed) and the ``feedback`` a student who gives it is told."""
+
+    name: str
+    answer: "sp.Expr | sp.ImmutableMatrix"
+    feedback: str
 
 
 @dataclass(frozen=True)
@@ -256,6 +271,22 @@ def _load_templates() -> None:
             tmpl = getattr(obj, "mfm_template", None)
             if isinstance(getattr(tmpl, "id", None), str) and callable(getattr(tmpl, "build", None)):
                 _REGISTRY.setdefault(tmpl.id, ExerciseTemplate(tmpl.id, tmpl.title, tmpl.summary, tmpl.build))
+    _load_builtin_files()
+
+
+_BUILTIN_FILES: list[str] = []
+
+
+def _load_builtin_files() -> None:
+    """Register the bank's exercises written as exercise files (``mfm_sym/exercises/builtin``), once."""
+    if _BUILTIN_FILES:
+        return
+    _BUILTIN_FILES.append("loading")
+    from pathlib import Path
+
+    from .authoring.banks import register_bank
+
+    _BUILTIN_FILES.extend(register_bank(Path(__file__).with_name("builtin"), builtin=True))
 
 
 def list_exercises(prefix: str = "") -> list[str]:
@@ -370,6 +401,8 @@ class Exercise:
                 raise BankError(f"exercise {tmpl.id!r}, part {part.name!r}: unknown structure {part.structure!r}")
             # the expected answer uses only allowed symbols (raises ValueError naming the others)
             export_for_browser(part.expected, self.vocabulary, n_points=1, seed=0, ranges=self.ranges, rotations=self.rotations)
+        #: the problem as the template wrote it (Markdown), without the parts and names appended
+        self.body = spec.prompt.strip()
         self.statement = self._statement(spec.prompt)
         #: Markdown + LaTeX: a title line naming the id and the variant, then :attr:`statement`
         self.prompt = f"**{self.title}** (`{self.id}`, variant {self.seed})\n\n{self.statement}"
@@ -486,6 +519,18 @@ class Exercise:
             hint = self._structure_hint(answer, p)
             if hint:
                 verdict = replace(verdict, hints=verdict.hints + (hint,))
+        if verdict.status == "incorrect" and p.wrong:
+            verdict = self._named_mistake(answer, p, verdict, timeout)
+        return verdict
+
+    def _named_mistake(self, answer, p: Part, verdict: Verdict, timeout: float) -> Verdict:
+        """``verdict`` with the feedback of the first named wrong answer that ``answer`` equals."""
+        for wrong in p.wrong:
+            same = check_equivalent(answer, wrong.answer, self.vocabulary, rtol=p.rtol, n_points=_N_POINTS,
+                                    seed=self.check_seed(p.name), ranges=self.ranges, rotations=self.rotations,
+                                    timeout=timeout)
+            if same.status == "correct":
+                return replace(verdict, message=f"{wrong.feedback} ({verdict.message})")
         return verdict
 
     def _structure_hint(self, answer, p: Part) -> str | None:
@@ -518,12 +563,13 @@ class Exercise:
                 verdicts[name] = self.check(answers[name], name, timeout=timeout)
         return Grade(self.id, self.seed, verdicts, {n: p.points for n, p in self._parts.items()})
 
-    def export(self, part: str | None = None) -> dict:
+    def export(self, part: str | None = None, answer=None) -> dict:
         """The JSON-able data the browser checker needs for ``part`` (expected values at the
-        same points as :meth:`check` uses; never the formula)."""
+        same points as :meth:`check` uses; never the formula); with ``answer`` (a named wrong
+        answer), that answer's values instead."""
         p = self.part(part)
         return export_for_browser(
-            p.expected, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
+            p.expected if answer is None else answer, self.vocabulary, n_points=_N_POINTS, seed=self.check_seed(p.name), rtol=p.rtol, ranges=self.ranges, rotations=self.rotations
         )
 
 
@@ -629,3 +675,11 @@ def rotation_entries(prefix: str, meaning: str = "R_{ij}", matrix: str = "R") ->
     ``R_32``, ``R₃₂``), sampled together as a random rotation by the checker."""
     return [info(f"{prefix}{i}{j}", meaning.replace("{ij}", f"{i}{j}"), aliases=(f"R{i}{j}",), rotation=(matrix, i, j))
             for i in (1, 2, 3) for j in (1, 2, 3)]
+
+
+def register_external(tmpl: ExerciseTemplate) -> None:
+    """Register (or replace) an exercise that is not one of the package's templates, such as one read
+    from a course's exercise file (:mod:`mfm_sym.exercises.authoring`); cached variants are dropped."""
+    _load_templates()
+    _REGISTRY[tmpl.id] = tmpl
+    _exercise.cache_clear()

@@ -75,7 +75,16 @@ _CONTROLLER = r"""
     var part = variant.parts.filter(function (p) { return p.name === partName; })[0];
     if (!part) { throw new Error("no part " + partName); }
     if (!root.MFMAnswer) { return { status: "undecided", message: "the answer checker is not loaded on this page", entries: [], hints: [] }; }
-    return root.MFMAnswer.check(text, part.expected);
+    var v = root.MFMAnswer.check(text, part.expected);
+    if (v.status === "incorrect" && part.wrong) {  // a named mistake: its feedback first
+      for (var i = 0; i < part.wrong.length; i++) {
+        if (root.MFMAnswer.check(text, part.wrong[i].expected).status === "correct") {
+          v.message = part.wrong[i].feedback + " (" + v.message + ")";
+          break;
+        }
+      }
+    }
+    return v;
   }
   function bind(container, box) {
     var name = box.getAttribute("data-part");
@@ -244,6 +253,9 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3, reveal_after
             label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
             entry = {"name": name, "box_html": _box_html(name, markdown_to_html(label), reveal_after is not None),
                      "expected": ex.export(name)}
+            if part.wrong:  # named mistakes: their values, to tell their feedback
+                entry["wrong"] = [{"name": w.name, "feedback": w.feedback, "expected": ex.export(name, w.answer)}
+                                  for w in part.wrong]
             if reveal_after is not None:
                 entry["answer"] = {"text": ex.answer_text(name), "latex": ex.answer_latex(name)}
             parts.append(entry)
@@ -276,11 +288,15 @@ def widget_html(exercise_id: str, seed: int = 0, variants: int = 3, include_scri
                 hint: str | None = None, reveal_after: int | None = None) -> str:
     """The widget as an HTML fragment (with the checker script inlined when ``include_script``).
 
-    ``hint`` (Markdown with math, written by the author) is shown behind a *Hint* button;
+    ``hint`` (Markdown with math, written by the author; by default the parts' ``hints`` of an
+    exercise file) is shown behind a *Hint* button;
     ``reveal_after`` offers *Show answer* on a part after that many checked, not correct attempts
     (the answer is then in the page's data: leave it ``None`` where answers must stay hidden)."""
     data = widget_data(exercise_id, seed, variants, reveal_after)
     first = data["variants"][0]
+    if hint is None:  # the hints an exercise file gives its parts
+        ex = exercise(exercise_id, seed)
+        hint = "\n\n".join(f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints) or None
     uid = "mfm-ex-" + hashlib.sha256(f"{exercise_id}|{seed}|{variants}".encode()).hexdigest()[:12]
     parts = [
         checker_script_html() if include_script else "",
