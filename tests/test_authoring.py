@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from mfm_sym import external_tools
 from mfm_sym.exercises import bank
 from mfm_sym.exercises.authoring import AuthoringError, parse_exercise_file, register_bank
 from mfm_sym.exercises.authoring.checker import check_bank
@@ -389,7 +390,7 @@ def test_builtin_exercise_files_pass_the_checker():
     assert bank.get_template("ch04.pendulum.B").chapter == "ch04"
 
 
-@pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed: the browser checker runs in node")
+@pytest.mark.skipif(external_tools.find("node") is None, reason="node is not installed: the browser checker runs in node")
 def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
     """The widget's data holds each named mistake's values (not a formula) at the key's sample points;
     the browser checker (run in node) finds a mistake there as the Python grader does."""
@@ -405,8 +406,8 @@ def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
     runner = Path(bank.__file__).parent / "js" / "run_checks.js"
     cases = [{"text": mistake, "expected": part["expected"]}, {"text": mistake, "expected": part["wrong"][0]["expected"]},
              {"text": ex.answer_text("F_star"), "expected": part["wrong"][0]["expected"]}]
-    out = subprocess.run(["node", str(runner)], input=json.dumps({"cases": cases}), capture_output=True, text=True,
-                         timeout=120, cwd=runner.parent, check=True)
+    out = external_tools.run("node", [str(runner)], input=json.dumps({"cases": cases}), timeout=120,
+                             cwd=runner.parent, check=True)
     result = json.loads(out.stdout)
     assert [v["status"] for v in result["verdicts"]] == ["incorrect", "correct", "incorrect"]
     assert result["forbidden_calls"] == 0

@@ -8,12 +8,13 @@ Grading typed answers is unchanged; the PDFs are for exams and tutorials on pape
 
 from __future__ import annotations
 
-import os
 import re
 import shutil
 import subprocess
 import tempfile
 from pathlib import Path
+
+from ... import external_tools
 
 __all__ = ["write_pdfs", "sheet_latex", "key_latex", "markdown_to_latex", "run_pdflatex", "PDFError"]
 
@@ -163,21 +164,16 @@ def key_latex(title: str, printed) -> str:
 
 
 def run_pdflatex(tex: str, out_pdf: Path, *, timeout: float = 120.0) -> Path:
-    """Typeset ``tex`` into ``out_pdf`` with pdflatex in a temporary folder (HOME, TEXMFVAR there)."""
-    exe = shutil.which("pdflatex")
-    if exe is None:
+    """Typeset ``tex`` into ``out_pdf`` with pdflatex in a temporary folder (its home and TeX folders
+    are :mod:`mfm_sym.external_tools`' own, so nothing of the user's TeX set-up is read or written)."""
+    if external_tools.find("pdflatex") is None:
         raise PDFError("pdflatex is not installed (a TeX Live package such as texlive-latex-base)")
     with tempfile.TemporaryDirectory(prefix="mfm-pdf-") as tmp:
         work = Path(tmp)
-        (work / "home").mkdir()
-        (work / "texmf-var").mkdir()
-        env = {**os.environ, "HOME": str(work / "home"), "TEXMFVAR": str(work / "texmf-var"),
-               "TEXMFCONFIG": str(work / "texmf-var"), "TEXMFHOME": str(work / "home" / "texmf")}
         (work / "sheet.tex").write_text(tex, encoding="utf-8")
-        cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "sheet.tex"]
         try:
-            run = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True, timeout=timeout,
-                                 stdin=subprocess.DEVNULL)
+            run = external_tools.run("pdflatex", ["-no-shell-escape", "sheet.tex"], cwd=work, timeout=timeout,
+                                     stdin=subprocess.DEVNULL)
         except subprocess.TimeoutExpired:
             raise PDFError(f"pdflatex took longer than {timeout:g} s for {out_pdf.name}") from None
         pdf = work / "sheet.pdf"
