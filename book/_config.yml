@@ -1,7 +1,8 @@
 # Jupyter Book 1.x configuration of the mfm_sym textbook companion.
 #
 # The book must build and read fully offline:
-#   * MathJax 3 is served from book/vendor/mathjax (see scripts/vendor_mathjax.sh), never a CDN;
+#   * MathJax 3 is served from mfm_sym/vendor/mathjax (book/build.py adds it to html_static_path;
+#     see scripts/vendor_mathjax.sh), never a CDN;
 #   * launch buttons, thebe, comments, analytics and widget scripts are all off;
 #   * do NOT create a folder named `_static` here: Jupyter Book 1 injects every .js/.css file
 #     found under it into every page.

@@ -36,7 +36,7 @@ from pathlib import Path
 
 import yaml
 
-from mfm_sym import external_tools
+from mfm_sym import assets, external_tools
 
 BOOK = Path(__file__).resolve().parent
 
@@ -92,6 +92,9 @@ def _warm_up_matplotlib() -> None:
 def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
     """The book's ``_config.yml``, with execution restricted to ``only`` when given."""
     config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
+    # MathJax ships with the package (mfm_sym/vendor/mathjax), so sheets and feedback pages have it too
+    sphinx_config = config.setdefault("sphinx", {}).setdefault("config", {})
+    sphinx_config["html_static_path"] = [*sphinx_config.get("html_static_path", []), str(assets.VENDOR)]
     if only:
         names = toc_files(book)
         unknown = [o for o in only if o not in names]

@@ -176,7 +176,7 @@ def test_every_page_uses_the_book_stylesheet(html):
 def test_mathjax_is_the_vendored_locked_version_and_loaded_from_the_book(html):
     lock = json.loads((REPO / "package-lock.json").read_text(encoding="utf8"))
     locked = lock["packages"]["node_modules/mathjax"]["version"]
-    vendor = BOOK / "vendor" / "mathjax"
+    from mfm_sym.assets import MATHJAX as vendor
     assert (vendor / "VERSION").read_text(encoding="utf8").strip() == locked
     assert f'.VERSION="{locked}"' in (vendor / "tex-chtml-full.js").read_text(encoding="utf8")
     fonts = sorted((html / "_static" / "mathjax" / "output" / "chtml" / "fonts" / "woff-v2").glob("*.woff"))

@@ -208,7 +208,7 @@ def test_hint_and_reveal_after_attempts_in_headless_chromium(tmp_path):
 
 @pytest.mark.skipif(CHROMIUM is None, reason=SKIP_REASON)
 def test_standalone_page_renders_math_with_the_vendored_mathjax(tmp_path):
-    vendored = Path(__file__).resolve().parents[1] / "book" / "vendor" / "mathjax"
+    from mfm_sym.assets import MATHJAX as vendored
     shutil.copytree(vendored, tmp_path / "mathjax")
     page = tmp_path / "page.html"
     page.write_text(standalone_page(["ch04.pendulum.B"], reveal_after=1, mathjax_src="mathjax/tex-chtml-full.js"),

@@ -40,6 +40,7 @@ DIST_SOURCES = ("pyproject.toml", "README.md", "LICENSE", "mfm_sym")
 #: files of the checkout that must never be packed (npm's install folder, bytecode)
 NOT_PACKED = ("node_modules", "__pycache__")
 PAGE_FILES = ("mfm_sym/web/src/index.html", "mfm_sym/web/src/style.css", "mfm_sym/web/dist/app.js",
+              "mfm_sym/vendor/mathjax/tex-chtml-full.js",
               "mfm_sym/web/dist/LICENSE.three.txt")
 
 
@@ -131,7 +132,8 @@ def test_wheel_metadata_is_spdx_with_license_files(installed):
     assert "License-Expression: MIT" in metadata.splitlines()
     assert "License-File: LICENSE" in metadata and "License-File: mfm_sym/web/dist/LICENSE.three.txt" in metadata
     licenses = info.replace("METADATA", "licenses/")
-    assert {licenses + "LICENSE", licenses + "mfm_sym/web/dist/LICENSE.three.txt"} <= set(names)
+    assert {licenses + "LICENSE", licenses + "mfm_sym/web/dist/LICENSE.three.txt",
+            licenses + "mfm_sym/vendor/mathjax/LICENSE"} <= set(names)
 
 
 def test_wheel_and_sdist_ship_the_page_and_nothing_of_npm(installed):
@@ -262,6 +264,9 @@ def test_exercises_generate_and_grade_a_roster_of_two(installed):
                    "--seed", "7", "--out", "course/week1"])
     sheets = course / "week1" / "students"
     assert sorted(p.name for p in sheets.iterdir()) == [f"s00{k}.{ext}" for k in (1, 2) for ext in ("html", "ipynb", "md")]
+    # the HTML sheets typeset their math with the MathJax the wheel ships (no checkout, no CDN)
+    assert (course / "week1" / "mathjax" / "tex-chtml-full.js").is_file()
+    assert "../mathjax/tex-chtml-full.js" in (sheets / "s001.html").read_text(encoding="utf-8")
     collected = course / "collected"
     collected.mkdir()
     shutil.copy2(course / "week1" / "keys" / "s001.ipynb", collected / "s001.ipynb")

@@ -351,7 +351,7 @@ def standalone_page(exercise_ids: Iterable[str], seed: int = 0, variants: int = 
     """A complete HTML page with one widget per exercise and the checker inlined once (for
     handing out as a file).  ``hints`` maps an exercise id to its hint; ``reveal_after`` as in
     :func:`widget_html`.  ``mathjax_src`` is the address of a MathJax 3 ``tex-chtml*.js`` served
-    with the page (the book's vendored copy, ``book/vendor/mathjax/tex-chtml-full.js``, copied
+    with the page (the package's vendored copy, ``mfm_sym/vendor/mathjax/tex-chtml-full.js``, copied
     next to it); without it math shows as LaTeX source.  Nothing is loaded from a CDN."""
     body = [checker_script_html()]
     head = ""

@@ -1,6 +1,6 @@
 """Is the math of a Markdown text valid for the book's MathJax?  A static check: ``$``/``$$``
 delimiters paired, braces balanced, ``\\begin``/``\\end`` and ``\\left``/``\\right`` matched, and
-every command one MathJax defines (the names read from the book's vendored MathJax, else a
+every command one MathJax defines (the names read from the package's vendored MathJax, else a
 built-in list).  It never runs MathJax, so it is fast enough for every variant of a bank.
 """
 
@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import re
 from functools import lru_cache
-from pathlib import Path
 
 __all__ = ["math_segments", "latex_problems", "known_commands"]
 
@@ -30,8 +29,10 @@ _ENVIRONMENTS = {"matrix", "pmatrix", "bmatrix", "Bmatrix", "vmatrix", "Vmatrix"
 
 @lru_cache(maxsize=1)
 def known_commands() -> frozenset[str]:
-    """Command names MathJax knows: read from the book's vendored MathJax when it is there."""
-    js = Path(__file__).resolve().parents[3] / "book" / "vendor" / "mathjax" / "tex-chtml-full.js"
+    """Command names MathJax knows: read from the package's vendored MathJax (:mod:`mfm_sym.assets`)."""
+    from ...assets import MATHJAX
+
+    js = MATHJAX / "tex-chtml-full.js"
     names = set(_FALLBACK)
     if js.is_file():
         names |= set(re.findall(r"[{,]\s*\"?([A-Za-z]+)\"?\s*:", js.read_text(encoding="utf-8", errors="replace")))

@@ -9,7 +9,7 @@ HTML), the answer keys and the manifest that grading needs.
     students/<id>.html     the same sheet as a web page (math by the vendored MathJax in ../mathjax/)
     keys/<id>.md           the answer key (LaTeX and the typed answer)
     keys/<id>.ipynb        the sheet filled in with the key: a dry run of grading gives full marks
-    mathjax/               a copy of the book's vendored MathJax (nothing is loaded from a CDN)
+    mathjax/               a copy of the vendored MathJax (mfm_sym/assets.py) (nothing is loaded from a CDN)
     bank/                  copies of the course banks used (grading reads these)
     pdf/<id>.pdf, key.pdf  with ``pdf=True``: printable sheets and the key (pdflatex)
 
@@ -66,9 +66,10 @@ def grade_id(exercise_id: str, k: int) -> str:
 
 
 def vendored_mathjax() -> "Path | None":
-    """The book's vendored MathJax folder (``book/vendor/mathjax``), or None when not in a checkout."""
-    folder = Path(__file__).resolve().parents[3] / "book" / "vendor" / "mathjax"
-    return folder if (folder / "tex-chtml-full.js").is_file() else None
+    """The package's vendored MathJax folder (:mod:`mfm_sym.assets`), or None when its files are missing."""
+    from ...assets import mathjax_folder
+
+    return mathjax_folder()
 
 
 def _heading(title: str, student: Student) -> str:
@@ -256,7 +257,7 @@ def generate(set_path: "str | Path", roster_path: "str | Path", seed: int, out_d
     _copy_course_banks(assignment, out, manifest)
     mathjax = _copy_mathjax(out)
     if mathjax is None:
-        result.notes.append("the book's vendored MathJax (book/vendor/mathjax) was not found: the HTML sheets show "
+        result.notes.append("the package's vendored MathJax (mfm_sym/vendor/mathjax) was not found: the HTML sheets show "
                             "math as LaTeX source")
     printed = []
     for student in students:
