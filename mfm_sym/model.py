@@ -339,6 +339,7 @@ class Model:
         self.latex_names: dict[sp.Symbol, str] = {}
         #: default values of parameters by name (set by importers such as :meth:`from_urdf`)
         self.default_parameters: dict[str, float] = {}
+        self._inputs: list[sp.Symbol] | None = None  # None: the actuators (see :attr:`inputs`)
 
     @classmethod
     def from_urdf(cls, source, floating_base: bool = False, **options) -> "Model":
@@ -745,6 +746,43 @@ class Model:
         for e in exprs:
             for s in sorted(sp.sympify(e).free_symbols - state, key=lambda s: s.name):
                 out.setdefault(s, None)
+        return list(out)
+
+    # ------------------------------------------------------------------ inputs
+    @property
+    def inputs(self) -> list[sp.Symbol]:
+        """The inputs: the parameters a controller or the environment sets while the model runs.
+
+        By default every actuator τ in the order added; :meth:`set_inputs` names others (wave
+        loads, say). Inputs are parameters too (the numeric functions take them by name in ``p``);
+        generated code, exports and the Jacobians take them as a vector in this order.
+        """
+        if self._inputs is None:
+            return [a.symbol for a in self.actuators]
+        return list(self._inputs)
+
+    def set_inputs(self, names: Iterable[str | sp.Symbol]) -> list[sp.Symbol]:
+        """Make ``names`` (parameters of the model, in this order) the inputs, replacing the default
+        (the actuators). An unknown name, a coordinate, a speed or a repeated name is refused by name."""
+        if isinstance(names, (str, sp.Symbol)):
+            names = [names]
+        params = {s.name: s for s in self.parameters}
+        state = {s.name for s in self.coordinates + self.speeds}
+        out: list[sp.Symbol] = []
+        for n in names:
+            name = n.name if isinstance(n, sp.Symbol) else n
+            if not isinstance(name, str):
+                raise ModelError(f"model {self.name!r}: set_inputs: an input is named by a string, got {n!r}")
+            if name in state:
+                raise ModelError(f"model {self.name!r}: set_inputs: {name!r} is a coordinate or a speed, "
+                                 "not a parameter")
+            if name not in params:
+                raise ModelError(f"model {self.name!r}: set_inputs: unknown input {name!r}; the parameters are "
+                                 f"{', '.join(params) or 'none'}")
+            if params[name] in out:
+                raise ModelError(f"model {self.name!r}: set_inputs: {name!r} is named twice")
+            out.append(params[name])
+        self._inputs = out
         return list(out)
 
     def children(self, name: str | None) -> list[Body]:

@@ -11,8 +11,13 @@ name                   dim    essential velocities {q̇}
 ``ship_crane``         3      ẋ^(1) (inertial), ω^(1) (ship frame), φ̇, ξ̇ (thesis Eq. 31)
 ``simplified_ship_crane`` 3   ω^(1) (ship frame); φ and ξ prescribed (thesis section 4)
 ``ship_crane_at_sea``  3      ẋ^(1), ω^(1); φ, ξ prescribed; buoyancy, restoring, damping
+                              (``actuated=True``: φ̇, ξ̇ free, driven by the inputs Mc, Mb)
 ``chain``              3      θ̇1 … θ̇n: n links, revolute about e2 and e1 in turn
 =====================  =====  ==========================================================
+
+Every ready model carries its default parameter values (``model.default_parameters``, also
+``derive(model).default_parameters``; :func:`default_parameters` by name) and names its inputs
+(``model.inputs``: the actuators, and for ``ship_crane`` the wave loads Fw1–3, Mw1–3 too).
 """
 
 from __future__ import annotations
@@ -49,7 +54,7 @@ def planar_pendulum() -> Model:
     m.description = "A rigid body on a revolute joint at the inertial origin, under gravity."
     m.add_body("bob", mass="m", inertia="J", joint=Revolute("theta"), cm_offset=(0, "-l"))
     m.set_gravity("g")
-    return m
+    return _with_defaults(m, "planar_pendulum")
 
 
 def double_pendulum() -> Model:
@@ -61,7 +66,7 @@ def double_pendulum() -> Model:
                joint=Revolute("theta2", location=(0, sp.Symbol("l1", real=True) - sp.Symbol("L1", real=True))),
                cm_offset=(0, "-l2"))
     m.set_gravity("g")
-    return m
+    return _with_defaults(m, "double_pendulum")
 
 
 def two_link_arm() -> Model:
@@ -71,7 +76,7 @@ def two_link_arm() -> Model:
     m.description = "A two-link planar arm with a motor at each joint."
     m.add_actuator("link1", "tau1")
     m.add_actuator("link2", "tau2")
-    return m
+    return _with_defaults(m, "two_link_arm")
 
 
 def rigid_body() -> Model:
@@ -79,7 +84,7 @@ def rigid_body() -> Model:
     m = Model("rigid_body", dim=3)
     m.description = "A torque-free rigid body with principal moments J1, J2, J3."
     m.add_body("body", mass="m", inertia=("J1", "J2", "J3"), joint=Free())
-    return m
+    return _with_defaults(m, "rigid_body")
 
 
 def heavy_top() -> Model:
@@ -88,7 +93,7 @@ def heavy_top() -> Model:
     m.description = "A symmetric heavy top spinning about a fixed point at the inertial origin."
     m.add_body("top", mass="m", inertia=("A", "A", "C"), joint=Spherical(), cm_offset=(0, 0, "l"))
     m.set_gravity("g")
-    return m
+    return _with_defaults(m, "heavy_top")
 
 
 def ship_crane(boom_cm_offset: bool = False) -> Model:
@@ -115,7 +120,8 @@ def ship_crane(boom_cm_offset: bool = False) -> Model:
     m.add_actuator("boom", "Mb")
     m.add_force("ship", ("Fw1", "Fw2", "Fw3"), name="F^{(w)}")
     m.add_moment("ship", ("Mw1", "Mw2", "Mw3"), name="M^{(w)}")
-    return m
+    m.set_inputs(["Mc", "Mb", "Fw1", "Fw2", "Fw3", "Mw1", "Mw2", "Mw3"])
+    return _with_defaults(m, "ship_crane")
 
 
 def simplified_ship_crane(
@@ -148,10 +154,10 @@ def simplified_ship_crane(
         m.prescribe("xi", rate=boom_rate, initial=0)
     else:
         m.prescribe("xi", angle=boom_angle if boom_angle is not None else A * sp.sin(2 * sp.pi * f * t))
-    return m
+    return _with_defaults(m, "simplified_ship_crane")
 
 
-def ship_crane_at_sea(spherical_ship: bool = False) -> Model:
+def ship_crane_at_sea(spherical_ship: bool = False, actuated: bool = False) -> Model:
     """The full ship–crane (Eq. 61) afloat: buoyancy, hydrostatic restoring, roll damping; crane
     slewing at ``phi_rate`` and the boom angle ξ(t) = A sin(2π t / T_boom) prescribed.
 
@@ -162,10 +168,13 @@ def ship_crane_at_sea(spherical_ship: bool = False) -> Model:
     linear damping −c_roll ω1, −c_pitch ω2 and −c_yaw ω3; buoyancy Δg − k_heave x3 (inertial,
     vertical). ``spherical_ship`` pins the ship's CM (the thesis's δx^(1) = 0, Eq. 62).
     The motors' torques Mc and Mb are not inputs here: the inverse dynamics (``joint_forces``)
-    gives the torques the prescribed motions need.
+    gives the torques the prescribed motions need. With ``actuated`` φ and ξ are free and the
+    motor torques Mc (crane, about e3) and Mb (boom, about e2) are the inputs (model name
+    ``ship_crane_at_sea_actuated``): the model of linearisation and optimal control.
+    Default values: :func:`mfm_sym.hydrostatics.at_sea_parameters` (Mc = Mb = 0).
     """
     sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
-    m = Model("ship_crane_at_sea" + ("_pinned" if spherical_ship else ""), dim=3)
+    m = Model("ship_crane_at_sea" + ("_pinned" if spherical_ship else "") + ("_actuated" if actuated else ""), dim=3)
     m.description = "Ship, crane and boom afloat: hydrostatic restoring, damping, prescribed slewing and luffing."
     ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
     m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
@@ -183,9 +192,13 @@ def ship_crane_at_sea(spherical_ship: bool = False) -> Model:
     if not spherical_ship:
         x3 = ship.x[2]
         m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * x3), name="F_b")
-    m.prescribe("phi", rate=sym("phi_rate"), initial=0)
-    m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
-    return m
+    if actuated:
+        m.add_actuator("crane", "Mc")
+        m.add_actuator("boom", "Mb")
+    else:
+        m.prescribe("phi", rate=sym("phi_rate"), initial=0)
+        m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+    return _with_defaults(m, "ship_crane_at_sea")
 
 
 def chain(n: int) -> Model:
@@ -202,7 +215,7 @@ def chain(n: int) -> Model:
                    cm_offset=(0, 0, f"-l{k}"))
         parent = f"link{k}"
     m.set_gravity("g")
-    return m
+    return _with_defaults(m, f"chain{n}")
 
 
 READY_MODELS: dict[str, Callable[[], Model]] = {
@@ -230,18 +243,34 @@ def ready_model(name: str) -> Model:
 # ------------------------------------------------------------------------------------ defaults
 
 
+def _with_defaults(model: Model, name: str) -> Model:
+    """The ready model carrying its default values (those of its parameters only)."""
+    values = _default_values(name)
+    model.default_parameters = {s.name: float(values[s.name]) for s in model.parameters if s.name in values}
+    return model
+
+
 def default_parameters(name: str) -> dict[str, float]:
-    """Sensible SI parameter values for the ready model ``name`` (``chainN`` included).
+    """Sensible SI parameter values for the ready model ``name`` (``chainN`` included): those the
+    model carries (``ready_model(name).default_parameters``), in the model's parameter order.
 
     The ship–crane models use the thesis's numbers (:func:`mfm_sym.thesis.parameters.model_parameters`:
     tonne, metre, second, so forces in kN) with no motor torques, no wave loads and, for the free
     ship, a buoyancy Fw3 = (m1 + m2 + m3) g that balances the weight; ``ship_crane_at_sea`` takes
-    the defaults of :mod:`mfm_sym.webview` (restoring, damping and geometry assumptions listed there).
+    :func:`mfm_sym.hydrostatics.at_sea_parameters` (restoring, damping and geometry listed there).
     """
-    from .thesis.parameters import model_parameters
-
     model = ready_model(name)
     wanted = [s.name for s in model.parameters]
+    p = model.default_parameters
+    missing = [n for n in wanted if n not in p]
+    if missing:
+        raise ModelError(f"default_parameters({name!r}): no value for {', '.join(missing)}")
+    return {n: float(p[n]) for n in wanted}
+
+
+def _default_values(name: str) -> dict[str, float]:
+    from .thesis.parameters import model_parameters
+
     if name.startswith("chain") and name[5:].isdigit():
         p = {"g": 9.81}
         for k in range(1, int(name[5:]) + 1):
@@ -264,18 +293,12 @@ def default_parameters(name: str) -> dict[str, float]:
         p.update({"Mc": 0.0, "Mb": 0.0, "Fw1": 0.0, "Fw2": 0.0, "Mw1": 0.0, "Mw2": 0.0, "Mw3": 0.0})
         p["Fw3"] = (p["m1"] + p["m2"] + p["m3"]) * p["g"]
     elif name == "ship_crane_at_sea":
-        try:
-            from .webview import default_parameters as at_sea
-        except ImportError:
-            raise ModelError("default_parameters: no defaults for 'ship_crane_at_sea' in this installation "
-                             "(mfm_sym.webview is missing); give every parameter") from None
-        p = at_sea()
+        from .hydrostatics import at_sea_parameters
+
+        p = {**at_sea_parameters(), "Mc": 0.0, "Mb": 0.0}
     else:
-        raise ModelError(f"default_parameters: no defaults for {name!r}")
-    missing = [n for n in wanted if n not in p]
-    if missing:
-        raise ModelError(f"default_parameters({name!r}): no value for {', '.join(missing)}")
-    return {n: float(p[n]) for n in wanted}
+        p = {}
+    return p
 
 
 def default_initial_state(name: str) -> dict[str, float]:
