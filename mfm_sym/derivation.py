@@ -25,7 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import time
 from functools import cached_property
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 import sympy as sp
 
@@ -462,6 +462,68 @@ class DerivedModel:
     def default_parameters(self) -> dict[str, float]:
         """Default values by name that the model carries (a URDF's masses and inertias, say)."""
         return {n: self.model.default_parameters[n] for n in self.parameters if n in self.model.default_parameters}
+
+    # ------------------------------------------------------------------ inputs and linearisation
+    # (mfm_sym.linearization: exact Jacobians in tangent coordinates on SO(3), equilibria)
+    @property
+    def inputs(self) -> list[str]:
+        """Names of the inputs w, in order (:attr:`Model.inputs`: the actuators unless
+        :meth:`Model.set_inputs` names others). They are parameters too: the numeric functions take
+        them by name in ``p``; :meth:`linearize` and generated code take them as a vector in this order."""
+        return [s.name for s in self.model.inputs]
+
+    @property
+    def tangent_coordinates(self) -> list[str]:
+        """Names of the configuration part of the linearised state: the free coordinates, each rotation
+        matrix replaced by its δθ^(α) (3 body components; see :mod:`mfm_sym.linearization`)."""
+        return list(self.linear.layout.names)
+
+    @cached_property
+    def linear(self):
+        """The symbolic Jacobians (:class:`mfm_sym.linearization.Jacobians`, derived on first use)."""
+        from .linearization import Jacobians
+
+        return Jacobians(self)
+
+    def linearize(self, q, u, p, inputs=None, t=0.0, *, locked: Sequence[str] = (), backend=None):
+        """(A, B) with δẏ ≈ A δy + B δw at (t, q, u): y = (δq, δu) in tangent coordinates
+        (:attr:`tangent_coordinates`, then :attr:`speeds`; a rotation R^(α) perturbed as
+        R^(α) exp(δθ̃), see :mod:`mfm_sym.linearization`), w = :attr:`inputs`.
+
+        ``inputs``: a vector in :attr:`inputs` order or a dict by name (else their values are taken
+        from ``p``). ``locked``: joint coordinates held still by their brakes (their rows and
+        columns are left out and M* is restricted to the others; their speeds must be 0).
+        A state that is not an equilibrium is allowed: A, B are then the Jacobians there.
+        ``backend``: evaluates M* and the forcing (default :attr:`numeric`; ``self.compile()`` works too).
+        """
+        from .linearization import input_parameters
+
+        pv = input_parameters(self, p, inputs)
+        return self.linear.evaluate(t, q, u, pv, backend=backend, locked=locked)
+
+    def jacobians(self, t, q, u, p, inputs=None, *, backend=None):
+        """(∂ẏ/∂y, ∂ẏ/∂w) in tangent coordinates: :meth:`linearize` with the time first."""
+        return self.linearize(q, u, p, inputs, t, backend=backend)
+
+    def equilibrium(self, p, inputs=None, *, q0=None, t=0.0, fixed: Sequence[str] = (),
+                    solve_inputs: Sequence[str] = (), unbalanced: Sequence[str] = (), tol: float = 1e-9,
+                    max_iter: int = 50, backend=None):
+        """A static equilibrium (u = 0, u̇ = 0) near ``q0`` (default: zero coordinates, R = I), by Newton's
+        method with the exact Jacobians (:class:`mfm_sym.linearization.Equilibrium`).
+
+        ``fixed``: coordinates kept at their ``q0`` values (a crane at a chosen slew angle);
+        ``solve_inputs``: inputs solved for too (the torque that holds the boom); ``unbalanced``: speeds
+        whose accelerations may stay (the yaw of the ship afloat, which has no restoring, while its
+        small-angle righting moment has a vertical part R31 R32 Δ g (GMl − GMt) at heel and trim together). Neutral directions
+        (position, heading of a floating ship) keep their start values. No convergence raises
+        :class:`mfm_sym.linearization.EquilibriumError` with the residual.
+        """
+        from .linearization import input_parameters
+
+        pv = input_parameters(self, p, inputs)
+        return self.linear.equilibrium(pv, q0, t_val=t, fixed=fixed, solve_inputs=solve_inputs,
+                                       unbalanced=unbalanced, tol=tol,
+                                       max_iter=max_iter, backend=backend)
 
     def mass_matrix(self, t, q, p):
         """M*(t, q, p) over the free essential velocities."""

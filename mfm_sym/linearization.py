@@ -1,0 +1,347 @@
+"""Exact Jacobians of the first-order system, linearisation on SO(3) and static equilibria.
+
+The state is y = (q, u): the free configuration q and the free essential velocities u (Eq. 31),
+with ẏ = (q̇(q, u), u̇) and M* u̇ = forcing (Eq. 61). The Jacobians are derived symbolically
+from the same expressions the numeric backends evaluate (:mod:`mfm_sym.numeric.equations`):
+with the residual r(q, u, a, w) = forcing − M* a,
+
+    ∂u̇/∂y = M*⁻¹ ∂r/∂y,    ∂u̇/∂w = M*⁻¹ ∂r/∂w    at a = u̇,
+
+which needs no derivative of M*⁻¹; w are the model's inputs (:attr:`mfm_sym.model.Model.inputs`).
+
+**Tangent coordinates.** A rotation held as a matrix (a free base or a spherical joint in 3D) is
+perturbed in its tangent space, R = R̄ exp(δθ̃) (δθ in body components, like ω), so it
+contributes 3 columns, not 9: a free base gives δx (3) then δθ (3). A is the Jacobian of the
+vector field in these exponential coordinates centred at R̄; since ω = J_r(δθ) δθ̇,
+δθ̇ = ω + ½ δθ × ω + O(|δθ|²), so the rotation rows read ∂δθ̇/∂δθ = −½ ω̃ and ∂δθ̇/∂ω = I
+(at rest, ω = 0, only the identity is left). Every other coordinate is its own tangent
+coordinate. :func:`tangent_names` lists the coordinates of A's columns.
+
+Linearising where the system is not in equilibrium is allowed: A and B are then the Jacobians
+at that state (the first-order Taylor model of ẏ about a point that moves), not the
+linearisation about a trajectory.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+
+from .model import Free, ModelError, Spherical, t
+from .progress import stage
+
+__all__ = ["RotationBlock", "TangentLayout", "Jacobians", "Equilibrium", "EquilibriumError",
+           "input_parameters", "exp_so3"]
+
+
+class EquilibriumError(ArithmeticError):
+    """The equilibrium search did not converge; the message gives the residual."""
+
+
+@dataclass(frozen=True)
+class RotationBlock:
+    """A rotation matrix in q: R row-major at q[q_offset : q_offset + 9], its tangent δθ at
+    column ``t_offset`` of A, its ω (body components) at u[u_offset : u_offset + 3]."""
+
+    body: str
+    q_offset: int
+    t_offset: int
+    u_offset: int
+
+
+def _skew(w) -> np.ndarray:
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+
+def exp_so3(w: Sequence[float]) -> np.ndarray:
+    """exp(w̃), Rodrigues' formula (Eq. 66)."""
+    w = np.asarray(w, dtype=float)
+    th = float(np.linalg.norm(w))
+    K = _skew(w)
+    if th < 1e-8:
+        return np.eye(3) + K + 0.5 * K @ K
+    return np.eye(3) + math.sin(th) / th * K + (1 - math.cos(th)) / th**2 * K @ K
+
+
+class TangentLayout:
+    """Where each tangent coordinate of the free configuration sits (see the module docstring)."""
+
+    def __init__(self, model):
+        self.model = model
+        q = model.free_coordinates
+        u = model.free_speeds
+        self.nq, self.nu = len(q), len(u)
+        self.rotations: list[RotationBlock] = []
+        self.names: list[str] = []
+        #: for each tangent coordinate that is a plain coordinate, its index in q
+        self.plain: list[tuple[int, int]] = []  # (tangent index, q index)
+        in_rotation: dict[sp.Symbol, RotationBlock] = {}
+        for b in model.bodies:
+            if isinstance(b.joint, (Free, Spherical)) and model.dim == 3 and b.R is not None:
+                first = q.index(b.R[0, 0])
+                w0 = u.index(b.speeds[-3])
+                rb = RotationBlock(b.name, first, -1, w0)
+                for s in b.R:
+                    in_rotation[s] = rb
+        done: set = set()
+        for i, s in enumerate(q):
+            rb = in_rotation.get(s)
+            if rb is None:
+                self.plain.append((len(self.names), i))
+                self.names.append(s.name)
+            elif rb.body not in done:
+                done.add(rb.body)
+                a = model.body(rb.body).index
+                self.rotations.append(RotationBlock(rb.body, rb.q_offset, len(self.names), rb.u_offset))
+                self.names += [f"dtheta{a}_{k + 1}" for k in range(3)]
+        self.nt = len(self.names)
+
+    def symbolic_tangent_map(self) -> sp.Matrix:
+        """∂q/∂δ at δ = 0 (nq × nt): 1 for a plain coordinate, vec(R ẽ_k) for δθ_k."""
+        q = self.model.free_coordinates
+        T = sp.zeros(self.nq, self.nt)
+        for k, i in self.plain:
+            T[i, k] = 1
+        for rb in self.rotations:
+            R = sp.Matrix(3, 3, q[rb.q_offset:rb.q_offset + 9])
+            for k in range(3):
+                e = [0, 0, 0]
+                e[k] = 1
+                col = R * sp.Matrix([[0, -e[2], e[1]], [e[2], 0, -e[0]], [-e[1], e[0], 0]])
+                for j in range(9):
+                    T[rb.q_offset + j, rb.t_offset + k] = col[j // 3, j % 3]
+        return T
+
+    def retract(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+        """q ⊕ δ: plain coordinates added, R exp(δθ̃) for each rotation."""
+        q = np.array(q, dtype=float)
+        for k, i in self.plain:
+            q[i] += dq[k]
+        for rb in self.rotations:
+            R = q[rb.q_offset:rb.q_offset + 9].reshape(3, 3)
+            q[rb.q_offset:rb.q_offset + 9] = (R @ exp_so3(dq[rb.t_offset:rb.t_offset + 3])).reshape(9)
+        return q
+
+
+def input_parameters(derived, p: Mapping[str, float] | None, inputs) -> dict:
+    """The parameter dict ``p`` with the ``inputs`` put in: a sequence in ``derived.inputs`` order, or a
+    dict by input name (unknown names refused by name); ``None`` takes the inputs from ``p``."""
+    names = derived.inputs
+    out = dict(p or {})
+    if inputs is None:
+        return out
+    if isinstance(inputs, Mapping):
+        for n, v in inputs.items():
+            if n not in names:
+                raise ModelError(f"model {derived.model.name!r}: unknown input {n!r}; the inputs are "
+                                 f"{', '.join(names) or 'none'}")
+            out[n] = v
+        return out
+    values = np.asarray(inputs, dtype=float).reshape(-1)
+    if len(values) != len(names):
+        raise ModelError(f"model {derived.model.name!r}: {len(values)} input values for the {len(names)} inputs "
+                         f"({', '.join(names) or 'none'})")
+    out.update(zip(names, values.tolist()))
+    return out
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """A static equilibrium: u = 0 and the generalized forces vanish (u̇ = 0) at ``q`` with the ``inputs``."""
+
+    q: np.ndarray
+    inputs: dict[str, float]
+    residual: float  #: max |M*⁻¹ forcing| over the balanced rows (the others set to 0), at the solution
+    iterations: int
+
+
+class Jacobians:
+    """∂ẏ/∂y and ∂ẏ/∂w of a derived model in tangent coordinates (see the module docstring)."""
+
+    def __init__(self, derived):
+        self.derived = derived
+        self.model = derived.model
+        self.layout = TangentLayout(self.model)
+        eq = derived.numeric_equations
+        self.equations = eq
+        self.input_symbols: list[sp.Symbol] = list(self.model.inputs)
+        self.accelerations = [sp.Dummy(f"a{i}", real=True) for i in range(eq.nf)]
+
+    # ------------------------------------------------------------------ symbolic
+    @cached_property
+    def expressions(self) -> dict[str, sp.Matrix]:
+        """The symbolic blocks: ``Jr_y`` (nf × (nt + nf)) and ``Jr_w`` (nf × n_w) of r = forcing − M* a,
+        ``Jqd_y`` and ``Jqd_w`` of the plain coordinates' rates (rows of the plain coordinates)."""
+        eq, m, lay = self.equations, self.model, self.layout
+        n = eq.nf
+        with stage(f"model {m.name!r}: differentiate the equations (Jacobians)"):
+            M = sp.Matrix(n, n, eq.mass)
+            a = sp.Matrix(self.accelerations)
+            r = sp.Matrix(eq.forcing) - M * a
+            q, u, w = m.free_coordinates, m.free_speeds, self.input_symbols
+            T = lay.symbolic_tangent_map()
+            Jq = r.jacobian(q) * T if q else sp.zeros(n, 0)
+            Jr_y = Jq.row_join(r.jacobian(u)) if u else Jq
+            Jr_w = r.jacobian(w) if w else sp.zeros(n, 0)
+            qd = sp.Matrix([eq.qdot[i] for _, i in lay.plain]) if lay.plain else sp.zeros(0, 1)
+            Jqd_y = (qd.jacobian(q) * T).row_join(qd.jacobian(u)) if lay.plain else sp.zeros(0, lay.nt + n)
+            Jqd_w = qd.jacobian(w) if (lay.plain and w) else sp.zeros(len(lay.plain), len(w))
+        return {"Jr_y": Jr_y, "Jr_w": Jr_w, "Jqd_y": Jqd_y, "Jqd_w": Jqd_w}
+
+    @cached_property
+    def arguments(self) -> list[sp.Symbol]:
+        """The arguments of the Jacobian entries: t, q, u, a (u̇), then the parameters (inputs among them)."""
+        eq = self.equations
+        return [t, *self.model.free_coordinates, *self.model.free_speeds, *self.accelerations, *eq.param_symbols]
+
+    @cached_property
+    def _function(self):
+        ex = self.expressions
+        entries = [e for k in ("Jr_y", "Jr_w", "Jqd_y", "Jqd_w") for e in ex[k]]
+        with stage(f"model {self.model.name!r}: lambdify the Jacobians"):
+            return sp.lambdify(self.arguments, entries, modules="math", cse=True)
+
+    # ------------------------------------------------------------------ numeric
+    def _blocks(self, t_val: float, q, u, a, pv):
+        lay, n = self.layout, self.equations.nf
+        nw, ny = len(self.input_symbols), lay.nt + n
+        flat = np.array(self._function(float(t_val), *q, *u, *a, *pv), dtype=float)
+        sizes = [n * ny, n * nw, len(lay.plain) * ny, len(lay.plain) * nw]
+        parts = np.split(flat, np.cumsum(sizes)[:-1])
+        return (parts[0].reshape(n, ny), parts[1].reshape(n, nw), parts[2].reshape(len(lay.plain), ny),
+                parts[3].reshape(len(lay.plain), nw))
+
+    def evaluate(self, t_val: float, q, u, p: Mapping[str, float], *, backend=None, locked: Sequence[str] = ()):
+        """(A, B) at (t, q, u) with the parameters (inputs included) ``p``; ``backend`` evaluates M* and
+        the forcing (default ``derived.numeric``); ``locked``: joint coordinates held still (see
+        :meth:`mfm_sym.derivation.DerivedModel.linearize`)."""
+        dm, lay, n = self.derived, self.layout, self.equations.nf
+        backend = backend or dm.numeric
+        q = np.asarray(q, dtype=float).reshape(-1)
+        u = np.asarray(u, dtype=float).reshape(-1)
+        if q.shape != (lay.nq,) or u.shape != (n,):
+            raise ModelError(f"model {self.model.name!r}: linearize needs q of {lay.nq} and u of {n} values, "
+                             f"got {q.shape} and {u.shape}")
+        keep_u = list(range(n))
+        if locked:
+            keep_u = self._unlocked_speeds(locked, u)
+        M, f = backend.mass_matrix_and_forcing(t_val, q, u, p)
+        ks = np.array(keep_u, dtype=int)
+        a = np.zeros(n)
+        Ms = M[np.ix_(ks, ks)]
+        try:
+            c = np.linalg.cholesky(Ms)
+        except np.linalg.LinAlgError:
+            raise ModelError(f"model {self.model.name!r}: M* is not positive definite at this state") from None
+        solve = lambda X: np.linalg.solve(c.T, np.linalg.solve(c, X))  # noqa: E731
+        a[ks] = solve(f[ks])
+        pv = backend.parameter_vector(p, float(t_val))
+        Jr_y, Jr_w, Jqd_y, Jqd_w = self._blocks(t_val, q, u, a, pv)
+        ny = lay.nt + n
+        A = np.zeros((ny, ny))
+        B = np.zeros((ny, len(self.input_symbols)))
+        rows = [k for k, _ in lay.plain]
+        A[rows] = Jqd_y
+        B[rows] = Jqd_w
+        for rb in lay.rotations:
+            w = u[rb.u_offset:rb.u_offset + 3]
+            A[rb.t_offset:rb.t_offset + 3, rb.t_offset:rb.t_offset + 3] = -0.5 * _skew(w)
+            A[rb.t_offset:rb.t_offset + 3, lay.nt + rb.u_offset:lay.nt + rb.u_offset + 3] = np.eye(3)
+        A[lay.nt + ks] = solve(Jr_y[ks])
+        B[lay.nt + ks] = solve(Jr_w[ks])
+        if locked:
+            keep = self._kept_tangent(locked) + [lay.nt + i for i in keep_u]
+            A, B = A[np.ix_(keep, keep)], B[keep]
+        return A, B
+
+    def _locked_indices(self, locked: Sequence[str]) -> tuple[list[int], list[int]]:
+        m, lay = self.model, self.layout
+        names = [s.name for s in m.free_coordinates]
+        tq, tu = [], []
+        for name in locked:
+            if name not in names or name not in lay.names:
+                raise ModelError(f"model {m.name!r}: cannot lock {name!r}; lockable are the joint coordinates "
+                                 f"{', '.join(n for n in lay.names if not n.startswith('dtheta'))}")
+            speed = m.speed_of(name) if any(b.coordinates and b.coordinates[0].name == name and
+                                            type(b.joint).__name__ in ("Revolute", "Prismatic")
+                                            for b in m.bodies) else None
+            if speed is None:
+                raise ModelError(f"model {m.name!r}: cannot lock {name!r}: only revolute and prismatic "
+                                 "coordinates can be locked")
+            tq.append(lay.names.index(name))
+            tu.append(m.free_speeds.index(speed))
+        return tq, tu
+
+    def _unlocked_speeds(self, locked, u) -> list[int]:
+        _, tu = self._locked_indices(locked)
+        bad = [self.model.free_speeds[i].name for i in tu if u[i] != 0]
+        if bad:
+            raise ModelError(f"model {self.model.name!r}: locked joints are at rest; {', '.join(bad)} must be 0")
+        return [i for i in range(len(u)) if i not in tu]
+
+    def _kept_tangent(self, locked) -> list[int]:
+        tq, _ = self._locked_indices(locked)
+        return [i for i in range(self.layout.nt) if i not in tq]
+
+    # ------------------------------------------------------------------ equilibrium
+    def equilibrium(self, p: Mapping[str, float], q0=None, *, t_val: float = 0.0, fixed: Sequence[str] = (),
+                    solve_inputs: Sequence[str] = (), unbalanced: Sequence[str] = (), tol: float = 1e-9,
+                    max_iter: int = 50, backend=None) -> Equilibrium:
+        """Newton's method (minimum-norm steps, so neutral directions keep their start) on forcing(q, 0) = 0."""
+        dm, lay, m = self.derived, self.layout, self.model
+        n = self.equations.nf
+        backend = backend or dm.numeric
+        q = np.array(backend.initial_configuration() if q0 is None else q0, dtype=float).reshape(-1)
+        if q.shape != (lay.nq,):
+            raise ModelError(f"model {m.name!r}: equilibrium: q0 needs {lay.nq} values, got {q.shape}")
+        for name in fixed:
+            if name not in lay.names:
+                raise ModelError(f"model {m.name!r}: equilibrium: cannot fix {name!r}; coordinates: "
+                                 f"{', '.join(lay.names)}")
+        inputs = dm.inputs
+        for name in solve_inputs:
+            if name not in inputs:
+                raise ModelError(f"model {m.name!r}: equilibrium: unknown input {name!r}; the inputs are "
+                                 f"{', '.join(inputs) or 'none'}")
+        for name in unbalanced:
+            if name not in dm.speeds:
+                raise ModelError(f"model {m.name!r}: equilibrium: unknown speed {name!r} in unbalanced; speeds: "
+                                 f"{', '.join(dm.speeds)}")
+        rows = [i for i, nm in enumerate(dm.speeds) if nm not in unbalanced]
+        p = dict(p)
+        cols = [k for k, nm in enumerate(lay.names) if nm not in fixed]
+        wcols = [inputs.index(nm) for nm in solve_inputs]
+        for nm in solve_inputs:
+            p.setdefault(nm, 0.0)
+        u = np.zeros(n)
+        res = np.inf
+        zero_a = np.zeros(n)
+        for it in range(max_iter + 1):
+            # static: the generalized forces vanish (forcing(q, 0) = 0, the balanced rows)
+            M, f = backend.mass_matrix_and_forcing(t_val, q, u, p)
+            f_bal = np.zeros(n)
+            f_bal[rows] = f[rows]
+            acc = np.linalg.solve(M, f_bal) if n else f_bal
+            res = float(np.max(np.abs(acc))) if n else 0.0
+            if res <= tol:
+                return Equilibrium(q, {nm: float(p[nm]) for nm in inputs if nm in p}, res, it)
+            if it == max_iter:
+                break
+            pv = backend.parameter_vector(p, float(t_val))
+            Jr_y, Jr_w, _, _ = self._blocks(t_val, q, u, zero_a, pv)
+            J = np.hstack([Jr_y[:, cols], Jr_w[:, wcols]])[rows]
+            step = -np.linalg.lstsq(J, f[rows], rcond=1e-12)[0]
+            dq = np.zeros(lay.nt)
+            dq[cols] = step[:len(cols)]
+            q = lay.retract(q, dq)
+            for k, nm in zip(range(len(cols), len(step)), solve_inputs):
+                p[nm] = float(p[nm]) + float(step[k])
+        r = acc
+        worst = int(np.argmax(np.abs(r)))
+        raise EquilibriumError(f"model {m.name!r}: no static equilibrium found in {max_iter} Newton steps; "
+                               f"residual max |u̇| = {res:.3g} (largest in the row of {dm.speeds[worst]})")
