@@ -7,6 +7,7 @@ parameters with default values, and optionally an initial state and simulation s
     name = "double_pendulum"        # default: the file name
     dim = 2                         # 2 or 3 (default 3)
     description = "Two links in a vertical plane."
+    inputs = ["tau1", "Fw1"]        # optional: the inputs, in order (default: the actuators)
 
     [parameters]                    # every name used below, with its default value (SI)
     m1 = 1.0
@@ -264,7 +265,7 @@ class _Reader:
         d = self.data
         self.check_keys(d, _TOP_KEYS, (), "top level")
         meta = self.table(d.get("model", {}), ("model",), "[model]")
-        self.check_keys(meta, ("name", "dim", "description"), ("model",), "[model]")
+        self.check_keys(meta, ("name", "dim", "description", "inputs"), ("model",), "[model]")
         name = self.string(meta, "name", ("model",), "[model]", required=False) or Path(self.source).stem
         dim = meta.get("dim", 3)
         if isinstance(dim, bool) or dim not in (2, 3):
@@ -283,6 +284,8 @@ class _Reader:
         self.read_loads(model, {**symbols, **state_names, "t": t})
         self.read_actuators(model, symbols)
         self.read_prescribed(model, {**symbols, "t": t})
+        if "inputs" in meta:
+            self.read_inputs(model, meta["inputs"])
         used = {s.name for s in model.parameters}
         for n in params:
             if n not in used:
@@ -478,6 +481,16 @@ class _Reader:
                 model.add_actuator(body, name)
             except ModelError as exc:
                 raise self.error(path, where, None, str(exc)) from None
+
+    def read_inputs(self, model: Model, value) -> None:
+        """``inputs = [...]`` of [model]: parameter names, in order (:meth:`Model.set_inputs`)."""
+        path, where = ("model", "inputs"), "[model]"
+        if not isinstance(value, list) or any(not isinstance(v, str) for v in value):
+            raise self.error(path, where, "inputs", f"a list of parameter names, got {value!r}")
+        try:
+            model.set_inputs(value)
+        except ModelError as exc:
+            raise self.error(path, where, "inputs", str(exc).split("set_inputs: ", 1)[-1]) from None
 
     def read_prescribed(self, model: Model, names) -> None:
         items = self.data.get("prescribed", [])

@@ -1,0 +1,79 @@
+"""Inputs in model files: ``inputs = [...]`` of [model] (mfm_sym.model_file) and their order."""
+
+from __future__ import annotations
+
+import pytest
+
+from mfm_sym import derive
+from mfm_sym.model_file import ModelFileError, parse_model_file
+
+_FILE = """
+[model]
+name = "cart_pendulum"
+dim = 2
+{inputs}
+
+[parameters]
+m = 1.0
+M = 2.0
+l = 0.5
+g = 9.81
+F = 0.0
+tau = 0.0
+
+[gravity]
+magnitude = "g"
+
+[[body]]
+name = "cart"
+mass = "M"
+inertia = 0.1
+joint = {{ type = "prismatic", coordinate = "s", axis = [1, 0] }}
+
+[[body]]
+name = "bob"
+parent = "cart"
+mass = "m"
+inertia = 0.01
+cm_offset = [0, "-l"]
+joint = {{ type = "revolute", coordinate = "theta" }}
+
+[[load]]
+type = "force"
+body = "cart"
+vector = ["F", 0]
+
+[[actuator]]
+body = "bob"
+name = "tau"
+"""
+
+
+def test_default_inputs_are_the_actuators():
+    mf = parse_model_file(_FILE.format(inputs=""))
+    assert derive(mf.model).inputs == ["tau"]
+
+
+def test_inputs_key_sets_the_inputs_in_its_order():
+    mf = parse_model_file(_FILE.format(inputs='inputs = ["F", "tau"]'))
+    dm = derive(mf.model)
+    assert dm.inputs == ["F", "tau"]
+    # B's columns follow that order: F pushes the cart, not the pendulum joint directly
+    import numpy as np
+
+    A, B = dm.linearize(np.zeros(2), np.zeros(2), mf.parameters, inputs=[1.0, 0.0])
+    assert B.shape == (4, 2)
+    M = np.array([[3.0, 0.5], [0.5, 0.01 + 0.25]])  # (M + m, m l; m l, J + m l²) at θ = 0
+    assert np.allclose(B[2:, 0], np.linalg.solve(M, [1.0, 0.0]), rtol=1e-12)
+    assert np.allclose(B[2:, 1], np.linalg.solve(M, [0.0, 1.0]), rtol=1e-12)
+
+
+@pytest.mark.parametrize("line, message", [
+    ('inputs = ["F", "G"]', r"\[model\], key 'inputs': unknown input 'G'"),
+    ('inputs = ["theta"]', r"'theta' is a coordinate or a speed"),
+    ('inputs = "F"', r"a list of parameter names"),
+    ('inputs = ["F", "F"]', r"'F' is named twice"),
+])
+def test_bad_inputs_are_refused_by_name(line, message):
+    with pytest.raises(ModelFileError, match=message):
+        parse_model_file(_FILE.format(inputs=line))
