@@ -525,6 +525,16 @@ class DerivedModel:
                                        unbalanced=unbalanced, tol=tol,
                                        max_iter=max_iter, backend=backend)
 
+    def to_casadi(self):
+        """The equations and their exact Jacobians as ``casadi.Function``s with named arguments t, q, u,
+        p (parameters that are not inputs), w (inputs) (:mod:`mfm_sym.codegen.casadi`; needs casadi)."""
+        cache = self.__dict__.get("_casadi")
+        if cache is None:
+            from .codegen.casadi import to_casadi
+
+            cache = self.__dict__["_casadi"] = to_casadi(self)
+        return cache
+
     def mass_matrix(self, t, q, p):
         """M*(t, q, p) over the free essential velocities."""
         return self.numeric.mass_matrix(t, q, p)
