@@ -46,8 +46,13 @@ def _derived(name: str):
     build = {"ship_crane": models.ship_crane, "heavy_top": models.heavy_top,
              "two_link_arm": models.two_link_arm,
              "at_sea": models.ship_crane_at_sea,
-             "at_sea_actuated": lambda: models.ship_crane_at_sea(actuated=True)}[name]
-    dm = derive(build())
+             "at_sea_actuated": None}[name]
+    if build is None:  # the one derivation the roll-mode functions share
+        from mfm_sym.thesis.roll_mode import derived_actuated_at_sea
+
+        dm = derived_actuated_at_sea()
+    else:
+        dm = derive(build())
     return dm, dm.compile(cache_dir=CACHE)
 
 
@@ -286,3 +291,39 @@ def test_ready_models_carry_their_defaults():
     for name in models.READY_MODELS:
         m = models.ready_model(name)
         assert set(m.default_parameters) == {s.name for s in m.parameters}, name
+
+
+def test_roll_mode_of_a_bare_hull_is_the_closed_form():
+    """With a crane and boom of (almost) no mass the ship is one rigid body rolling about its own CM:
+    λ = −ζ ω ± i ω √(1 − ζ²), ω = √(Δ g GMt / J11), ζ = c_roll / (2 √(Δ g GMt J11))."""
+    from mfm_sym.thesis.roll_mode import roll_mode
+
+    tiny = {k: 1e-9 for k in ("m2", "m3", "J21", "J22", "J23", "J31", "J32", "J33")}
+    r = roll_mode(0.3, 0.2, tiny)
+    dm, _ = _derived("at_sea_actuated")
+    p = {**dm.default_parameters, **tiny}
+    Delta = p["m1"] + p["m2"] + p["m3"]
+    k = Delta * p["g"] * p["GMt"]
+    w = math.sqrt(k / p["J11"])
+    zeta = p["c_roll"] / (2 * math.sqrt(k * p["J11"]))
+    assert r.natural_period == pytest.approx(2 * math.pi / w, rel=1e-9)
+    assert r.damping_ratio == pytest.approx(zeta, rel=1e-9)
+    assert r.period == pytest.approx(2 * math.pi / (w * math.sqrt(1 - zeta**2)), rel=1e-9)
+    assert r.hydrostatic_period == pytest.approx(r.natural_period, rel=1e-8)
+
+
+def test_roll_mode_with_the_crane_slewed_and_the_hydrostatic_estimate():
+    from mfm_sym.thesis.beyond import roll_natural_period
+    from mfm_sym.thesis.roll_mode import roll_mode
+
+    ahead, port, starboard = roll_mode(0.0, 0.0), roll_mode(math.pi / 2, 0.0), roll_mode(-math.pi / 2, 0.0)
+    # the boom abeam adds its reach to the roll inertia: a longer period; symmetric port/starboard
+    assert port.period > ahead.period
+    assert port.period == pytest.approx(starboard.period, rel=1e-9)
+    assert port.heel == pytest.approx(-starboard.heel, rel=1e-9) and port.heel < 0
+    # the estimate 2π √(I/(ρ g ∇ GM)) (and chapter 13's roll_natural_period, the same recipe) within 0.2 %
+    for r in (ahead, port):
+        assert r.natural_period == pytest.approx(r.hydrostatic_period, rel=2e-3)
+    assert ahead.hydrostatic_period == pytest.approx(roll_natural_period(), rel=1e-6)
+    with pytest.raises(Exception, match="no positive roll stiffness|unknown parameter"):
+        roll_mode(0.0, 0.0, {"GMt": -1.0})
