@@ -1,7 +1,8 @@
 """CasADi export: the equations of motion and their exact Jacobians as ``casadi.Function``s.
 
 ``dm.to_casadi()`` (:func:`to_casadi`) builds, from the expressions the numeric backends evaluate
-(:mod:`mfm_sym.numeric.equations`, one sympy ``cse`` pass translated node by node into CasADi SX),
+(:mod:`mfm_sym.numeric.equations`, one sympy ``cse`` pass translated node by node into CasADi SX;
+the solves with M* happen at run time, in MX, so no symbolic factorisation is built or differentiated),
 the functions below. Every function takes named arguments ``t`` (time), ``q`` (the free
 configuration, :attr:`DerivedModel.coordinates`), ``u`` (the free essential velocities),
 ``p`` (the parameters that are not inputs, :attr:`CasadiModel.parameters` order) and ``w`` (the
@@ -194,29 +195,42 @@ def to_casadi(derived) -> CasadiModel:
         return ca.reshape(ca.vertcat(*vals), n_cols, n_rows).T
 
     Jr_y, Jr_w, Jq_y, Jq_w = mat(nu, ny), mat(nu, nw), mat(npl, ny), mat(npl, nw)
-    udot = ca.solve(M, f) if nu else ca.SX(0, 1)
-    names = ["t", "q", "u", "p", "w"]
+    # the expressions as SX functions; the linear solves M* x = b at run time (MX), so neither the
+    # evaluation nor CasADi's derivatives go through a symbolic factorisation
+    sx_args = [T, Q, U, P, W]
+    core = ca.Function("core", sx_args, [M, f, qd])
+    blocks = ca.Function("blocks", [*sx_args, a], [Jr_y, Jr_w, Jq_y, Jq_w])
+    T, Q, U = ca.MX.sym("t"), ca.MX.sym("q", nq), ca.MX.sym("u", nu)
+    P, W = ca.MX.sym("p", P.numel()), ca.MX.sym("w", W.numel())
     args = [T, Q, U, P, W]
+    names = ["t", "q", "u", "p", "w"]
+    Mm, fm, qdm = core(*args)
+    solve = (lambda X: ca.solve(Mm, X, "qr")) if nu else (lambda X: X)  # noqa: E731
+    udot = solve(fm)
     F = lambda name, outs, onames: ca.Function(name, args, outs, names, onames)  # noqa: E731
-    # exact Jacobians (item: linearisation), assembled as in mfm_sym.linearization
-    sub = lambda X: ca.substitute(X, a, udot)  # noqa: E731
-    A = ca.SX.zeros(ny, ny)
-    B = ca.SX.zeros(ny, nw)
+    # exact Jacobians, assembled as in mfm_sym.linearization
+    Jr_y, Jr_w, Jq_y, Jq_w = blocks(*args, udot)
+    rows_A = [None] * ny
+    rows_B = [None] * ny
+    zero_y, zero_w = ca.MX(1, ny), ca.MX(1, nw)
     for r, (kt, _) in enumerate(lay.plain):
-        A[kt, :] = Jq_y[r, :]
-        if nw:
-            B[kt, :] = Jq_w[r, :]
+        rows_A[kt] = Jq_y[r, :]
+        rows_B[kt] = Jq_w[r, :] if nw else zero_w
     for rb in lay.rotations:
         w = U[rb.u_offset:rb.u_offset + 3]
         S = ca.vertcat(ca.horzcat(0, -w[2], w[1]), ca.horzcat(w[2], 0, -w[0]), ca.horzcat(-w[1], w[0], 0))
-        A[rb.t_offset:rb.t_offset + 3, rb.t_offset:rb.t_offset + 3] = -0.5 * S
-        A[rb.t_offset:rb.t_offset + 3, lay.nt + rb.u_offset:lay.nt + rb.u_offset + 3] = ca.SX.eye(3)
-    if nu:
-        A[lay.nt:, :] = ca.solve(M, sub(Jr_y))
-        if nw:
-            B[lay.nt:, :] = ca.solve(M, sub(Jr_w))
+        for j in range(3):
+            row = ca.MX(1, ny)
+            row[0, rb.t_offset:rb.t_offset + 3] = -0.5 * S[j, :]
+            row[0, lay.nt + rb.u_offset + j] = 1
+            rows_A[rb.t_offset + j] = row
+            rows_B[rb.t_offset + j] = zero_w
+    top_A = ca.vertcat(*rows_A[:lay.nt]) if lay.nt else ca.MX(0, ny)
+    top_B = ca.vertcat(*rows_B[:lay.nt]) if lay.nt else ca.MX(0, nw)
+    A = ca.vertcat(top_A, solve(Jr_y)) if nu else top_A
+    B = ca.vertcat(top_B, solve(Jr_w)) if nu else top_B
     # the vector field in tangent coordinates, first-order exact in dy (for AD)
-    dy = ca.SX.sym("dy", ny)
+    dy = ca.MX.sym("dy", ny)
     qs = [Q[i] for i in range(nq)]
     for kt, i in lay.plain:
         qs[i] = Q[i] + dy[kt]
@@ -224,13 +238,14 @@ def to_casadi(derived) -> CasadiModel:
         R = ca.reshape(Q[rb.q_offset:rb.q_offset + 9], 3, 3).T
         th = dy[rb.t_offset:rb.t_offset + 3]
         K = ca.vertcat(ca.horzcat(0, -th[2], th[1]), ca.horzcat(th[2], 0, -th[0]), ca.horzcat(-th[1], th[0], 0))
-        Rn = R @ (ca.SX.eye(3) + K + 0.5 * K @ K)
+        Rn = R @ (ca.MX.eye(3) + K + 0.5 * K @ K)
         for j in range(9):
             qs[rb.q_offset + j] = Rn[j // 3, j % 3]
     qn = ca.vertcat(*qs) if nq else Q
     un = U + dy[lay.nt:]
+    Mn, fn, qd_n = core(T, qn, un, P, W)
+    ud_n = ca.solve(Mn, fn, "qr") if nu else fn
     field = [None] * ny
-    qd_n = ca.substitute(qd, ca.vertcat(Q, U), ca.vertcat(qn, un))
     for kt, i in lay.plain:
         field[kt] = qd_n[i]
     for rb in lay.rotations:
@@ -239,15 +254,15 @@ def to_casadi(derived) -> CasadiModel:
         rate = w + 0.5 * ca.cross(th, w)
         for j in range(3):
             field[rb.t_offset + j] = rate[j]
-    ud_n = ca.substitute(udot, ca.vertcat(Q, U), ca.vertcat(qn, un))
     for i in range(nu):
         field[lay.nt + i] = ud_n[i]
     return CasadiModel(
-        mass_matrix=ca.Function("mass_matrix", [T, Q, P, W], [M], ["t", "q", "p", "w"], ["M"]),
-        forcing=F("forcing", [f], ["f"]),
-        qdot=F("qdot", [qd], ["qdot"]),
+        mass_matrix=ca.Function("mass_matrix", [T, Q, P, W], [core(T, Q, ca.MX.zeros(nu), P, W)[0]],
+                                ["t", "q", "p", "w"], ["M"]),
+        forcing=F("forcing", [fm], ["f"]),
+        qdot=F("qdot", [qdm], ["qdot"]),
         accelerations=F("accelerations", [udot], ["udot"]),
-        rhs=F("rhs", [ca.vertcat(qd, udot)], ["ydot"]),
+        rhs=F("rhs", [ca.vertcat(qdm, udot)], ["ydot"]),
         jacobians=F("jacobians", [A, B], ["A", "B"]),
         tangent_rhs=ca.Function("tangent_rhs", [*args, dy], [ca.vertcat(*field)], [*names, "dy"], ["ydot_t"]),
         coordinates=derived.coordinates, speeds=derived.speeds, parameters=[s.name for s in params],
