@@ -30,6 +30,7 @@ parts:
     chapters:
       - file: ch12_thesis_simplified_model
       - file: ch13_beyond_the_thesis
+      - file: ch13b_least_roll_slew
       - file: ch14_generated_code
       - file: ch16_robots_from_urdf
   - caption: Exercises

@@ -77,3 +77,24 @@ def test_inputs_key_sets_the_inputs_in_its_order():
 def test_bad_inputs_are_refused_by_name(line, message):
     with pytest.raises(ModelFileError, match=message):
         parse_model_file(_FILE.format(inputs=line))
+
+
+def test_linearisation_exercises_against_closed_forms():
+    """The bank's linearisation and roll-period exercises, checked with the textbook forms as answers."""
+    from mfm_sym.exercises import exercise
+
+    seen = set()
+    for seed in range(1, 7):
+        ex = exercise("ch13.linearize.pendulum", seed=seed)
+        up = ex.params["inverted"]
+        seen.add(up)
+        sign = "" if up else "-"
+        assert ex.check(f"[[0, 1], [{sign}m*g*l/(J + m*l^2), 0]]", part="A")
+        assert not ex.check(f"[[0, 1], [{'-' if up else ''}m*g*l/(J + m*l^2), 0]]", part="A")
+        assert ex.check("[0, 1/(J + m*l^2)]", part="B")
+    assert seen == {True, False}
+    for seed in range(1, 5):
+        ex = exercise("ch13.roll.period", seed=seed)
+        J, GM = ("J1", "GMt") if ex.params["axis"] == 1 else ("J2", "GMl")
+        assert ex.check(f"2*pi*sqrt({J}/(m*g*{GM}))")
+        assert not ex.check("2*pi*sqrt(J3/(m*g*GMt))")

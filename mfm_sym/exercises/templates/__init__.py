@@ -22,6 +22,7 @@ CHAPTER_MODULES = (
     "ch12_simplified",
     "ch13_beyond",
     "ch14_codegen",
+    "ch13b_linearization",
 )
 
 for _name in CHAPTER_MODULES:
