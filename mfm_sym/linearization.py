@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from functools import cached_property
 from typing import Mapping, Sequence
 
@@ -216,6 +217,48 @@ class Jacobians:
         return (parts[0].reshape(n, ny), parts[1].reshape(n, nw), parts[2].reshape(len(lay.plain), ny),
                 parts[3].reshape(len(lay.plain), nw))
 
+    def compiled(self, backend):
+        """The generated C of the Jacobians (:mod:`mfm_sym.codegen.jacobians`) built next to the compiled
+        backend's library (same cache folder): (function, pointer type); one build per object."""
+        lib = self.__dict__.get("_compiled_lib")
+        if lib is None:
+            import ctypes
+
+            from .codegen import generate_source, system_of
+            from .codegen.c import c_prefix
+            from .codegen.jacobians import generate_jacobians
+            from .numeric.build import build_library
+
+            pre = c_prefix(system_of(self.derived))
+            files = {**generate_source(self.derived, "c"), **generate_jacobians(self.derived, "c")}
+            header, jheader = files[f"{pre}.h"], files[f"{pre}_jacobians.h"]
+            source = (files[f"{pre}.c"].replace(f'#include "{pre}.h"', header) + "\n"
+                      + files[f"{pre}_jacobians.c"].replace(f'#include "{pre}.h"', "")
+                      .replace(f'#include "{pre}_jacobians.h"', jheader))
+            with stage(f"model {self.model.name!r}: compile the Jacobians' C"):
+                path, _ = build_library(source, f"{pre}_jacobians", cache_dir=Path(backend.path).parent)
+            so = ctypes.CDLL(str(path))
+            D = ctypes.POINTER(ctypes.c_double)
+            fn = getattr(so, f"{pre}_linearize")
+            fn.restype, fn.argtypes = ctypes.c_int, [ctypes.c_double, D, D, D, D, D]
+            lib = self.__dict__["_compiled_lib"] = (fn, D, so)
+        return lib
+
+    def _evaluate_compiled(self, t_val, q, u, p, backend):
+        fn, D, _ = self.compiled(backend)
+        lay, n = self.layout, self.equations.nf
+        ny = lay.nt + n
+        pv = np.ascontiguousarray(backend.parameter_vector(p, float(t_val)), dtype=float)
+        qa, ua = np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(u, dtype=float)
+        A = np.zeros((ny, ny))
+        B = np.zeros((ny, len(self.input_symbols)))
+        ptr = lambda x: x.ctypes.data_as(D)  # noqa: E731
+        bad = fn(float(t_val), ptr(qa), ptr(ua), ptr(pv), ptr(A), ptr(B) if B.size else ptr(np.zeros(1)))
+        if bad:
+            raise ModelError(f"model {self.model.name!r}: M* is not positive definite at this state "
+                             f"(pivot of {self.derived.speeds[bad - 1]})")
+        return A, B
+
     def evaluate(self, t_val: float, q, u, p: Mapping[str, float], *, backend=None, locked: Sequence[str] = ()):
         """(A, B) at (t, q, u) with the parameters (inputs included) ``p``; ``backend`` evaluates M* and
         the forcing (default ``derived.numeric``); ``locked``: joint coordinates held still (see
@@ -227,6 +270,8 @@ class Jacobians:
         if q.shape != (lay.nq,) or u.shape != (n,):
             raise ModelError(f"model {self.model.name!r}: linearize needs q of {lay.nq} and u of {n} values, "
                              f"got {q.shape} and {u.shape}")
+        if getattr(backend, "backend", None) == "c" and not locked:
+            return self._evaluate_compiled(t_val, q, u, p, backend)
         keep_u = list(range(n))
         if locked:
             keep_u = self._unlocked_speeds(locked, u)

@@ -126,9 +126,10 @@ def _check_against_differences(name, p, t=0.0, seed=1, inputs=None):
         bscale = np.max(np.abs(B))
         assert bscale > 0
         assert np.max(np.abs(B - Bfd)) <= 1e-7 * bscale
-    # the same Jacobians whichever backend evaluates M* and the forcing
+    # the lambdified backend (sympy's code for the same entries) and the compiled one (the generated C) agree
     A2, B2 = dm.jacobians(t, q, u, p, inputs=w)
-    assert np.allclose(A2, A, rtol=1e-12, atol=1e-12 * scale) and np.allclose(B2, B, rtol=1e-12, atol=1e-300)
+    assert np.allclose(A2, A, rtol=1e-12, atol=1e-12 * scale)
+    assert np.allclose(B2, B, rtol=1e-12, atol=1e-12 * max(1e-300, np.max(np.abs(B), initial=0)))
     return dm, A, B
 
 
