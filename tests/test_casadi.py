@@ -9,8 +9,8 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, needs_compiler
-from mfm_sym import derive, models
+from compiled_models import compiled, derived, needs_compiler
+from mfm_sym import models
 from mfm_sym.linearization import exp_so3
 
 ca = pytest.importorskip("casadi")  # in the test extra: installed wherever the suite runs
@@ -20,8 +20,8 @@ pytestmark = needs_compiler
 
 @lru_cache(maxsize=None)
 def _model(name):
-    dm = derive(models.ready_model(name))
-    return dm, dm.compile(cache_dir=CACHE), dm.to_casadi(), models.default_parameters(name)
+    dm = derived(name)
+    return dm, compiled(name), dm.to_casadi(), models.default_parameters(name)
 
 
 def _states(dm, n, seed):

@@ -14,7 +14,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, needs_compiler
+from compiled_models import CACHE, compiled, derived, needs_compiler
 from mfm_sym import derive, models
 from mfm_sym.linearization import EquilibriumError
 from mfm_sym.model import ModelError
@@ -43,16 +43,12 @@ def _jr_inverse(th):
 
 @lru_cache(maxsize=None)
 def _derived(name: str):
-    build = {"ship_crane": models.ship_crane, "heavy_top": models.heavy_top,
-             "two_link_arm": models.two_link_arm,
-             "at_sea": models.ship_crane_at_sea,
-             "at_sea_actuated": None}[name]
-    if build is None:  # the one derivation the roll-mode functions share
+    if name in ("ship_crane", "heavy_top", "two_link_arm", "ship_crane_at_sea"):  # shared with other test modules
+        return derived(name), compiled(name)
+    if name == "at_sea_actuated":  # the one derivation the roll-mode functions share
         from mfm_sym.thesis.roll_mode import derived_actuated_at_sea
 
         dm = derived_actuated_at_sea()
-    else:
-        dm = derive(build())
     return dm, dm.compile(cache_dir=CACHE)
 
 
@@ -150,7 +146,7 @@ def test_spherical_root_and_a_planar_model_against_central_differences():
 
 def test_prescribed_motion_at_a_later_time_against_central_differences():
     """The ship afloat with the crane slewing and the boom luffing (prescribed), at t = 7.3 s."""
-    _check_against_differences("at_sea", models.default_parameters("ship_crane_at_sea"), t=7.3, seed=6)
+    _check_against_differences("ship_crane_at_sea", models.default_parameters("ship_crane_at_sea"), t=7.3, seed=6)
 
 
 def _boom_geometry(p, q, names, phi, xi):

@@ -11,8 +11,8 @@ import sys
 import numpy as np
 import pytest
 
-from compiled_models import needs_compiler
-from mfm_sym import derive, models
+from compiled_models import derived, needs_compiler
+from mfm_sym import models
 from mfm_sym.codegen import generate
 from mfm_sym.codegen.jacobians import generate_jacobians
 from mfm_sym.numeric.build import find_compiler
@@ -20,7 +20,7 @@ from mfm_sym.numeric.build import find_compiler
 
 @pytest.fixture(scope="module")
 def ship():
-    dm = derive(models.ship_crane())
+    dm = derived("ship_crane")
     p = models.default_parameters("ship_crane")
     rng = np.random.default_rng(11)
     q = np.array(dm.numeric.initial_configuration(), dtype=float)
