@@ -4,6 +4,8 @@ in Python and in C (built with the machine's compiler into a temporary folder)."
 from __future__ import annotations
 
 import ctypes
+import json
+import shutil
 import importlib.util
 import subprocess
 import sys
@@ -82,3 +84,45 @@ def test_c_jacobians_equal_linearize(ship, tmp_path):
     assert so.mfm_ship_crane_linearize(0.4, ptr(Q), ptr(U), ptr(P), ptr(Ac), ptr(Bc)) == 0
     assert np.allclose(Ac, A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
     assert np.allclose(Bc, B, rtol=1e-12, atol=1e-12 * np.abs(B).max())
+
+
+NODE = shutil.which("node")
+OCTAVE = shutil.which("octave-cli")
+
+
+@pytest.mark.skipif(NODE is None, reason="node is not installed: the generated JavaScript cannot be run")
+def test_javascript_jacobians_equal_linearize(ship, tmp_path):
+    dm, q, u, w, pv, A, B = ship
+    generate(dm, "javascript", tmp_path)
+    _write(generate_jacobians(dm, "javascript"), tmp_path)
+    (tmp_path / "driver.mjs").write_text(
+        'import { linearize, withInputs, TANGENT, INPUTS } from "./mfm_ship_crane_jacobians.mjs";\n'
+        f"const p = withInputs({json.dumps(pv)}, {json.dumps(w.tolist())});\n"
+        f"const r = linearize(0.4, {json.dumps(q.tolist())}, {json.dumps(u.tolist())}, p);\n"
+        "console.log(JSON.stringify({A: r.A, B: r.B, tangent: TANGENT, inputs: INPUTS}));\n")
+    out = subprocess.run([NODE, str(tmp_path / "driver.mjs")], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["tangent"] == dm.tangent_coordinates and res["inputs"] == dm.inputs
+    assert np.allclose(res["A"], A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
+    assert np.allclose(res["B"], B, rtol=1e-12, atol=1e-12 * np.abs(B).max())
+
+
+@pytest.mark.skipif(OCTAVE is None, reason="octave-cli is not installed: the generated .m files cannot be run")
+def test_octave_jacobians_equal_linearize(ship, tmp_path):
+    dm, q, u, w, pv, A, B = ship
+    generate(dm, "octave", tmp_path)
+    _write(generate_jacobians(dm, "octave"), tmp_path)
+    vec = lambda v: "[" + " ".join(repr(float(x)) for x in v) + "]"  # noqa: E731
+    (tmp_path / "driver_script.m").write_text(
+        f"p = mfm_ship_crane_with_inputs({vec(pv)}, {vec(w)});\n"
+        f"[A, B] = mfm_ship_crane_linearize(0.4, {vec(q)}, {vec(u)}, p);\n"
+        "printf('%.17g ', A'); printf('\\n'); printf('%.17g ', B'); printf('\\n');\n")
+    out = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "--no-history", "driver_script.m"],
+                         capture_output=True, text=True, timeout=300, cwd=str(tmp_path))
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.strip().splitlines()
+    Ao = np.array(lines[0].split(), dtype=float).reshape(A.shape)
+    Bo = np.array(lines[1].split(), dtype=float).reshape(B.shape)
+    assert np.allclose(Ao, A, rtol=1e-12, atol=1e-12 * np.abs(A).max())
+    assert np.allclose(Bo, B, rtol=1e-12, atol=1e-12 * np.abs(B).max())
