@@ -147,12 +147,13 @@ def plot_roll_period_map(grid: Sequence[Sequence[RollMode]], path=None):
     for row in grid:
         ph = np.degrees([m.phi for m in row])
         lab = f"ξ = {math.degrees(row[0].xi):.0f}°"
-        line, = ax1.plot(ph, [m.period for m in row], label=lab + " (linearised)")
-        ax1.plot(ph, [m.hydrostatic_period for m in row], "--", color=line.get_color(), label=lab + " (hydrostatic)")
+        line, = ax1.plot(ph, [m.period for m in row], label=lab)
+        ax1.plot(ph, [m.hydrostatic_period for m in row], "--", color=line.get_color())
         ax2.plot(ph, [m.damping_ratio for m in row], color=line.get_color(), label=lab)
     ax1.set_xlabel("slew angle φ (deg)")
     ax1.set_ylabel("roll period (s)")
-    ax1.legend(fontsize=7)
+    ax1.set_title("linearised (solid), hydrostatic estimate (dashed)", fontsize=9)
+    ax1.legend(fontsize=7, loc="upper left")
     ax2.set_xlabel("slew angle φ (deg)")
     ax2.set_ylabel("damping ratio ζ of the roll mode")
     ax2.legend(fontsize=7)
