@@ -43,7 +43,7 @@ def _jr_inverse(th):
 
 @lru_cache(maxsize=None)
 def _derived(name: str):
-    if name in ("ship_crane", "heavy_top", "two_link_arm", "ship_crane_at_sea"):  # shared with other test modules
+    if name in ("ship_crane", "heavy_top", "two_link_arm", "ship_crane_at_sea", "planar_free_arm", "top_with_rail"):  # shared with other test modules
         return derived(name), compiled(name)
     if name == "at_sea_actuated":  # the one derivation the roll-mode functions share
         from mfm_sym.thesis.roll_mode import derived_actuated_at_sea
@@ -142,6 +142,15 @@ def test_spherical_root_and_a_planar_model_against_central_differences():
     dm, A, B = _check_against_differences("two_link_arm", {**models.default_parameters("two_link_arm"),
                                                              "tau1": 0.3, "tau2": -0.2}, seed=5)
     assert dm.inputs == ["tau1", "tau2"] and B.shape == (4, 2)
+
+
+@pytest.mark.parametrize("name", ["planar_free_arm", "top_with_rail"])
+def test_planar_free_base_and_a_spherical_top_with_a_prescribed_rail(name):
+    """A 2D free base (x, y, θ: plain coordinates), and a spherical root with a prescribed slider and a motor."""
+    dm, _ = _derived(name)
+    rng = np.random.default_rng(9)
+    p = {n: float(rng.uniform(0.5, 1.5)) for n in dm.parameters}
+    _check_against_differences(name, p, t=0.8, seed=10)
 
 
 def test_prescribed_motion_at_a_later_time_against_central_differences():

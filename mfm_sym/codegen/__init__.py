@@ -19,7 +19,7 @@ from typing import Callable
 
 from .system import CodegenError, System
 
-__all__ = ["generate", "generate_source", "system_of", "LANGUAGES", "CodegenError", "System"]
+__all__ = ["generate", "generate_source", "generate_jacobians", "system_of", "LANGUAGES", "CodegenError", "System"]
 
 
 def _python(system: System) -> dict[str, str]:
@@ -104,3 +104,11 @@ def generate(derived_model, lang: str, out_dir) -> list[Path]:
         path.write_bytes(text.encode("utf-8"))
         paths.append(path)
     return paths
+
+
+def generate_jacobians(derived_model, lang: str) -> dict[str, str]:
+    """The exact Jacobians' files in ``lang`` (:mod:`mfm_sym.codegen.jacobians`), used next to
+    :func:`generate_source`'s: ``linearize(t, q, u, p) → (A, B)`` and ``with_inputs(p, w)``."""
+    from .jacobians import generate_jacobians as _generate
+
+    return _generate(derived_model, lang)
