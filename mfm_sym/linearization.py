@@ -310,8 +310,10 @@ class Jacobians:
         tq, tu = [], []
         for name in locked:
             if name not in names or name not in lay.names:
+                lockable = [b.coordinates[0].name for b in m.bodies
+                            if type(b.joint).__name__ in ("Revolute", "Prismatic") and b.coordinates[0].name in names]
                 raise ModelError(f"model {m.name!r}: cannot lock {name!r}; lockable are the joint coordinates "
-                                 f"{', '.join(n for n in lay.names if not n.startswith('dtheta'))}")
+                                 f"{', '.join(lockable) or '(none)'}")
             speed = m.speed_of(name) if any(b.coordinates and b.coordinates[0].name == name and
                                             type(b.joint).__name__ in ("Revolute", "Prismatic")
                                             for b in m.bodies) else None

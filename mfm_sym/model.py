@@ -763,7 +763,8 @@ class Model:
 
     def set_inputs(self, names: Iterable[str | sp.Symbol]) -> list[sp.Symbol]:
         """Make ``names`` (parameters of the model, in this order) the inputs, replacing the default
-        (the actuators). An unknown name, a coordinate, a speed or a repeated name is refused by name."""
+        (the actuators). Call it after adding the loads that use them: an unknown name, a coordinate,
+        a speed or a repeated name is refused by name. Returns the input symbols."""
         if isinstance(names, (str, sp.Symbol)):
             names = [names]
         params = {s.name: s for s in self.parameters}
