@@ -535,45 +535,55 @@ class DerivedModel:
             cache = self.__dict__["_casadi"] = to_casadi(self)
         return cache
 
-    def mass_matrix(self, t, q, p):
+    # Every numeric function below also takes ``inputs=``: the input values as a vector in :attr:`inputs`
+    # order (or a dict by name), put into ``p`` (which then need not hold them).
+    def _with_inputs(self, p, inputs):
+        """``p`` with the ``inputs`` (a vector in :attr:`inputs` order or a dict) put in; ``p`` itself without."""
+        if inputs is None:
+            return p
+        from .linearization import input_parameters
+
+        return input_parameters(self, p, inputs)
+
+    def mass_matrix(self, t, q, p, inputs=None):
         """M*(t, q, p) over the free essential velocities."""
-        return self.numeric.mass_matrix(t, q, p)
+        return self.numeric.mass_matrix(t, q, self._with_inputs(p, inputs))
 
-    def forcing(self, t, q, u, p):
+    def forcing(self, t, q, u, p, inputs=None):
         """forcing(t, q, u, p) with mass_matrix · u̇ = forcing."""
-        return self.numeric.forcing(t, q, u, p)
+        return self.numeric.forcing(t, q, u, self._with_inputs(p, inputs))
 
-    def mass_matrix_and_forcing(self, t, q, u, p):
+    def mass_matrix_and_forcing(self, t, q, u, p, inputs=None):
         """(mass_matrix, forcing) from one evaluation (M* computed once)."""
-        return self.numeric.mass_matrix_and_forcing(t, q, u, p)
+        return self.numeric.mass_matrix_and_forcing(t, q, u, self._with_inputs(p, inputs))
 
-    def inverse_dynamics(self, t, q, u, u_dot, p):
+    def inverse_dynamics(self, t, q, u, u_dot, p, inputs=None):
         """Generalized forces M* u̇ − forcing the free speeds need for the accelerations u_dot."""
-        return self.numeric.inverse_dynamics(t, q, u, u_dot, p)
+        return self.numeric.inverse_dynamics(t, q, u, u_dot, self._with_inputs(p, inputs))
 
-    def rhs(self, t, y, p):
+    def rhs(self, t, y, p, inputs=None):
         """d/dt [q, u] for solve_ivp."""
-        return self.numeric.rhs(t, y, p)
+        return self.numeric.rhs(t, y, self._with_inputs(p, inputs))
 
-    def qdot(self, t, q, u, p):
+    def qdot(self, t, q, u, p, inputs=None):
         """Rates of the configuration (Ṙ = R ω̃ row-major for a free base)."""
-        return self.numeric.qdot(t, q, u, p)
+        return self.numeric.qdot(t, q, u, self._with_inputs(p, inputs))
 
-    def accelerations(self, t, q, u, p):
+    def accelerations(self, t, q, u, p, inputs=None):
         """u̇, solved numerically."""
-        return self.numeric.accelerations(t, q, u, p)
+        return self.numeric.accelerations(t, q, u, self._with_inputs(p, inputs))
 
-    def energy(self, t, q, u, p):
+    def energy(self, t, q, u, p, inputs=None):
         """(K, U)."""
-        return self.numeric.energy(t, q, u, p)
+        return self.numeric.energy(t, q, u, self._with_inputs(p, inputs))
 
-    def momenta(self, t, q, u, p):
+    def momenta(self, t, q, u, p, inputs=None):
         """(total linear momentum, angular momentum about the origin), inertial components."""
-        return self.numeric.momenta(t, q, u, p)
+        return self.numeric.momenta(t, q, u, self._with_inputs(p, inputs))
 
-    def joint_forces(self, t, q, u, p):
+    def joint_forces(self, t, q, u, p, inputs=None):
         """Generalized forces the prescribed joints need (inverse dynamics)."""
-        return self.numeric.joint_forces(t, q, u, p)
+        return self.numeric.joint_forces(t, q, u, self._with_inputs(p, inputs))
 
     # ------------------------------------------------------------------ the derivation
     @cached_property

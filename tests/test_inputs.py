@@ -98,3 +98,22 @@ def test_linearisation_exercises_against_closed_forms():
         J, GM = ("J1", "GMt") if ex.params["axis"] == 1 else ("J2", "GMl")
         assert ex.check(f"2*pi*sqrt({J}/(m*g*{GM}))")
         assert not ex.check("2*pi*sqrt(J3/(m*g*GMt))")
+
+
+def test_numeric_functions_take_an_input_vector():
+    import numpy as np
+
+    from mfm_sym import models
+    from mfm_sym.model import ModelError
+
+    dm = derive(models.two_link_arm())
+    p = models.default_parameters("two_link_arm")
+    consts = {k: v for k, v in p.items() if k not in dm.inputs}
+    q, u, w = np.array([0.3, -0.2]), np.array([0.1, 0.4]), [0.7, -1.1]
+    by_name = {**consts, "tau1": 0.7, "tau2": -1.1}
+    assert np.array_equal(dm.rhs(0.0, np.concatenate([q, u]), consts, inputs=w),
+                          dm.rhs(0.0, np.concatenate([q, u]), by_name))
+    assert np.array_equal(dm.accelerations(0.0, q, u, consts, inputs=w), dm.accelerations(0.0, q, u, by_name))
+    assert np.array_equal(dm.forcing(0.0, q, u, p, inputs={"tau2": -1.1, "tau1": 0.7}), dm.forcing(0.0, q, u, by_name))
+    with pytest.raises(ModelError, match="unknown input 'tau9'"):
+        dm.forcing(0.0, q, u, p, inputs={"tau9": 1.0})
