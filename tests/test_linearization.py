@@ -333,3 +333,18 @@ def test_roll_mode_with_the_crane_slewed_and_the_hydrostatic_estimate():
     assert ahead.hydrostatic_period == pytest.approx(roll_natural_period(), rel=1e-6)
     with pytest.raises(Exception, match="no positive roll stiffness|unknown parameter"):
         roll_mode(0.0, 0.0, {"GMt": -1.0})
+
+
+def test_the_page_roll_readout_from_the_linearised_mode():
+    """The 3D page's parameter set (with its excitation names) gives the held-crane roll mode; the
+    page's own recipe (beyond.roll_natural_period, no damping, no products of inertia) agrees to 0.2 %."""
+    from mfm_sym import webview
+    from mfm_sym.thesis.beyond import roll_natural_period
+    from mfm_sym.thesis.roll_mode import roll_readout
+
+    for GMt in (14.36, 3.7):
+        params = webview.page_parameters({"GMt": GMt})
+        r = roll_readout(params)
+        assert r["natural_period"] == pytest.approx(roll_natural_period(params), rel=2e-3)
+        assert r["hydrostatic_period"] == pytest.approx(roll_natural_period(params), rel=1e-6)
+        assert 0 < r["damping_ratio"] < 0.5 and r["period"] > r["natural_period"]

@@ -30,7 +30,10 @@ import numpy as np
 
 from .reproduction import ReproductionError
 
-__all__ = ["RollMode", "roll_mode", "roll_mode_map", "derived_actuated_at_sea", "plot_roll_period_map"]
+__all__ = ["RollMode", "roll_mode", "roll_mode_map", "roll_readout", "derived_actuated_at_sea", "plot_roll_period_map"]
+
+#: parameters of the prescribed-motion model (the 3D page's) that do not act on the held crane's roll mode
+EXCITATION_PARAMETERS = ("phi_rate", "A", "T_boom")
 
 
 @lru_cache(maxsize=None)
@@ -130,6 +133,17 @@ def roll_mode(phi: float = 0.0, xi: float = 0.0, parameters: Mapping[str, float]
     return RollMode(float(phi), float(xi), lm, 2 * math.pi / lm.imag, 2 * math.pi / abs(lm), -lm.real / abs(lm),
                     T_h, inertia, GM, math.atan2(R1[2, 1], R1[2, 2]), -math.asin(max(-1.0, min(1.0, R1[2, 0]))),
                     dict(eq.inputs))
+
+
+def roll_readout(parameters: Mapping[str, float] | None = None, phi: float = 0.0, xi: float = 0.0) -> dict[str, float]:
+    """The roll-period read-out of the 3D page (:mod:`mfm_sym.webview`) for its parameter set: the
+    linearised roll mode with the crane and boom held (default: along the bow). The excitation
+    parameters of the page's model (:data:`EXCITATION_PARAMETERS`) are ignored. Keys: ``period``,
+    ``natural_period``, ``damping_ratio``, ``hydrostatic_period`` (s), ``heel`` (rad)."""
+    held = {k: v for k, v in (parameters or {}).items() if k not in EXCITATION_PARAMETERS}
+    m = roll_mode(phi, xi, held)
+    return {"period": m.period, "natural_period": m.natural_period, "damping_ratio": m.damping_ratio,
+            "hydrostatic_period": m.hydrostatic_period, "heel": m.heel}
 
 
 def roll_mode_map(phis: Sequence[float], xis: Sequence[float],
