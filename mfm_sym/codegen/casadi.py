@@ -212,7 +212,7 @@ def to_casadi(derived) -> CasadiModel:
     Jr_y, Jr_w, Jq_y, Jq_w = blocks(*args, udot)
     rows_A = [None] * ny
     rows_B = [None] * ny
-    zero_y, zero_w = ca.MX(1, ny), ca.MX(1, nw)
+    zero_w = ca.MX(1, nw)
     for r, (kt, _) in enumerate(lay.plain):
         rows_A[kt] = Jq_y[r, :]
         rows_B[kt] = Jq_w[r, :] if nw else zero_w

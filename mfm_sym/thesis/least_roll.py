@@ -255,11 +255,12 @@ def least_roll_slew(duration: float = 10.5, angle: float = math.pi / 2, *, torqu
     return OptimalSlew(torques, run, float(sol.value(J)), int(sol.stats()["iter_count"]), coarse_roll, coarse_t)
 
 
-def plot_slews(runs, path=None):
-    """Roll, slew angle and crane torque against time for each run."""
+def plot_slews(runs, path=None, fig=None):
+    """Roll, slew angle and crane torque against time for each run, drawn into ``fig`` (e.g.
+    ``plt.figure()`` in a notebook; default a new 10 × 3.4 in figure), saved to ``path``."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(10.0, 3.4), layout="constrained")
+    fig = fig if fig is not None else Figure(figsize=(10.0, 3.4), layout="constrained")
     ax = fig.subplots(1, 3)
     for r in runs:
         ax[0].plot(r.t, np.degrees(r.roll), label=r.label)

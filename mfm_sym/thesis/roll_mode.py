@@ -152,11 +152,12 @@ def roll_mode_map(phis: Sequence[float], xis: Sequence[float],
     return [[roll_mode(ph, x, parameters) for ph in phis] for x in xis]
 
 
-def plot_roll_period_map(grid: Sequence[Sequence[RollMode]], path=None):
-    """Roll period (linearised and hydrostatic) and damping ratio against φ, one line per ξ."""
+def plot_roll_period_map(grid: Sequence[Sequence[RollMode]], path=None, fig=None):
+    """Roll period (linearised and hydrostatic) and damping ratio against φ, one line per ξ, drawn
+    into ``fig`` (e.g. ``plt.figure()`` in a notebook; default a new 9 × 3.6 in figure), saved to ``path``."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
+    fig = fig if fig is not None else Figure(figsize=(9.0, 3.6), layout="constrained")
     ax1, ax2 = fig.subplots(1, 2)
     for row in grid:
         ph = np.degrees([m.phi for m in row])
