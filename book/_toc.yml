@@ -32,6 +32,7 @@ parts:
       - file: ch13_beyond_the_thesis
         sections:
           - file: ch13a_bearing_loads_and_payload
+          - file: ch13b_least_roll_slew
   - caption: Generated code and robots
     numbered: true
     chapters:
