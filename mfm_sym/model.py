@@ -106,6 +106,50 @@ def _rational(x: float, where: str) -> sp.Rational:
     return sp.Rational(repr(float(x)))
 
 
+#: a rational constant stays as given while its numerator and denominator have at most this many
+#: digits (1/3, 0.0125 = 1/80); a longer one is kept if it is the decimal text of a float
+SHORT_RATIONAL_DIGITS = 12
+#: a non-rational numeric constant with at most this many operations and no function (sqrt(3)/2,
+#: pi/2) stays exact; a larger one (a merged inertia full of sqrt(3) and cos(3/10)) becomes a number
+SHORT_CONSTANT_OPS = 4
+
+
+def _is_short_rational(r: sp.Rational) -> bool:
+    p, q = abs(int(r.p)), int(r.q)
+    if len(str(p)) <= SHORT_RATIONAL_DIGITS and len(str(q)) <= SHORT_RATIONAL_DIGITS:
+        return True
+    return r == sp.Rational(repr(float(r)))
+
+
+def compact_constant(value: sp.Expr, where: str = "a constant", exact: bool = True) -> sp.Expr:
+    """A numeric constant in a form that keeps the symbolic work fast.
+
+    Short rationals and small exact constants (sqrt(2)/2, pi/12) are kept; a long rational (the
+    product of many decimals) or a large numeric expression (a merged inertia with sqrt(3) and
+    cos(3/10) terms) becomes the rational of its float's decimal text (``exact``) or a Float, so
+    that Eq. 61's products meet atoms and never ask sympy's assumptions (which evaluate such
+    expressions numerically, again and again) whether a 40-digit coefficient is zero or positive.
+    Parts of a symbolic expression are compacted the same way.
+    """
+    if value.is_Integer or value.is_Float or isinstance(value, sp.NumberSymbol):
+        return value
+    if value.is_Rational:
+        return value if _is_short_rational(value) else _rational(float(value), where)
+    if value.is_number:
+        if value.count_ops() <= SHORT_CONSTANT_OPS and not value.atoms(sp.Function):
+            return value
+        x = float(value)
+        if exact:
+            return _rational(x, where)
+        if not math.isfinite(x):
+            raise ModelError(f"{where}: {x} is not finite")
+        return sp.Integer(int(x)) if x.is_integer() else sp.Float(x)
+    if value.is_Atom or not value.args:
+        return value
+    args = [compact_constant(a, where, exact) if isinstance(a, sp.Expr) else a for a in value.args]
+    return value.func(*args) if any(a is not b for a, b in zip(args, value.args)) else value
+
+
 def _normalise_symbols(expr: sp.Expr, where: str, exact: bool = True) -> sp.Expr:
     """Symbols are real: a Symbol without assumptions becomes the real Symbol of its name (one
     already known to be real, e.g. ``positive=True``, is kept); Floats become rationals (``exact``).
@@ -157,7 +201,7 @@ def _as_expr(value, where: str, exact: bool = True) -> sp.Expr:
         raise ModelError(f"{where}: {value!r} is not a number, a formula or a sympy expression") from exc
     if not isinstance(expr, sp.Expr):
         raise ModelError(f"{where}: {value!r} is not a scalar expression")
-    return _normalise_symbols(expr, where, exact)
+    return compact_constant(_normalise_symbols(expr, where, exact), where, exact)
 
 
 def _as_vector(value, n: int, where: str, exact: bool = True) -> sp.Matrix:

@@ -55,7 +55,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..model import Fixed, Free, Model, ModelError, Prismatic, Revolute
+from ..model import Fixed, Free, Model, ModelError, Prismatic, Revolute, compact_constant
 
 __all__ = ["URDFError", "model_from_urdf", "ANGLE_SNAP", "urdf_name"]
 
@@ -152,7 +152,12 @@ class _Numbers:
         Ry = sp.Matrix([[c(p), 0, s(p)], [0, 1, 0], [-s(p), 0, c(p)]])
         Rz = sp.Matrix([[c(y), -s(y), 0], [s(y), c(y), 0], [0, 0, 1]])
         R = Rz * Ry * Rx
-        return R if self.exact else R.applyfunc(lambda e: self.num(e))
+        return self.compact(R) if self.exact else R.applyfunc(lambda e: self.num(e))
+
+    def compact(self, A: sp.Matrix) -> sp.Matrix:
+        """Entries that keep the algebra fast (:func:`mfm_sym.model.compact_constant`): cos(3/10) or a
+        product of merged poses becomes the rational of its float's decimal text."""
+        return A.applyfunc(lambda e: compact_constant(e, "URDF number", self.exact))
 
     def pose(self, origin) -> tuple[sp.Matrix, sp.Matrix]:
         if origin is None:
@@ -204,7 +209,7 @@ def _groups(robot, root: str, children, locked: set[str], nums: _Numbers) -> lis
         for j in children.get(link, []):
             Rj, pj = nums.pose(j.origin)
             if j.type == "fixed" or j.name in locked:
-                visit(group, j.child, R * Rj, p + R * pj)
+                visit(group, j.child, nums.compact(R * Rj), nums.compact(p + R * pj))
             else:
                 child = _Group(j.child, joint=j, parent=group)
                 pending.append((child, link, R, p))
@@ -246,8 +251,8 @@ def _mass_properties(robot, group: _Group, nums: _Numbers, label: str) -> None:
         J = (sp.Matrix([[nums.num(I.ixx), nums.num(I.ixy), nums.num(I.ixz)],
                         [nums.num(I.ixy), nums.num(I.iyy), nums.num(I.iyz)],
                         [nums.num(I.ixz), nums.num(I.iyz), nums.num(I.izz)]]) if I is not None else sp.zeros(3, 3))
-        Rc = R * Ri
-        parts.append((m, p + R * ci, Rc * J * Rc.T))
+        Rc = nums.compact(R * Ri)
+        parts.append((m, nums.compact(p + R * ci), nums.compact(Rc * J * Rc.T)))
     if not parts:
         return
     mass = sum((m for m, _, _ in parts), sp.S.Zero)
@@ -256,8 +261,8 @@ def _mass_properties(robot, group: _Group, nums: _Numbers, label: str) -> None:
     for m, c, Jc in parts:
         d = c - com
         J += Jc + m * ((d.T * d)[0] * sp.eye(3) - d * d.T)
-    group.mass, group.com = mass, com
-    group.inertia = J if nums.exact else J.applyfunc(lambda e: nums.num(e))
+    group.mass, group.com = mass, nums.compact(com)
+    group.inertia = nums.compact(J) if nums.exact else J.applyfunc(lambda e: nums.num(e))
 
 
 def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, symbolic=(),
@@ -333,8 +338,8 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
             j = g.joint
             plink, Rpl, ppl = g.joint_parent_link
             Rj, pj = nums.pose(j.origin)
-            R0 = Rpl * Rj
-            loc = ppl + Rpl * pj - coms[id(g.parent)]
+            R0 = nums.compact(Rpl * Rj)
+            loc = nums.compact(ppl + Rpl * pj - coms[id(g.parent)])
             axis = nums.vec(j.axis if j.axis is not None else (1, 0, 0))
             norm2 = (axis.T * axis)[0]
             if norm2 == 0:
