@@ -179,7 +179,7 @@ def _tree(robot, label: str, locked: set[str]):
         if j.type not in ("revolute", "continuous", "prismatic", "fixed"):
             raise URDFError(f"{where} is of type {j.type!r}; supported are revolute, continuous, prismatic and "
                             "fixed (a floating base is the root link with floating_base=True)")
-        if j.mimic is not None and j.name not in locked:
+        if j.mimic is not None and j.type != "fixed" and j.name not in locked:  # a welded mimic never moves
             raise URDFError(f"{where} mimics {j.mimic.joint!r}: mimic joints are not supported "
                             f"(lock it with locked=[{j.name!r}, {j.mimic.joint!r}], or drop it)")
         for ln in (j.parent, j.child):

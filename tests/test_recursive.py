@@ -1,0 +1,152 @@
+"""The recursive path (mfm_sym.numeric.recursive) against the explicit Eq. 61 (every ready model without
+prescribed motion, small URDFs with prismatic joints and oblique frames, the UR5 and a floating quadruped:
+M*, forcing, u̇ and inverse dynamics at random states, 1e-12 relative) and against Pinocchio (crba, nle,
+aba, rnea) on the humanoid talos_reduced with a floating base and on the full TIAGo."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from mfm_sym import Model, derive
+from mfm_sym.importers.urdf import urdf_name
+from mfm_sym.numeric.recursive import RecursiveError, RecursiveModel
+
+from .reference import random_rotation
+from .reference.pinocchio_models import PinocchioRobot, pin, robot_file
+from .ready_models import MODELS, derived
+from .test_urdf import CART, TWO_LINKS, _has_robot_files
+
+TOL = 1e-12
+needs_pin = pytest.mark.skipif(pin is None or not _has_robot_files(),
+                               reason="Pinocchio and example-robot-data (pip install pin example-robot-data) "
+                                      "are not installed")
+
+
+def _random_state(model: Model, rng):
+    rotations: dict[str, np.ndarray] = {}
+    q = []
+    for c in model.coordinates:
+        m = re.fullmatch(r"R(\d+)_(\d)(\d)", c.name)
+        if m:
+            R = rotations.setdefault(m.group(1), random_rotation(rng, gimbal_limit=1.0))
+            q.append(R[int(m.group(2)) - 1, int(m.group(3)) - 1])
+        else:
+            q.append(rng.uniform(-2, 2))
+    return np.array(q), rng.normal(size=len(model.speeds))
+
+
+def _rel(a, b) -> float:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.max(np.abs(a - b)) / max(1.0, float(np.max(np.abs(b)))))
+
+
+def _worst_against_explicit(dm, n_states: int, seed: int, p=None) -> dict[str, float]:
+    rec = RecursiveModel(dm.model)
+    rng = np.random.default_rng(seed)
+    p = p if p is not None else {n: rng.uniform(0.5, 2.0) for n in dm.parameters}
+    worst = dict.fromkeys(("M*", "forcing", "accelerations", "inverse dynamics"), 0.0)
+    for _ in range(n_states):
+        q, u = _random_state(dm.model, rng)
+        ud = rng.normal(size=len(u))
+        pairs = {"M*": (rec.mass_matrix(0.0, q, p), dm.numeric.mass_matrix(0.0, q, p)),
+                 "forcing": (rec.forcing(0.0, q, u, p), dm.numeric.forcing(0.0, q, u, p)),
+                 "accelerations": (rec.accelerations(0.0, q, u, p), dm.numeric.accelerations(0.0, q, u, p)),
+                 "inverse dynamics": (rec.inverse_dynamics(0.0, q, u, ud, p),
+                                      dm.numeric.inverse_dynamics(0.0, q, u, ud, p))}
+        for k, (a, b) in pairs.items():
+            worst[k] = max(worst[k], _rel(a, b))
+    return worst
+
+
+@pytest.mark.parametrize("name", [n for n in MODELS if not MODELS[n]().prescriptions])
+def test_ready_models_agree_with_eq61(name):
+    worst = _worst_against_explicit(derived(name), 5, seed=3)
+    assert max(worst.values()) <= TOL, worst
+
+
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_urdf_with_prismatic_joints_and_loads_agrees_with_eq61(floating):
+    """Oblique prismatic axes, rotated joint origins, an actuator per joint, a force and a moment."""
+    rail = ('<link name="rail"><inertial><origin xyz="0.1 0 0.02"/><mass value="5"/><inertia ixx="0.3" ixy="0.01" '
+            'ixz="0" iyy="0.4" iyz="0" izz="0.5"/></inertial></link>')
+    m = Model.from_urdf(CART.replace('<link name="rail"/>', rail), floating_base=floating)
+    m.add_force("pole", ("Fx", 0, "Fz"), point=(0.1, 0, -0.2))
+    m.add_moment("slider", (0, "Mz", 0.3))
+    m.add_actuator("pole", "tau_hinge")
+    m.add_actuator("slider", "f_sleeve")
+    worst = _worst_against_explicit(derive(m), 5, seed=5)
+    assert max(worst.values()) <= TOL, worst
+
+
+@needs_pin
+@pytest.mark.parametrize("name,floating", [("ur_description/urdf/ur5_robot.urdf", False),
+                                           ("solo_description/robots/solo.urdf", True)], ids=["ur5", "solo"])
+def test_urdf_robots_agree_with_eq61(name, floating):
+    dm = derive(Model.from_urdf(robot_file(name), floating_base=floating))
+    worst = _worst_against_explicit(dm, 3, seed=8, p=dm.default_parameters)
+    assert max(worst.values()) <= TOL, worst
+
+
+def test_two_links_urdf_agrees_with_eq61():
+    dm = derive(Model.from_urdf(TWO_LINKS))
+    assert max(_worst_against_explicit(dm, 5, seed=2).values()) <= TOL
+
+
+def test_refusals_name_what():
+    m = MODELS["simplified_ship_crane"]()
+    with pytest.raises(RecursiveError, match="prescribed"):
+        RecursiveModel(m)
+
+
+# ------------------------------------------------------------------------------------ Pinocchio
+
+HUMANOID = "talos_data/robots/talos_reduced.urdf"
+TIAGO = "tiago_description/robots/tiago.urdf"
+
+
+def _robot(rel: str, floating: bool):
+    path = robot_file(rel)
+    text = open(path, encoding="utf-8").read()
+    moving = re.findall(r'<joint name="([^"]+)" type="(?:revolute|continuous|prismatic)"', text)
+    locked = tuple(n for n in moving if "gripper" in n) if "talos" in rel else ()  # the grippers' mimic joints
+    return Model.from_urdf(path, floating_base=floating, locked=locked), PinocchioRobot(path, floating, locked)
+
+
+@needs_pin
+@pytest.mark.parametrize("rel,floating", [(HUMANOID, True), (TIAGO, False)], ids=["humanoid", "tiago"])
+def test_large_robots_agree_with_pinocchio(rel, floating):
+    """crba, nle, rnea and aba of Pinocchio at random states, mapped to our speeds (see
+    reference/pinocchio_models.py): M_pin = Tᵀ M* T, nle = Tᵀ(M* Ṫ v − h), rnea(a) = Tᵀ(M* u̇ − h),
+    aba: u̇ = T a + Ṫ v."""
+    model, ref = _robot(rel, floating)
+    rec = RecursiveModel(model)
+    coords = [c.name for c in model.coordinates]
+    speeds = [s.name for s in model.speeds]
+    names = {urdf_name(ref.model.names[k]): ref.model.names[k] for k in range(1, ref.model.njoints)}
+    names = {c: names[c] for c in coords if c in names}
+    assert len(speeds) == ref.model.nv
+    c_root = np.array(getattr(model, "urdf_root_offset", sp.zeros(3, 1)), dtype=float).ravel()
+    p = model.default_parameters
+    rng = np.random.default_rng(11)
+    worst = dict.fromkeys(("crba", "nle", "rnea", "aba"), 0.0)
+    for _ in range(3):
+        q, u = _random_state(model, rng)
+        ud = rng.normal(size=len(u))
+        qp, v, T, P = ref.state(coords, speeds, q, u, names, c_root)
+        v_u = P @ v
+        Td = ref.Tdot(T, u)
+        M, h = rec.mass_matrix(0.0, q, p), rec.forcing(0.0, q, u, p)
+        worst["crba"] = max(worst["crba"], _rel(T.T @ M @ T, P @ ref.mass_matrix(qp) @ P.T))
+        nle = pin.nonLinearEffects(ref.model, ref.data, qp, v)
+        worst["nle"] = max(worst["nle"], _rel(T.T @ (M @ Td @ v_u - h), P @ nle))
+        a_u = np.linalg.solve(T, ud - Td @ v_u)
+        worst["rnea"] = max(worst["rnea"], _rel(T.T @ rec.inverse_dynamics(0.0, q, u, ud, p),
+                                                P @ ref.rnea(qp, v, P.T @ a_u)))
+        a_pin = pin.aba(ref.model, ref.data, qp, v, np.zeros(ref.model.nv))
+        worst["aba"] = max(worst["aba"], _rel(rec.accelerations(0.0, q, u, p), T @ (P @ a_pin) + Td @ v_u))
+    print(f"{rel}: {ref.model.nv} speeds, worst relative differences from Pinocchio {worst}")
+    assert max(worst.values()) <= 1e-9, worst
