@@ -73,7 +73,7 @@ def test_urdf_with_prismatic_joints_and_loads_agrees_with_eq61(floating):
     """Oblique prismatic axes, rotated joint origins, an actuator per joint, a force and a moment."""
     rail = ('<link name="rail"><inertial><origin xyz="0.1 0 0.02"/><mass value="5"/><inertia ixx="0.3" ixy="0.01" '
             'ixz="0" iyy="0.4" iyz="0" izz="0.5"/></inertial></link>')
-    m = Model.from_urdf(CART.replace('<link name="rail"/>', rail), floating_base=floating)
+    m = Model.from_urdf(CART.replace('<link name="rail"/>', rail), floating_base=floating, actuated=False)
     m.add_force("pole", ("Fx", 0, "Fz"), point=(0.1, 0, -0.2))
     m.add_moment("slider", (0, "Mz", 0.3))
     m.add_actuator("pole", "tau_hinge")
@@ -87,13 +87,31 @@ def test_urdf_with_prismatic_joints_and_loads_agrees_with_eq61(floating):
                                            ("solo_description/robots/solo.urdf", True)], ids=["ur5", "solo"])
 def test_urdf_robots_agree_with_eq61(name, floating):
     dm = derive(Model.from_urdf(robot_file(name), floating_base=floating))
-    worst = _worst_against_explicit(dm, 3, seed=8, p=dm.default_parameters)
+    rng = np.random.default_rng(9)
+    p = {**dm.default_parameters, **{n: rng.normal() for n in dm.parameters if n.startswith("tau_")}}
+    worst = _worst_against_explicit(dm, 3, seed=8, p=p)
     assert max(worst.values()) <= TOL, worst
 
 
 def test_two_links_urdf_agrees_with_eq61():
     dm = derive(Model.from_urdf(TWO_LINKS))
     assert max(_worst_against_explicit(dm, 5, seed=2).values()) <= TOL
+
+
+def test_urdf_robots_are_actuated_unless_asked_not_to():
+    m = Model.from_urdf(CART)
+    assert [a.symbol.name for a in m.actuators] == ["tau_track", "tau_hinge", "tau_sleeve"]
+    assert all(m.default_parameters[n] == 0.0 for n in ("tau_track", "tau_hinge", "tau_sleeve"))
+    assert not Model.from_urdf(CART, actuated=False).actuators
+    dm = derive(Model.from_urdf(TWO_LINKS))
+    assert [n for n in dm.parameters if n.startswith("tau")] == ["tau_shoulder", "tau_elbow_joint"]
+    # a joint torque enters its own row of F* only: u̇ = M*⁻¹ (h + τ)
+    q, u = np.array([0.3, -0.8]), np.array([0.5, 1.0])
+    p0 = dm.default_parameters
+    p1 = {**p0, "tau_shoulder": 1.5, "tau_elbow_joint": -0.5}
+    M = dm.mass_matrix(0.0, q, p0)
+    assert np.allclose(dm.accelerations(0.0, q, u, p1) - dm.accelerations(0.0, q, u, p0),
+                       np.linalg.solve(M, [1.5, -0.5]), rtol=1e-12)
 
 
 def test_refusals_name_what():
@@ -146,7 +164,10 @@ def test_large_robots_agree_with_pinocchio(rel, floating):
         a_u = np.linalg.solve(T, ud - Td @ v_u)
         worst["rnea"] = max(worst["rnea"], _rel(T.T @ rec.inverse_dynamics(0.0, q, u, ud, p),
                                                 P @ ref.rnea(qp, v, P.T @ a_u)))
-        a_pin = pin.aba(ref.model, ref.data, qp, v, np.zeros(ref.model.nv))
-        worst["aba"] = max(worst["aba"], _rel(rec.accelerations(0.0, q, u, p), T @ (P @ a_pin) + Td @ v_u))
+        # the actuators tau_<joint> are Pinocchio's τ (zero on the free base)
+        tau_u = np.array([0.0 if s.startswith(("xdot1_", "omega1_")) else rng.normal() for s in speeds])
+        p_tau = {**p, **{f"tau_{s[:-4]}": x for s, x in zip(speeds, tau_u) if f"tau_{s[:-4]}" in p}}
+        a_pin = pin.aba(ref.model, ref.data, qp, v, P.T @ (T.T @ tau_u))
+        worst["aba"] = max(worst["aba"], _rel(rec.accelerations(0.0, q, u, p_tau), T @ (P @ a_pin) + Td @ v_u))
     print(f"{rel}: {ref.model.nv} speeds, worst relative differences from Pinocchio {worst}")
     assert max(worst.values()) <= 1e-9, worst

@@ -31,10 +31,14 @@ What becomes what
   ẋ^(1) = ṗ + R^(1)(ω^(1) × c), c being the root's ``cm_offset`` (``body.cm_offset`` of body 1 in
   the model is zero; the offset is kept in ``model.urdf_root_offset``).
 * **Gravity**: ``g`` (default 9.81) along −z of the inertial frame, as ROS and Pinocchio do.
+* **Actuators** (``actuated=True``, the default): a motor at every moving joint, ``tau_<joint>``
+  (default 0): the τ of ``pin.aba(q, v, τ)`` and of the robot's joint torque commands.
 
 Numbers: ``exact=True`` turns every number into the rational of its decimal text, and an rpy
 angle within :data:`ANGLE_SNAP` rad of a multiple of π/12 into that exact multiple (URDFs write
-π/2 as 1.5707963267949 or 1.57079632679); other angles stay exact (cos(1/3)).
+π/2 as 1.5707963267949 or 1.57079632679); other rotations, and the poses and inertias of merged
+links, become the rationals of their floats' decimal texts (:func:`mfm_sym.model.compact_constant`:
+cos(1/3) or a 40-digit product of decimals would make the symbolic work slow).
 ``exact=False`` keeps floats. ``symbolic`` names quantities to keep as parameters, with the URDF
 values in ``model.default_parameters``: ``"mass"`` (m_<body>), ``"inertia"`` (J_<body>_ij, the
 matrix entries about the CM in body axes, zeros kept zero) and ``"com"`` (c_<body>_i).
@@ -266,12 +270,14 @@ def _mass_properties(robot, group: _Group, nums: _Numbers, label: str) -> None:
 
 
 def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, symbolic=(),
-                    locked=(), name: str | None = None, gravity: bool = True) -> Model:
+                    locked=(), name: str | None = None, gravity: bool = True, actuated: bool = True) -> Model:
     """A :class:`Model` from a URDF path or URDF text (see the module docstring for the conventions).
 
     ``symbolic``: any of ``"mass"``, ``"inertia"``, ``"com"`` to keep as parameters (URDF values in
     ``model.default_parameters``); ``locked``: joint names held at zero (merged like fixed joints);
-    ``gravity``: add g along −z (parameter ``g``, default 9.81).
+    ``gravity``: add g along −z (parameter ``g``, default 9.81); ``actuated``: one actuator per
+    moving joint, a torque (revolute) or a force (prismatic) called ``tau_<joint>`` (default 0), so
+    that forward dynamics takes τ as ``pin.aba(q, v, τ)`` does (``False``: no actuators).
     """
     text, label = _read(source)
     robot, notes = _parse(text, label)
@@ -356,6 +362,14 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
             except ModelError as exc:
                 raise URDFError(f"{label}: link {g.link!r} (joint {j.name!r}): {exc}") from None
         body_of[id(g)] = bname
+        if actuated and k > 0:
+            tau = f"tau_{body.coordinates[0].name}"
+            if tau in taken:
+                raise URDFError(f"{label}: the actuator of joint {g.joint.name!r} would be called {tau!r}, "
+                                "which is already a name; import with actuated=False and add it by hand")
+            taken.add(tau)
+            model.latex_names[model.add_actuator(bname, tau)] = f"\\tau_{{{body.index}}}"
+            defaults[tau] = 0.0
         a = body.index
         if k > 0:  # printed as q_α, q̇_α: URDF joint names make unreadable subscripts
             model.latex_names[body.coordinates[0]] = f"q_{{{a}}}"
