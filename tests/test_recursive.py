@@ -171,3 +171,60 @@ def test_large_robots_agree_with_pinocchio(rel, floating):
         worst["aba"] = max(worst["aba"], _rel(rec.accelerations(0.0, q, u, p_tau), T @ (P @ a_pin) + Td @ v_u))
     print(f"{rel}: {ref.model.nv} speeds, worst relative differences from Pinocchio {worst}")
     assert max(worst.values()) <= 1e-9, worst
+
+
+# ------------------------------------------------------------------------------------ the recursive C
+
+from .compiled_models import CACHE, needs_compiler  # noqa: E402
+
+
+@needs_compiler
+@pytest.mark.parametrize("floating", [False, True], ids=["fixed", "floating"])
+def test_recursive_c_agrees_with_eq61(floating):
+    """The generated C (constants folded, actuators as inputs) against the explicit Eq. 61: oblique
+    prismatic joints, rotated frames, a massive floating root; single states and a batch."""
+    from mfm_sym.numeric.recursive_compiled import compile_recursive
+
+    rail = ('<link name="rail"><inertial><origin xyz="0.1 0 0.02"/><mass value="5"/><inertia ixx="0.3" ixy="0.01" '
+            'ixz="0" iyy="0.4" iyz="0" izz="0.5"/></inertial></link>')
+    m = Model.from_urdf(CART.replace('<link name="rail"/>', rail), floating_base=floating)
+    dm = derive(m)
+    lib = compile_recursive(m, cache_dir=CACHE)
+    rng = np.random.default_rng(4)
+    p = dm.default_parameters
+    Q, U, A = [], [], []
+    for _ in range(4):
+        q, u = _random_state(m, rng)
+        tau = rng.normal(size=len(m.actuators))
+        pt = {**p, **dict(zip(lib.actuators, tau))}
+        ud = rng.normal(size=len(u))
+        assert _rel(lib.mass_matrix(q), dm.numeric.mass_matrix(0.0, q, p)) <= TOL
+        assert _rel(lib.forcing(q, u, tau), dm.numeric.forcing(0.0, q, u, pt)) <= TOL
+        assert _rel(lib.accelerations(q, u, tau), dm.numeric.accelerations(0.0, q, u, pt)) <= TOL
+        assert _rel(lib.inverse_dynamics(q, u, ud, tau), dm.numeric.inverse_dynamics(0.0, q, u, ud, pt)) <= TOL
+        Q.append(q), U.append(u), A.append(dm.numeric.accelerations(0.0, q, u, p))
+    assert _rel(lib.accelerations(np.array(Q), np.array(U)), np.array(A)) <= TOL
+    assert _rel(lib.accelerations(Q[0], U[0]), A[0]) <= TOL  # the fast single-state path, τ = 0
+    with pytest.raises(Exception, match="q must have"):
+        lib.accelerations(Q[0][:-1], U[0])
+
+
+@needs_compiler
+@needs_pin
+def test_recursive_c_of_tiago_agrees_with_pinocchio():
+    """The full TIAGo (48 speeds) in C against pin.aba with torques."""
+    from mfm_sym.numeric.recursive_compiled import compile_recursive
+
+    model, ref = _robot(TIAGO, False)
+    lib = compile_recursive(model, cache_dir=CACHE, opt="-O1")
+    coords, speeds = [c.name for c in model.coordinates], [s.name for s in model.speeds]
+    names = {urdf_name(ref.model.names[k]): ref.model.names[k] for k in range(1, ref.model.njoints)}
+    names = {c: names[c] for c in coords if c in names}
+    rng = np.random.default_rng(6)
+    for _ in range(3):
+        q, u = _random_state(model, rng)
+        qp, v, T, P = ref.state(coords, speeds, q, u, names)
+        tau_u = rng.normal(size=len(speeds))
+        a_pin = pin.aba(ref.model, ref.data, qp, v, P.T @ tau_u)
+        tau = [tau_u[speeds.index(f"{a[4:]}_dot")] for a in lib.actuators]
+        assert _rel(lib.accelerations(q, u, tau), P @ a_pin) <= 1e-9
