@@ -330,11 +330,31 @@ def cmd_codegen(args) -> int:
         raise CLIError("code generation is not available yet (mfm_sym.codegen has no generate function)")
     target = load_target(args.model, **_urdf_options(args))
     _warn(target)
+    if getattr(args, "recursive", False):
+        return _codegen_recursive(target, args)
     dm = _derive(target, args.quiet)
     with Progress(f"generating {args.lang} code for {target.model.name}", enabled=not args.quiet):
         paths = generate(dm, args.lang, args.out)
     for p in paths or []:
         print(f"wrote {p}")
+    return 0
+
+
+def _codegen_recursive(target: Target, args) -> int:
+    """``--recursive``: the C of the tree passes with the model's constants folded (no derivation)."""
+    from pathlib import Path
+
+    from .codegen.recursive_c import _c_name, recursive_c_source
+
+    if args.lang != "c":
+        raise CLIError(f"--recursive generates C only, not {args.lang}")
+    with Progress(f"generating the recursive C for {target.model.name}", enabled=not args.quiet):
+        source = recursive_c_source(target.model)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{_c_name(target.model)}_recursive.c"
+    path.write_text(source, encoding="utf-8")
+    print(f"wrote {path}")
     return 0
 
 
@@ -428,6 +448,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("model", metavar="MODEL", help=model_help)
     p.add_argument("--lang", required=True, choices=("python", "c", "js", "octave"), help="target language")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    p.add_argument("--recursive", action="store_true",
+                   help="C of the tree passes with the constants folded (linear in the bodies) instead of the "
+                        "explicit Eq. 61")
     _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_codegen)

@@ -228,3 +228,15 @@ def test_recursive_c_of_tiago_agrees_with_pinocchio():
         a_pin = pin.aba(ref.model, ref.data, qp, v, P.T @ tau_u)
         tau = [tau_u[speeds.index(f"{a[4:]}_dot")] for a in lib.actuators]
         assert _rel(lib.accelerations(q, u, tau), P @ a_pin) <= 1e-9
+
+
+def test_mfm_codegen_offers_the_recursive_c(tmp_path, capsys):
+    from mfm_sym.cli import main
+
+    path = tmp_path / "two.urdf"
+    path.write_text(TWO_LINKS)
+    assert main(["codegen", str(path), "--lang", "c", "--recursive", "--out", str(tmp_path / "gen"), "--quiet"]) == 0
+    text = (tmp_path / "gen" / "two_links_recursive.c").read_text()
+    assert "int two_links_accelerations(" in text and "tau[1]" in text
+    assert main(["codegen", str(path), "--lang", "js", "--recursive", "--out", str(tmp_path / "g2"), "--quiet"]) != 0
+    assert "--recursive generates C only" in capsys.readouterr().err
