@@ -22,6 +22,11 @@ against ``pinocchio.aba`` called from Python. Pinocchio's own C++ loop (``pin C+
 from the system (``apt-get install libeigen3-dev``); without them that row stays empty.
 
     python benchmarks/bench_peers.py [--repeat 3] [--json FILE] [--markdown FILE]
+
+With ``--recursive [SYSTEM ...]`` it measures the recursive C instead (``humanoid``: talos_reduced
+with a floating base, ``tiago``: the full TIAGo, ``chain10/20/30``): model → library wall time,
+single calls and batches of 200 against ``pinocchio.aba``, and the operation counts of forward and
+inverse dynamics beside the classic recursive Newton–Euler's 150n − 48 multiplications.
 """
 
 from __future__ import annotations
@@ -295,6 +300,101 @@ def markdown(results: list[dict], header: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+# ------------------------------------------------------------------------------ the recursive path
+# ``--recursive``: real robots at their real size (example-robot-data's URDFs) and chains of 10, 20
+# and 30 bodies, with the recursive C (mfm_sym.codegen.recursive_c, constants folded).
+
+RECURSIVE_SYSTEMS = ("humanoid", "tiago", "chain10", "chain20", "chain30")
+
+
+def chain_urdf(n: int) -> str:
+    """A chain of n links on revolute joints about alternating axes, joint origins rotated and offset."""
+    links = ['<link name="base"/>']
+    joints = []
+    for k in range(n):
+        links.append(f'<link name="l{k}"><inertial><origin xyz="0.02 0.01 0.15"/><mass value="{1 + 0.1 * k:.1f}"/>'
+                     '<inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.021" iyz="0.0005" izz="0.005"/></inertial></link>')
+        axis = ("1 0 0", "0 1 0", "0 0 1")[k % 3]
+        joints.append(f'<joint name="j{k}" type="revolute"><parent link="{"base" if k == 0 else f"l{k - 1}"}"/>'
+                      f'<child link="l{k}"/><origin xyz="0 0.02 0.3" rpy="0.1 0 0.2"/><axis xyz="{axis}"/>'
+                      '<limit effort="1" velocity="1" lower="-3" upper="3"/></joint>')
+    return '<robot name="chain">' + "".join(links + joints) + "</robot>"
+
+
+def _recursive_system(name: str):
+    """(URDF path, floating base, locked joints) of a benchmark system (a chain is written to a temp file)."""
+    import re
+
+    from reference.pinocchio_models import robot_file
+
+    if name.startswith("chain"):
+        path = Path(tempfile.mkdtemp(prefix="mfm-bench-chain-")) / f"{name}.urdf"
+        path.write_text(chain_urdf(int(name[5:])))
+        return str(path), False, ()
+    rel = {"humanoid": "talos_data/robots/talos_reduced.urdf", "tiago": "tiago_description/robots/tiago.urdf"}[name]
+    path = robot_file(rel)
+    if name == "humanoid":  # the grippers' mimic joints locked, a floating base
+        text = Path(path).read_text(encoding="utf-8")
+        moving = re.findall(r'<joint name="([^"]+)" type="(?:revolute|continuous|prismatic)"', text)
+        return path, True, tuple(n for n in moving if "gripper" in n)
+    return path, False, ()
+
+
+def bench_recursive(name: str, repeat: int) -> dict:
+    import pinocchio as pin
+    from reference.pinocchio_models import PinocchioRobot
+
+    from mfm_sym import Model
+    from mfm_sym.codegen.recursive_c import operation_counts
+    from mfm_sym.numeric.recursive_compiled import compile_recursive
+
+    path, floating, locked = _recursive_system(name)
+    cache = tempfile.mkdtemp(prefix="mfm-bench-cache-")
+    t0 = time.perf_counter()
+    model = Model.from_urdf(path, floating_base=floating, locked=locked)
+    lib = compile_recursive(model, cache_dir=cache)
+    build = time.perf_counter() - t0
+    ref = PinocchioRobot(path, floating, locked)
+    pm, pd = ref.model, ref.data
+    rng = np.random.default_rng(0)
+    nq, nu = len(model.coordinates), len(model.speeds)
+    q = np.zeros(nq)
+    for i, c in enumerate(model.coordinates):  # a valid rotation for a free base: R = I
+        q[i] = 1.0 if c.name in ("R1_11", "R1_22", "R1_33") else (0.0 if c.name.startswith(("R1_", "x1_")) else
+                                                                  rng.uniform(-1, 1))
+    u = rng.normal(size=nu)
+    qp = pin.randomConfiguration(pm, -np.ones(pm.nq), np.ones(pm.nq))
+    vp, tau = rng.normal(size=pm.nv), np.zeros(pm.nv)
+    N = 200
+    Q, U = np.tile(q, (N, 1)), np.tile(u, (N, 1))
+    QP, VP = np.tile(qp, (N, 1)), np.tile(vp, (N, 1))
+    fns = {"recursive C single": lambda: lib.accelerations(q, u), "pin.aba single": lambda: pin.aba(pm, pd, qp, vp, tau),
+           "recursive C batch": lambda: lib.accelerations(Q, U),
+           "pin.aba loop": lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)]}
+    rates = _rates(fns, {"recursive C single": 2000, "pin.aba single": 2000, "recursive C batch": 10,
+                         "pin.aba loop": 10}, repeat)
+    rates["recursive C batch"] *= N  # states per second
+    rates["pin.aba loop"] *= N
+    ops = operation_counts(model)
+    n_bodies = len(model.bodies)
+    return {"system": name, "bodies": n_bodies, "speeds": nu, "model_to_library_s": round(build, 2),
+            "gcc_s": round(lib.build_seconds, 2), "source_kB": len(lib.source) // 1000, "rates": rates,
+            "single_vs_pin": rates["recursive C single"] / rates["pin.aba single"],
+            "batch_vs_pin": rates["recursive C batch"] / rates["pin.aba loop"],
+            "ops": ops, "rnea_150n_48": 150 * nu - 48}
+
+
+def recursive_markdown(results: list[dict], header: str) -> str:
+    rows = ["| system | bodies | speeds | model → library (s) | gcc (s) | single / pin.aba | batch / pin.aba loop "
+            "| FD mul / add / sin·cos | ID mul / add | 150n − 48 |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        fd, id_ = r["ops"]["forward dynamics"], r["ops"]["inverse dynamics"]
+        rows.append(f"| {r['system']} | {r['bodies']} | {r['speeds']} | {r['model_to_library_s']} | {r['gcc_s']} | "
+                    f"{r['single_vs_pin']:.2f}× | {r['batch_vs_pin']:.2f}× | {fd['mul']} / {fd['add']} / "
+                    f"{fd['sincos']} | {id_['mul']} / {id_['add']} | {r['rnea_150n_48']} |")
+    return header + "\n\n" + "\n".join(rows) + "\n"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
@@ -302,11 +402,28 @@ def main() -> None:
     ap.add_argument("--json", type=Path)
     ap.add_argument("--markdown", type=Path)
     ap.add_argument("--setup", nargs=2, metavar=("SYSTEM", "BACKEND"), help=argparse.SUPPRESS)
+    ap.add_argument("--recursive", nargs="*", metavar="SYSTEM",
+                    help=f"the recursive C on real robots and chains ({', '.join(RECURSIVE_SYSTEMS)}; none: all)")
     args = ap.parse_args()
     if args.setup:
         print(setup_time(*args.setup))
         return
     os.environ.setdefault("MFM_PROGRESS", "0")
+    if args.recursive is not None:
+        results = []
+        for name in args.recursive or RECURSIVE_SYSTEMS:
+            results.append(bench_recursive(name, args.repeat))
+            print(json.dumps(results[-1]), flush=True)
+        load = os.getloadavg()
+        md = recursive_markdown(results, f"{platform.machine()}, {os.cpu_count()} cores, load average "
+                                         f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} at the end; rates per CPU second, "
+                                         "best of the repeats; model → library is wall time in a fresh cache")
+        print(md)
+        if args.json:
+            args.json.write_text(json.dumps({"results": results}, indent=1) + "\n")
+        if args.markdown:
+            args.markdown.write_text(md)
+        return
     results = []
     for name in args.systems:
         r = bench_system(name, args.repeat)

@@ -233,9 +233,12 @@ void {name}_forcing(const double *q, const double *u, const double *tau, double 
   {name}_core(q, u, tau, M, h);
 }}
 
-/* 0 on success, 1 if M* is not positive definite at this state */
+/* 0 on success, 1 if M* is not positive definite at this state, 2 if q, u or tau is not finite */
 int {name}_accelerations(const double *q, const double *u, const double *tau, double *udot) {{
   double M[{max(1, nu * nu)}] = {{0}};
+  for (int i = 0; i < {nq}; ++i) if (!isfinite(q[i])) return 2;
+  for (int i = 0; i < {nu}; ++i) if (!isfinite(u[i])) return 2;
+  for (int i = 0; i < {len(tree.actuators)}; ++i) if (!isfinite(tau[i])) return 2;
   {name}_core(q, u, tau, M, udot);
   {name}_ltl_solve(M, udot);
   for (int k = 0; k < {nu}; ++k) if (!(M[k * {nu} + k] > 0.0)) return 1;
@@ -252,6 +255,11 @@ void {name}_inverse_dynamics(const double *q, const double *u, const double *udo
     for (int j = 0; j < {nu}; ++j) s += M[i * {nu} + j] * udot[j];
     out[i] = s;
   }}
+}}
+
+/* one state packed as w = [q, u, tau, udot]: one pointer to pass (the fast path from Python) */
+int {name}_accelerations_packed(double *w) {{
+  return {name}_accelerations(w, w + {nq}, w + {nq + nu}, w + {nq + nu + len(tree.actuators)});
 }}
 
 int {name}_accelerations_batch(int N, const double *Q, const double *U, const double *TAU, double *UDOT) {{

@@ -22,6 +22,8 @@ from .interface import SingularMassMatrixError, StateError
 __all__ = ["RecursiveCompiled", "compile_recursive"]
 
 _P = ctypes.c_void_p
+_ND = np.ndarray
+_F64 = np.dtype(np.float64)
 
 
 class RecursiveCompiled:
@@ -58,8 +60,15 @@ class RecursiveCompiled:
         self._acc.restype = ctypes.c_int
         self._batch.argtypes = [ctypes.c_int, _P, _P, _P, _P]
         self._batch.restype = ctypes.c_int
+        self._acc_packed = lib[f"{name}_accelerations_packed"]  # the fast single-state path
+        self._acc_packed.restype = ctypes.c_int
+        self._acc_packed.argtypes = [_P]
+        self._qs, self._us = (self.nq,), (self.nu,)
         self._zero_tau = np.zeros(max(1, self.na))
-        self._tau_ptr = self._zero_tau.ctypes.data
+        self._nqu = self.nq + self.nu
+        self._out = self._nqu + self.na
+        self._work = np.zeros(self._out + self.nu)  # [q, u, tau = 0, udot]
+        self._work_ptr = self._work.ctypes.data
 
     # ------------------------------------------------------------------ checks
     def _vec(self, a, n: int, what: str) -> np.ndarray:
@@ -99,13 +108,15 @@ class RecursiveCompiled:
 
     def accelerations(self, q, u, tau=None) -> np.ndarray:
         """u̇ from M* u̇ = h, one state or a batch (the tree-sparse LTL solve in C)."""
-        if type(q) is np.ndarray and q.ndim == 1 and tau is None and type(u) is np.ndarray and u.ndim == 1 \
-                and q.dtype == np.float64 and u.dtype == np.float64 and q.flags.c_contiguous \
-                and u.flags.c_contiguous and len(q) == self.nq and len(u) == self.nu:
-            out = np.empty(self.nu)
-            if self._acc(q.ctypes.data, u.ctypes.data, self._tau_ptr, out.ctypes.data) == 0 \
-                    and np.isfinite(out).all():
-                return out
+        if type(q) is _ND and type(u) is _ND and tau is None and q.shape == self._qs and u.shape == self._us \
+                and q.dtype is _F64 and u.dtype is _F64 and q.flags.c_contiguous and u.flags.c_contiguous:
+            # through a work buffer whose addresses are known (an array's .ctypes costs more than the
+            # dynamics of a small robot); the C checks that the inputs are finite and M* positive definite
+            w = self._work
+            w[:self.nq] = q
+            w[self.nq:self._nqu] = u
+            if self._acc_packed(self._work_ptr) == 0:
+                return w[self._out:].copy()
         q, u = self._vec(q, self.nq, "q"), self._vec(u, self.nu, "u")
         if q.ndim == 1 and u.ndim == 1:
             out = np.empty(self.nu)
