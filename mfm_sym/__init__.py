@@ -19,6 +19,7 @@ in the online book's in-page Python, which has no numpy.
 """
 
 from . import models
+from .importers import urdf as _urdf  # noqa: F401  (registers Model.from_urdf)
 from .derivation import Derivation, DerivedModel, Step, derive
 from .model import Fixed, Free, Model, ModelError, Prismatic, Revolute, Spherical, t
 

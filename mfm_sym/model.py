@@ -65,6 +65,11 @@ def _symmetric_eigenvalues(J: sp.Matrix) -> list[float]:
     return sorted(float(e) for e in mpmath.eigsy(A, eigvals_only=True))
 
 
+#: importers of model files by format ("urdf": :func:`mfm_sym.importers.urdf.model_from_urdf`), filled
+#: by the importers themselves: they build on this module, which never imports them
+IMPORTERS: dict = {}
+
+
 class ModelError(ValueError):
     """A malformed model: the message names the body or joint and what is wrong."""
 
@@ -386,10 +391,12 @@ class Model:
 
     @classmethod
     def from_urdf(cls, source, floating_base: bool = False, **options) -> "Model":
-        """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`)."""
-        from .importers.urdf import model_from_urdf
-
-        return model_from_urdf(source, floating_base=floating_base, **options)
+        """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`,
+        which registers itself in :data:`IMPORTERS` when ``mfm_sym`` is imported)."""
+        importer = IMPORTERS.get("urdf")
+        if importer is None:
+            raise ModelError("Model.from_urdf: no URDF importer registered (import mfm_sym.importers.urdf)")
+        return importer(source, floating_base=floating_base, **options)
 
     # ------------------------------------------------------------------ sizes and look-ups
     @property

@@ -80,3 +80,16 @@ def test_compact_constants_keep_short_exact_numbers():
     x = sp.Symbol("x", real=True)
     e = compact_constant(long * x + sp.sqrt(2) * sp.cos(x))
     assert e == sp.Rational(repr(float(long))) * x + sp.sqrt(2) * sp.cos(x)
+
+
+def test_the_model_never_imports_its_importers():
+    """Layering: mfm_sym.importers.urdf builds on mfm_sym.model and registers Model.from_urdf there."""
+    import ast
+    from pathlib import Path
+
+    import mfm_sym.model as model_module
+
+    tree = ast.parse(Path(model_module.__file__).read_text(encoding="utf-8"))
+    imported = {n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert not any("importers" in m for m in imported), imported
+    assert model_module.IMPORTERS["urdf"].__module__ == "mfm_sym.importers.urdf"

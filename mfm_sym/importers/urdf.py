@@ -59,7 +59,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..model import Fixed, Free, Model, ModelError, Prismatic, Revolute, compact_constant
+from ..model import IMPORTERS, Fixed, Free, Model, ModelError, Prismatic, Revolute, compact_constant
 
 __all__ = ["URDFError", "model_from_urdf", "ANGLE_SNAP", "urdf_name"]
 
@@ -386,3 +386,6 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
         defaults["g"] = 9.81
     model.default_parameters = defaults
     return model
+
+
+IMPORTERS["urdf"] = model_from_urdf  # Model.from_urdf
