@@ -116,11 +116,15 @@ class _Inertia:
 
 def _body_inertia(m, J_body, R, x) -> _Inertia:
     """I^(α) about the origin from m^(α), J^(α) (body axes, about C^(α)), R^(α) and x^(α)."""
-    Jc = _matmul(_matmul(R, J_body), [list(r) for r in zip(*R)])
+    RJ = _matmul(R, J_body)
     h = _scale(m, x)
-    # Ĵ = J_C − m x̃ x̃ = J_C + m (|x|² I − x xᵀ)
+    # Ĵ = R J Rᵀ − m x̃ x̃ = R J Rᵀ + m (|x|² I − x xᵀ), symmetric: the upper triangle is computed
     xx = _dot(x, x)
-    J = [[Jc[i][k] + m * ((xx if i == k else 0) - x[i] * x[k]) for k in range(3)] for i in range(3)]
+    J = [[None] * 3 for _ in range(3)]
+    for i in range(3):
+        for k in range(i, 3):
+            J[i][k] = J[k][i] = (RJ[i][0] * R[k][0] + RJ[i][1] * R[k][1] + RJ[i][2] * R[k][2]
+                                 + ((xx - x[i] * x[i]) if i == k else -x[i] * x[k]) * m)
     return _Inertia(m, h, J)
 
 
@@ -256,7 +260,8 @@ class _Kin:
 
 
 def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Callable) -> list[_Kin]:
-    """Forward pass: E^(α) = E^(p) E^(α/p), the columns S_j of [B], velocities and their rates."""
+    """Forward pass: E^(α) = E^(p) E^(α/p), the columns S_j of [B], velocities and their rates
+    (the velocity-product accelerations c include −g, as if the inertial frame accelerated upwards)."""
     out: list[_Kin] = []
     zero = q[0] * 0 if len(q) else 0.0
     z3 = [zero, zero, zero]
@@ -265,8 +270,8 @@ def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Ca
         if b.parent >= 0:
             pk = out[b.parent]
             Rp, xp, vp, cp = pk.R, pk.x, pk.v, pk.c
-        else:
-            Rp, xp, vp, cp = eye, [0.0, 0.0, 0.0], (z3, z3), (z3, z3)
+        else:  # gravity as an upward acceleration −g of the inertial frame (Featherstone's device)
+            Rp, xp, vp, cp = eye, [0.0, 0.0, 0.0], (z3, z3), (z3, [-g for g in tree.gravity])
         S: list = []
         if b.kind == "free":
             if tree.dim == 3:
@@ -290,7 +295,7 @@ def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Ca
             for sj, ui in zip(S[nlin:], uu[nlin:]):
                 w = _add(w, _scale(ui, sj[0]))
             v = (w, _add(xdot, _cross(x, w)))
-            c = ([0.0, 0.0, 0.0], _cross(xdot, w))
+            c = ([0.0, 0.0, 0.0], _sub(_cross(xdot, w), tree.gravity))
         else:
             if b.kind == "revolute":
                 th = q[b.q_index[0]]
@@ -345,7 +350,6 @@ def bias_pass(tree: Tree, kin: list[_Kin], udot: Sequence | None = None, loads=N
     n = len(tree.bodies)
     acc = [kb.c for kb in kin]
     f: list = [None] * n
-    g = tree.gravity
     if udot is not None:  # accelerations accumulate down the tree: a^(α) = a^(p) + c_joint + S u̇
         acc = []
         for k, (b, kb) in enumerate(zip(tree.bodies, kin)):
@@ -362,9 +366,8 @@ def bias_pass(tree: Tree, kin: list[_Kin], udot: Sequence | None = None, loads=N
         I = kb.inertia
         h = I.times(kb.v)
         Ia = I.times(acc[k])
-        vx = _force_cross(kb.v, h)
-        grav = _scale(b.mass, g)
-        fk = (_sub(_add(Ia[0], vx[0]), _cross(kb.x, grav)), _sub(_add(Ia[1], vx[1]), grav))
+        vx = _force_cross(kb.v, h)  # (the gravity forces are in I a: the frame accelerates by −g)
+        fk = (_add(Ia[0], vx[0]), _add(Ia[1], vx[1]))
         if loads is not None and loads[k] is not None:
             fk = (_sub(fk[0], loads[k][0]), _sub(fk[1], loads[k][1]))
         f[k] = fk
