@@ -216,7 +216,7 @@ def test_recursive_c_of_tiago_agrees_with_pinocchio():
     from mfm_sym.numeric.recursive_compiled import compile_recursive
 
     model, ref = _robot(TIAGO, False)
-    lib = compile_recursive(model, cache_dir=CACHE, opt="-O1")
+    lib = compile_recursive(model, cache_dir=CACHE, opt="-O0")  # the code is checked, not timed
     coords, speeds = [c.name for c in model.coordinates], [s.name for s in model.speeds]
     names = {urdf_name(ref.model.names[k]): ref.model.names[k] for k in range(1, ref.model.njoints)}
     names = {c: names[c] for c in coords if c in names}
