@@ -118,6 +118,8 @@ def test_refusals_name_what():
     m = MODELS["simplified_ship_crane"]()
     with pytest.raises(RecursiveError, match="prescribed"):
         RecursiveModel(m)
+    with pytest.raises(RecursiveError, match=r"body 'link1': J11 needs values of the parameters \['J11'\]"):
+        RecursiveModel(MODELS["chain3"]()).mass_matrix(0.0, [0.1, 0.2, 0.3], {"g": 9.81})
 
 
 # ------------------------------------------------------------------------------------ Pinocchio

@@ -158,16 +158,16 @@ class Tree:
     dim: int
     #: speed-level parent: the speed whose joint carries speed k's joint (−1 at the root)
     lam: list[int]
-    #: (speed index, actuator value) pairs
+    #: (speed index, actuator name) of each actuator, in the model's order
     actuators: list[tuple[int, object]] = field(default_factory=list)
 
 
-def _num(e, values: Mapping) -> float:
+def _num(e, values: Mapping, where: str = "a constant") -> float:
     v = sp.sympify(e).xreplace(values)
     try:
         return float(v)
     except TypeError:
-        raise RecursiveError(f"the value {e} needs parameters {sorted(map(str, v.free_symbols))}") from None
+        raise RecursiveError(f"{where}: {e} needs values of the parameters {sorted(map(str, v.free_symbols))}") from None
 
 
 def _check_supported(model: Model) -> None:
@@ -198,28 +198,34 @@ def tree_of(model: Model, p: Mapping[str, float] | None = None) -> Tree:
     upos = {s: i for i, s in enumerate(model.speeds)}
     index = {b.name: k for k, b in enumerate(model.bodies)}
 
+    where = f"model {model.name!r}"
+
+    def num(e) -> float:
+        return _num(e, values, where)
+
     def vec(v):
-        out = [_num(c, values) for c in v]
+        out = [num(c) for c in v]
         return out + [0.0] * (3 - len(out))
 
     def mat(M):
         if M is None:
             return None
         if d == 2:
-            c, s = _num(M[0, 0], values), _num(M[1, 0], values)
+            c, s = num(M[0, 0]), num(M[1, 0])
             return [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
-        return [[_num(M[i, k], values) for k in range(3)] for i in range(3)]
+        return [[num(M[i, k]) for k in range(3)] for i in range(3)]
 
     bodies = []
     for b in model.bodies:
+        where = f"model {model.name!r}, body {b.name!r}"
         j = b.joint
         kind = {Free: "free", Spherical: "spherical", Revolute: "revolute", Prismatic: "prismatic",
                 Fixed: "fixed"}[type(j)]
-        J = ([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, _num(b.inertia[0, 0], values)]] if d == 2
-             else [[_num(b.inertia[i, k], values) for k in range(3)] for i in range(3)])
+        J = ([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, num(b.inertia[0, 0])]] if d == 2
+             else [[num(b.inertia[i, k]) for k in range(3)] for i in range(3)])
         tb = TreeBody(b.name, kind, index[b.parent] if b.parent is not None else -1,
                       [qpos[c] for c in b.coordinates], [upos[u] for u in b.speeds],
-                      _num(b.mass, values), J, vec(b.location), vec(b.cm_offset))
+                      num(b.mass), J, vec(b.location), vec(b.cm_offset))
         if kind in ("revolute", "prismatic"):
             tb.axis = [0.0, 0.0, 1.0] if (d == 2 and kind == "revolute") else vec(b.axis)
             tb.R0 = mat(b.orientation)
@@ -236,12 +242,13 @@ def tree_of(model: Model, p: Mapping[str, float] | None = None) -> Tree:
             lam.append(up)
             up = u
         last[k] = up if tb.u_index else last.get(a, -1)
-    if lam != sorted(range(-1, len(lam) - 1)) and any(l >= k for k, l in enumerate(lam)):  # pragma: no cover
+    if any(up >= k for k, up in enumerate(lam)):  # pragma: no cover - parents are added before children
         raise RecursiveError(f"model {model.name!r}: speeds are not in tree order")
     acts = []
     for a in model.actuators:
         b = model.body(a.body)
         acts.append((upos[b.speeds[0]], a.symbol.name))
+    where = f"model {model.name!r}, gravity"
     g = vec(model.gravity) if model.gravity is not None else [0.0, 0.0, 0.0]
     return Tree(bodies, len(model.speeds), g, d, lam, acts)
 
