@@ -368,7 +368,8 @@ def bench_recursive(name: str, repeat: int) -> dict:
     N = 200
     Q, U = np.tile(q, (N, 1)), np.tile(u, (N, 1))
     QP, VP = np.tile(qp, (N, 1)), np.tile(vp, (N, 1))
-    fns = {"recursive C single": lambda: lib.accelerations(q, u), "pin.aba single": lambda: pin.aba(pm, pd, qp, vp, tau),
+    fns = {"recursive C single": lambda: lib.accelerations(q, u),
+           "pin.aba single": lambda: pin.aba(pm, pd, qp, vp, tau),
            "recursive C batch": lambda: lib.accelerations(Q, U),
            "pin.aba loop": lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)]}
     rates = _rates(fns, {"recursive C single": 2000, "pin.aba single": 2000, "recursive C batch": 10,
@@ -416,8 +417,8 @@ def main() -> None:
             print(json.dumps(results[-1]), flush=True)
         load = os.getloadavg()
         md = recursive_markdown(results, f"{platform.machine()}, {os.cpu_count()} cores, load average "
-                                         f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} at the end; rates per CPU second, "
-                                         "best of the repeats; model → library is wall time in a fresh cache")
+                                         f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} at the end; rates per CPU "
+                                         "second, best of the repeats; model → library is wall time in a fresh cache")
         print(md)
         if args.json:
             args.json.write_text(json.dumps({"results": results}, indent=1) + "\n")

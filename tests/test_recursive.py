@@ -130,7 +130,8 @@ TIAGO = "tiago_description/robots/tiago.urdf"
 
 def _robot(rel: str, floating: bool):
     path = robot_file(rel)
-    text = open(path, encoding="utf-8").read()
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
     moving = re.findall(r'<joint name="([^"]+)" type="(?:revolute|continuous|prismatic)"', text)
     locked = tuple(n for n in moving if "gripper" in n) if "talos" in rel else ()  # the grippers' mimic joints
     return Model.from_urdf(path, floating_base=floating, locked=locked), PinocchioRobot(path, floating, locked)

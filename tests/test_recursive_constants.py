@@ -46,7 +46,7 @@ def _derivation_seconds(build) -> float:
     clear_cache()
     t0 = time.process_time()
     dm = derive(build())
-    dm.M_star, dm.N_star_qdot, dm.F_star
+    _ = dm.M_star, dm.N_star_qdot, dm.F_star
     return time.process_time() - t0
 
 
