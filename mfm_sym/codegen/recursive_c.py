@@ -6,8 +6,9 @@ run once on symbols that fold every constant as they go: a product with a zero i
 one is its other factor, a product of constants is a constant. What is left is printed as one
 straight-line C assignment per operation, so the code grows linearly with the number of bodies.
 
-The kinematics, M* and h are one unrolled function (``<name>_core``); the LTL solve is a short
-loop over the tree's speed parents λ. Functions (``<name>`` the model's name):
+Two unrolled functions: the forward dynamics by the articulated-body recursion (``<name>_aba``,
+linear in the bodies) and M* with h for the other functions (``<name>_core``). Functions
+(``<name>`` the model's name):
 ``<name>_mass_matrix(q, M)`` (row-major n×n), ``<name>_forcing(q, u, tau, h)``,
 ``<name>_accelerations(q, u, tau, udot)`` (returns 1 if M* is not positive definite),
 ``<name>_inverse_dynamics(q, u, udot, tau, out)`` (τ = M* u̇ − h) and
@@ -22,8 +23,8 @@ import re
 from typing import Mapping
 
 from ..model import Model
-from ..numeric.recursive import (RecursiveError, Tree, bias_pass, kinematics_pass, ltl_solve, mass_pass,
-                                 tree_of)
+from ..numeric.recursive import (RecursiveError, Tree, articulated_pass, bias_pass, kinematics_pass, ltl_solve,
+                                 mass_pass, tree_of)
 
 __all__ = ["recursive_c_source", "operation_counts", "RecursiveError"]
 
@@ -118,6 +119,13 @@ class _Sym:
         return self.em.new(f"{self._s()} / {o._s()}", "div")
 
 
+def _rtruediv(self, other):
+    return self._wrap(other) / self
+
+
+_Sym.__rtruediv__ = _rtruediv
+
+
 def _function(em: _Emitter, cname: str, fn, kind: str):
     def apply(x: _Sym) -> _Sym:
         if x.c is not None:
@@ -157,6 +165,19 @@ def _body(tree: Tree, what: str, em: _Emitter, n_q: int):
     return ltl_solve(tree.lam, M, h, sqrt)
 
 
+def _aba_body(tree: Tree, em: _Emitter, n_q: int):
+    """u̇ by the articulated-body recursion on symbols, and the pivots D_j (positive when M* is)."""
+    q = [_Sym(em, None, f"q[{i}]") for i in range(n_q)]
+    u = [_Sym(em, None, f"u[{i}]") for i in range(tree.n_u)]
+    kin = kinematics_pass(tree, q, u, _function(em, "cos", math.cos, "sincos"),
+                          _function(em, "sin", math.sin, "sincos"))
+    tau: list = [_Sym(em, 0.0) for _ in range(tree.n_u)]
+    for k, (i, _) in enumerate(tree.actuators):
+        tau[i] = tau[i] + _Sym(em, None, f"tau[{k}]")
+    pivots: list = []
+    return articulated_pass(tree, kin, tau, pivots=pivots), pivots
+
+
 def _value(em: _Emitter, x) -> str:
     return (x if isinstance(x, _Sym) else _Sym(em, float(x)))._s()
 
@@ -173,10 +194,12 @@ def operation_counts(model: Model, p: Mapping[str, float] | None = None) -> dict
     dynamics (``accelerations``) and inverse dynamics, after folding the constants."""
     tree = _tree_checked(model, p)
     out = {}
-    for what in ("accelerations", "inverse"):
-        em = _Emitter()
-        _body(tree, what, em, len(model.coordinates))
-        out["forward dynamics" if what == "accelerations" else "inverse dynamics"] = dict(em.counts)
+    em = _Emitter()
+    _aba_body(tree, em, len(model.coordinates))
+    out["forward dynamics"] = dict(em.counts)
+    em = _Emitter()
+    _body(tree, "inverse", em, len(model.coordinates))
+    out["inverse dynamics"] = dict(em.counts)
     return out
 
 
@@ -199,30 +222,18 @@ def recursive_c_source(model: Model, p: Mapping[str, float] | None = None) -> st
             core.append(f"  M[{i}] = {_value(em, x)};")
     core += [f"  h[{i}] = {_value(em, x)};" for i, x in enumerate(h)] + ["}", ""]
     parts.append("\n".join(core))
-    lam = ", ".join(str(v) for v in tree.lam) or "0"
+    em = _Emitter()
+    acc, pivots = _aba_body(tree, em, nq)
+    aba = [f"/* forward dynamics by the articulated-body recursion; 1 if a pivot D_j is not positive */",
+           f"static int {name}_aba(const double *q, const double *u, const double *tau, double *udot) {{",
+           *em.lines]
+    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
+    if checks:
+        aba.append("  if (!(" + " && ".join(f"{c} > 0.0" for c in checks) + ")) return 1;")
+    aba += [f"  udot[{i}] = {_value(em, x)};" for i, x in enumerate(acc)] + ["  return 0;", "}", ""]
+    parts.append("\n".join(aba))
     na = max(1, len(tree.actuators))
-    parts.append(f"""static const int {name}_lambda[{max(1, nu)}] = {{{lam}}};
-
-/* M u = h with M = L^T L following the tree (lambda: the speed parents); M is overwritten. */
-static void {name}_ltl_solve(double *M, double *x) {{
-  const int n = {nu};
-  for (int k = n - 1; k >= 0; --k) {{
-    M[k * n + k] = sqrt(M[k * n + k]);
-    for (int i = {name}_lambda[k]; i >= 0; i = {name}_lambda[i]) M[k * n + i] /= M[k * n + k];
-    for (int i = {name}_lambda[k]; i >= 0; i = {name}_lambda[i])
-      for (int j = i; j >= 0; j = {name}_lambda[j]) M[i * n + j] -= M[k * n + i] * M[k * n + j];
-  }}
-  for (int k = n - 1; k >= 0; --k) {{
-    x[k] /= M[k * n + k];
-    for (int i = {name}_lambda[k]; i >= 0; i = {name}_lambda[i]) x[i] -= M[k * n + i] * x[k];
-  }}
-  for (int k = 0; k < n; ++k) {{
-    for (int i = {name}_lambda[k]; i >= 0; i = {name}_lambda[i]) x[k] -= M[k * n + i] * x[i];
-    x[k] /= M[k * n + k];
-  }}
-}}
-
-void {name}_mass_matrix(const double *q, double *M) {{
+    parts.append(f"""void {name}_mass_matrix(const double *q, double *M) {{
   double u[{max(1, nu)}] = {{0}}, tau[{na}] = {{0}}, h[{max(1, nu)}];
   for (int i = 0; i < {nu * nu}; ++i) M[i] = 0.0;
   {name}_core(q, u, tau, M, h);
@@ -235,14 +246,10 @@ void {name}_forcing(const double *q, const double *u, const double *tau, double 
 
 /* 0 on success, 1 if M* is not positive definite at this state, 2 if q, u or tau is not finite */
 int {name}_accelerations(const double *q, const double *u, const double *tau, double *udot) {{
-  double M[{max(1, nu * nu)}] = {{0}};
   for (int i = 0; i < {nq}; ++i) if (!isfinite(q[i])) return 2;
   for (int i = 0; i < {nu}; ++i) if (!isfinite(u[i])) return 2;
   for (int i = 0; i < {len(tree.actuators)}; ++i) if (!isfinite(tau[i])) return 2;
-  {name}_core(q, u, tau, M, udot);
-  {name}_ltl_solve(M, udot);
-  for (int k = 0; k < {nu}; ++k) if (!(M[k * {nu} + k] > 0.0)) return 1;
-  return 0;
+  return {name}_aba(q, u, tau, udot);
 }}
 
 /* tau_out = M* udot - h (Eq. 61): the generalized forces on top of the modelled loads */

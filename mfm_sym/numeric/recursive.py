@@ -264,6 +264,7 @@ class _Kin:
     v: tuple  # (ω, v_O): the body's velocity
     c: tuple  # the velocity-product acceleration (u̇ = 0)
     inertia: _Inertia
+    cj: tuple = None  # the joint's own part of c (c = c^(p) + cj)
 
 
 def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Callable) -> list[_Kin]:
@@ -302,7 +303,7 @@ def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Ca
             for sj, ui in zip(S[nlin:], uu[nlin:]):
                 w = _add(w, _scale(ui, sj[0]))
             v = (w, _add(xdot, _cross(x, w)))
-            c = ([0.0, 0.0, 0.0], _sub(_cross(xdot, w), tree.gravity))
+            c = cj = ([0.0, 0.0, 0.0], _sub(_cross(xdot, w), tree.gravity))
         else:
             if b.kind == "revolute":
                 th = q[b.q_index[0]]
@@ -340,7 +341,9 @@ def kinematics_pass(tree: Tree, q: Sequence, u: Sequence, cos: Callable, sin: Ca
             v = (_add(vp[0], vj[0]), _add(vp[1], vj[1]))
             cj = _motion_cross(v, vj)
             c = (_add(cp[0], cj[0]), _add(cp[1], cj[1]))
-        out.append(_Kin(R, x, S, v, c, _body_inertia(b.mass, b.inertia, R, x)))
+            if b.parent < 0:  # the joint's part includes the root's −g
+                cj = c
+        out.append(_Kin(R, x, S, v, c, _body_inertia(b.mass, b.inertia, R, x), cj))
     return out
 
 
@@ -412,6 +415,91 @@ def mass_pass(tree: Tree, kin: list[_Kin]) -> list[list]:
                     M[i][j] = M[j][i] = _spatial_dot(si, F)
                 a = tree.bodies[a].parent
     return M
+
+
+def _inertia6(I: _Inertia) -> list[list]:
+    """The 6×6 matrix of I about the origin, acting on (ω, v_O): [[Ĵ, h̃], [−h̃, m 1]]."""
+    m, (hx, hy, hz), J = I.m, I.h, I.J
+    z = 0.0
+    return [[J[0][0], J[0][1], J[0][2], z, -hz, hy],
+            [J[1][0], J[1][1], J[1][2], hz, z, -hx],
+            [J[2][0], J[2][1], J[2][2], -hy, hx, z],
+            [z, hz, -hy, m, z, z],
+            [-hz, z, hx, z, m, z],
+            [hy, -hx, z, z, z, m]]
+
+
+def _mat6vec(A, s):
+    return [A[i][0] * s[0] + A[i][1] * s[1] + A[i][2] * s[2] + A[i][3] * s[3] + A[i][4] * s[4] + A[i][5] * s[5]
+            for i in range(6)]
+
+
+def _dot6(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+
+
+def articulated_pass(tree: Tree, kin: list[_Kin], tau: Sequence, loads=None, pivots: list | None = None) -> list:
+    """Forward dynamics by the articulated-body recursion (Featherstone's ABA, inertial components):
+    the tree's bodies from the leaves to the root give each joint its articulated inertia I^A and
+    bias p^A; then, from the root, u̇_j = (τ_j − S_jᵀ p^A − U_jᵀ a′) / D_j. Linear in the bodies.
+    ``tau``: the generalized forces on top of the modelled loads (the actuators' values by speed);
+    ``loads`` as in :func:`bias_pass`; ``pivots`` (a list) receives every D_j (all positive exactly
+    when M* is positive definite).
+    A joint of several speeds (a free base, a ball joint) is a chain of one-speed joints through
+    massless links, its velocity-product acceleration carried by the first."""
+    n = len(tree.bodies)
+    IA = [_inertia6(kb.inertia) for kb in kin]
+    pA = []
+    for k, kb in enumerate(kin):
+        fv = _force_cross(kb.v, kb.inertia.times(kb.v))
+        if loads is not None and loads[k] is not None:
+            fv = (_sub(fv[0], loads[k][0]), _sub(fv[1], loads[k][1]))
+        pA.append(fv[0] + fv[1])
+    six = lambda m: m[0] + m[1]  # noqa: E731  (a motion or force pair as 6 numbers)
+    store: dict = {}
+    for k in range(n - 1, -1, -1):
+        b, kb = tree.bodies[k], kin[k]
+        Ia, pa = IA[k], pA[k]
+        cols = list(zip(kb.S, b.u_index))
+        for pos in range(len(cols) - 1, -1, -1):
+            sj, i = cols[pos]
+            S = six(sj)
+            U = _mat6vec(Ia, S)
+            D = _dot6(S, U)
+            if pivots is not None:
+                pivots.append(D)
+            inv = 1 / D
+            u = tau[i] - _dot6(S, pa)
+            W = [x * inv for x in U]
+            Ia = [[Ia[r][c] - U[r] * W[c] if c >= r else None for c in range(6)] for r in range(6)]
+            for r in range(6):
+                for c in range(r):
+                    Ia[r][c] = Ia[c][r]
+            uD = u * inv
+            store[i] = (S, U, inv, u)
+            if pos == 0 and b.parent >= 0:
+                cj = six(kb.cj)
+                Iac = _mat6vec(Ia, cj)
+                pa = [pa[r] + Iac[r] + U[r] * uD for r in range(6)]
+            else:
+                pa = [pa[r] + U[r] * uD for r in range(6)]
+        if b.parent >= 0:  # a welded body passes its inertia on as it is
+            P = b.parent
+            IA[P] = [[IA[P][r][c] + Ia[r][c] for c in range(6)] for r in range(6)]
+            pA[P] = [pA[P][r] + pa[r] for r in range(6)]
+    udot: list = [0.0] * tree.n_u
+    acc: list = [None] * n
+    for k in range(n):
+        b, kb = tree.bodies[k], kin[k]
+        a = acc[b.parent] if b.parent >= 0 else [0.0] * 6
+        a = [a[r] + x for r, x in enumerate(six(kb.cj))]  # a′ = a^(p) + c_j
+        for i in b.u_index:
+            S, U, inv, u = store[i]
+            ui = (u - _dot6(U, a)) * inv
+            udot[i] = ui
+            a = [a[r] + S[r] * ui for r in range(6)]
+        acc[k] = a
+    return udot
 
 
 def ltl_solve(lam: Sequence[int], M: list[list], h: list, sqrt: Callable) -> list:
