@@ -220,6 +220,8 @@ def test_recursive_c_of_tiago_agrees_with_pinocchio():
 
     model, ref = _robot(TIAGO, False)
     lib = compile_recursive(model, cache_dir=CACHE, opt="-O0")  # the code is checked, not timed
+    assert "MFM_UNOPTIMISED static void" in lib.source
+    rec = RecursiveModel(model)
     coords, speeds = [c.name for c in model.coordinates], [s.name for s in model.speeds]
     names = {urdf_name(ref.model.names[k]): ref.model.names[k] for k in range(1, ref.model.njoints)}
     names = {c: names[c] for c in coords if c in names}
@@ -231,6 +233,10 @@ def test_recursive_c_of_tiago_agrees_with_pinocchio():
         a_pin = pin.aba(ref.model, ref.data, qp, v, P.T @ tau_u)
         tau = [tau_u[speeds.index(f"{a[4:]}_dot")] for a in lib.actuators]
         assert _rel(lib.accelerations(q, u, tau), P @ a_pin) <= 1e-9
+        # M* and h (a large robot's function built without optimisation) against the float passes
+        pt = {**model.default_parameters, **dict(zip(lib.actuators, tau))}
+        assert _rel(lib.mass_matrix(q), rec.mass_matrix(0.0, q, pt)) <= TOL
+        assert _rel(lib.forcing(q, u, tau), rec.forcing(0.0, q, u, pt)) <= TOL
 
 
 def test_mfm_codegen_offers_the_recursive_c(tmp_path, capsys):

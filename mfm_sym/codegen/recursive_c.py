@@ -29,6 +29,10 @@ from ..numeric.recursive import (RecursiveError, Tree, articulated_pass, bias_pa
 __all__ = ["recursive_c_source", "operation_counts", "RecursiveError"]
 
 
+#: above this many statements the M*/h function is compiled without optimisation (see below)
+QUICK_CORE_STATEMENTS = 4000
+
+
 class _Emitter:
     """Collects the C statements and counts the operations."""
 
@@ -215,8 +219,16 @@ def recursive_c_source(model: Model, p: Mapping[str, float] | None = None) -> st
              "#include <math.h>", ""]
     em = _Emitter()
     M, h = _body(tree, "core", em, nq)
-    core = [f"static void {name}_core(const double *q, const double *u, const double *tau, double *M, double *h) {{",
-            *em.lines]
+    # a large robot's M*/h function is built without optimisation (GCC): it serves mass_matrix, forcing
+    # and inverse_dynamics, while the compile time goes to the forward dynamics
+    quick = len(em.lines) > QUICK_CORE_STATEMENTS
+    attribute = "MFM_UNOPTIMISED " if quick else ""
+    core = [f"{attribute}static void {name}_core(const double *q, const double *u, const double *tau, double *M, "
+            "double *h) {", *em.lines]
+    if quick:
+        core[:0] = ["#if defined(__GNUC__) && !defined(__clang__)",
+                    '#define MFM_UNOPTIMISED __attribute__((optimize("O0")))', "#else",
+                    "#define MFM_UNOPTIMISED", "#endif"]
     for i, x in enumerate(M):
         if not (isinstance(x, _Sym) and x.c == 0):  # the callers zero M; the tree leaves many zeros
             core.append(f"  M[{i}] = {_value(em, x)};")
