@@ -4,6 +4,11 @@
 * :mod:`mfm_sym.numeric.compiled` — the generated C built into a shared library (``dm.compile()``;
   needs a C compiler), with batch kernels and whole simulations in C.
 
+Eq. 61 can also be evaluated by following the tree, at a cost linear in the bodies (real robots):
+:mod:`mfm_sym.numeric.recursive` (``RecursiveModel(model)``, floats) and
+:mod:`mfm_sym.numeric.recursive_compiled` (``compile_recursive(model)``, the robot's C with its
+constants folded), tested against the explicit Eq. 61.
+
 Both implement :class:`mfm_sym.numeric.interface.NumericBackend` (the stable interface):
 
 * ``q``: the free configuration, body by body — a free base gives x^(α) (3, inertial) then
@@ -26,7 +31,7 @@ from .lambdified import LambdifiedModel, NumericModel
 
 __all__ = ["NumericModel", "LambdifiedModel", "CompiledModel", "NumericBackend", "BoundParameters", "Equations",
            "SingularMassMatrixError", "ParameterError", "StateError", "BuildError", "CompilerNotFoundError",
-           "compile_model"]
+           "compile_model", "RecursiveModel", "compile_recursive"]
 
 
 def __getattr__(name: str):
@@ -35,6 +40,14 @@ def __getattr__(name: str):
         from . import compiled
 
         return getattr(compiled, name)
+    if name == "RecursiveModel":
+        from .recursive import RecursiveModel
+
+        return RecursiveModel
+    if name == "compile_recursive":
+        from .recursive_compiled import compile_recursive
+
+        return compile_recursive
     if name in ("BuildError", "CompilerNotFoundError"):
         from . import build
 
