@@ -368,6 +368,9 @@ class Model:
 
     Floats given to the model become exact rationals of their decimal text (``0.1`` → 1/10, as
     model files do; sympy derives and simplifies faster with them); ``exact=False`` keeps floats.
+    Long constants (a 40-digit rational, a merged inertia full of sqrt(3) and cos(3/10)) become the
+    rational of their float's decimal text (:func:`compact_constant`), so numbers never make the
+    derivation slower than symbols would.
     """
 
     def __init__(self, name: str, dim: int = 3, exact: bool = True):
