@@ -46,6 +46,7 @@ __all__ = [
     "Prescription",
     "ModelError",
     "t",
+    "compact_constant",
 ]
 
 #: The time symbol shared by all models.
