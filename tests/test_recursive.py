@@ -48,13 +48,15 @@ def _worst_against_explicit(dm, n_states: int, seed: int, p=None) -> dict[str, f
     rec = RecursiveModel(dm.model)
     rng = np.random.default_rng(seed)
     p = p if p is not None else {n: rng.uniform(0.5, 2.0) for n in dm.parameters}
-    worst = dict.fromkeys(("M*", "forcing", "accelerations", "inverse dynamics"), 0.0)
+    worst = dict.fromkeys(("M*", "forcing", "accelerations", "factorised", "inverse dynamics"), 0.0)
     for _ in range(n_states):
         q, u = _random_state(dm.model, rng)
         ud = rng.normal(size=len(u))
         pairs = {"M*": (rec.mass_matrix(0.0, q, p), dm.numeric.mass_matrix(0.0, q, p)),
                  "forcing": (rec.forcing(0.0, q, u, p), dm.numeric.forcing(0.0, q, u, p)),
                  "accelerations": (rec.accelerations(0.0, q, u, p), dm.numeric.accelerations(0.0, q, u, p)),
+                 "factorised": (rec.accelerations_by_factorisation(0.0, q, u, p),
+                                dm.numeric.accelerations(0.0, q, u, p)),
                  "inverse dynamics": (rec.inverse_dynamics(0.0, q, u, ud, p),
                                       dm.numeric.inverse_dynamics(0.0, q, u, ud, p))}
         for k, (a, b) in pairs.items():
@@ -142,7 +144,7 @@ def _robot(rel: str, floating: bool):
 def test_large_robots_agree_with_pinocchio(rel, floating):
     """crba, nle, rnea and aba of Pinocchio at random states, mapped to our speeds (see
     reference/pinocchio_models.py): M_pin = Tᵀ M* T, nle = Tᵀ(M* Ṫ v − h), rnea(a) = Tᵀ(M* u̇ − h),
-    aba: u̇ = T a + Ṫ v."""
+    aba: u̇ = T a + Ṫ v (the articulated-body recursion and the tree factorisation)."""
     model, ref = _robot(rel, floating)
     rec = RecursiveModel(model)
     coords = [c.name for c in model.coordinates]
@@ -171,7 +173,8 @@ def test_large_robots_agree_with_pinocchio(rel, floating):
         tau_u = np.array([0.0 if s.startswith(("xdot1_", "omega1_")) else rng.normal() for s in speeds])
         p_tau = {**p, **{f"tau_{s[:-4]}": x for s, x in zip(speeds, tau_u) if f"tau_{s[:-4]}" in p}}
         a_pin = pin.aba(ref.model, ref.data, qp, v, P.T @ (T.T @ tau_u))
-        worst["aba"] = max(worst["aba"], _rel(rec.accelerations(0.0, q, u, p_tau), T @ (P @ a_pin) + Td @ v_u))
+        for f in (rec.accelerations, rec.accelerations_by_factorisation):
+            worst["aba"] = max(worst["aba"], _rel(f(0.0, q, u, p_tau), T @ (P @ a_pin) + Td @ v_u))
     print(f"{rel}: {ref.model.nv} speeds, worst relative differences from Pinocchio {worst}")
     assert max(worst.values()) <= 1e-9, worst
 

@@ -16,8 +16,9 @@ body by body (thesis notation, all vectors here in inertial components):
 * the velocity terms and the loads, h = F* − N* q̇, by the backward pass of recursive Newton–Euler:
   each body's rate of momentum minus its loads, summed from the leaves to the root and projected
   on S_j;
-* forward dynamics: M* u̇ = h solved by a factorisation that follows the tree (M* = LᵀL with the
-  sparsity of the tree, Featherstone's LTL: a branch never fills another).
+* forward dynamics: by the articulated-body recursion (each body hands its parent the inertia it
+  shows through its joint; M* is never formed), or M* u̇ = h solved by a factorisation that follows
+  the tree (M* = LᵀL with the sparsity of the tree, Featherstone's LTL: a branch never fills another).
 
 The algorithm is written once for any scalar type (floats here; :mod:`mfm_sym.codegen.recursive_c`
 runs it on symbols that fold the robot's constants and prints C). 2D models are held as 3D ones
@@ -624,6 +625,20 @@ class RecursiveModel:
         return np.array(h, dtype=float)
 
     def accelerations(self, t_val, q, u, p=None):
+        """u̇ by the articulated-body recursion (linear in the bodies)."""
+        import numpy as np
+
+        p = self._p(p)
+        tr = self.tree(p)
+        q, u = [float(v) for v in q], [float(v) for v in u]
+        kin = kinematics_pass(tr, q, u, math.cos, math.sin)
+        tau = [0.0] * tr.n_u
+        for i, name in tr.actuators:
+            tau[i] += float(p[name])
+        return np.array(articulated_pass(tr, kin, tau, self._ext(tr, t_val, q, u, p)), dtype=float)
+
+    def accelerations_by_factorisation(self, t_val, q, u, p=None):
+        """u̇ from M* u̇ = h, M* by composite bodies and factorised along the tree (M* = LᵀL)."""
         import numpy as np
 
         p = self._p(p)
