@@ -46,6 +46,7 @@ __all__ = [
     "Prescription",
     "ModelError",
     "t",
+    "compact_constant",
 ]
 
 #: The time symbol shared by all models.
@@ -63,6 +64,11 @@ def _symmetric_eigenvalues(J: sp.Matrix) -> list[float]:
 
     A = mpmath.matrix([[float(v) for v in J.row(i)] for i in range(J.rows)])
     return sorted(float(e) for e in mpmath.eigsy(A, eigvals_only=True))
+
+
+#: importers of model files by format ("urdf": :func:`mfm_sym.importers.urdf.model_from_urdf`), filled
+#: by the importers themselves: they build on this module, which never imports them
+IMPORTERS: dict = {}
 
 
 class ModelError(ValueError):
@@ -104,6 +110,50 @@ def _rational(x: float, where: str) -> sp.Rational:
     if not math.isfinite(x):
         raise ModelError(f"{where}: {x} is not finite")
     return sp.Rational(repr(float(x)))
+
+
+#: a rational constant stays as given while its numerator and denominator have at most this many
+#: digits (1/3, 0.0125 = 1/80); a longer one is kept if it is the decimal text of a float
+SHORT_RATIONAL_DIGITS = 12
+#: a non-rational numeric constant with at most this many operations and no function (sqrt(3)/2,
+#: pi/2) stays exact; a larger one (a merged inertia full of sqrt(3) and cos(3/10)) becomes a number
+SHORT_CONSTANT_OPS = 4
+
+
+def _is_short_rational(r: sp.Rational) -> bool:
+    p, q = abs(int(r.p)), int(r.q)
+    if len(str(p)) <= SHORT_RATIONAL_DIGITS and len(str(q)) <= SHORT_RATIONAL_DIGITS:
+        return True
+    return r == sp.Rational(repr(float(r)))
+
+
+def compact_constant(value: sp.Expr, where: str = "a constant", exact: bool = True) -> sp.Expr:
+    """A numeric constant in a form that keeps the symbolic work fast.
+
+    Short rationals and small exact constants (sqrt(2)/2, pi/12) are kept; a long rational (the
+    product of many decimals) or a large numeric expression (a merged inertia with sqrt(3) and
+    cos(3/10) terms) becomes the rational of its float's decimal text (``exact``) or a Float, so
+    that Eq. 61's products meet atoms and never ask sympy's assumptions (which evaluate such
+    expressions numerically, again and again) whether a 40-digit coefficient is zero or positive.
+    Parts of a symbolic expression are compacted the same way.
+    """
+    if value.is_Integer or value.is_Float or isinstance(value, sp.NumberSymbol):
+        return value
+    if value.is_Rational:
+        return value if _is_short_rational(value) else _rational(float(value), where)
+    if value.is_number:
+        if value.count_ops() <= SHORT_CONSTANT_OPS and not value.atoms(sp.Function):
+            return value
+        x = float(value)
+        if exact:
+            return _rational(x, where)
+        if not math.isfinite(x):
+            raise ModelError(f"{where}: {x} is not finite")
+        return sp.Integer(int(x)) if x.is_integer() else sp.Float(x)
+    if value.is_Atom or not value.args:
+        return value
+    args = [compact_constant(a, where, exact) if isinstance(a, sp.Expr) else a for a in value.args]
+    return value.func(*args) if any(a is not b for a, b in zip(args, value.args)) else value
 
 
 def _normalise_symbols(expr: sp.Expr, where: str, exact: bool = True) -> sp.Expr:
@@ -157,7 +207,7 @@ def _as_expr(value, where: str, exact: bool = True) -> sp.Expr:
         raise ModelError(f"{where}: {value!r} is not a number, a formula or a sympy expression") from exc
     if not isinstance(expr, sp.Expr):
         raise ModelError(f"{where}: {value!r} is not a scalar expression")
-    return _normalise_symbols(expr, where, exact)
+    return compact_constant(_normalise_symbols(expr, where, exact), where, exact)
 
 
 def _as_vector(value, n: int, where: str, exact: bool = True) -> sp.Matrix:
@@ -319,6 +369,9 @@ class Model:
 
     Floats given to the model become exact rationals of their decimal text (``0.1`` → 1/10, as
     model files do; sympy derives and simplifies faster with them); ``exact=False`` keeps floats.
+    Long constants (a 40-digit rational, a merged inertia full of sqrt(3) and cos(3/10)) become the
+    rational of their float's decimal text (:func:`compact_constant`), so numbers never make the
+    derivation slower than symbols would.
     """
 
     def __init__(self, name: str, dim: int = 3, exact: bool = True):
@@ -343,10 +396,12 @@ class Model:
 
     @classmethod
     def from_urdf(cls, source, floating_base: bool = False, **options) -> "Model":
-        """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`)."""
-        from .importers.urdf import model_from_urdf
-
-        return model_from_urdf(source, floating_base=floating_base, **options)
+        """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`,
+        which registers itself in :data:`IMPORTERS` when ``mfm_sym`` is imported)."""
+        importer = IMPORTERS.get("urdf")
+        if importer is None:
+            raise ModelError("Model.from_urdf: no URDF importer registered (import mfm_sym.importers.urdf)")
+        return importer(source, floating_base=floating_base, **options)
 
     # ------------------------------------------------------------------ sizes and look-ups
     @property

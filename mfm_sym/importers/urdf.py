@@ -31,10 +31,14 @@ What becomes what
   ẋ^(1) = ṗ + R^(1)(ω^(1) × c), c being the root's ``cm_offset`` (``body.cm_offset`` of body 1 in
   the model is zero; the offset is kept in ``model.urdf_root_offset``).
 * **Gravity**: ``g`` (default 9.81) along −z of the inertial frame, as ROS and Pinocchio do.
+* **Actuators** (``actuated=True``, the default): a motor at every moving joint, ``tau_<joint>``
+  (default 0): the τ of ``pin.aba(q, v, τ)`` and of the robot's joint torque commands.
 
 Numbers: ``exact=True`` turns every number into the rational of its decimal text, and an rpy
 angle within :data:`ANGLE_SNAP` rad of a multiple of π/12 into that exact multiple (URDFs write
-π/2 as 1.5707963267949 or 1.57079632679); other angles stay exact (cos(1/3)).
+π/2 as 1.5707963267949 or 1.57079632679); other rotations, and the poses and inertias of merged
+links, become the rationals of their floats' decimal texts (:func:`mfm_sym.model.compact_constant`:
+cos(1/3) or a 40-digit product of decimals would make the symbolic work slow).
 ``exact=False`` keeps floats. ``symbolic`` names quantities to keep as parameters, with the URDF
 values in ``model.default_parameters``: ``"mass"`` (m_<body>), ``"inertia"`` (J_<body>_ij, the
 matrix entries about the CM in body axes, zeros kept zero) and ``"com"`` (c_<body>_i).
@@ -55,7 +59,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..model import Fixed, Free, Model, ModelError, Prismatic, Revolute
+from ..model import IMPORTERS, Fixed, Free, Model, ModelError, Prismatic, Revolute, compact_constant
 
 __all__ = ["URDFError", "model_from_urdf", "ANGLE_SNAP", "urdf_name"]
 
@@ -152,7 +156,12 @@ class _Numbers:
         Ry = sp.Matrix([[c(p), 0, s(p)], [0, 1, 0], [-s(p), 0, c(p)]])
         Rz = sp.Matrix([[c(y), -s(y), 0], [s(y), c(y), 0], [0, 0, 1]])
         R = Rz * Ry * Rx
-        return R if self.exact else R.applyfunc(lambda e: self.num(e))
+        return self.compact(R) if self.exact else R.applyfunc(lambda e: self.num(e))
+
+    def compact(self, A: sp.Matrix) -> sp.Matrix:
+        """Entries that keep the algebra fast (:func:`mfm_sym.model.compact_constant`): cos(3/10) or a
+        product of merged poses becomes the rational of its float's decimal text."""
+        return A.applyfunc(lambda e: compact_constant(e, "URDF number", self.exact))
 
     def pose(self, origin) -> tuple[sp.Matrix, sp.Matrix]:
         if origin is None:
@@ -174,7 +183,7 @@ def _tree(robot, label: str, locked: set[str]):
         if j.type not in ("revolute", "continuous", "prismatic", "fixed"):
             raise URDFError(f"{where} is of type {j.type!r}; supported are revolute, continuous, prismatic and "
                             "fixed (a floating base is the root link with floating_base=True)")
-        if j.mimic is not None and j.name not in locked:
+        if j.mimic is not None and j.type != "fixed" and j.name not in locked:  # a welded mimic never moves
             raise URDFError(f"{where} mimics {j.mimic.joint!r}: mimic joints are not supported "
                             f"(lock it with locked=[{j.name!r}, {j.mimic.joint!r}], or drop it)")
         for ln in (j.parent, j.child):
@@ -204,7 +213,7 @@ def _groups(robot, root: str, children, locked: set[str], nums: _Numbers) -> lis
         for j in children.get(link, []):
             Rj, pj = nums.pose(j.origin)
             if j.type == "fixed" or j.name in locked:
-                visit(group, j.child, R * Rj, p + R * pj)
+                visit(group, j.child, nums.compact(R * Rj), nums.compact(p + R * pj))
             else:
                 child = _Group(j.child, joint=j, parent=group)
                 pending.append((child, link, R, p))
@@ -246,8 +255,8 @@ def _mass_properties(robot, group: _Group, nums: _Numbers, label: str) -> None:
         J = (sp.Matrix([[nums.num(I.ixx), nums.num(I.ixy), nums.num(I.ixz)],
                         [nums.num(I.ixy), nums.num(I.iyy), nums.num(I.iyz)],
                         [nums.num(I.ixz), nums.num(I.iyz), nums.num(I.izz)]]) if I is not None else sp.zeros(3, 3))
-        Rc = R * Ri
-        parts.append((m, p + R * ci, Rc * J * Rc.T))
+        Rc = nums.compact(R * Ri)
+        parts.append((m, nums.compact(p + R * ci), nums.compact(Rc * J * Rc.T)))
     if not parts:
         return
     mass = sum((m for m, _, _ in parts), sp.S.Zero)
@@ -256,17 +265,19 @@ def _mass_properties(robot, group: _Group, nums: _Numbers, label: str) -> None:
     for m, c, Jc in parts:
         d = c - com
         J += Jc + m * ((d.T * d)[0] * sp.eye(3) - d * d.T)
-    group.mass, group.com = mass, com
-    group.inertia = J if nums.exact else J.applyfunc(lambda e: nums.num(e))
+    group.mass, group.com = mass, nums.compact(com)
+    group.inertia = nums.compact(J) if nums.exact else J.applyfunc(lambda e: nums.num(e))
 
 
 def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, symbolic=(),
-                    locked=(), name: str | None = None, gravity: bool = True) -> Model:
+                    locked=(), name: str | None = None, gravity: bool = True, actuated: bool = True) -> Model:
     """A :class:`Model` from a URDF path or URDF text (see the module docstring for the conventions).
 
     ``symbolic``: any of ``"mass"``, ``"inertia"``, ``"com"`` to keep as parameters (URDF values in
     ``model.default_parameters``); ``locked``: joint names held at zero (merged like fixed joints);
-    ``gravity``: add g along −z (parameter ``g``, default 9.81).
+    ``gravity``: add g along −z (parameter ``g``, default 9.81); ``actuated``: one actuator per
+    moving joint, a torque (revolute) or a force (prismatic) called ``tau_<joint>`` (default 0), so
+    that forward dynamics takes τ as ``pin.aba(q, v, τ)`` does (``False``: no actuators).
     """
     text, label = _read(source)
     robot, notes = _parse(text, label)
@@ -333,8 +344,8 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
             j = g.joint
             plink, Rpl, ppl = g.joint_parent_link
             Rj, pj = nums.pose(j.origin)
-            R0 = Rpl * Rj
-            loc = ppl + Rpl * pj - coms[id(g.parent)]
+            R0 = nums.compact(Rpl * Rj)
+            loc = nums.compact(ppl + Rpl * pj - coms[id(g.parent)])
             axis = nums.vec(j.axis if j.axis is not None else (1, 0, 0))
             norm2 = (axis.T * axis)[0]
             if norm2 == 0:
@@ -351,6 +362,14 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
             except ModelError as exc:
                 raise URDFError(f"{label}: link {g.link!r} (joint {j.name!r}): {exc}") from None
         body_of[id(g)] = bname
+        if actuated and k > 0:
+            tau = f"tau_{body.coordinates[0].name}"
+            if tau in taken:
+                raise URDFError(f"{label}: the actuator of joint {g.joint.name!r} would be called {tau!r}, "
+                                "which is already a name; import with actuated=False and add it by hand")
+            taken.add(tau)
+            model.latex_names[model.add_actuator(bname, tau)] = f"\\tau_{{{body.index}}}"
+            defaults[tau] = 0.0
         a = body.index
         if k > 0:  # printed as q_α, q̇_α: URDF joint names make unreadable subscripts
             model.latex_names[body.coordinates[0]] = f"q_{{{a}}}"
@@ -367,3 +386,6 @@ def model_from_urdf(source, floating_base: bool = False, *, exact: bool = True, 
         defaults["g"] = 9.81
     model.default_parameters = defaults
     return model
+
+
+IMPORTERS["urdf"] = model_from_urdf  # Model.from_urdf
