@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import ctypes
 import json
-import shutil
 import importlib.util
 import subprocess
 import sys
@@ -14,7 +13,7 @@ import numpy as np
 import pytest
 
 from compiled_models import derived, needs_compiler
-from mfm_sym import models
+from mfm_sym import external_tools, models
 from mfm_sym.codegen import generate
 from mfm_sym.codegen.jacobians import generate_jacobians
 from mfm_sym.numeric.build import find_compiler
@@ -86,8 +85,8 @@ def test_c_jacobians_equal_linearize(ship, tmp_path):
     assert np.allclose(Bc, B, rtol=1e-12, atol=1e-12 * np.abs(B).max())
 
 
-NODE = shutil.which("node")
-OCTAVE = shutil.which("octave-cli")
+NODE = external_tools.find("node")
+OCTAVE = external_tools.find("octave")
 
 
 @pytest.mark.skipif(NODE is None, reason="node is not installed: the generated JavaScript cannot be run")
@@ -118,8 +117,7 @@ def test_octave_jacobians_equal_linearize(ship, tmp_path):
         f"p = mfm_ship_crane_with_inputs({vec(pv)}, {vec(w)});\n"
         f"[A, B] = mfm_ship_crane_linearize(0.4, {vec(q)}, {vec(u)}, p);\n"
         "printf('%.17g ', A'); printf('\\n'); printf('%.17g ', B'); printf('\\n');\n")
-    out = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "--no-history", "driver_script.m"],
-                         capture_output=True, text=True, timeout=300, cwd=str(tmp_path))
+    out = external_tools.run("octave", ["driver_script.m"], timeout=300, cwd=str(tmp_path))
     assert out.returncode == 0, out.stderr
     lines = out.stdout.strip().splitlines()
     Ao = np.array(lines[0].split(), dtype=float).reshape(A.shape)
