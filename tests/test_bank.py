@@ -117,10 +117,10 @@ def test_every_chapter_has_enough_exercises():
     chapters = {}
     for i in ALL:
         chapters.setdefault(i.split(".")[0], []).append(i)
-    for k in range(2, 15):
+    for k in range(2, 16):
         assert len(chapters.get(f"ch{k:02d}", [])) >= 3, f"chapter {k} has {chapters.get(f'ch{k:02d}')}"
     assert 1 <= len(chapters["ch01"]) <= 2
-    assert set(chapters) == {f"ch{k:02d}" for k in range(1, 15)}
+    assert set(chapters) == {f"ch{k:02d}" for k in range(1, 16)}
 
 
 def test_contract_and_prefix_listing():

@@ -205,7 +205,8 @@ def _inline(text: str) -> str:
 
 def markdown_to_html(text: str) -> str:
     """The small Markdown subset of exercise prompts (paragraphs, ``*`` lists, ``**bold**``,
-    ``code``, ``$math$`` and ``$$math$$``) as HTML; math is left for MathJax as ``\\(…\\)``.
+    ``code``, ``$math$`` and ``$$math$$``, fenced code blocks with no blank line inside) as HTML;
+    math is left for MathJax as ``\\(…\\)``.
 
     >>> markdown_to_html("Give **B** for $x < 1$:\\n\\n* `m`: mass")
     '<p>Give <strong>B</strong> for \\\\(x &lt; 1\\\\):</p>\\n<ul><li><code>m</code>: mass</li></ul>'
@@ -214,7 +215,9 @@ def markdown_to_html(text: str) -> str:
     out = []
     for block in blocks:
         lines = block.splitlines()
-        if all(re.match(r"^[*-] ", ln) for ln in lines):
+        if len(lines) > 1 and lines[0].startswith("```") and lines[-1].strip() == "```":
+            out.append("<pre><code>" + html_lib.escape("\n".join(lines[1:-1]), quote=False) + "</code></pre>")
+        elif all(re.match(r"^[*-] ", ln) for ln in lines):
             items = "".join(f"<li>{_inline(ln[2:].strip())}</li>" for ln in lines)
             out.append(f"<ul>{items}</ul>")
         else:

@@ -22,6 +22,7 @@ CHAPTER_MODULES = (
     "ch12_simplified",
     "ch13_beyond",
     "ch14_codegen",
+    "ch15_robots",
 )
 
 for _name in CHAPTER_MODULES:
