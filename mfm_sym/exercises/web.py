@@ -216,7 +216,8 @@ def markdown_to_html(text: str) -> str:
     for block in blocks:
         lines = block.splitlines()
         if len(lines) > 1 and lines[0].startswith("```") and lines[-1].strip() == "```":
-            out.append("<pre><code>" + html_lib.escape("\n".join(lines[1:-1]), quote=False) + "</code></pre>")
+            code = html_lib.escape("\n".join(lines[1:-1]), quote=False)
+            out.append(f'<pre style="white-space: pre-wrap"><code>{code}</code></pre>')  # wraps in the column
         elif all(re.match(r"^[*-] ", ln) for ln in lines):
             items = "".join(f"<li>{_inline(ln[2:].strip())}</li>" for ln in lines)
             out.append(f"<ul>{items}</ul>")

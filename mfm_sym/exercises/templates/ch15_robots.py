@@ -40,15 +40,16 @@ def urdf_arm(links: list[dict], joints: list[dict], name: str = "arm") -> str:
     lines = [f'<robot name="{name}">', '  <link name="base"/>']
     for ln in links:
         ixx, iyy, izz = ln["inertia"]
-        lines += [f'  <link name="{ln["name"]}">',
-                  f'    <inertial><origin xyz="{_vec(ln["com"])}" rpy="0 0 0"/><mass value="{_num(ln["mass"])}"/>',
-                  f'      <inertia ixx="{_num(ixx)}" ixy="0" ixz="0" iyy="{_num(iyy)}" iyz="0" izz="{_num(izz)}"/>',
-                  '    </inertial>', '  </link>']
+        lines += [f'  <link name="{ln["name"]}">', '    <inertial>',
+                  f'      <origin xyz="{_vec(ln["com"])}"/>', f'      <mass value="{_num(ln["mass"])}"/>',
+                  f'      <inertia ixx="{_num(ixx)}" iyy="{_num(iyy)}" izz="{_num(izz)}"',
+                  '               ixy="0" ixz="0" iyz="0"/>', '    </inertial>', '  </link>']
     for j in joints:
         lines += [f'  <joint name="{j["name"]}" type="{j.get("type", "revolute")}">',
-                  f'    <parent link="{j["parent"]}"/><child link="{j["child"]}"/>',
-                  f'    <origin xyz="{_vec(j["xyz"])}" rpy="{_vec(j["rpy"])}"/><axis xyz="{_vec(j["axis"])}"/>',
-                  '    <limit lower="-3.14" upper="3.14" effort="100" velocity="3"/>', '  </joint>']
+                  f'    <parent link="{j["parent"]}"/>', f'    <child link="{j["child"]}"/>',
+                  f'    <origin xyz="{_vec(j["xyz"])}"', f'            rpy="{_vec(j["rpy"])}"/>',
+                  f'    <axis xyz="{_vec(j["axis"])}"/>',
+                  '    <limit lower="-3.14" upper="3.14"', '           effort="100" velocity="3"/>', '  </joint>']
     lines.append("</robot>")
     return "\n".join(lines)
 
