@@ -23,6 +23,7 @@ CHAPTER_MODULES = (
     "ch13_beyond",
     "ch14_codegen",
     "ch13b_linearization",
+    "ch15_robots",
 )
 
 for _name in CHAPTER_MODULES:
