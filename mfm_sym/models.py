@@ -12,6 +12,7 @@ name                   dim    essential velocities {q̇}
 ``simplified_ship_crane`` 3   ω^(1) (ship frame); φ and ξ prescribed (thesis section 4)
 ``ship_crane_at_sea``  3      ẋ^(1), ω^(1); φ, ξ prescribed; buoyancy, restoring, damping
                               (``actuated=True``: φ̇, ξ̇ free, driven by the inputs Mc, Mb)
+``ship_crane_payload`` 3      ẋ^(1), ω^(1), ω^(4/3): the ship afloat with a payload on the hoist rope
 ``chain``              3      θ̇1 … θ̇n: n links, revolute about e2 and e1 in turn
 =====================  =====  ==========================================================
 
@@ -296,6 +297,8 @@ def _default_values(name: str) -> dict[str, float]:
         from .hydrostatics import at_sea_parameters
 
         p = {**at_sea_parameters(), "Mc": 0.0, "Mb": 0.0}
+    elif name == "ship_crane_payload":
+        p = ship_crane_payload_parameters()
     else:
         p = {}
     return p
@@ -362,7 +365,7 @@ def ship_crane_payload(spherical_ship: bool = False) -> Model:
         m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * ship.x[2]), name="F_b")
     m.prescribe("phi", rate=sym("phi_rate"), initial=0)
     m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
-    return m
+    return _with_defaults(m, "ship_crane_payload")
 
 
 #: The payload's assumed values (t, m): a 40 t load, a 3 m cube, on a 10 m rope from the boom tip.
@@ -394,3 +397,4 @@ def ship_crane_payload_parameters(**overrides: float) -> dict[str, float]:
 
 
 __all__ += ["ship_crane_payload", "ship_crane_payload_parameters", "PAYLOAD_DEFAULTS"]
+READY_MODELS["ship_crane_payload"] = ship_crane_payload
