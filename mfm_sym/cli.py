@@ -7,6 +7,7 @@
     mfm simulate MODEL [--t-end T] [--dt DT] [--method M] [--backend python|c] [--param NAME=VALUE ...]
                        [--initial NAME=VALUE ...] [--plot F] [--csv F] [--npz F]
     mfm codegen MODEL --lang python|c|js|octave --out DIR
+    mfm export fmu MODEL --out FILE.fmu [--fmi 2|3] [--kind me|cs|both] [--param NAME=VALUE ...]
 
 MODEL is a ready model name (``mfm models``; ``chainN`` for N links), the path of a model
 file (:mod:`mfm_sym.model_file`) or of a URDF file (``.urdf``, :mod:`mfm_sym.importers.urdf`;
@@ -39,7 +40,7 @@ from typing import Any, Callable, Sequence, TextIO
 __all__ = ["main", "build_parser", "CLIError", "Progress", "PLUGINS", "load_target", "Target"]
 
 #: Modules that may register subcommand groups (imported if present).
-PLUGINS = ("mfm_sym.exercises.cli",)
+PLUGINS = ("mfm_sym.exercises.cli", "mfm_sym.export.cli")
 
 EXIT_USAGE = 2
 EXIT_INTERNAL = 1
