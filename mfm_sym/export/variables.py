@@ -122,8 +122,9 @@ def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs:
         raise ExportError(f"model {model.name!r}: unknown parameter(s) {', '.join(unknown)} "
                           f"(parameters: {', '.join(names) or 'none'})")
     values = {**defaults, **given}
-    if inputs is None:
-        inputs = [a.symbol.name for a in model.actuators]
+    if inputs is None:  # the model's inputs (Model.inputs where the model names them), else its actuators
+        declared = getattr(model, "inputs", None)
+        inputs = [s.name for s in declared] if declared is not None else [a.symbol.name for a in model.actuators]
     inputs = list(inputs)
     bad = [n for n in inputs if n not in names]
     if bad:
