@@ -18,7 +18,7 @@ angles and rates, position and roll/pitch/yaw of free and spherical bodies, the 
 ``solver.internal_step``.
 
 Model Exchange gives ẏ = rhs(t, y) (Eq. 61 solved by Cholesky, Ṙ = R ω̃, Eq. 67); the rotation
-matrices are states as 9 numbers, and after an integrator step that leaves |RᵀR − I| above
+matrices are states as 9 numbers, and after an integrator step that leaves ‖RᵀR − I‖ above
 1e-10 the FMU asks for a step event and projects each R back onto SO(3). Co-Simulation steps
 with the Lie-group RK4 (``lie-rk4`` of :mod:`mfm_sym.simulation`: R stays on SO(3)) at the
 internal step, the last step of each communication interval shortened to end on it — the same
@@ -42,7 +42,7 @@ from .model_description import build_description_xml, fmi2_model_description, fm
 from .osp import osp_model_description
 from .variables import ExportError, FmuInterface, interface_of
 
-__all__ = ["export_fmu", "ExportError", "KINDS", "FMI_VERSIONS", "platform_folder", "fmu_sources"]
+__all__ = ["export_fmu", "KINDS", "FMI_VERSIONS", "platform_folder", "fmu_sources"]
 
 #: what an FMU implements: Model Exchange, Co-Simulation or both
 KINDS = ("me", "cs", "both")
@@ -76,7 +76,7 @@ def _c_number(x: float) -> str:
     return repr(float(x))
 
 
-def config_header(itf: FmuInterface, token: str) -> str:
+def config_header(itf: FmuInterface, token: str, jacobians: bool = False) -> str:
     """``config.h``: the model's C, its start values and kinds, and the outputs function."""
     from ..codegen.c import c_prefix
 
@@ -93,7 +93,8 @@ def config_header(itf: FmuInterface, token: str) -> str:
         f"#define DEFAULT_INTERNAL_STEP {_c_number(itf.step)}",
         f"#define PROJECTION_TOLERANCE {PROJECTION_TOLERANCE!r}",
         f"#define parameter_names {pre}_parameter_names",
-        f"#define speed_names {pre}_speed_names", "",
+        f"#define speed_names {pre}_speed_names",
+        *(["#define MODEL_HAS_JACOBIANS 1 /* jacobian.h: exact directional derivatives */"] if jacobians else []), "",
         "static const double p_start[NP > 0 ? NP : 1] = {"
         + (", ".join(_c_number(v) for v in itf.parameter_start) or "0.0") + "};",
         "static const unsigned char p_kind[NP > 0 ? NP : 1] = {"
@@ -113,17 +114,21 @@ def config_header(itf: FmuInterface, token: str) -> str:
     return "\n".join(lines)
 
 
-def fmu_sources(itf: FmuInterface, fmi_version: int, token: str) -> dict[str, str]:
-    """The files of ``sources/``: model.c, config.h, common.h and fmi2.c or fmi3.c."""
+def fmu_sources(itf: FmuInterface, fmi_version: int, token: str, jacobians: str | None = None) -> dict[str, str]:
+    """The files of ``sources/``: model.c, config.h, common.h, jacobian.h (with ``jacobians``, its text
+    from :func:`mfm_sym.export.jacobians.jacobian_source`) and fmi2.c or fmi3.c."""
     from ..numeric.compiled import library_source
 
     main = "fmi2.c" if fmi_version == 2 else "fmi3.c"
-    return {
+    files = {
         "model.c": library_source(itf.system.derived, itf.system, two_lanes=False),
-        "config.h": config_header(itf, token),
+        "config.h": config_header(itf, token, jacobians is not None),
         "common.h": _template("common.h"),
-        main: _template(main),
     }
+    if jacobians is not None:
+        files["jacobian.h"] = jacobians
+    files[main] = _template(main)
+    return files
 
 
 def _token(itf: FmuInterface, fmi_version: int, kind: str, sources: Mapping[str, str]) -> str:
@@ -160,6 +165,7 @@ def export_fmu(
     initial: Mapping[str, object] | None = None,
     step: float = 0.01,
     stop_time: float = 10.0,
+    directional_derivatives: bool = True,
 ) -> Path:
     """Write the FMU of ``model`` (a Model or DerivedModel) to ``path`` and return the path.
 
@@ -168,7 +174,9 @@ def export_fmu(
     become inputs (default: the actuators; a parameter of a prescribed motion cannot be one);
     ``initial`` start values of the state by name as for :func:`mfm_sym.simulation.initial_state`
     (``roll1``, ``theta1``, …); ``step`` the internal step of Co-Simulation [s]; ``stop_time`` the
-    DefaultExperiment's. Raises :class:`ExportError` for a bad option, or a model with nothing to
+    DefaultExperiment's; ``directional_derivatives`` the exact Jacobians in C
+    (:mod:`mfm_sym.export.jacobians`; their symbolic differentiation takes seconds for the
+    ship–crane). Raises :class:`ExportError` for a bad option, or a model with nothing to
     integrate, with a message that names it.
     """
     from ..derivation import DerivedModel, derive
@@ -189,13 +197,18 @@ def export_fmu(
     from ..codegen.c import c_prefix
 
     identifier = c_prefix(itf.system)
-    sources = fmu_sources(itf, fmi_version, "{}")
+    jac = None
+    if directional_derivatives:
+        from .jacobians import jacobian_source
+
+        jac = jacobian_source(itf)
+    sources = fmu_sources(itf, fmi_version, "{}", jac)
     token = _token(itf, fmi_version, kind, sources)
-    sources = fmu_sources(itf, fmi_version, token)
+    sources = fmu_sources(itf, fmi_version, token, jac)
     if fmi_version == 2:
-        xml = fmi2_model_description(itf, identifier, token, kind, list(sources), stop_time)
+        xml = fmi2_model_description(itf, identifier, token, kind, stop_time, jac is not None)
     else:
-        xml = fmi3_model_description(itf, identifier, token, kind, stop_time)
+        xml = fmi3_model_description(itf, identifier, token, kind, stop_time, jac is not None)
     files: dict[str, bytes] = {"modelDescription.xml": xml.encode("utf-8")}
     for name, text in sources.items():
         files[f"sources/{name}"] = text.encode("utf-8")

@@ -32,14 +32,15 @@ def _attrs(**kw) -> dict[str, str]:
     return {k: v for k, v in kw.items() if v is not None}
 
 
-def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind: str, sources: list[str],
-                           stop_time: float = 10.0) -> str:
+def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind: str, stop_time: float = 10.0,
+                           directional_derivatives: bool = False) -> str:
     """The FMI 2.0 modelDescription.xml."""
     root = ET.Element("fmiModelDescription", _attrs(
         fmiVersion="2.0", modelName=itf.name, guid=token, description=itf.description or None,
         generationTool=_TOOL, variableNamingConvention="structured", numberOfEventIndicators="0"))
     common = dict(modelIdentifier=identifier, canGetAndSetFMUstate="true", canSerializeFMUstate="true",
-                  providesDirectionalDerivative="false", canNotUseMemoryManagementFunctions="true")
+                  providesDirectionalDerivative="true" if directional_derivatives else "false",
+                  canNotUseMemoryManagementFunctions="true")
     if kind in ("me", "both"):
         me = ET.SubElement(root, "ModelExchange", common)
         files = ET.SubElement(me, "SourceFiles")
@@ -74,14 +75,14 @@ def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind:
     return _text(root)
 
 
-def fmi3_model_description(itf: FmuInterface, identifier: str, token: str, kind: str,
-                           stop_time: float = 10.0) -> str:
+def fmi3_model_description(itf: FmuInterface, identifier: str, token: str, kind: str, stop_time: float = 10.0,
+                           directional_derivatives: bool = False) -> str:
     """The FMI 3.0 modelDescription.xml."""
     root = ET.Element("fmiModelDescription", _attrs(
         fmiVersion="3.0", modelName=itf.name, instantiationToken=token, description=itf.description or None,
         generationTool=_TOOL, variableNamingConvention="structured"))
     common = dict(modelIdentifier=identifier, canGetAndSetFMUState="true", canSerializeFMUState="true",
-                  providesDirectionalDerivatives="false")
+                  providesDirectionalDerivatives="true" if directional_derivatives else "false")
     if kind in ("me", "both"):
         ET.SubElement(root, "ModelExchange", {**common, "needsCompletedIntegratorStep": "true"})
     if kind in ("cs", "both"):

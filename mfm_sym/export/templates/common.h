@@ -185,10 +185,14 @@ static int model_project(Model *m)
     return 1;
 }
 
+#ifdef MODEL_HAS_JACOBIANS
+#include "jacobian.h"
+#endif
+
 static int model_directional_derivative(Model *m, const unsigned int *unknown, size_t nu, const unsigned int *known,
                                         size_t nk, const double *dv_known, double *dv_unknown)
 {
-#ifdef MODEL_JACOBIANS
+#ifdef MODEL_HAS_JACOBIANS
     return jacobian_product(m, unknown, nu, known, nk, dv_known, dv_unknown);
 #else
     (void)unknown; (void)nu; (void)known; (void)nk; (void)dv_known; (void)dv_unknown;
