@@ -31,7 +31,10 @@ ARM_STEP = 0.01
 @pytest.fixture(scope="module")
 def ship(tmp_path_factory):
     dm = derive(models.ship_crane_at_sea())
-    path = export_fmu(dm, tmp_path_factory.mktemp("fmu") / "ship.fmu", step=SHIP_STEP, stop_time=60.0)
+    # without directional derivatives: differentiating the ship-crane takes a dozen seconds (the arm's and
+    # the top's FMUs test them)
+    path = export_fmu(dm, tmp_path_factory.mktemp("fmu") / "ship.fmu", step=SHIP_STEP, stop_time=60.0,
+                      directional_derivatives=False)
     return dm, str(path)
 
 
@@ -108,6 +111,106 @@ def test_variables_parameters_inputs_states_outputs(arm, ship):
     v = {x.name: x for x in md.modelVariables}
     assert float(v["GMt"].start) == models.default_parameters("ship_crane_at_sea")["GMt"]
     assert not [x for x in md.modelVariables if x.causality == "input"]  # no motors: the joints are prescribed
+
+
+# ------------------------------------------------------------------------------------ directional derivatives
+
+
+def _me_instance(path):
+    from fmpy import extract, instantiate_fmu
+
+    md = read_model_description(path)
+    fmu = instantiate_fmu(extract(path), md, fmi_type="ModelExchange")
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.enterContinuousTimeMode()
+    return md, fmu
+
+
+def _derivatives_and_outputs(md, fmu, x, w=None):
+    import ctypes
+
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    fmu.setContinuousStates((ctypes.c_double * len(states))(*x), len(states))
+    if w is not None:
+        fmu.setReal([v.valueReference for v in md.modelVariables if v.causality == "input"], list(w))
+    unknowns = [d.variable.valueReference for d in md.derivatives] + [o.variable.valueReference for o in md.outputs]
+    return np.array(fmu.getReal(unknowns))
+
+
+@pytest.mark.parametrize("which", ["arm", "top"])
+def test_directional_derivatives_equal_central_differences(which, arm, top):
+    """Of every state derivative and output, along random seeds of the states and of the inputs."""
+    _, path = {"arm": arm, "top": top}[which]
+    md, fmu = _me_instance(path)
+    assert md.modelExchange.providesDirectionalDerivative
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    inputs = [v.valueReference for v in md.modelVariables if v.causality == "input"]
+    unknowns = [d.variable.valueReference for d in md.derivatives] + [o.variable.valueReference for o in md.outputs]
+    rng = np.random.default_rng(7)
+    x = np.array(fmu.getReal(states)) + 0.1 * rng.standard_normal(len(states)) * (which == "arm")
+    w = np.array(fmu.getReal(inputs)) + rng.standard_normal(len(inputs)) if inputs else None
+    _derivatives_and_outputs(md, fmu, x, w)
+    h = 1e-6
+    for _ in range(3):
+        s = rng.standard_normal(len(states))
+        J = np.array(fmu.getDirectionalDerivative(unknowns, states, list(s)))
+        fd = (_derivatives_and_outputs(md, fmu, x + h * s, w) - _derivatives_and_outputs(md, fmu, x - h * s, w)) / (2 * h)
+        _derivatives_and_outputs(md, fmu, x, w)
+        assert np.abs(J - fd).max() <= 1e-6 * max(1.0, np.abs(J).max())
+        if inputs:
+            sw = rng.standard_normal(len(inputs))
+            J = np.array(fmu.getDirectionalDerivative(unknowns, inputs, list(sw)))
+            fd = (_derivatives_and_outputs(md, fmu, x, w + h * sw) - _derivatives_and_outputs(md, fmu, x, w - h * sw)) / (2 * h)
+            _derivatives_and_outputs(md, fmu, x, w)
+            assert np.abs(J - fd).max() <= 1e-6 * max(1.0, np.abs(J).max())
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_directional_derivatives_equal_linearize_in_tangent_coordinates(top, arm):
+    """The FMU's flat Jacobian contracted with vec(R ẽ_k) is DerivedModel.linearize's tangent Jacobian."""
+    dm, path = top
+    md, fmu = _me_instance(path)
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    ders = [d.variable.valueReference for d in md.derivatives]
+    x = np.array(fmu.getReal(states))
+    q, u = x[:9], x[9:]
+    p = models.default_parameters("heavy_top")
+    A, _ = dm.linearize(q, u, p)
+    R = q.reshape(3, 3)
+    for k in range(3):
+        e = np.zeros(3)
+        e[k] = 1.0
+        E = np.array([[0, -e[2], e[1]], [e[2], 0, -e[0]], [-e[1], e[0], 0]])
+        seed = np.concatenate([(R @ E).reshape(-1), np.zeros(3)])
+        col = np.array(fmu.getDirectionalDerivative(ders[9:], states, list(seed)))
+        assert np.allclose(col, A[3:, k], rtol=1e-10, atol=1e-10 * np.abs(A).max())
+    for k in range(3):  # the omega columns
+        seed = np.zeros(12)
+        seed[9 + k] = 1.0
+        col = np.array(fmu.getDirectionalDerivative(ders[9:], states, list(seed)))
+        assert np.allclose(col, A[3:, 3 + k], rtol=1e-10, atol=1e-10 * np.abs(A).max())
+    fmu.terminate()
+    fmu.freeInstance()
+    # the arm: no rotation, so the Jacobians are the same matrices
+    dm, path = arm
+    md, fmu = _me_instance(path)
+    x0 = np.array([0.4, -0.2, 0.3, 0.1])
+    _derivatives_and_outputs(md, fmu, x0, [0.5, -0.25])
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    ders = [d.variable.valueReference for d in md.derivatives]
+    inputs = [md.modelVariables[[v.name for v in md.modelVariables].index(n)].valueReference for n in ("tau1", "tau2")]
+    A, B = dm.linearize(x0[:2], x0[2:], models.default_parameters("two_link_arm"), inputs=[0.5, -0.25])
+    for k in range(4):
+        col = np.array(fmu.getDirectionalDerivative(ders, states, list(np.eye(4)[k])))
+        assert np.allclose(col, A[:, k], rtol=1e-10, atol=1e-12)
+    for k in range(2):
+        col = np.array(fmu.getDirectionalDerivative(ders, inputs, list(np.eye(2)[k])))
+        assert np.allclose(col, B[:, k], rtol=1e-10, atol=1e-12)
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 # ------------------------------------------------------------------------------------ the ship at sea

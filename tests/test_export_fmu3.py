@@ -21,7 +21,8 @@ SHIP_STEP = 0.05
 @pytest.fixture(scope="module")
 def ship3(tmp_path_factory):
     dm = derive(models.ship_crane_at_sea())
-    return dm, str(export_fmu(dm, tmp_path_factory.mktemp("fmu3") / "ship.fmu", fmi_version=3, step=SHIP_STEP))
+    return dm, str(export_fmu(dm, tmp_path_factory.mktemp("fmu3") / "ship.fmu", fmi_version=3, step=SHIP_STEP,
+                              directional_derivatives=False))
 
 
 @pytest.fixture(scope="module")
@@ -77,3 +78,33 @@ def test_fmi3_arm_with_constant_torques_equals_simulate(arm3):
     k = np.searchsorted(ref.t, cs["time"] - 1e-9)
     assert np.abs(cs["theta1.angle"] - ref["theta1"][k]).max() <= 1e-10
     assert np.abs(cs["theta2.rate"] - ref["theta2_dot"][k]).max() <= 1e-10
+
+
+def test_fmi3_directional_derivatives_equal_linearize(arm3):
+    from fmpy import extract, instantiate_fmu
+
+    dm, path = arm3
+    md = read_model_description(path)
+    with zipfile.ZipFile(path) as z:
+        text = z.read("modelDescription.xml").decode()
+    assert text.count('providesDirectionalDerivatives="true"') == 2  # ModelExchange and CoSimulation
+    fmu = instantiate_fmu(extract(path), md, fmi_type="ModelExchange")
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.enterContinuousTimeMode()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    x0 = [0.4, -0.2, 0.3, 0.1]
+    states = [vr[n] for n in ("theta1", "theta2", "theta1_dot", "theta2_dot")]
+    import ctypes
+
+    fmu.setContinuousStates((ctypes.c_double * 4)(*x0), 4)
+    fmu.setFloat64([vr["tau1"], vr["tau2"]], [0.5, -0.25])
+    ders = [d.variable.valueReference for d in md.derivatives]
+    A, B = dm.linearize(x0[:2], x0[2:], models.default_parameters("two_link_arm"), inputs=[0.5, -0.25])
+    for k in range(4):
+        col = np.array(fmu.getDirectionalDerivative(ders, states, list(np.eye(4)[k])))
+        assert np.allclose(col, A[:, k], rtol=1e-10, atol=1e-12)
+    col = np.array(fmu.getDirectionalDerivative(ders, [vr["tau2"]], [1.0]))
+    assert np.allclose(col, B[:, 1], rtol=1e-10, atol=1e-12)
+    fmu.terminate()
+    fmu.freeInstance()

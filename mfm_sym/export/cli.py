@@ -3,7 +3,8 @@
 MODEL as for the other commands (a ready model, a model file or a URDF); the FMU's parameter
 start values are the model's defaults with ``--param`` over them; ``--input NAME`` (repeat)
 chooses the inputs (default: the motors); ``--initial`` sets start values of the state;
-``--step`` is the internal step of Co-Simulation. ``--osp`` also writes
+``--step`` is the internal step of Co-Simulation; ``--no-directional-derivatives`` leaves out the
+exact Jacobians. ``--osp`` also writes
 ``<name>_OspModelDescription.xml`` beside the FMU, where the Open Simulation Platform reads it.
 """
 
@@ -40,7 +41,8 @@ def cmd_export_fmu(args) -> int:
             inputs = []
     with Progress(f"exporting {dm.model.name} (FMI {args.fmi}, {args.kind})", enabled=not args.quiet):
         path = export_fmu(dm, args.out, fmi_version=args.fmi, kind=args.kind, parameters=params,
-                          inputs=inputs, initial=initial, step=args.step, stop_time=args.stop_time)
+                          inputs=inputs, initial=initial, step=args.step, stop_time=args.stop_time,
+                          directional_derivatives=not args.no_directional_derivatives)
     print(f"wrote {path}")
     if args.osp:
         try:
@@ -76,6 +78,8 @@ def register(subparsers) -> None:
                    help="Co-Simulation: the internal step of the Lie-group RK4 [s] (default 0.01)")
     f.add_argument("--stop-time", type=float, default=10.0, metavar="T",
                    help="the DefaultExperiment's stop time [s] (default 10)")
+    f.add_argument("--no-directional-derivatives", action="store_true",
+                   help="leave out the exact Jacobians (they take seconds to derive for a large model)")
     f.add_argument("--osp", action="store_true", help="also write <name>_OspModelDescription.xml beside the FMU")
     _urdf_arguments(f)
     _common(f)
