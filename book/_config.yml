@@ -78,6 +78,7 @@ sphinx:
       - sphinx_design
       - sphinx_book_theme
       - sphinx_exercise
+      - sphinx.ext.autodoc   # the API reference (api_reference.md), from the installed package's docstrings
     html_static_path: [vendor]
     # Live cells ("Live cells" in book/README.md): book/build.py copies live.js, the
     # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.
@@ -88,3 +89,12 @@ sphinx:
     nb_merge_streams: true
     html_show_sphinx: false
     language: en
+    # API reference: signatures without type hints (the docstrings state shapes and types); references
+    # to other libraries and to modules the reference leaves out are plain text (no intersphinx offline)
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    nitpick_ignore_regex:
+      - ["py:.*", '(numpy|scipy|sympy|matplotlib|ctypes|pathlib|typing)(\..*)?']
+      - ["py:.*", 'mfm_sym\.(progress|hydrostatics|thesis|printing|lie)(\..*)?']
+      - ["py:.*", '(Model|Revolute|Prismatic|Free|NumericBackend|DerivedModel|NUMERIC_TOLERANCE)(\..*)?']
+      - ["py:.*", 'mfm_sym\.(DerivedModel\.compile|numeric\.CompiledModel|exercises\.bank\.Exercise)']

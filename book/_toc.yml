@@ -35,3 +35,6 @@ parts:
   - caption: Exercises
     chapters:
       - file: ch15_exercise_bank
+  - caption: Reference
+    chapters:
+      - file: api_reference

@@ -176,7 +176,7 @@ def export_fmu(
     (``roll1``, ``theta1``, …); ``step`` the internal step of Co-Simulation [s]; ``stop_time`` the
     DefaultExperiment's; ``directional_derivatives`` the exact Jacobians in C
     (:mod:`mfm_sym.export.jacobians`; their symbolic differentiation takes seconds for the
-    ship–crane). Raises :class:`ExportError` for a bad option, or a model with nothing to
+    ship–crane). Raises :class:`~mfm_sym.export.ExportError` for a bad option, or a model with nothing to
     integrate, with a message that names it.
     """
     from ..derivation import DerivedModel, derive
