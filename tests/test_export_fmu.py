@@ -404,6 +404,19 @@ def test_libcosim_runs_the_co_simulation_fmu_with_a_scenario_equal_to_fmpy(arm, 
     assert np.abs(osp["theta1.rate"]).max() > 0.1
 
 
+def test_libcosim_loads_the_fmus_without_an_error_from_the_fmi_library(arm, top):
+    """libcosim reads modelDescription.xml with the FMI Library, which logs what it finds wrong."""
+    code = ("import sys\nfrom libcosimpy.CosimExecution import CosimExecution\n"
+            "from libcosimpy.CosimSlave import CosimLocalSlave\n"
+            "ex = CosimExecution.from_step_size(10 ** 7)\n"
+            "for i, path in enumerate(sys.argv[1:]):\n"
+            "    assert ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=f'm{i}')) == i\n")
+    r = subprocess.run([sys.executable, "-c", code, arm[1], top[1]], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    log = r.stdout + r.stderr
+    assert "[error]" not in log and "[warning]" not in log, log
+
+
 # ------------------------------------------------------------------------------------ bad options
 
 

@@ -52,7 +52,9 @@ def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind:
     ET.SubElement(root, "DefaultExperiment", startTime="0", stopTime=_num(stop_time), stepSize=_num(itf.step))
     mv = ET.SubElement(root, "ModelVariables")
     index: dict[int, int] = {}
-    for k, v in enumerate(itf.variables, start=1):
+    # the time is implicit in FMI 2.0 (an explicit independent variable has no start value, which the FMI
+    # Library under libcosim reports as an error)
+    for k, v in enumerate((v for v in itf.variables if v.causality != "independent"), start=1):
         index[v.vr] = k
         sv = ET.SubElement(mv, "ScalarVariable", _attrs(
             name=v.name, valueReference=str(v.vr), description=v.description or None, causality=v.causality,
@@ -62,7 +64,7 @@ def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind:
     ms = ET.SubElement(root, "ModelStructure")
     outputs = [v for v in itf.variables if v.causality == "output"]
     derivatives = [v for v in itf.variables if v.derivative_of is not None]
-    if outputs:
+    if outputs:  # FMI 2.0
         el = ET.SubElement(ms, "Outputs")
         for v in outputs:
             ET.SubElement(el, "Unknown", index=str(index[v.vr]))
