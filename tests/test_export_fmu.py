@@ -356,6 +356,16 @@ def test_osp_model_description_bonds_each_motor_torque_with_its_joint_rate(arm):
              for p in ports]
     assert bonds == [("tau1", "theta1.rate"), ("tau2", "theta2.rate")]
     assert {r for b in bonds for r in b} <= names
+    # the ship-crane: the crane's and boom's motors bonded with the slew and luffing rates, the wave loads
+    # (inputs of the model too) listed apart
+    from mfm_sym.export import osp_model_description
+
+    root = ET.fromstring(osp_model_description(interface_of(derive(models.ship_crane()))))
+    ports = root.findall("o:VariableGroups/o:AngularMechanicalPort", ns)
+    assert [(p.find("o:Torque/o:Variable", ns).get("ref"), p.find("o:AngularVelocity/o:Variable", ns).get("ref"))
+            for p in ports] == [("Mc", "phi.rate"), ("Mb", "xi.rate")]
+    generic = root.find("o:VariableGroups/o:Generic", ns)
+    assert [v.get("ref") for v in generic] == ["Fw1", "Fw2", "Fw3", "Mw1", "Mw2", "Mw3"]
 
 
 def test_libcosim_runs_the_co_simulation_fmu_with_a_scenario_equal_to_fmpy(arm, tmp_path):
