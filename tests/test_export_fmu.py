@@ -475,3 +475,64 @@ def test_cli_export_fmu(tmp_path):
     assert r.returncode == 2
     assert r.stderr.strip().splitlines() == ["mfm: error: --param: model 'two_link_arm' has no parameter(s) zz "
                                              "(parameters: m1, J1, l1, m2, J2, L1, l2, g, tau1, tau2)"]
+
+
+TWO_LINKS_URDF = """<?xml version="1.0"?>
+<robot name="two_links">
+  <link name="base"/>
+  <link name="arm1"><inertial><origin xyz="0 0 -0.5"/><mass value="2"/>
+    <inertia ixx="0.2" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.01"/></inertial></link>
+  <link name="arm2"><inertial><origin xyz="0 0 -0.25"/><mass value="1"/>
+    <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.04" iyz="0" izz="0.02"/></inertial></link>
+  <joint name="shoulder" type="continuous"><parent link="base"/><child link="arm1"/><axis xyz="0 1 0"/></joint>
+  <joint name="elbow" type="revolute"><parent link="arm1"/><child link="arm2"/><origin xyz="0 0 -1"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="10" velocity="5"/></joint>
+</robot>
+"""
+
+
+def test_cli_exports_a_model_file_and_a_urdf_and_one_interface_only(tmp_path, capfd):
+    """MODEL as for the other commands; --kind cs or me writes (and instantiates) that interface alone."""
+    from pathlib import Path
+
+    from mfm_sym.cli import main
+
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    out = tmp_path / "rods.fmu"
+    assert main(["export", "fmu", str(examples / "double_pendulum.toml"), "--out", str(out), "--kind", "cs",
+                 "--fmi", "3", "--no-directional-derivatives", "-q"]) == 0
+    assert validate_fmu(str(out)) == []
+    md = read_model_description(str(out))
+    assert md.coSimulation is not None and md.modelExchange is None
+    v = {x.name: x for x in md.modelVariables}
+    assert float(v["L1"].start) == 1.0 and float(v["theta1"].start) == 1.0  # the file's parameters and [initial]
+    res = simulate_fmu(str(out), stop_time=1.0, output=["energy.total"])
+    E = res["energy.total"]
+    assert abs(E[-1] - E[0]) < 1e-7 * abs(E[0])  # no friction: the energy is kept (to RK4 at 0.01 s)
+    urdf = tmp_path / "two_links.urdf"
+    urdf.write_text(TWO_LINKS_URDF)
+    out = tmp_path / "two_links.fmu"
+    assert main(["export", "fmu", str(urdf), "--out", str(out), "--kind", "me", "--no-directional-derivatives",
+                 "-q"]) == 0
+    assert validate_fmu(str(out)) == []
+    md = read_model_description(str(out))
+    assert md.modelExchange is not None and md.coSimulation is None
+    assert float({x.name: x for x in md.modelVariables}["g"].start) == 9.81
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(out)), modelIdentifier=md.modelExchange.modelIdentifier,
+                      instanceName="cs")
+    with pytest.raises(Exception, match="[Ff]ailed to instantiate"):
+        slave.instantiate()
+    assert "this FMU was exported without Co-Simulation" in capfd.readouterr().out
+
+
+def test_no_compiler_is_one_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("CC", "no-such-compiler-here")
+    with pytest.raises(ExportError, match="cannot build the FMU mfm_two_link_arm.*no-such-compiler-here"):
+        export_fmu(derive(models.two_link_arm()), tmp_path / "a.fmu", directional_derivatives=False)
+    monkeypatch.setenv("CC", "false")  # a compiler that fails
+    with pytest.raises(ExportError, match="could not build the FMU mfm_two_link_arm"):
+        export_fmu(derive(models.two_link_arm()), tmp_path / "a.fmu", directional_derivatives=False)
+    assert not list(tmp_path.iterdir())

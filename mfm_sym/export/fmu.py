@@ -76,7 +76,7 @@ def _c_number(x: float) -> str:
     return repr(float(x))
 
 
-def config_header(itf: FmuInterface, token: str, jacobians: bool = False) -> str:
+def config_header(itf: FmuInterface, token: str, jacobians: bool = False, kind: str = "both") -> str:
     """``config.h``: the model's C, its start values and kinds, and the outputs function."""
     from ..codegen.c import c_prefix
 
@@ -92,6 +92,8 @@ def config_header(itf: FmuInterface, token: str, jacobians: bool = False) -> str
         f"#define NOUT {len(itf.outputs)}",
         f"#define DEFAULT_INTERNAL_STEP {_c_number(itf.step)}",
         f"#define PROJECTION_TOLERANCE {PROJECTION_TOLERANCE!r}",
+        f"#define HAS_MODEL_EXCHANGE {int(kind in ('me', 'both'))}",
+        f"#define HAS_CO_SIMULATION {int(kind in ('cs', 'both'))}",
         f"#define parameter_names {pre}_parameter_names",
         f"#define speed_names {pre}_speed_names",
         *(["#define MODEL_HAS_JACOBIANS 1 /* jacobian.h: exact directional derivatives */"] if jacobians else []), "",
@@ -114,7 +116,8 @@ def config_header(itf: FmuInterface, token: str, jacobians: bool = False) -> str
     return "\n".join(lines)
 
 
-def fmu_sources(itf: FmuInterface, fmi_version: int, token: str, jacobians: str | None = None) -> dict[str, str]:
+def fmu_sources(itf: FmuInterface, fmi_version: int, token: str, jacobians: str | None = None,
+                kind: str = "both") -> dict[str, str]:
     """The files of ``sources/``: model.c, config.h, common.h, jacobian.h (with ``jacobians``, its text
     from :func:`mfm_sym.export.jacobians.jacobian_source`) and fmi2.c or fmi3.c."""
     from ..numeric.compiled import library_source
@@ -122,7 +125,7 @@ def fmu_sources(itf: FmuInterface, fmi_version: int, token: str, jacobians: str 
     main = "fmi2.c" if fmi_version == 2 else "fmi3.c"
     files = {
         "model.c": library_source(itf.system.derived, itf.system, two_lanes=False),
-        "config.h": config_header(itf, token, jacobians is not None),
+        "config.h": config_header(itf, token, jacobians is not None, kind),
         "common.h": _template("common.h"),
     }
     if jacobians is not None:
@@ -142,9 +145,12 @@ def _token(itf: FmuInterface, fmi_version: int, kind: str, sources: Mapping[str,
 
 
 def _compile(folder: Path, main: str, identifier: str, out: Path) -> None:
-    from ..numeric.build import find_compiler
+    from ..numeric.build import BuildError, find_compiler
 
-    cmd = find_compiler()
+    try:
+        cmd = find_compiler()
+    except BuildError as exc:
+        raise ExportError(f"cannot build the FMU {identifier}: {exc}") from None
     args = [*cmd, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", f"-I{folder}",
             "-o", str(out), str(folder / main), "-lm"]
     proc = subprocess.run(args, capture_output=True, text=True, cwd=folder)
@@ -202,9 +208,9 @@ def export_fmu(
         from .jacobians import jacobian_source
 
         jac = jacobian_source(itf)
-    sources = fmu_sources(itf, fmi_version, "{}", jac)
+    sources = fmu_sources(itf, fmi_version, "{}", jac, kind)
     token = _token(itf, fmi_version, kind, sources)
-    sources = fmu_sources(itf, fmi_version, token, jac)
+    sources = fmu_sources(itf, fmi_version, token, jac, kind)
     if fmi_version == 2:
         xml = fmi2_model_description(itf, identifier, token, kind, stop_time, jac is not None)
     else:

@@ -113,6 +113,12 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2St
                        "the GUID %s does not match this FMU's " INSTANTIATION_TOKEN, token ? token : "(null)");
         return NULL;
     }
+    if ((type == fmi2ModelExchange && !HAS_MODEL_EXCHANGE) || (type == fmi2CoSimulation && !HAS_CO_SIMULATION)) {
+        if (cb->logger)
+            cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", "this FMU was exported without %s",
+                       type == fmi2ModelExchange ? "Model Exchange" : "Co-Simulation");
+        return NULL;
+    }
     c = (Instance *)calloc(1, sizeof(Instance));
     if (!c) return NULL;
     c->name = (char *)malloc(strlen(name) + 1);

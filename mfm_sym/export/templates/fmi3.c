@@ -87,6 +87,11 @@ static Instance *instantiate(fmi3String name, fmi3String token, fmi3Boolean logg
 {
     Instance *c;
     if (!name) return NULL;
+    if ((model_exchange && !HAS_MODEL_EXCHANGE) || (!model_exchange && !HAS_CO_SIMULATION)) {
+        if (log) log(env, fmi3Error, "logStatusError", model_exchange ? "this FMU was exported without Model Exchange"
+                                                                      : "this FMU was exported without Co-Simulation");
+        return NULL;
+    }
     if (!token || strcmp(token, INSTANTIATION_TOKEN) != 0) {
         if (log) log(env, fmi3Error, "logStatusError", "the instantiation token does not match this FMU's");
         return NULL;
