@@ -74,14 +74,15 @@ def test_fmu_holds_sources_and_a_binary_but_no_python(arm):
 
 
 def test_sources_build_alone_with_the_c_compiler(arm, tmp_path):
-    """The sources in the FMU are complete: they build on their own with the C compiler."""
+    """The sources in the FMU are complete: they build on their own, free of warnings."""
     from mfm_sym.numeric.build import find_compiler
 
     _, path = arm
     with zipfile.ZipFile(path) as z:
         z.extractall(tmp_path)
     src = tmp_path / "sources"
-    out = subprocess.run([*find_compiler(), "-std=c99", "-fPIC", "-shared", "-fvisibility=hidden", f"-I{src}",
+    out = subprocess.run([*find_compiler(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-fPIC", "-shared",
+                          "-fvisibility=hidden", f"-I{src}",
                           str(src / "fmi2.c"), "-o", str(tmp_path / "x.so"), "-lm"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
 

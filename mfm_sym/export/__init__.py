@@ -3,6 +3,7 @@
 * :func:`export_fmu` — an FMU with Model Exchange and/or Co-Simulation, generated C inside
   (:mod:`mfm_sym.export.fmu`);
 * :func:`interface_of` — the variables such an FMU declares (:mod:`mfm_sym.export.variables`);
+* :mod:`mfm_sym.export.jacobians` — its exact directional derivatives;
 * :func:`write_osp_model_description` — the Open Simulation Platform's description of its
   power bonds (:mod:`mfm_sym.export.osp`).
 """

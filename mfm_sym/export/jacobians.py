@@ -118,7 +118,7 @@ static void rpy_derivative(const double *R, const double *dR, double *d)
 static int jacobian_product(Model *m, const unsigned int *unknown, size_t nu, const unsigned int *known, size_t nk,
                             const double *seed, double *result)
 {
-    static double J[(NU + NQ + 2) * NZ];
+    double J[(NU + NQ + 2) * NZ];
     double s[NZ], dr[NU], dydot[NY], dout[NOUTA], drpy[3 * (NROT > 0 ? NROT : 1)], mm[NU * (NU + 1) / 2];
     double f[NU], qd[NQ > 0 ? NQ : 1], dK = 0.0, dU = 0.0, *dy = s;
     size_t i;

@@ -71,11 +71,6 @@ class FmuInterface:
     variables: list[Variable] = field(default_factory=list)
     power_bonds: list[tuple[str, str, str]] = field(default_factory=list)  #: (name, effort, flow)
 
-    @property
-    def states(self) -> list[Variable]:
-        return [v for v in self.variables if v.vr in range(1 + len(self.parameter_names),
-                                                            1 + len(self.parameter_names) + len(self.state_names))]
-
     def variable(self, name: str) -> Variable:
         for v in self.variables:
             if v.name == name:

@@ -36,7 +36,13 @@ static void model_reset(Model *m, Reporter report, void *env)
     m->mode = MODE_INSTANTIATED;
     m->report = report;
     m->env = env;
-    mark_rotations();
+    /* the rotation mask of model.c's Lie-group RK4, shared by the instances: written once, at the first
+       instantiation, so that an instance stepping in another thread never sees it being rewritten */
+    static int rotations_marked = 0;
+    if (!rotations_marked) {
+        mark_rotations();
+        rotations_marked = 1;
+    }
 }
 
 static int model_error(Model *m, const char *text)
