@@ -14,6 +14,7 @@ its parent, if it has one); the kinetic, potential and total energy.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -102,6 +103,7 @@ def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs:
                  initial: Mapping[str, object] | None = None, step: float = 0.01) -> FmuInterface:
     """The variables of the FMU of ``derived``: parameters with start values (``parameters`` over the
     model's defaults), the ``inputs`` (default: the model's actuators), states, derivatives, outputs."""
+    from ..numeric.interface import NumericBackend
     from ..simulation.layout import initial_state
 
     model = derived.model
@@ -141,15 +143,9 @@ def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs:
         raise ExportError(f"the internal step must be a positive number, got {step!r}")
     kinds = _parameter_kinds(system, inputs)
 
-    class _Layout:  # what initial_state reads of a numeric backend
-        pass
-
-    lay = _Layout()
-    lay.model = model
-    lay.coordinates = [e.symbol.name for e in system.coordinates]
-    lay.speeds = [e.symbol.name for e in system.speeds]
-    from ..numeric.interface import NumericBackend
-
+    # what initial_state reads of a numeric backend: the model, the state's names, R = I and zero angles
+    lay = SimpleNamespace(model=model, coordinates=[e.symbol.name for e in system.coordinates],
+                          speeds=[e.symbol.name for e in system.speeds])
     lay.initial_configuration = lambda: NumericBackend.initial_configuration(lay)
     q0, u0 = initial_state(lay, initial)
     outputs = _outputs(system)
