@@ -108,3 +108,14 @@ def test_fmi3_directional_derivatives_equal_linearize(arm3):
     assert np.allclose(col, B[:, 1], rtol=1e-10, atol=1e-12)
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_fmi3_model_exchange_projects_R_onto_SO3_at_step_events(tmp_path):
+    path = str(export_fmu(derive(models.heavy_top()), tmp_path / "top.fmu", fmi_version=3,
+                          initial={"roll1": 0.3, "omega1_3": 30.0}, directional_derivatives=False))
+    names = [f"R1_{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)]
+    me = simulate_fmu(path, fmi_type="ModelExchange", relative_tolerance=1e-5, stop_time=5.0, output_interval=0.01,
+                      output=names, record_events=True)
+    R = np.stack([me[n] for n in names], axis=-1).reshape(-1, 3, 3)
+    err = np.abs(np.einsum("nki,nkj->nij", R, R) - np.eye(3)).max(axis=(1, 2))
+    assert err[1::2].max() > 1e-8 and err[2::2].max() <= 1e-14  # before and after each step event
