@@ -507,6 +507,8 @@ def test_cli_exports_a_model_file_and_a_urdf_and_one_interface_only(tmp_path, ca
     assert md.coSimulation is not None and md.modelExchange is None
     v = {x.name: x for x in md.modelVariables}
     assert float(v["L1"].start) == 1.0 and float(v["theta1"].start) == 1.0  # the file's parameters and [initial]
+    assert (v["L1"].unit, v["g"].unit, v["theta1.rate"].unit, v["solver.internal_step"].unit) == ("m", "m/s^2",
+                                                                                                  "rad/s", "s")
     res = simulate_fmu(str(out), stop_time=1.0, output=["energy.total"])
     E = res["energy.total"]
     assert abs(E[-1] - E[0]) < 1e-7 * abs(E[0])  # no friction: the energy is kept (to RK4 at 0.01 s)

@@ -10,6 +10,8 @@ exact Jacobians. ``--osp`` also writes
 
 from __future__ import annotations
 
+import os
+
 __all__ = ["register", "cmd_export_fmu"]
 
 
@@ -39,10 +41,15 @@ def cmd_export_fmu(args) -> int:
         inputs = [n.strip() for item in args.input for n in item.split(",") if n.strip()]
         if inputs == ["none"]:
             inputs = []
+    units = {}
+    if os.path.isfile(args.model) and not args.model.lower().endswith(".urdf"):  # a model file: its units
+        from ..model_file import load_model_file
+
+        units = {k: v for k, v in load_model_file(args.model).units.items() if k in dm.parameters}
     with Progress(f"exporting {dm.model.name} (FMI {args.fmi}, {args.kind})", enabled=not args.quiet):
         path = export_fmu(dm, args.out, fmi_version=args.fmi, kind=args.kind, parameters=params,
                           inputs=inputs, initial=initial, step=args.step, stop_time=args.stop_time,
-                          directional_derivatives=not args.no_directional_derivatives)
+                          directional_derivatives=not args.no_directional_derivatives, units=units)
     print(f"wrote {path}")
     if args.osp:
         try:

@@ -172,6 +172,7 @@ def export_fmu(
     step: float = 0.01,
     stop_time: float = 10.0,
     directional_derivatives: bool = True,
+    units: Mapping[str, str] | None = None,
 ) -> Path:
     """Write the FMU of ``model`` (a Model or DerivedModel) to ``path`` and return the path.
 
@@ -182,7 +183,8 @@ def export_fmu(
     (``roll1``, ``theta1``, …); ``step`` the internal step of Co-Simulation [s]; ``stop_time`` the
     DefaultExperiment's; ``directional_derivatives`` the exact Jacobians in C
     (:mod:`mfm_sym.export.jacobians`; their symbolic differentiation takes seconds for the
-    ship–crane). Raises :class:`~mfm_sym.export.ExportError` for a bad option, or a model with nothing to
+    ship–crane); ``units`` the parameters' units by name (a model file's; joint, position and angle
+    outputs carry rad, m, rad/s, m/s). Raises :class:`~mfm_sym.export.ExportError` for a bad option, or a model with nothing to
     integrate, with a message that names it.
     """
     from ..derivation import DerivedModel, derive
@@ -199,7 +201,7 @@ def export_fmu(
     path = Path(path)
     if path.suffix != ".fmu":
         raise ExportError(f"{path}: an FMU's file name ends in .fmu")
-    itf = interface_of(model, parameters, inputs, initial, step)
+    itf = interface_of(model, parameters, inputs, initial, step, units)
     from ..codegen.c import c_prefix
 
     identifier = c_prefix(itf.system)

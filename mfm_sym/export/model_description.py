@@ -32,6 +32,15 @@ def _attrs(**kw) -> dict[str, str]:
     return {k: v for k, v in kw.items() if v is not None}
 
 
+def _unit_definitions(root: ET.Element, itf: FmuInterface) -> None:
+    """One Unit per unit name used (a name only: model files give units as free text)."""
+    units = sorted({v.unit for v in itf.variables if v.unit})
+    if units:
+        ud = ET.SubElement(root, "UnitDefinitions")
+        for u in units:
+            ET.SubElement(ud, "Unit", name=u)
+
+
 def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind: str, stop_time: float = 10.0,
                            directional_derivatives: bool = False) -> str:
     """The FMI 2.0 modelDescription.xml."""
@@ -49,6 +58,7 @@ def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind:
         cs = ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true"})
         files = ET.SubElement(cs, "SourceFiles")
         ET.SubElement(files, "File", name="fmi2.c")
+    _unit_definitions(root, itf)
     ET.SubElement(root, "DefaultExperiment", startTime="0", stopTime=_num(stop_time), stepSize=_num(itf.step))
     mv = ET.SubElement(root, "ModelVariables")
     index: dict[int, int] = {}
@@ -59,7 +69,7 @@ def fmi2_model_description(itf: FmuInterface, identifier: str, token: str, kind:
         sv = ET.SubElement(mv, "ScalarVariable", _attrs(
             name=v.name, valueReference=str(v.vr), description=v.description or None, causality=v.causality,
             variability=v.variability, initial=v.initial))
-        ET.SubElement(sv, "Real", _attrs(start=None if v.start is None else _num(v.start),
+        ET.SubElement(sv, "Real", _attrs(unit=v.unit, start=None if v.start is None else _num(v.start),
                                          derivative=None if v.derivative_of is None else str(index[v.derivative_of])))
     ms = ET.SubElement(root, "ModelStructure")
     outputs = [v for v in itf.variables if v.causality == "output"]
@@ -89,12 +99,13 @@ def fmi3_model_description(itf: FmuInterface, identifier: str, token: str, kind:
         ET.SubElement(root, "ModelExchange", {**common, "needsCompletedIntegratorStep": "true"})
     if kind in ("cs", "both"):
         ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true"})
+    _unit_definitions(root, itf)
     ET.SubElement(root, "DefaultExperiment", startTime="0", stopTime=_num(stop_time), stepSize=_num(itf.step))
     mv = ET.SubElement(root, "ModelVariables")
     for v in itf.variables:
         ET.SubElement(mv, "Float64", _attrs(
             name=v.name, valueReference=str(v.vr), description=v.description or None, causality=v.causality,
-            variability=v.variability, initial=v.initial, start=None if v.start is None else _num(v.start),
+            variability=v.variability, initial=v.initial, unit=v.unit, start=None if v.start is None else _num(v.start),
             derivative=None if v.derivative_of is None else str(v.derivative_of)))
     ms = ET.SubElement(root, "ModelStructure")
     outputs = [v for v in itf.variables if v.causality == "output"]

@@ -52,6 +52,7 @@ class Output:
     name: str
     description: str
     c_value: str
+    unit: str | None = None
 
 
 @dataclass
@@ -69,6 +70,7 @@ class FmuInterface:
     state_start: list[float]
     outputs: list[Output]
     step: float
+    units: dict[str, str] = field(default_factory=dict)  #: unit of a parameter by name (a model file's)
     variables: list[Variable] = field(default_factory=list)
     power_bonds: list[tuple[str, str, str]] = field(default_factory=list)  #: (name, effort, flow)
 
@@ -100,9 +102,11 @@ def _parameter_kinds(system: System, inputs: Sequence[str]) -> dict[str, str]:
 
 
 def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs: Sequence[str] | None = None,
-                 initial: Mapping[str, object] | None = None, step: float = 0.01) -> FmuInterface:
+                 initial: Mapping[str, object] | None = None, step: float = 0.01,
+                 units: Mapping[str, str] | None = None) -> FmuInterface:
     """The variables of the FMU of ``derived``: parameters with start values (``parameters`` over the
-    model's defaults), the ``inputs`` (default: the model's actuators), states, derivatives, outputs."""
+    model's defaults) and ``units`` (by name, e.g. a model file's), the ``inputs`` (default: the model's
+    inputs, i.e. its actuators unless it names others), states, derivatives, outputs."""
     from ..numeric.interface import NumericBackend
     from ..simulation.layout import initial_state
 
@@ -139,6 +143,10 @@ def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs:
         v = values[n]
         if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)) or not np.isfinite(v):
             raise ExportError(f"model {model.name!r}: parameter {n} = {v!r} is not a finite number")
+    units = {k: str(v) for k, v in (units or {}).items() if v}
+    odd = sorted(set(units) - set(names))
+    if odd:
+        raise ExportError(f"model {model.name!r}: units given for unknown parameter(s) {', '.join(odd)}")
     if not (isinstance(step, (int, float)) and np.isfinite(step) and step > 0):
         raise ExportError(f"the internal step must be a positive number, got {step!r}")
     kinds = _parameter_kinds(system, inputs)
@@ -151,7 +159,7 @@ def interface_of(derived, parameters: Mapping[str, float] | None = None, inputs:
     outputs = _outputs(system)
     itf = FmuInterface(model.name, model.description, system, names, [float(values[n]) for n in names],
                        [kinds[n] for n in names], inputs, lay.coordinates + lay.speeds,
-                       [float(v) for v in np.concatenate([q0, u0])], outputs, float(step))
+                       [float(v) for v in np.concatenate([q0, u0])], outputs, float(step), units)
     itf.variables = _variables(itf)
     itf.power_bonds = _power_bonds(itf)
     return itf
@@ -192,21 +200,21 @@ def _outputs(system: System) -> list[Output]:
                 value, rate, how = f"pres[{3 * k}]", f"pres[{3 * k + 1}]", "prescribed"
             else:
                 value, rate, how = f"y[{free_q.index(q)}]", f"y[{nq + free_u.index(model.speed_of(q))}]", "free"
-            out.append(Output(f"{q.name}.{what}", f"joint of {b.name}: {what} {q.name} [{unit}] ({how})", value))
-            out.append(Output(f"{q.name}.rate", f"joint of {b.name}: rate of {q.name} [{unit}/s] ({how})", rate))
+            out.append(Output(f"{q.name}.{what}", f"joint of {b.name}: {what} {q.name} ({how})", value, unit))
+            out.append(Output(f"{q.name}.rate", f"joint of {b.name}: rate of {q.name} ({how})", rate, f"{unit}/s"))
         if isinstance(j, Free):
             for i, s in enumerate(b.x):
                 out.append(Output(f"{b.name}.x{i + 1}", f"position of the centre of mass of {b.name}, inertial "
-                                  f"component {i + 1} [m]", f"y[{free_q.index(s)}]"))
+                                  f"component {i + 1}", f"y[{free_q.index(s)}]", "m"))
         if isinstance(j, (Free, Spherical)) and model.dim == 3:
             r = [rb.body for rb in system.rotations].index(b.name)
             rel = f" relative to {b.parent}" if b.parent else ""
             for k, a in enumerate(("roll", "pitch", "yaw")):
-                out.append(Output(f"{b.name}.{a}", f"{a} of {b.name}{rel} (R = R3(yaw) R2(pitch) R1(roll)) [rad]",
-                                  f"rpy[{3 * r + k}]"))
+                out.append(Output(f"{b.name}.{a}", f"{a} of {b.name}{rel} (R = R3(yaw) R2(pitch) R1(roll))",
+                                  f"rpy[{3 * r + k}]", "rad"))
         elif isinstance(j, (Free, Spherical)):
             s = b.coordinates[-1]
-            out.append(Output(f"{b.name}.angle", f"rotation angle of {b.name} [rad]", f"y[{free_q.index(s)}]"))
+            out.append(Output(f"{b.name}.angle", f"rotation angle of {b.name}", f"y[{free_q.index(s)}]", "rad"))
     out.append(Output("energy.kinetic", "kinetic energy K (Eq. 38)", "e[0]"))
     out.append(Output("energy.potential", "potential energy U of gravity and springs", "e[1]"))
     out.append(Output("energy.total", "total energy K + U", "e[0] + e[1]"))
@@ -215,13 +223,14 @@ def _outputs(system: System) -> list[Output]:
 
 def _variables(itf: FmuInterface) -> list[Variable]:
     s = itf.system
-    vs = [Variable("time", 0, "independent", "continuous", "time [s]")]
+    vs = [Variable("time", 0, "independent", "continuous", "time", unit="s")]
     roles = {e.symbol.name: e.description for e in s.parameters}
     for i, (n, v, kind) in enumerate(zip(itf.parameter_names, itf.parameter_start, itf.parameter_kind)):
+        unit = itf.units.get(n)
         if kind == "input":
-            vs.append(Variable(n, 1 + i, "input", "continuous", roles[n], v))
+            vs.append(Variable(n, 1 + i, "input", "continuous", roles[n], v, unit=unit))
         else:
-            vs.append(Variable(n, 1 + i, "parameter", kind, roles[n], v, "exact"))
+            vs.append(Variable(n, 1 + i, "parameter", kind, roles[n], v, "exact", unit=unit))
     base = 1 + len(itf.parameter_names)
     desc = [e.description for e in s.coordinates + s.speeds]
     ny = len(itf.state_names)
@@ -232,10 +241,10 @@ def _variables(itf: FmuInterface) -> list[Variable]:
                            None, None, base + k))
     o = base + 2 * ny
     for k, out in enumerate(itf.outputs):
-        vs.append(Variable(out.name, o + k, "output", "continuous", out.description))
+        vs.append(Variable(out.name, o + k, "output", "continuous", out.description, unit=out.unit))
     vs.append(Variable("solver.internal_step", o + len(itf.outputs), "parameter", "fixed",
-                       "Co-Simulation: the step of the Lie-group RK4 inside fmi2DoStep / fmi3DoStep [s]",
-                       itf.step, "exact"))
+                       "Co-Simulation: the step of the Lie-group RK4 inside fmi2DoStep / fmi3DoStep",
+                       itf.step, "exact", unit="s"))
     return vs
 
 
