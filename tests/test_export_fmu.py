@@ -539,3 +539,33 @@ def test_no_compiler_is_one_clear_error(tmp_path, monkeypatch):
     with pytest.raises(ExportError, match="could not build the FMU mfm_two_link_arm"):
         export_fmu(derive(models.two_link_arm()), tmp_path / "a.fmu", directional_derivatives=False)
     assert not list(tmp_path.iterdir())
+
+
+def test_fmu_state_get_set_and_serialize_replay_a_step(arm):
+    """canGetAndSetFMUstate and canSerializeFMUstate: a saved state replays the same steps."""
+    from fmpy import extract, instantiate_fmu
+
+    _, path = arm
+    md = read_model_description(path)
+    fmu = instantiate_fmu(extract(path), md, fmi_type="CoSimulation")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr["theta1"], vr["tau1"]], [1.0, 0.3])
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 0.25)
+    state = fmu.getFMUstate()
+    blob = fmu.serializeFMUstate(state)
+    fmu.doStep(0.25, 0.25)
+    first = fmu.getReal([vr["theta1.angle"], vr["theta2.rate"]])
+    fmu.setFMUstate(state)
+    fmu.doStep(0.25, 0.25)
+    assert fmu.getReal([vr["theta1.angle"], vr["theta2.rate"]]) == first
+    restored = fmu.deSerializeFMUstate(blob)
+    fmu.setFMUstate(restored)
+    fmu.doStep(0.25, 0.25)
+    assert fmu.getReal([vr["theta1.angle"], vr["theta2.rate"]]) == first
+    fmu.freeFMUstate(state)
+    fmu.freeFMUstate(restored)
+    fmu.terminate()
+    fmu.freeInstance()

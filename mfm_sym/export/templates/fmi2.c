@@ -234,6 +234,7 @@ FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate sta
     INSTANCE
     if (!state) return fmi2Error;
     c->m = *(Model *)state;
+    c->m.report = report; /* a state may come from another process: its pointers are this instance's */
     c->m.env = c;
     return fmi2OK;
 }

@@ -306,6 +306,7 @@ FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state
     INSTANCE
     if (!state) return fmi3Error;
     c->m = *(Model *)state;
+    c->m.report = report; /* a state may come from another process: its pointers are this instance's */
     c->m.env = c;
     return fmi3OK;
 }
