@@ -12,8 +12,8 @@ local C compiler (``$CC``, cc, gcc or clang). No Python runs inside.
 
 Variables (:mod:`mfm_sym.export.variables`): the parameters with the model's default values as
 start values — ``fixed`` if the mass matrix, the kinematics or a prescribed motion reads them,
-``tunable`` if only the forcing does —, the inputs (default: the model's actuators, e.g. the
-motor torques tau1, tau2), the states y = [q, u] and their derivatives, the outputs (joint
+``tunable`` if only the forcing does —, the inputs (default: the model's inputs,
+:attr:`mfm_sym.model.Model.inputs`: its motors, e.g. the torques tau1, tau2, unless it names others), the states y = [q, u] and their derivatives, the outputs (joint
 angles and rates, position and roll/pitch/yaw of free and spherical bodies, the energy) and
 ``solver.internal_step``.
 
@@ -49,7 +49,7 @@ KINDS = ("me", "cs", "both")
 #: the FMI versions written
 FMI_VERSIONS = (2, 3)
 
-#: |R^T R - I| above which Model Exchange asks for a step event that projects R onto SO(3)
+#: ‖RᵀR − I‖ above which Model Exchange asks for a step event that projects R onto SO(3)
 PROJECTION_TOLERANCE = 1e-10
 
 
