@@ -9,8 +9,8 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 import pytest
@@ -266,7 +266,7 @@ def test_ship_at_sea_model_exchange_with_cvode_equals_simulate_to_1e6_over_60_s(
 
 def test_model_exchange_projects_R_onto_SO3_at_step_events(top):
     """A loose CVode tolerance lets R drift off SO(3); the FMU's step events project it back."""
-    dm, path = top
+    _, path = top
     names = [f"R1_{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)]
     me = simulate_fmu(path, fmi_type="ModelExchange", relative_tolerance=1e-5, stop_time=5.0, output_interval=0.01,
                       output=names + ["energy.total"], record_events=True)

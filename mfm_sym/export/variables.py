@@ -18,7 +18,6 @@ from types import SimpleNamespace
 from typing import Mapping, Sequence
 
 import numpy as np
-import sympy as sp
 
 from ..codegen.system import CodegenError, System
 from ..model import Free, Prismatic, Revolute, Spherical
