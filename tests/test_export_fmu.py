@@ -569,3 +569,43 @@ def test_fmu_state_get_set_and_serialize_replay_a_step(arm):
     fmu.freeFMUstate(restored)
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_two_instances_step_independently_and_fixed_parameters_stay_fixed(top):
+    """Two instances of one FMU in one process (canBeInstantiatedOnlyOncePerProcess=false) keep their own
+    states; after initialization a fixed parameter is refused, a tunable one (g: only the forcing reads it)
+    is taken."""
+    from fmpy import extract, instantiate_fmu
+    from fmpy.fmi1 import FMICallException
+
+    _, path = top
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    folder = extract(path)
+
+    def start(roll):
+        fmu = instantiate_fmu(folder, md, fmi_type="CoSimulation")
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.setReal([vr["R1_22"], vr["R1_23"], vr["R1_32"], vr["R1_33"]],
+                    [np.cos(roll), -np.sin(roll), np.sin(roll), np.cos(roll)])
+        fmu.exitInitializationMode()
+        return fmu
+
+    def run(fmus, n=20):
+        out = [[] for _ in fmus]
+        for k in range(n):
+            for f, o in zip(fmus, out):
+                f.doStep(0.05 * k, 0.05)
+                o.append(f.getReal([vr["top.roll"], vr["omega1_1"]]))
+        return [np.array(o) for o in out]
+
+    a, b = start(0.3), start(-0.1)
+    together = run([a, b])
+    alone = [run([start(0.3)])[0], run([start(-0.1)])[0]]
+    assert np.array_equal(together[0], alone[0]) and np.array_equal(together[1], alone[1])
+    assert not np.allclose(together[0], together[1])
+    with pytest.raises(FMICallException):
+        a.setReal([vr["m"]], [2.0])
+    a.setReal([vr["g"]], [1.62])  # the top on the Moon, from now on
+    assert a.getReal([vr["g"]]) == [1.62]
