@@ -526,7 +526,7 @@ class DerivedModel:
                                        max_iter=max_iter, backend=backend)
 
     def to_casadi(self):
-        """The equations and their exact Jacobians as ``casadi.Function``s with named arguments t, q, u,
+        """The equations and their exact Jacobians as ``casadi.Function`` objects with named arguments t, q, u,
         p (parameters that are not inputs), w (inputs) (:mod:`mfm_sym.codegen.casadi`; needs casadi)."""
         cache = self.__dict__.get("_casadi")
         if cache is None:
