@@ -14,7 +14,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, needs_compiler
+from compiled_models import CACHE, compiled, derived, needs_compiler
 from mfm_sym import derive, models
 from mfm_sym.linearization import EquilibriumError
 from mfm_sym.model import ModelError
@@ -43,16 +43,12 @@ def _jr_inverse(th):
 
 @lru_cache(maxsize=None)
 def _derived(name: str):
-    build = {"ship_crane": models.ship_crane, "heavy_top": models.heavy_top,
-             "two_link_arm": models.two_link_arm,
-             "at_sea": models.ship_crane_at_sea,
-             "at_sea_actuated": None}[name]
-    if build is None:  # the one derivation the roll-mode functions share
+    if name in ("ship_crane", "heavy_top", "two_link_arm", "ship_crane_at_sea", "planar_free_arm", "top_with_rail"):  # shared with other test modules
+        return derived(name), compiled(name)
+    if name == "at_sea_actuated":  # the one derivation the roll-mode functions share
         from mfm_sym.thesis.roll_mode import derived_actuated_at_sea
 
         dm = derived_actuated_at_sea()
-    else:
-        dm = derive(build())
     return dm, dm.compile(cache_dir=CACHE)
 
 
@@ -148,9 +144,18 @@ def test_spherical_root_and_a_planar_model_against_central_differences():
     assert dm.inputs == ["tau1", "tau2"] and B.shape == (4, 2)
 
 
+@pytest.mark.parametrize("name", ["planar_free_arm", "top_with_rail"])
+def test_planar_free_base_and_a_spherical_top_with_a_prescribed_rail(name):
+    """A 2D free base (x, y, θ: plain coordinates), and a spherical root with a prescribed slider and a motor."""
+    dm, _ = _derived(name)
+    rng = np.random.default_rng(9)
+    p = {n: float(rng.uniform(0.5, 1.5)) for n in dm.parameters}
+    _check_against_differences(name, p, t=0.8, seed=10)
+
+
 def test_prescribed_motion_at_a_later_time_against_central_differences():
     """The ship afloat with the crane slewing and the boom luffing (prescribed), at t = 7.3 s."""
-    _check_against_differences("at_sea", models.default_parameters("ship_crane_at_sea"), t=7.3, seed=6)
+    _check_against_differences("ship_crane_at_sea", models.default_parameters("ship_crane_at_sea"), t=7.3, seed=6)
 
 
 def _boom_geometry(p, q, names, phi, xi):
@@ -328,3 +333,18 @@ def test_roll_mode_with_the_crane_slewed_and_the_hydrostatic_estimate():
     assert ahead.hydrostatic_period == pytest.approx(roll_natural_period(), rel=1e-6)
     with pytest.raises(Exception, match="no positive roll stiffness|unknown parameter"):
         roll_mode(0.0, 0.0, {"GMt": -1.0})
+
+
+def test_the_page_roll_readout_from_the_linearised_mode():
+    """The 3D page's parameter set (with its excitation names) gives the held-crane roll mode; the
+    page's own recipe (beyond.roll_natural_period, no damping, no products of inertia) agrees to 0.2 %."""
+    from mfm_sym import webview
+    from mfm_sym.thesis.beyond import roll_natural_period
+    from mfm_sym.thesis.roll_mode import roll_readout
+
+    for GMt in (14.36, 3.7):
+        params = webview.page_parameters({"GMt": GMt})
+        r = roll_readout(params)
+        assert r["natural_period"] == pytest.approx(roll_natural_period(params), rel=2e-3)
+        assert r["hydrostatic_period"] == pytest.approx(roll_natural_period(params), rel=1e-6)
+        assert 0 < r["damping_ratio"] < 0.5 and r["period"] > r["natural_period"]

@@ -30,7 +30,10 @@ import numpy as np
 
 from .reproduction import ReproductionError
 
-__all__ = ["RollMode", "roll_mode", "roll_mode_map", "derived_actuated_at_sea", "plot_roll_period_map"]
+__all__ = ["RollMode", "roll_mode", "roll_mode_map", "roll_readout", "derived_actuated_at_sea", "plot_roll_period_map"]
+
+#: parameters of the prescribed-motion model (the 3D page's) that do not act on the held crane's roll mode
+EXCITATION_PARAMETERS = ("phi_rate", "A", "T_boom")
 
 
 @lru_cache(maxsize=None)
@@ -132,27 +135,40 @@ def roll_mode(phi: float = 0.0, xi: float = 0.0, parameters: Mapping[str, float]
                     dict(eq.inputs))
 
 
+def roll_readout(parameters: Mapping[str, float] | None = None, phi: float = 0.0, xi: float = 0.0) -> dict[str, float]:
+    """The roll-period read-out of the 3D page (:mod:`mfm_sym.webview`) for its parameter set: the
+    linearised roll mode with the crane and boom held (default: along the bow). The excitation
+    parameters of the page's model (:data:`EXCITATION_PARAMETERS`) are ignored. Keys: ``period``,
+    ``natural_period``, ``damping_ratio``, ``hydrostatic_period`` (s), ``heel`` (rad)."""
+    held = {k: v for k, v in (parameters or {}).items() if k not in EXCITATION_PARAMETERS}
+    m = roll_mode(phi, xi, held)
+    return {"period": m.period, "natural_period": m.natural_period, "damping_ratio": m.damping_ratio,
+            "hydrostatic_period": m.hydrostatic_period, "heel": m.heel}
+
+
 def roll_mode_map(phis: Sequence[float], xis: Sequence[float],
                   parameters: Mapping[str, float] | None = None) -> list[list[RollMode]]:
     """:func:`roll_mode` on the grid ``xis`` × ``phis`` (rows: ξ)."""
     return [[roll_mode(ph, x, parameters) for ph in phis] for x in xis]
 
 
-def plot_roll_period_map(grid: Sequence[Sequence[RollMode]], path=None):
-    """Roll period (linearised and hydrostatic) and damping ratio against φ, one line per ξ."""
+def plot_roll_period_map(grid: Sequence[Sequence[RollMode]], path=None, fig=None):
+    """Roll period (linearised and hydrostatic) and damping ratio against φ, one line per ξ, drawn
+    into ``fig`` (e.g. ``plt.figure()`` in a notebook; default a new 9 × 3.6 in figure), saved to ``path``."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
+    fig = fig if fig is not None else Figure(figsize=(9.0, 3.6), layout="constrained")
     ax1, ax2 = fig.subplots(1, 2)
     for row in grid:
         ph = np.degrees([m.phi for m in row])
         lab = f"ξ = {math.degrees(row[0].xi):.0f}°"
-        line, = ax1.plot(ph, [m.period for m in row], label=lab + " (linearised)")
-        ax1.plot(ph, [m.hydrostatic_period for m in row], "--", color=line.get_color(), label=lab + " (hydrostatic)")
+        line, = ax1.plot(ph, [m.period for m in row], label=lab)
+        ax1.plot(ph, [m.hydrostatic_period for m in row], "--", color=line.get_color())
         ax2.plot(ph, [m.damping_ratio for m in row], color=line.get_color(), label=lab)
     ax1.set_xlabel("slew angle φ (deg)")
     ax1.set_ylabel("roll period (s)")
-    ax1.legend(fontsize=7)
+    ax1.set_title("linearised (solid), hydrostatic estimate (dashed)", fontsize=9)
+    ax1.legend(fontsize=7, loc="upper left")
     ax2.set_xlabel("slew angle φ (deg)")
     ax2.set_ylabel("damping ratio ζ of the roll mode")
     ax2.legend(fontsize=7)
