@@ -82,6 +82,7 @@ sphinx:
       - sphinxcontrib.bibtex   # {cite} roles; the works are in references.bib
     bibtex_bibfiles: [references.bib]
     bibtex_reference_style: author_year
+      - sphinx.ext.autodoc   # the API reference (api_reference.md), from the installed package's docstrings
     html_static_path: [vendor]
     # Live cells ("Live cells" in book/README.md): book/build.py copies live.js, the
     # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.
@@ -92,3 +93,12 @@ sphinx:
     nb_merge_streams: true
     html_show_sphinx: false
     language: en
+    # API reference: signatures without type hints (the docstrings state shapes and types); references
+    # to other libraries and to modules the reference leaves out are plain text (no intersphinx offline)
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    nitpick_ignore_regex:
+      - ["py:.*", '(numpy|scipy|sympy|matplotlib|ctypes|pathlib|typing)(\..*)?']
+      - ["py:.*", 'mfm_sym\.(progress|hydrostatics|thesis|printing|lie)(\..*)?']
+      - ["py:.*", '(Model|Revolute|Prismatic|Free|NumericBackend|DerivedModel|NUMERIC_TOLERANCE)(\..*)?']
+      - ["py:.*", 'mfm_sym\.(DerivedModel\.compile|numeric\.CompiledModel|exercises\.bank\.Exercise)']

@@ -50,3 +50,4 @@ parts:
       - file: glossary
       - file: references
       - file: contributing
+      - file: api_reference
