@@ -345,3 +345,214 @@ class Jacobians:
         worst = int(np.argmax(np.abs(r)))
         raise EquilibriumError(f"model {m.name!r}: no static equilibrium found in {max_iter} Newton steps; "
                                f"residual max |u̇| = {res:.3g} (largest in the row of {dm.speeds[worst]})")
+
+
+# ---------------------------------------------------------------------------------- modal analysis
+# (additive: modes of the linearisation, the state-space eigenproblem and the undamped K φ = ω² M* φ)
+
+__all__ += ["Mode", "ModalAnalysis", "NormalModes", "modal_analysis", "normal_modes"]
+
+
+def _shape(names: Sequence[str], v: np.ndarray) -> dict[str, complex]:
+    """The configuration part of an eigenvector scaled so that its largest component is 1."""
+    k = int(np.argmax(np.abs(v)))
+    v = v / v[k] if abs(v[k]) > 0 else v
+    return {n: complex(x) for n, x in zip(names, v)}
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode of δẏ = A δy: the eigenvalue λ (of a pair λ, λ̄ if oscillatory) and its shape.
+
+    ``shape``: the configuration part δq of the eigenvector by tangent coordinate, scaled so that
+    its largest component is 1 (complex: amplitude and phase; real for an undamped mode). The
+    components keep their units (m, rad), so "largest" compares metres with radians.
+    """
+
+    eigenvalue: complex  #: λ, 1/s (Im λ > 0 for an oscillatory mode)
+    shape: dict[str, complex]
+
+    @property
+    def natural_frequency(self) -> float:
+        """ω_n = |λ|, rad/s."""
+        return abs(self.eigenvalue)
+
+    @property
+    def damped_frequency(self) -> float:
+        """ω_d = Im λ, rad/s (0 for an aperiodic mode)."""
+        return float(self.eigenvalue.imag)
+
+    @property
+    def damping_ratio(self) -> float:
+        """ζ = −Re λ/|λ| (nan for λ = 0)."""
+        return -self.eigenvalue.real / abs(self.eigenvalue) if abs(self.eigenvalue) > 0 else math.nan
+
+    @property
+    def period(self) -> float:
+        """Damped period 2π/ω_d, s (inf for an aperiodic mode)."""
+        return 2 * math.pi / self.damped_frequency if self.damped_frequency > 0 else math.inf
+
+    @property
+    def natural_period(self) -> float:
+        """2π/ω_n, s."""
+        return 2 * math.pi / self.natural_frequency if self.natural_frequency > 0 else math.inf
+
+    def share(self, name: str) -> float:
+        """|δq_name| / ‖δq‖ of the shape (how much of the mode is that coordinate, in its units)."""
+        v = np.array(list(self.shape.values()))
+        return float(abs(self.shape[name]) / np.linalg.norm(v))
+
+
+@dataclass(frozen=True)
+class ModalAnalysis:
+    """The eigenvalues and eigenvectors of the linearisation δẏ = A δy + B δw at a state.
+
+    ``coordinates``: the tangent coordinates of δq (A's first rows), ``speeds`` those of δu;
+    ``modes``: the oscillatory modes, one per conjugate pair, by increasing ω_n; ``aperiodic``:
+    the modes with a real λ (rigid-body directions λ = 0, pure decays λ < 0, instabilities λ > 0).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    coordinates: list[str]
+    speeds: list[str]
+    eigenvalues: np.ndarray
+    modes: list[Mode]
+    aperiodic: list[Mode]
+
+    def mode_of(self, name: str) -> Mode:
+        """The oscillatory mode in which the coordinate ``name`` has the largest :meth:`Mode.share`."""
+        if name not in self.coordinates:
+            raise ModelError(f"mode_of: unknown coordinate {name!r}; coordinates: {', '.join(self.coordinates)}")
+        if not self.modes:
+            raise ModelError("mode_of: the linearisation has no oscillatory mode")
+        return max(self.modes, key=lambda m: m.share(name))
+
+
+def _kept(derived, locked: Sequence[str], u) -> tuple[list[str], list[int]]:
+    """Tangent names and speed indices that :meth:`DerivedModel.linearize` keeps with ``locked``."""
+    lin = derived.linear
+    names = list(lin.layout.names)
+    if not locked:
+        return names, list(range(len(derived.speeds)))
+    return [names[i] for i in lin._kept_tangent(locked)], lin._unlocked_speeds(locked, u)
+
+
+def modal_analysis(derived, q, p: Mapping[str, float], inputs=None, *, u=None, t: float = 0.0,
+                   locked: Sequence[str] = (), backend=None, tol: float = 1e-9) -> ModalAnalysis:
+    """Modes of the linearisation at (t, q, u) (default u = 0): the eigenproblem A v = λ v of
+    :meth:`DerivedModel.linearize` (same arguments), split into oscillatory and aperiodic modes.
+
+    For a damped mode λ = −ζ ω_n ± i ω_n √(1 − ζ²). At a state that is not an equilibrium the
+    eigenvalues describe the Jacobian there, not the motion's stability (see the module docstring).
+    Eigenvalues with |Im λ| ≤ ``tol``·max(1, |λ|) count as real.
+
+    >>> from mfm_sym import derive, models
+    >>> dm = derive(models.planar_pendulum())
+    >>> ma = modal_analysis(dm, [0.0], {"m": 1.0, "J": 0.0, "l": 1.0, "g": 9.81})
+    >>> round(ma.modes[0].natural_frequency ** 2, 9)       # g/l
+    9.81
+    """
+    n = len(derived.speeds)
+    u = np.zeros(n) if u is None else np.asarray(u, dtype=float).reshape(-1)
+    A, B = derived.linearize(q, u, p, inputs, t, locked=locked, backend=backend)
+    coords, keep_u = _kept(derived, locked, u)
+    nt = len(coords)
+    lam, vec = np.linalg.eig(A)
+    modes, aperiodic = [], []
+    for k in range(len(lam)):
+        lk = complex(lam[k])
+        v = vec[:nt, k]
+        if np.linalg.norm(v) < 1e-12 * max(1.0, np.linalg.norm(vec[:, k])):
+            v = vec[nt:, k]  # a mode of the speeds alone (no configuration part)
+        if abs(lk.imag) <= tol * max(1.0, abs(lk)):
+            aperiodic.append(Mode(complex(lk.real, 0.0), _shape(coords, v.real if np.isrealobj(v) else v)))
+        elif lk.imag > 0:
+            modes.append(Mode(lk, _shape(coords, v)))
+    modes.sort(key=lambda m: m.natural_frequency)
+    aperiodic.sort(key=lambda m: m.eigenvalue.real)
+    return ModalAnalysis(A, B, coords, [derived.speeds[i] for i in keep_u], lam, modes, aperiodic)
+
+
+@dataclass(frozen=True)
+class NormalModes:
+    """Undamped normal modes K φ = ω² M* φ at a static equilibrium (see :func:`normal_modes`).
+
+    ``M``: M* there; ``K`` = −∂F*/∂δq (stiffness); ``C`` = −∂F*/∂u (the damping the undamped
+    problem leaves out); ``omega_squared`` ascending; ``shapes[:, k]`` the mode φ_k, scaled so that
+    its largest component is 1; ``frequencies`` √(ω²) in rad/s (nan where ω² < 0: unstable).
+    """
+
+    coordinates: list[str]
+    M: np.ndarray
+    K: np.ndarray
+    C: np.ndarray
+    omega_squared: np.ndarray
+    shapes: np.ndarray
+    residual: float  #: max |u̇| at the state (0 at an exact equilibrium)
+
+    @property
+    def frequencies(self) -> np.ndarray:
+        with np.errstate(invalid="ignore"):
+            return np.where(self.omega_squared >= 0, np.sqrt(np.abs(self.omega_squared)), np.nan)
+
+    @property
+    def periods(self) -> np.ndarray:
+        """2π/ω, s (inf for ω = 0)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return 2 * math.pi / self.frequencies
+
+    def shape(self, k: int) -> dict[str, float]:
+        """Mode ``k`` by coordinate name."""
+        return {n: float(x) for n, x in zip(self.coordinates, self.shapes[:, k])}
+
+
+def normal_modes(derived, q, p: Mapping[str, float], inputs=None, *, t: float = 0.0,
+                 locked: Sequence[str] = (), backend=None, symmetry_tol: float = 1e-8) -> NormalModes:
+    """The undamped normal modes at a static equilibrium q (u = 0): K φ = ω² M* φ (Eq. 61 linearised,
+    M* δq̈ = −K δq − C δq̇ with C left out).
+
+    M* is Eq. 61's mass matrix at q, K = −∂F*/∂δq, C = −∂F*/∂u, both read off A of
+    :meth:`DerivedModel.linearize` (K = −M* ∂u̇/∂δq). This needs δq̇ = u at rest (true for
+    joint angles and for a free base: ẋ and δθ̇ = ω); otherwise refused by name. A symmetric K
+    (a conservative system) is solved as a symmetric problem (real ω² and shapes); an asymmetric
+    one (follower loads) is refused: use :func:`modal_analysis`.
+
+    >>> from mfm_sym import derive, models
+    >>> dm = derive(models.planar_pendulum())
+    >>> nm = normal_modes(dm, [0.0], {"m": 2.0, "J": 0.5, "l": 1.0, "g": 9.81})
+    >>> round(float(nm.omega_squared[0]), 9)               # m g l / (J + m l²)
+    7.848
+    """
+    n = len(derived.speeds)
+    u = np.zeros(n)
+    A, _ = derived.linearize(q, u, p, inputs, t, locked=locked, backend=backend)
+    coords, keep_u = _kept(derived, locked, u)
+    nt, nu = len(coords), len(keep_u)
+    if nt != nu or not (np.allclose(A[:nt, :nt], 0, atol=1e-12) and np.allclose(A[:nt, nt:], np.eye(nt), atol=1e-12)):
+        raise ModelError(f"model {derived.model.name!r}: normal_modes needs δq̇ = u at rest (coordinates "
+                         f"{', '.join(coords)}; speeds {', '.join(derived.speeds[i] for i in keep_u)}); "
+                         "use modal_analysis")
+    backend = backend or derived.numeric
+    pv = input_parameters(derived, p, inputs)
+    M, f = backend.mass_matrix_and_forcing(t, np.asarray(q, dtype=float), u, pv)
+    ks = np.array(keep_u, dtype=int)
+    M = M[np.ix_(ks, ks)]
+    residual = float(np.max(np.abs(np.linalg.solve(M, f[ks])))) if nu else 0.0
+    K = -M @ A[nt:, :nt]
+    C = -M @ A[nt:, nt:]
+    scale = max(1.0, float(np.max(np.abs(K))))
+    if not np.allclose(K, K.T, atol=symmetry_tol * scale, rtol=0):
+        i, j = np.unravel_index(int(np.argmax(np.abs(K - K.T))), K.shape)
+        raise ModelError(f"model {derived.model.name!r}: normal_modes: K is not symmetric (K[{coords[i]}, "
+                         f"{coords[j]}] − K[{coords[j]}, {coords[i]}] = {K[i, j] - K[j, i]:.3g}); "
+                         "use modal_analysis")
+    K = 0.5 * (K + K.T)
+    L = np.linalg.cholesky(0.5 * (M + M.T))
+    Li = np.linalg.inv(L)
+    w2, Y = np.linalg.eigh(Li @ K @ Li.T)
+    Phi = Li.T @ Y
+    for k in range(Phi.shape[1]):
+        j = int(np.argmax(np.abs(Phi[:, k])))
+        Phi[:, k] /= Phi[j, k]
+    return NormalModes(coords, M, K, C, w2, Phi, residual)
