@@ -13,6 +13,8 @@ parts:
     chapters:
       - file: ch04_pendulum
       - file: ch05_planar_multibody
+        sections:
+          - file: ch05a_normal_modes
   - caption: Rotations, chains and variations in space
     numbered: true
     chapters:
