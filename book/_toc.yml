@@ -32,6 +32,8 @@ parts:
     chapters:
       - file: ch12_thesis_simplified_model
       - file: ch13_beyond_the_thesis
+        sections:
+          - file: ch13c_coupled_ship_modes
       - file: ch13b_least_roll_slew
       - file: ch14_generated_code
       - file: ch16_robots_from_urdf
