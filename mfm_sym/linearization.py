@@ -466,7 +466,7 @@ def modal_analysis(derived, q, p: Mapping[str, float], inputs=None, *, u=None, t
         if np.linalg.norm(v) < 1e-12 * max(1.0, np.linalg.norm(vec[:, k])):
             v = vec[nt:, k]  # a mode of the speeds alone (no configuration part)
         if abs(lk.imag) <= tol * max(1.0, abs(lk)):
-            aperiodic.append(Mode(complex(lk.real, 0.0), _shape(coords, v.real if np.isrealobj(v) else v)))
+            aperiodic.append(Mode(complex(lk.real, 0.0), _shape(coords, v)))
         elif lk.imag > 0:
             modes.append(Mode(lk, _shape(coords, v)))
     modes.sort(key=lambda m: m.natural_frequency)
