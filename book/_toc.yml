@@ -13,6 +13,8 @@ parts:
     chapters:
       - file: ch04_pendulum
       - file: ch05_planar_multibody
+        sections:
+          - file: ch05a_normal_modes
   - caption: Rotations, chains and variations in space
     numbered: true
     chapters:
@@ -33,6 +35,7 @@ parts:
         sections:
           - file: ch13a_bearing_loads_and_payload
           - file: ch13b_least_roll_slew
+          - file: ch13c_coupled_ship_modes
   - caption: Generated code and robots
     numbered: true
     chapters:
