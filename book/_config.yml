@@ -80,9 +80,9 @@ sphinx:
       - sphinx_book_theme
       - sphinx_exercise
       - sphinxcontrib.bibtex   # {cite} roles; the works are in references.bib
+      - sphinx.ext.autodoc   # the API reference (api_reference.md), from the installed package's docstrings
     bibtex_bibfiles: [references.bib]
     bibtex_reference_style: author_year
-      - sphinx.ext.autodoc   # the API reference (api_reference.md), from the installed package's docstrings
     html_static_path: [vendor]
     # Live cells ("Live cells" in book/README.md): book/build.py copies live.js, the
     # worker, Pyodide and the wheels into _static/live/ after Sphinx has written the pages.
