@@ -16,14 +16,11 @@ from mfm_sym.importers.urdf import urdf_name
 from mfm_sym.numeric.recursive import RecursiveError, RecursiveModel
 
 from .reference import random_rotation
-from .reference.pinocchio_models import PinocchioRobot, pin, robot_file
+from .reference.pinocchio_models import CART, PinocchioRobot, needs_pin, pin, robot_file
 from .ready_models import MODELS, derived
-from .test_urdf import CART, TWO_LINKS, _has_robot_files
+from .test_urdf import TWO_LINKS
 
 TOL = 1e-12
-needs_pin = pytest.mark.skipif(pin is None or not _has_robot_files(),
-                               reason="Pinocchio and example-robot-data (pip install pin example-robot-data) "
-                                      "are not installed")
 
 
 def _random_state(model: Model, rng):

@@ -15,8 +15,7 @@ from mfm_sym import Model, derive
 from mfm_sym.importers.urdf import URDFError, urdf_name
 from mfm_sym.model import ModelError
 
-from .reference import random_rotation
-from .reference.pinocchio_models import PinocchioRobot, pin, robot_file
+from .reference.pinocchio_models import CART, PinocchioRobot, needs_pin, pin, random_urdf_state, robot_file
 
 N_STATES = 20
 TOL = 1e-9
@@ -146,40 +145,12 @@ def test_other_refusals():
 
 # ------------------------------------------------------------------------------------ Pinocchio
 
-def _has_robot_files() -> bool:
-    from importlib.metadata import PackageNotFoundError, distribution
-
-    try:
-        distribution("example-robot-data")
-    except PackageNotFoundError:
-        return False
-    return True
-
-
-needs_pin = pytest.mark.skipif(pin is None or not _has_robot_files(),
-                               reason="Pinocchio and example-robot-data (pip install pin example-robot-data) "
-                                      "are not installed")
-
-
 @lru_cache(maxsize=None)
 def _robot(name: str):
     rel, floating, locked = ROBOTS[name]
     path = robot_file(rel)
     model = Model.from_urdf(path, floating_base=floating, locked=locked)
     return derive(model), PinocchioRobot(path, floating, locked)
-
-
-def _random_state(dm, rng):
-    q = []
-    R = random_rotation(rng, gimbal_limit=1.0)
-    for n in dm.coordinates:
-        if n.startswith("R1_"):
-            q.append(R[int(n[3]) - 1, int(n[4]) - 1])
-        elif n.startswith("x1_"):
-            q.append(rng.uniform(-1, 1))
-        else:
-            q.append(rng.uniform(-math.pi, math.pi))
-    return np.array(q), rng.normal(size=len(dm.speeds)), rng.normal(size=len(dm.speeds))
 
 
 def _relative(a, b) -> float:
@@ -197,7 +168,7 @@ def _worst_against_pinocchio(dm, ref, n_states: int, seed: int) -> dict[str, flo
     rng = np.random.default_rng(seed)
     worst = {"M*": 0.0, "forcing": 0.0, "generalized forces": 0.0}
     for _ in range(n_states):
-        q, u, ud = _random_state(dm, rng)
+        q, u, ud = random_urdf_state(dm, rng)
         qp, v, T, P = ref.state(dm.coordinates, dm.speeds, q, u, names, c_root)
         v_u = P @ v  # Pinocchio's v in our speed order
         assert np.allclose(T @ v_u, u, atol=1e-12)
@@ -222,24 +193,6 @@ def test_robot_against_pinocchio(name):
     worst = _worst_against_pinocchio(dm, ref, N_STATES, seed=12)
     print(f"{name}: worst relative differences from Pinocchio over {N_STATES} states: {worst}")
     assert max(worst.values()) <= TOL, worst
-
-
-CART = """<robot name="cart">
-  <link name="rail"/>
-  <link name="cart"><inertial><origin xyz="0.05 0.02 -0.01" rpy="0.2 -0.1 0.4"/><mass value="3.5"/>
-    <inertia ixx="0.08" ixy="0.004" ixz="-0.002" iyy="0.1" iyz="0.001" izz="0.12"/></inertial></link>
-  <link name="pole"><inertial><origin xyz="0 0.01 -0.4" rpy="0 0 0"/><mass value="0.7"/>
-    <inertia ixx="0.03" ixy="0" ixz="0" iyy="0.031" iyz="0" izz="0.002"/></inertial></link>
-  <link name="slider"><inertial><origin xyz="0 0 0.1"/><mass value="0.4"/>
-    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial></link>
-  <joint name="track" type="prismatic"><parent link="rail"/><child link="cart"/>
-    <origin xyz="0.1 -0.2 0.5" rpy="0.3 0.2 -0.5"/><axis xyz="0.6 0.8 0"/><limit effort="1" velocity="1"/></joint>
-  <joint name="hinge" type="continuous"><parent link="cart"/><child link="pole"/>
-    <origin xyz="0.02 0.1 -0.05" rpy="0 0.7 0"/><axis xyz="0 0 1"/></joint>
-  <joint name="sleeve" type="prismatic"><parent link="pole"/><child link="slider"/>
-    <origin xyz="0 0 -0.6" rpy="1.1 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
-</robot>
-"""
 
 
 @needs_pin

@@ -19,16 +19,21 @@ rnea(q, v, 0) = Tᵀ (M* Ṫ v − forcing).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+import pytest
+
+from . import random_rotation
 
 try:  # the test extra installs pin; a machine without it skips the comparisons with a reason
     import pinocchio as pin
 except ImportError:  # pragma: no cover
     pin = None
 
-__all__ = ["pin", "PinocchioRobot", "robot_file", "tilde"]
+__all__ = ["CART", "pin", "PinocchioRobot", "has_robot_files", "needs_pin", "random_urdf_state", "robot_file",
+           "tilde"]
 
 
 def robot_file(relative: str) -> str:
@@ -40,6 +45,55 @@ def robot_file(relative: str) -> str:
         if str(f).endswith(relative):
             return str(f.locate())
     raise FileNotFoundError(f"example-robot-data ships no {relative}")
+
+
+def has_robot_files() -> bool:
+    """Whether the ``example-robot-data`` wheel is installed."""
+    from importlib.metadata import PackageNotFoundError, distribution
+
+    try:
+        distribution("example-robot-data")
+    except PackageNotFoundError:
+        return False
+    return True
+
+
+needs_pin = pytest.mark.skipif(pin is None or not has_robot_files(),
+                               reason="Pinocchio and example-robot-data (pip install pin example-robot-data) "
+                                      "are not installed")
+
+CART = """<robot name="cart">
+  <link name="rail"/>
+  <link name="cart"><inertial><origin xyz="0.05 0.02 -0.01" rpy="0.2 -0.1 0.4"/><mass value="3.5"/>
+    <inertia ixx="0.08" ixy="0.004" ixz="-0.002" iyy="0.1" iyz="0.001" izz="0.12"/></inertial></link>
+  <link name="pole"><inertial><origin xyz="0 0.01 -0.4" rpy="0 0 0"/><mass value="0.7"/>
+    <inertia ixx="0.03" ixy="0" ixz="0" iyy="0.031" iyz="0" izz="0.002"/></inertial></link>
+  <link name="slider"><inertial><origin xyz="0 0 0.1"/><mass value="0.4"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial></link>
+  <joint name="track" type="prismatic"><parent link="rail"/><child link="cart"/>
+    <origin xyz="0.1 -0.2 0.5" rpy="0.3 0.2 -0.5"/><axis xyz="0.6 0.8 0"/><limit effort="1" velocity="1"/></joint>
+  <joint name="hinge" type="continuous"><parent link="cart"/><child link="pole"/>
+    <origin xyz="0.02 0.1 -0.05" rpy="0 0.7 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="sleeve" type="prismatic"><parent link="pole"/><child link="slider"/>
+    <origin xyz="0 0 -0.6" rpy="1.1 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+</robot>
+"""
+"""Prismatic joints on oblique axes, rotated joint origins and inertial frames (three links)."""
+
+
+def random_urdf_state(dm, rng) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A random (q, u, u̇) of a derived URDF model: a random rotation R1 of a floating base (gimbal-limited),
+    base positions x1 in [-1, 1], joint coordinates in [-π, π], normal speeds and accelerations."""
+    q = []
+    R = random_rotation(rng, gimbal_limit=1.0)
+    for n in dm.coordinates:
+        if n.startswith("R1_"):
+            q.append(R[int(n[3]) - 1, int(n[4]) - 1])
+        elif n.startswith("x1_"):
+            q.append(rng.uniform(-1, 1))
+        else:
+            q.append(rng.uniform(-math.pi, math.pi))
+    return np.array(q), rng.normal(size=len(dm.speeds)), rng.normal(size=len(dm.speeds))
 
 
 def tilde(w) -> np.ndarray:
