@@ -83,7 +83,8 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
-__all__ = ["ModelFile", "ModelFileError", "load_model_file", "parse_model_file", "RESERVED_NAMES"]
+__all__ = ["ModelFile", "ModelFileError", "TomlLines", "load_model_file", "parse_model_file", "parse_toml",
+           "RESERVED_NAMES"]
 
 #: Names a parameter may not take: the time, the constant, the functions of expressions.
 RESERVED_NAMES = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2",
@@ -120,11 +121,13 @@ class ModelFile:
 # ------------------------------------------------------------------------------------ lines
 
 
-class _Lines:
-    """Line numbers of tables and keys in TOML text (best effort; tomllib keeps none).
+class TomlLines:
+    """Where each table header and key of a TOML text is (1-based line numbers; tomllib keeps none).
 
-    Paths are tuples such as ("body", 2, "joint", "axis") (array-of-tables entries counted
-    from 1); :meth:`find` falls back to the enclosing key or table header.
+    Paths are tuples such as ``("body", 2, "joint", "axis")``: entries of arrays of tables are
+    counted from 1, also when nested (``[[part.wrong]]`` belongs to the last ``[[part]]``), and
+    the insides of multi-line strings are skipped. :meth:`find` falls back to the enclosing key
+    or table header. Model files and exercise files both use it for their error messages.
     """
 
     _HEADER = re.compile(r"^\s*(\[\[?)\s*([A-Za-z0-9_.\-\s\"']+?)\s*\]\]?\s*(#.*)?$")
@@ -132,42 +135,71 @@ class _Lines:
 
     def __init__(self, text: str):
         self.lines: dict[tuple, int] = {}
-        counts: dict[str, int] = {}
+        counts: dict[tuple, int] = {}
         prefix: tuple = ()
         depth = 0
+        in_string: str | None = None
         for number, raw in enumerate(text.splitlines(), 1):
-            line = self._strip_strings(raw)
+            if in_string:  # inside a multi-line string: only look for its end
+                if raw.count(in_string) % 2 == 1:
+                    in_string = None
+                continue
+            code = self._without_strings(raw)
             if depth == 0:
-                m = self._HEADER.match(raw)
-                if m:
-                    name = tuple(p.strip().strip("\"'") for p in m.group(2).split("."))
-                    if m.group(1) == "[[":
-                        counts[name[0]] = counts.get(name[0], 0) + 1 if len(name) == 1 else counts.get(name[0], 0)
-                        prefix = (name[0], counts[name[0]], *name[1:])
-                    elif name[0] in counts and len(name) > 1:
-                        prefix = (name[0], counts[name[0]], *name[1:])
-                    else:
-                        prefix = name
+                header = self._HEADER.match(raw)
+                if header:
+                    names = [p.strip().strip("\"'") for p in header.group(2).split(".")]
+                    prefix = self._resolve(names, header.group(1) == "[[", counts)
                     self.lines.setdefault(prefix, number)
                     continue
-                k = self._KEY.match(raw)
-                if k:
-                    key = tuple(p.strip().strip('"') for p in k.group(1).split("."))
-                    self.lines.setdefault((*prefix, *key), number)
-            depth = max(0, depth + line.count("[") + line.count("{") - line.count("]") - line.count("}"))
+                key = self._KEY.match(raw)
+                if key:
+                    path = (*prefix, *(p.strip().strip('"') for p in key.group(1).split(".")))
+                    self.lines.setdefault(path, number)
+            for quote in ('"""', "'''"):
+                if raw.count(quote) % 2 == 1:
+                    in_string = quote
+            depth = max(0, depth + code.count("[") + code.count("{") - code.count("]") - code.count("}"))
 
     @staticmethod
-    def _strip_strings(line: str) -> str:
+    def _resolve(names: list[str], is_array: bool, counts: dict[tuple, int]) -> tuple:
+        path: tuple = ()
+        for k, name in enumerate(names):
+            path = (*path, name)
+            if k == len(names) - 1 and is_array:
+                counts[path] = counts.get(path, 0) + 1
+                path = (*path, counts[path])
+            elif path in counts:
+                path = (*path, counts[path])
+        return path
+
+    @staticmethod
+    def _without_strings(line: str) -> str:
         line = re.sub(r"\"(?:[^\"\\]|\\.)*\"|'[^']*'", "", line)
         return line.split("#", 1)[0]
 
     def find(self, path: tuple) -> int | None:
+        """The line of ``path``, else of the nearest enclosing key or table (None if unknown)."""
         path = tuple(path)
         while path:
             if path in self.lines:
                 return self.lines[path]
             path = path[:-1]
         return None
+
+
+def parse_toml(text: str, source: str, error: type[Exception] = ModelFileError) -> dict:
+    """``tomllib.loads(text)``; a syntax error is raised as ``error`` with the message
+    ``source:line: TOML syntax error (column c): ...``."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        msg = str(exc)
+        m = re.search(r"\s*\(at line (\d+), column (\d+)\)\s*$", msg)
+        if m:
+            raise error(f"{source}:{m.group(1)}: TOML syntax error (column {m.group(2)}): "
+                        f"{msg[:m.start()]}") from None
+        raise error(f"{source}: TOML syntax error: {msg}") from None
 
 
 # ------------------------------------------------------------------------------------ reader
@@ -177,7 +209,7 @@ class _Reader:
     def __init__(self, data: dict, text: str, source: str):
         self.data = data
         self.source = source
-        self.lines = _Lines(text)
+        self.lines = TomlLines(text)
         self.warnings: list[str] = []
 
     # -------------------------------------------------------------- errors
@@ -582,16 +614,7 @@ def _strip_body_prefix(message: str, name: str) -> str:
 
 def parse_model_file(text: str, source: str = "<string>") -> ModelFile:
     """Read a model from TOML text (``source`` names it in error messages)."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        msg = str(exc)
-        m = re.search(r"\s*\(at line (\d+), column (\d+)\)\s*$", msg)
-        if m:
-            raise ModelFileError(f"{source}:{m.group(1)}: TOML syntax error (column {m.group(2)}): "
-                                 f"{msg[:m.start()]}") from None
-        raise ModelFileError(f"{source}: TOML syntax error: {msg}") from None
-    return _Reader(data, text, source).read()
+    return _Reader(parse_toml(text, source), text, source).read()
 
 
 def load_model_file(path) -> ModelFile:

@@ -80,23 +80,17 @@ import hashlib
 import json
 import math
 import re
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 import sympy as sp
 
+from ...model_file import TomlLines, parse_toml
 from ..bank import STRUCTURES, Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
 from ..safe_parse import AnswerError, parse_answer
-from .lines import LineIndex
 from .quantities import (BODY_QUANTITIES, EXPRESSION_TRANSFORMS, MODEL_TRANSFORMS, QUANTITIES, TRANSFORMS,
                          QuantityError, apply_expression_transform, compute, describe)
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover
-    import tomli as tomllib
 
 __all__ = ["AuthoringError", "ExerciseFile", "read_exercise_file", "parse_exercise_file", "KINDS"]
 
@@ -125,7 +119,7 @@ class ExerciseFile:
     path: Path
     text: str
     data: dict
-    lines: LineIndex = field(repr=False)
+    lines: TomlLines = field(repr=False)
 
     @property
     def id(self) -> str:
@@ -478,7 +472,7 @@ def _model(ef: ExerciseFile, data: dict):
 class _PrefixedLines:
     """The model reader's line lookups, for a model table inside an exercise file."""
 
-    def __init__(self, lines: LineIndex):
+    def __init__(self, lines: TomlLines):
         self.inner = lines
 
     def find(self, path: tuple) -> "int | None":
@@ -502,16 +496,8 @@ def parse_exercise_file(text: str, path: "str | Path") -> ExerciseFile:
     """Read and check the structure of an exercise file's text (``path`` names it in messages
     and is where model files are looked up)."""
     path = Path(path)
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        msg = str(exc)
-        m = re.search(r"\s*\(at line (\d+), column (\d+)\)\s*$", msg)
-        if m:
-            raise AuthoringError(f"{path}:{m.group(1)}: TOML syntax error (column {m.group(2)}): "
-                                 f"{msg[:m.start()]}") from None
-        raise AuthoringError(f"{path}: TOML syntax error: {msg}") from None
-    ef = ExerciseFile(path, text, data, LineIndex(text))
+    data = parse_toml(text, str(path), AuthoringError)
+    ef = ExerciseFile(path, text, data, TomlLines(text))
     _Structure(ef).check()
     return ef
 
