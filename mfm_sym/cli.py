@@ -274,12 +274,7 @@ def cmd_simulate(args) -> int:
     """Integrate a model and summarise, plot or save the result."""
     from .simulation import simulate
 
-    target = load_target(args.model, **_urdf_options(args))
-    _warn(target)
-    params = dict(target.parameters)
-    params.update(_assignments(args.param, "param"))
-    initial = dict(target.initial)
-    initial.update(_assignments(args.initial, "initial"))
+    target, params, initial = _target_and_values(args)
     sim = target.simulation
     t_start = args.t_start if args.t_start is not None else sim.get("t_start", 0.0)
     t_end = args.t_end if args.t_end is not None else sim.get("t_end", 10.0)
@@ -362,6 +357,18 @@ def _codegen_recursive(target: Target, args) -> int:
 def _warn(target: Target) -> None:
     for w in target.warnings:
         print(f"mfm: warning: {w}", file=sys.stderr)
+
+
+def _target_and_values(args) -> tuple[Target, dict[str, float], dict[str, float]]:
+    """The target of ``args.model`` (its warnings printed) with its parameters and initial state,
+    ``--param`` and ``--initial`` given on the command line overriding the target's own."""
+    target = load_target(args.model, **_urdf_options(args))
+    _warn(target)
+    params = dict(target.parameters)
+    params.update(_assignments(args.param, "param"))
+    initial = dict(target.initial)
+    initial.update(_assignments(args.initial, "initial"))
+    return target, params, initial
 
 
 # ------------------------------------------------------------------------------------ parser

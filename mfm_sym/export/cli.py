@@ -18,19 +18,14 @@ __all__ = ["register", "cmd_export_fmu"]
 def cmd_export_fmu(args) -> int:
     """Export a model as an FMU (see :func:`mfm_sym.export.export_fmu`); bad options raise
     :class:`~mfm_sym.export.ExportError` (a ValueError: one line, exit code 2)."""
-    from ..cli import Progress, _assignments, _derive, _urdf_options, _warn, load_target
+    from ..cli import Progress, _derive, _target_and_values
     from .fmu import export_fmu
     from .osp import write_osp_model_description
     from .variables import ExportError
 
     if not args.out.endswith(".fmu"):
         raise ExportError(f"--out {args.out}: an FMU's file name ends in .fmu")
-    target = load_target(args.model, **_urdf_options(args))
-    _warn(target)
-    params = dict(target.parameters)
-    params.update(_assignments(args.param, "param"))
-    initial = dict(target.initial)
-    initial.update(_assignments(args.initial, "initial"))
+    target, params, initial = _target_and_values(args)
     dm = _derive(target, args.quiet)
     unknown = sorted(set(params) - set(dm.parameters))
     if unknown:
