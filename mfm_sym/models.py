@@ -158,6 +158,44 @@ def simplified_ship_crane(
     return _with_defaults(m, "simplified_ship_crane")
 
 
+def _ship_crane_afloat(name: str, description: str, spherical_ship: bool, payload: bool = False) -> Model:
+    """Ship (1), crane (2) and boom (3), with a payload (4) on a rope from the boom tip if ``payload``,
+    under gravity, with the hydrostatic restoring moments, the ship's damping and (free ship only)
+    the buoyancy of :func:`ship_crane_at_sea`, the displacement Δ being the sum of all the masses."""
+    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
+    m = Model(name, dim=3)
+    m.description = description
+    ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
+    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
+               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
+    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
+               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")), cm_offset=("c1", "c2", "c3"))
+    masses = ["m1", "m2", "m3"]
+    if payload:
+        m.add_body("payload", mass="m4", inertia=("J41", "J42", "J43"), parent="boom",
+                   joint=Spherical(location=("b1", "b2", "b3")), cm_offset=(0, 0, "-L_rope"))
+        m.latex_names[sym("L_rope")] = "L_{r}"
+        masses.append("m4")
+    m.set_gravity("g")
+    g, hs = sym("g"), sym("hs")
+    Delta = sp.Add(*(sym(n) for n in masses))
+    R = ship.R
+    w = sp.Matrix(ship.speeds[-3:])
+    restoring = sp.Matrix([-hs * Delta * g * sym("GMt") * R[2, 1], hs * Delta * g * sym("GMl") * R[2, 0], 0])
+    damping = sp.Matrix([-sym("c_roll") * w[0], -sym("c_pitch") * w[1], -sym("c_yaw") * w[2]])
+    m.add_moment("ship", list(restoring + damping), name="M^{(h)}")
+    if not spherical_ship:
+        m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * ship.x[2]), name="F_b")
+    return m
+
+
+def _prescribe_slewing_and_luffing(m: Model) -> None:
+    """φ slewing at ``phi_rate`` from 0 and the boom angle ξ(t) = A sin(2π t / T_boom)."""
+    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
+    m.prescribe("phi", rate=sym("phi_rate"), initial=0)
+    m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+
+
 def ship_crane_at_sea(spherical_ship: bool = False, actuated: bool = False) -> Model:
     """The full ship–crane (Eq. 61) afloat: buoyancy, hydrostatic restoring, roll damping; crane
     slewing at ``phi_rate`` and the boom angle ξ(t) = A sin(2π t / T_boom) prescribed.
@@ -174,31 +212,14 @@ def ship_crane_at_sea(spherical_ship: bool = False, actuated: bool = False) -> M
     ``ship_crane_at_sea_actuated``): the model of linearisation and optimal control.
     Default values: :func:`mfm_sym.hydrostatics.at_sea_parameters` (Mc = Mb = 0).
     """
-    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
-    m = Model("ship_crane_at_sea" + ("_pinned" if spherical_ship else "") + ("_actuated" if actuated else ""), dim=3)
-    m.description = "Ship, crane and boom afloat: hydrostatic restoring, damping, prescribed slewing and luffing."
-    ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
-    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
-               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
-    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
-               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")), cm_offset=("c1", "c2", "c3"))
-    m.set_gravity("g")
-    g, hs = sym("g"), sym("hs")
-    Delta = sym("m1") + sym("m2") + sym("m3")
-    R = ship.R
-    w = sp.Matrix(ship.speeds[-3:])
-    restoring = sp.Matrix([-hs * Delta * g * sym("GMt") * R[2, 1], hs * Delta * g * sym("GMl") * R[2, 0], 0])
-    damping = sp.Matrix([-sym("c_roll") * w[0], -sym("c_pitch") * w[1], -sym("c_yaw") * w[2]])
-    m.add_moment("ship", list(restoring + damping), name="M^{(h)}")
-    if not spherical_ship:
-        x3 = ship.x[2]
-        m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * x3), name="F_b")
+    name = "ship_crane_at_sea" + ("_pinned" if spherical_ship else "") + ("_actuated" if actuated else "")
+    m = _ship_crane_afloat(name, "Ship, crane and boom afloat: hydrostatic restoring, damping, prescribed slewing "
+                                 "and luffing.", spherical_ship)
     if actuated:
         m.add_actuator("crane", "Mc")
         m.add_actuator("boom", "Mb")
     else:
-        m.prescribe("phi", rate=sym("phi_rate"), initial=0)
-        m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+        _prescribe_slewing_and_luffing(m)
     return _with_defaults(m, "ship_crane_at_sea")
 
 
@@ -342,29 +363,10 @@ def ship_crane_payload(spherical_ship: bool = False) -> Model:
     ``dm.reaction_forces(...)["payload"]``: it must pull, a positive tension, for the model to hold)
     and neither wind nor water act on the payload.
     """
-    sym = lambda n: sp.Symbol(n, real=True)  # noqa: E731
-    m = Model("ship_crane_payload" + ("_pinned" if spherical_ship else ""), dim=3)
-    m.description = "Ship, crane and boom afloat with a payload hanging from the boom tip on a rope."
-    ship = m.add_body("ship", mass="m1", inertia=("J11", "J12", "J13"), joint=Spherical() if spherical_ship else Free())
-    m.add_body("crane", mass="m2", inertia=("J21", "J22", "J23"), parent="ship",
-               joint=Revolute("phi", axis=E3, location=("h1", "h2", "h3")))
-    m.add_body("boom", mass="m3", inertia=("J31", "J32", "J33"), parent="crane",
-               joint=Revolute("xi", axis=E2, location=("d1", "d2", "d3")), cm_offset=("c1", "c2", "c3"))
-    m.add_body("payload", mass="m4", inertia=("J41", "J42", "J43"), parent="boom",
-               joint=Spherical(location=("b1", "b2", "b3")), cm_offset=(0, 0, "-L_rope"))
-    m.latex_names[sym("L_rope")] = "L_{r}"
-    m.set_gravity("g")
-    g, hs = sym("g"), sym("hs")
-    Delta = sym("m1") + sym("m2") + sym("m3") + sym("m4")
-    R = ship.R
-    w = sp.Matrix(ship.speeds[-3:])
-    restoring = sp.Matrix([-hs * Delta * g * sym("GMt") * R[2, 1], hs * Delta * g * sym("GMl") * R[2, 0], 0])
-    damping = sp.Matrix([-sym("c_roll") * w[0], -sym("c_pitch") * w[1], -sym("c_yaw") * w[2]])
-    m.add_moment("ship", list(restoring + damping), name="M^{(h)}")
-    if not spherical_ship:
-        m.add_force("ship", (0, 0, Delta * g - sym("k_heave") * ship.x[2]), name="F_b")
-    m.prescribe("phi", rate=sym("phi_rate"), initial=0)
-    m.prescribe("xi", angle=sym("A") * sp.sin(2 * sp.pi * t / sym("T_boom")))
+    m = _ship_crane_afloat("ship_crane_payload" + ("_pinned" if spherical_ship else ""),
+                           "Ship, crane and boom afloat with a payload hanging from the boom tip on a rope.",
+                           spherical_ship, payload=True)
+    _prescribe_slewing_and_luffing(m)
     return _with_defaults(m, "ship_crane_payload")
 
 
