@@ -1,6 +1,8 @@
 /* The FMI-version-independent part of an mfm_sym FMU: the variables of one instance, getting and
  * setting them by value reference, the right-hand side and outputs, the Co-Simulation step
- * (Lie-group RK4 at the internal step) and the projection of R onto SO(3) for Model Exchange.
+ * (Lie-group RK4 at the internal step), the projection of R onto SO(3) for Model Exchange and the
+ * bodies of the FMI functions both versions share (values, continuous states, FMU states), which
+ * return STATUS_* (the same numbers as fmi2Status and fmi3Status).
  * Included by fmi2.c and fmi3.c after config.h (the model's equations and variable table). */
 
 enum { STATUS_OK = 0, STATUS_WARNING = 1, STATUS_DISCARD = 2, STATUS_ERROR = 3 };
@@ -204,4 +206,116 @@ static int model_directional_derivative(Model *m, const unsigned int *unknown, s
     (void)unknown; (void)nu; (void)known; (void)nk; (void)dv_known; (void)dv_unknown;
     return model_error(m, "this FMU provides no directional derivatives (providesDirectionalDerivative=false)");
 #endif
+}
+
+/* ------------------------------------------------------------------ the FMI functions' shared bodies */
+/* get and set the variables vr[0..n) (values of the derivatives and outputs computed first) */
+static int model_get_values(Model *m, const unsigned int *vr, size_t n, double *values)
+{
+    size_t i;
+    if (n > 0 && model_update(m) >= STATUS_ERROR) return STATUS_ERROR;
+    for (i = 0; i < n; ++i)
+        if (model_get(m, vr[i], &values[i]) != STATUS_OK) return STATUS_ERROR;
+    return STATUS_OK;
+}
+
+static int model_set_values(Model *m, const unsigned int *vr, size_t n, const double *values)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (model_set(m, vr[i], values[i]) != STATUS_OK) return STATUS_ERROR;
+    return STATUS_OK;
+}
+
+/* the getters and setters of the types the FMU has no variables of: fine for none, an error for any */
+static int model_no_variables(Model *m, size_t n, const char *type)
+{
+    char text[96];
+    if (n == 0) return STATUS_OK;
+    snprintf(text, sizeof text, "this FMU has no %s variables", type);
+    return model_error(m, text);
+}
+
+/* Model Exchange: the time, the continuous states y, their derivatives and nominals */
+static int model_set_time(Model *m, double t)
+{
+    m->t = t;
+    m->fresh = 0;
+    return STATUS_OK;
+}
+
+static int model_set_states(Model *m, const double *x, size_t nx)
+{
+    if (nx != NY) return STATUS_ERROR;
+    memcpy(m->y, x, sizeof(double) * NY);
+    m->fresh = 0;
+    return STATUS_OK;
+}
+
+static int model_get_states(const Model *m, double *x, size_t nx)
+{
+    if (nx != NY) return STATUS_ERROR;
+    memcpy(x, m->y, sizeof(double) * NY);
+    return STATUS_OK;
+}
+
+static int model_get_derivatives(Model *m, double *dx, size_t nx)
+{
+    if (nx != NY) return STATUS_ERROR;
+    if (model_update(m) >= STATUS_ERROR) return STATUS_ERROR;
+    memcpy(dx, m->ydot, sizeof(double) * NY);
+    return STATUS_OK;
+}
+
+static int model_get_nominals(double *x, size_t nx)
+{
+    size_t i;
+    if (nx != NY) return STATUS_ERROR;
+    for (i = 0; i < nx; ++i) x[i] = 1.0;
+    return STATUS_OK;
+}
+
+/* FMU states: a copy of the Model (into *state, allocated unless *state is one already) */
+static int model_state_get(const Model *m, void **state)
+{
+    Model *copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
+    if (!copy) return STATUS_ERROR;
+    *copy = *m;
+    *state = copy;
+    return STATUS_OK;
+}
+
+static int model_state_set(Model *m, const void *state)
+{
+    Reporter report = m->report;
+    void *env = m->env;
+    if (!state) return STATUS_ERROR;
+    *m = *(const Model *)state;
+    m->report = report; /* a state may come from another process: its pointers are this instance's */
+    m->env = env;
+    return STATUS_OK;
+}
+
+static int model_state_free(void **state)
+{
+    if (state && *state) { free(*state); *state = NULL; }
+    return STATUS_OK;
+}
+
+static int model_state_serialize(const void *state, void *bytes, size_t size)
+{
+    if (!state || size < sizeof(Model)) return STATUS_ERROR;
+    memcpy(bytes, state, sizeof(Model));
+    return STATUS_OK;
+}
+
+static int model_state_deserialize(const void *bytes, size_t size, void **state)
+{
+    Model *copy;
+    if (size < sizeof(Model)) return STATUS_ERROR;
+    copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
+    if (!copy) return STATUS_ERROR;
+    memcpy(copy, bytes, sizeof(Model));
+    *state = copy;
+    return STATUS_OK;
 }

@@ -178,30 +178,19 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component component)
 
 FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component component, const fmi2ValueReference vr[], size_t n, fmi2Real value[])
 {
-    size_t i;
     INSTANCE
-    if (n > 0 && model_update(&c->m) >= STATUS_ERROR) return fmi2Error;
-    for (i = 0; i < n; ++i)
-        if (model_get(&c->m, vr[i], &value[i]) != STATUS_OK) return fmi2Error;
-    return fmi2OK;
+    return (fmi2Status)model_get_values(&c->m, vr, n, value);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component component, const fmi2ValueReference vr[], size_t n, const fmi2Real value[])
 {
-    size_t i;
     INSTANCE
-    for (i = 0; i < n; ++i)
-        if (model_set(&c->m, vr[i], value[i]) != STATUS_OK) return fmi2Error;
-    return fmi2OK;
+    return (fmi2Status)model_set_values(&c->m, vr, n, value);
 }
 
 static fmi2Status no_such_variable(Instance *c, size_t n, const char *type)
 {
-    char text[96];
-    if (n == 0) return fmi2OK;
-    snprintf(text, sizeof text, "this FMU has no %s variables", type);
-    report(c, fmi2Error, text);
-    return fmi2Error;
+    return (fmi2Status)model_no_variables(&c->m, n, type);
 }
 
 FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component component, const fmi2ValueReference vr[], size_t n, fmi2Integer v[])
@@ -220,30 +209,20 @@ FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component component, const fmi2ValueRef
 /* ------------------------------------------------------------------ FMU state */
 FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component component, fmi2FMUstate *state)
 {
-    Model *copy;
     INSTANCE
-    copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
-    if (!copy) return fmi2Error;
-    *copy = c->m;
-    *state = copy;
-    return fmi2OK;
+    return (fmi2Status)model_state_get(&c->m, state);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
 {
     INSTANCE
-    if (!state) return fmi2Error;
-    c->m = *(Model *)state;
-    c->m.report = report; /* a state may come from another process: its pointers are this instance's */
-    c->m.env = c;
-    return fmi2OK;
+    return (fmi2Status)model_state_set(&c->m, state);
 }
 
 FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component component, fmi2FMUstate *state)
 {
     INSTANCE
-    if (state && *state) { free(*state); *state = NULL; }
-    return fmi2OK;
+    return (fmi2Status)model_state_free(state);
 }
 
 FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component component, fmi2FMUstate state, size_t *size)
@@ -257,22 +236,14 @@ FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component component, fmi2F
 FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component component, fmi2FMUstate state, fmi2Byte bytes[], size_t size)
 {
     INSTANCE
-    if (!state || size < sizeof(Model)) return fmi2Error;
-    memcpy(bytes, state, sizeof(Model));
-    return fmi2OK;
+    return (fmi2Status)model_state_serialize(state, bytes, size);
 }
 
 FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component component, const fmi2Byte bytes[], size_t size,
                                                fmi2FMUstate *state)
 {
-    Model *copy;
     INSTANCE
-    if (size < sizeof(Model)) return fmi2Error;
-    copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
-    if (!copy) return fmi2Error;
-    memcpy(copy, bytes, sizeof(Model));
-    *state = copy;
-    return fmi2OK;
+    return (fmi2Status)model_state_deserialize(bytes, size, state);
 }
 
 FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component component, const fmi2ValueReference unknown[],
@@ -323,27 +294,19 @@ FMI2_EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component component, fmi2
 FMI2_EXPORT fmi2Status fmi2SetTime(fmi2Component component, fmi2Real time)
 {
     INSTANCE
-    c->m.t = time;
-    c->m.fresh = 0;
-    return fmi2OK;
+    return (fmi2Status)model_set_time(&c->m, time);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component component, const fmi2Real x[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi2Error;
-    memcpy(c->m.y, x, sizeof(double) * NY);
-    c->m.fresh = 0;
-    return fmi2OK;
+    return (fmi2Status)model_set_states(&c->m, x, nx);
 }
 
 FMI2_EXPORT fmi2Status fmi2GetDerivatives(fmi2Component component, fmi2Real dx[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi2Error;
-    if (model_update(&c->m) >= STATUS_ERROR) return fmi2Error;
-    memcpy(dx, c->m.ydot, sizeof(double) * NY);
-    return fmi2OK;
+    return (fmi2Status)model_get_derivatives(&c->m, dx, nx);
 }
 
 FMI2_EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component component, fmi2Real z[], size_t nz)
@@ -356,18 +319,13 @@ FMI2_EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component component, fmi2Real 
 FMI2_EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component component, fmi2Real x[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi2Error;
-    memcpy(x, c->m.y, sizeof(double) * NY);
-    return fmi2OK;
+    return (fmi2Status)model_get_states(&c->m, x, nx);
 }
 
 FMI2_EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component component, fmi2Real x[], size_t nx)
 {
-    size_t i;
     INSTANCE
-    if (nx != NY) return fmi2Error;
-    for (i = 0; i < nx; ++i) x[i] = 1.0;
-    return fmi2OK;
+    return (fmi2Status)model_get_nominals(x, nx);
 }
 
 /* ------------------------------------------------------------------ Co-Simulation */

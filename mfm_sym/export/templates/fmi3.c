@@ -204,33 +204,22 @@ FMI3_EXPORT fmi3Status fmi3Reset(fmi3Instance instance)
 FMI3_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                       fmi3Float64 values[], size_t n_values)
 {
-    size_t i;
     INSTANCE
     if (n_values < nvr) return fmi3Error;
-    if (nvr > 0 && model_update(&c->m) >= STATUS_ERROR) return fmi3Error;
-    for (i = 0; i < nvr; ++i)
-        if (model_get(&c->m, vr[i], &values[i]) != STATUS_OK) return fmi3Error;
-    return fmi3OK;
+    return (fmi3Status)model_get_values(&c->m, vr, nvr, values);
 }
 
 FMI3_EXPORT fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                       const fmi3Float64 values[], size_t n_values)
 {
-    size_t i;
     INSTANCE
     if (n_values < nvr) return fmi3Error;
-    for (i = 0; i < nvr; ++i)
-        if (model_set(&c->m, vr[i], values[i]) != STATUS_OK) return fmi3Error;
-    return fmi3OK;
+    return (fmi3Status)model_set_values(&c->m, vr, nvr, values);
 }
 
 static fmi3Status no_such_variable(Instance *c, size_t nvr, const char *type)
 {
-    char text[96];
-    if (nvr == 0) return fmi3OK;
-    snprintf(text, sizeof text, "this FMU has no %s variables", type);
-    report(c, fmi3Error, text);
-    return fmi3Error;
+    return (fmi3Status)model_no_variables(&c->m, nvr, type);
 }
 
 #define UNUSED_TYPE(T)                                                                                              \
@@ -292,30 +281,20 @@ FMI3_EXPORT fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3Va
 /* ------------------------------------------------------------------ FMU state */
 FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
-    Model *copy;
     INSTANCE
-    copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
-    if (!copy) return fmi3Error;
-    *copy = c->m;
-    *state = copy;
-    return fmi3OK;
+    return (fmi3Status)model_state_get(&c->m, state);
 }
 
 FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state)
 {
     INSTANCE
-    if (!state) return fmi3Error;
-    c->m = *(Model *)state;
-    c->m.report = report; /* a state may come from another process: its pointers are this instance's */
-    c->m.env = c;
-    return fmi3OK;
+    return (fmi3Status)model_state_set(&c->m, state);
 }
 
 FMI3_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
     INSTANCE
-    if (state && *state) { free(*state); *state = NULL; }
-    return fmi3OK;
+    return (fmi3Status)model_state_free(state);
 }
 
 FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState state, size_t *size)
@@ -329,22 +308,14 @@ FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMU
 FMI3_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state, fmi3Byte bytes[], size_t size)
 {
     INSTANCE
-    if (!state || size < sizeof(Model)) return fmi3Error;
-    memcpy(bytes, state, sizeof(Model));
-    return fmi3OK;
+    return (fmi3Status)model_state_serialize(state, bytes, size);
 }
 
 FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte bytes[], size_t size,
                                                fmi3FMUState *state)
 {
-    Model *copy;
     INSTANCE
-    if (size < sizeof(Model)) return fmi3Error;
-    copy = *state ? (Model *)*state : (Model *)malloc(sizeof(Model));
-    if (!copy) return fmi3Error;
-    memcpy(copy, bytes, sizeof(Model));
-    *state = copy;
-    return fmi3OK;
+    return (fmi3Status)model_state_deserialize(bytes, size, state);
 }
 
 FMI3_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[],
@@ -464,27 +435,19 @@ FMI3_EXPORT fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Bo
 FMI3_EXPORT fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
 {
     INSTANCE
-    c->m.t = time;
-    c->m.fresh = 0;
-    return fmi3OK;
+    return (fmi3Status)model_set_time(&c->m, time);
 }
 
 FMI3_EXPORT fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi3Error;
-    memcpy(c->m.y, x, sizeof(double) * NY);
-    c->m.fresh = 0;
-    return fmi3OK;
+    return (fmi3Status)model_set_states(&c->m, x, nx);
 }
 
 FMI3_EXPORT fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 dx[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi3Error;
-    if (model_update(&c->m) >= STATUS_ERROR) return fmi3Error;
-    memcpy(dx, c->m.ydot, sizeof(double) * NY);
-    return fmi3OK;
+    return (fmi3Status)model_get_derivatives(&c->m, dx, nx);
 }
 
 FMI3_EXPORT fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 z[], size_t nz)
@@ -497,18 +460,13 @@ FMI3_EXPORT fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64
 FMI3_EXPORT fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx)
 {
     INSTANCE
-    if (nx != NY) return fmi3Error;
-    memcpy(x, c->m.y, sizeof(double) * NY);
-    return fmi3OK;
+    return (fmi3Status)model_get_states(&c->m, x, nx);
 }
 
 FMI3_EXPORT fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx)
 {
-    size_t i;
     INSTANCE
-    if (nx != NY) return fmi3Error;
-    for (i = 0; i < nx; ++i) x[i] = 1.0;
-    return fmi3OK;
+    return (fmi3Status)model_get_nominals(x, nx);
 }
 
 FMI3_EXPORT fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n)
