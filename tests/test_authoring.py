@@ -245,23 +245,10 @@ def test_latex_check_finds_what_mathjax_would_refuse():
 
 def test_files_are_data_nothing_is_evaluated(tmp_path, monkeypatch):
     """Reading, building and grading course exercises never calls eval, exec, sympify or parse_expr."""
-    import builtins
-
-    import sympy.parsing.sympy_parser as sympy_parser
-
-    calls = []
-    real_sympify = sp.sympify
-
-    def sympify(a, *args, **kwargs):
-        if isinstance(a, str):
-            calls.append(("sympify", a[:40]))
-        return real_sympify(a, *args, **kwargs)
+    from evaluation_spy import spy_on_evaluation
 
     _write(tmp_path, PENDULUM.replace('"-{{k}}*l"', '"-{{k}}*l + 0*sin(0)"'))
-    monkeypatch.setattr(builtins, "eval", lambda *a, **k: calls.append("eval"))
-    monkeypatch.setattr(builtins, "exec", lambda *a, **k: calls.append("exec"))
-    monkeypatch.setattr(sp, "sympify", sympify)
-    monkeypatch.setattr(sympy_parser, "parse_expr", lambda *a, **k: calls.append("parse_expr"))
+    calls = spy_on_evaluation(monkeypatch)
     register_bank(tmp_path)
     ex = bank.exercise("course.pendulum.steps", 2)
     for text in ["__import__('os').system('true')", "lambda: 1", "theta.__class__", "[B]" * 500, "1" * 5000,

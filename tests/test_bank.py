@@ -222,26 +222,14 @@ def _hostile_corpus():
 def test_hostile_answers_give_verdicts_not_exceptions(monkeypatch):
     """The parser's hostile corpus, typed into exercises: a verdict every time, never eval/exec,
     never correct, and quickly."""
-    import builtins
     import time
 
-    import sympy.parsing.sympy_parser as sympy_parser
+    from evaluation_spy import spy_on_evaluation
 
     chosen = [(exercise(i, 0), part) for i, part in (("ch04.pendulum.steps", "E"), ("ch12.simplified.yaw_row", None),
                                                      ("ch06.rotation.rodrigues", None))]
     corpus = _hostile_corpus()
-    calls = []
-    real_sympify = sp.sympify
-
-    def sympify(a, *args, **kwargs):
-        if isinstance(a, str):
-            calls.append(("sympify", a[:40]))
-        return real_sympify(a, *args, **kwargs)
-
-    monkeypatch.setattr(builtins, "eval", lambda *a, **k: calls.append("eval"))
-    monkeypatch.setattr(builtins, "exec", lambda *a, **k: calls.append("exec"))
-    monkeypatch.setattr(sp, "sympify", sympify)
-    monkeypatch.setattr(sympy_parser, "parse_expr", lambda *a, **k: calls.append("parse_expr"))
+    calls = spy_on_evaluation(monkeypatch)
     for ex, part in chosen:
         exercise_id = ex.id
         for text in corpus:
