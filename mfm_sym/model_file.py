@@ -84,7 +84,7 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 __all__ = ["ModelFile", "ModelFileError", "TomlLines", "load_model_file", "parse_model_file", "parse_toml",
-           "RESERVED_NAMES"]
+           "read_text_file", "RESERVED_NAMES"]
 
 #: Names a parameter may not take: the time, the constant, the functions of expressions.
 RESERVED_NAMES = frozenset({"t", "pi", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2",
@@ -186,6 +186,20 @@ class TomlLines:
                 return self.lines[path]
             path = path[:-1]
         return None
+
+
+def read_text_file(path: "str | Path", error: type[Exception] = ModelFileError) -> str:
+    """The UTF-8 text of ``path``; a missing, undecodable or unreadable file is raised as ``error``
+    naming the file."""
+    p = Path(path)
+    try:
+        return p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise error(f"{p}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise error(f"{p}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise error(f"{p}: cannot read ({exc.strerror})") from None
 
 
 def parse_toml(text: str, source: str, error: type[Exception] = ModelFileError) -> dict:
@@ -620,12 +634,4 @@ def parse_model_file(text: str, source: str = "<string>") -> ModelFile:
 def load_model_file(path) -> ModelFile:
     """Read a model file (see the module docstring for the format)."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ModelFileError(f"{p}: no such file") from None
-    except UnicodeDecodeError as exc:
-        raise ModelFileError(f"{p}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    except OSError as exc:
-        raise ModelFileError(f"{p}: cannot read ({exc.strerror})") from None
-    return parse_model_file(text, p.name)
+    return parse_model_file(read_text_file(p), p.name)

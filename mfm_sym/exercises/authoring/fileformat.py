@@ -86,7 +86,7 @@ from typing import Any, Mapping
 
 import sympy as sp
 
-from ...model_file import TomlLines, parse_toml
+from ...model_file import TomlLines, parse_toml, read_text_file
 from ..bank import STRUCTURES, Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
 from ..safe_parse import AnswerError, parse_answer
 from .quantities import (BODY_QUANTITIES, EXPRESSION_TRANSFORMS, MODEL_TRANSFORMS, QUANTITIES, TRANSFORMS,
@@ -505,15 +505,7 @@ def parse_exercise_file(text: str, path: "str | Path") -> ExerciseFile:
 def read_exercise_file(path: "str | Path") -> ExerciseFile:
     """Read an exercise file (see the module docstring for the format)."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise AuthoringError(f"{p}: no such file") from None
-    except UnicodeDecodeError as exc:
-        raise AuthoringError(f"{p}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    except OSError as exc:
-        raise AuthoringError(f"{p}: cannot read ({exc.strerror})") from None
-    return parse_exercise_file(text, p)
+    return parse_exercise_file(read_text_file(p, AuthoringError), p)
 
 
 def is_exercise_data(data: Mapping) -> bool:
