@@ -421,7 +421,7 @@ class Mode:
 
     @property
     def natural_frequency(self) -> float:
-        """ω_n = |λ|, rad/s."""
+        """ω_n = abs(λ), rad/s."""
         return abs(self.eigenvalue)
 
     @property
@@ -431,7 +431,7 @@ class Mode:
 
     @property
     def damping_ratio(self) -> float:
-        """ζ = −Re λ/|λ| (nan for λ = 0)."""
+        """ζ = −Re λ / abs(λ) (nan for λ = 0)."""
         return -self.eigenvalue.real / abs(self.eigenvalue) if abs(self.eigenvalue) > 0 else math.nan
 
     @property
@@ -492,7 +492,7 @@ def modal_analysis(derived, q, p: Mapping[str, float], inputs=None, *, u=None, t
 
     For a damped mode λ = −ζ ω_n ± i ω_n √(1 − ζ²). At a state that is not an equilibrium the
     eigenvalues describe the Jacobian there, not the motion's stability (see the module docstring).
-    Eigenvalues with |Im λ| ≤ ``tol``·max(1, |λ|) count as real.
+    Eigenvalues with abs(Im λ) ≤ ``tol``·max(1, abs(λ)) count as real.
 
     >>> from mfm_sym import derive, models
     >>> dm = derive(models.planar_pendulum())

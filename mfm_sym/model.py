@@ -397,7 +397,7 @@ class Model:
     @classmethod
     def from_urdf(cls, source, floating_base: bool = False, **options) -> "Model":
         """A model from a URDF file or URDF text (see :func:`mfm_sym.importers.urdf.model_from_urdf`,
-        which registers itself in :data:`IMPORTERS` when ``mfm_sym`` is imported)."""
+        which registers itself in ``mfm_sym.model.IMPORTERS`` when ``mfm_sym`` is imported)."""
         importer = IMPORTERS.get("urdf")
         if importer is None:
             raise ModelError("Model.from_urdf: no URDF importer registered (import mfm_sym.importers.urdf)")
