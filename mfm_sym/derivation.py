@@ -7,7 +7,7 @@ The steps follow thesis section 3 and appendix F: E^(α/p), E^(α) (Eq. 7–8), 
 
 Each step keeps its title, thesis equation number, a one-line explanation and the sympy
 object (``Step.obj``, as computed); it is shown simplified for reading (``Step.shown``: expanded,
-trigsimp, collected by products of velocities, within a time budget per step, cached) and
+tidied by cheap rewrites, grouped by products of velocities, cached; :mod:`mfm_sym.readable`) and
 rendered as LaTeX blocks that fit a text column (``Step.blocks``), a compilable ``.tex``
 document and Markdown. The last step writes Eq. (61) out row by row. Heavy objects (Ḃ, N*) are
 computed only when a step is rendered.
@@ -34,53 +34,17 @@ from .kinematics import Kinematics
 from .kinetics import Kinetics
 from .model import Free, Model
 from ._optional import numeric_layer
+from .readable import readable
 from .variations import derive_restriction
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 
-_DISPLAY_SIMPLIFY_OPS = 120  # entries larger than this once expanded are shown as computed (trigsimp takes seconds)
-_DISPLAY_BUDGET_S = 2.0       # seconds of simplification per step; later entries are shown as computed
 
 
-def _display(expr, budget: list[float] | None = None):
-    """The form of ``expr`` shown to a reader (never used for numerics): each entry simplified
-    (expanded, trigsimp, collected by products of velocities) while the step's time budget lasts,
-    and only where that makes it shorter. Cached per entry; the raw form stays in ``Step.obj``.
-    """
-    budget = [_DISPLAY_BUDGET_S] if budget is None else budget
-    if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(lambda e: _display(e, budget))
-    if not isinstance(expr, sp.Expr) or expr.is_number:
-        return expr
-    if budget[0] <= 0 and expr not in _SIMPLIFIED:
-        return expr
-    start = time.perf_counter()
-    out = _display_scalar(expr)
-    budget[0] -= time.perf_counter() - start
-    return out
-
-
-_SIMPLIFIED: dict = {}
-
-
-def _display_scalar(expr: sp.Expr) -> sp.Expr:
-    if expr in _SIMPLIFIED:
-        return _SIMPLIFIED[expr]
-    out = expr
-    expanded = sp.expand(expr) if sp.count_ops(expr) <= 4 * _DISPLAY_SIMPLIFY_OPS else expr
-    if sp.count_ops(expanded) <= _DISPLAY_SIMPLIFY_OPS:
-        speeds = sorted((s for s in expr.free_symbols if s.name.endswith("_dot") or s.name.startswith(("omega", "xdot"))),
-                        key=lambda s: s.name)
-        candidate = sp.trigsimp(sp.factor_terms(expanded))
-        if speeds and isinstance(candidate, sp.Add):
-            products = [a * b for i, a in enumerate(speeds) for b in speeds[i:]] + speeds
-            candidate = sp.collect(sp.expand(candidate), products, func=sp.factor)
-        candidate = min([sp.factor(candidate), candidate], key=sp.count_ops)
-        if sp.count_ops(candidate) <= sp.count_ops(expr):
-            out = candidate
-    if len(_SIMPLIFIED) < 50000:
-        _SIMPLIFIED[expr] = out
-    return out
+def _display(expr):
+    """The form of ``expr`` shown to a reader (never used for numerics): see :mod:`mfm_sym.readable`.
+    The raw form stays in ``Step.obj``."""
+    return readable(expr)
 
 
 @dataclass
@@ -103,7 +67,7 @@ class Step:
 
     @cached_property
     def shown(self):
-        """The object as shown: :attr:`obj` simplified for reading within a time budget."""
+        """The object as shown: :attr:`obj` simplified for reading (:mod:`mfm_sym.readable`)."""
         return _display(self.obj) if self.simplify else self.obj
 
     @cached_property
@@ -389,16 +353,15 @@ class DerivedModel:
     def equations_of_motion(self) -> list[tuple[list, sp.Expr, sp.Expr]]:
         """Eq. (61) row by row, as shown to a reader: ([(M*_ij, q̈_j) for each j], (N* q̇)_i, F*_i).
 
-        The entries are simplified for reading (within a time budget); the raw forms are
+        The entries are simplified for reading (:mod:`mfm_sym.readable`); the raw forms are
         :attr:`M_star`, :attr:`N_star_qdot` and :attr:`F_star`.
         """
-        budget = [2 * _DISPLAY_BUDGET_S]
         qdd = [_acceleration(u) for u in self.model.speeds]
         Ms, Nq, F = self.M_star, self.N_star_qdot, self.F_star
         rows = []
         for i in range(Ms.rows):
-            inertia = [(_display(Ms[i, j], budget), qdd[j]) for j in range(Ms.cols)]
-            rows.append((inertia, _display(Nq[i], budget), _display(F[i], budget)))
+            inertia = [(_display(Ms[i, j]), qdd[j]) for j in range(Ms.cols)]
+            rows.append((inertia, _display(Nq[i]), _display(F[i])))
         return rows
 
     def _repr_markdown_(self) -> str:

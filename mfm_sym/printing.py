@@ -58,8 +58,24 @@ def symbol_latex(name: str) -> str:
 class NotationPrinter(LatexPrinter):
     """sympy's LaTeX printer with symbol names in the thesis's notation.
 
-    ``symbol_names`` given to the printer win over the rules.
+    ``symbol_names`` given to the printer win over the rules. A printer remembers what it printed
+    (sub-expressions included), so printing the same parts again (a term, then its line, then its
+    matrix) costs nothing.
     """
+
+    def __init__(self, settings=None):
+        super().__init__(settings)
+        self._memo: dict = {}
+
+    def _print(self, expr, **kwargs):
+        if kwargs or not isinstance(expr, sp.Basic) or expr.is_Number:
+            return super()._print(expr, **kwargs)
+        out = self._memo.get(expr)
+        if out is None:
+            out = super()._print(expr)
+            if len(self._memo) < _MEMO_SIZE:
+                self._memo[expr] = out
+        return out
 
     def _print_Symbol(self, expr, style="plain"):
         given = self._settings["symbol_names"].get(expr)
@@ -81,8 +97,23 @@ class NotationPrinter(LatexPrinter):
         return self._deal_with_super_sub(name, style=style)
 
 
+#: expressions a printer remembers; printers kept (one per set of names)
+_MEMO_SIZE, _PRINTERS_KEPT = 200_000, 32
+_PRINTERS: dict = {}
+
+
+def _printer(names: Mapping[sp.Symbol, str]) -> NotationPrinter:
+    key = tuple(names.items())
+    printer = _PRINTERS.get(key)
+    if printer is None:
+        if len(_PRINTERS) >= _PRINTERS_KEPT:
+            _PRINTERS.clear()
+        printer = _PRINTERS[key] = NotationPrinter({"symbol_names": dict(names)})
+    return printer
+
+
 def _doprint(expr, names: Mapping[sp.Symbol, str]) -> str:
-    return NotationPrinter({"symbol_names": dict(names)}).doprint(expr)
+    return _printer(names).doprint(expr)
 
 
 def latex(expr, names: Mapping[sp.Symbol, str] | None = None) -> str:
