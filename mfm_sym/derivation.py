@@ -131,16 +131,16 @@ class Derivation:
         """The whole derivation as Markdown with display math."""
         return f"## {self.title}\n\n" + "\n".join(s.to_markdown() for s in self.steps)
 
-    def to_tex_document(self, names: dict | None = None) -> str:
-        """A compilable LaTeX document (amsmath, graphicx, geometry).
+    def to_tex_document(self) -> str:
+        """A compilable LaTeX document (amsmath, graphicx, geometry) with the steps as the book shows them.
 
-        A step whose equation fits is one ``equation*`` (shrunk to the line width when wide); a
-        larger matrix is printed entry by entry, each long entry broken after its terms over the
-        lines of a ``multline*``.
+        Long results are broken as in :func:`mfm_sym.printing.display_blocks` (sums over aligned
+        lines, a "where" list of repeated parts, large matrices entry by entry), each aligned block an
+        ``align*`` that may break across pages; nothing runs past the right margin.
         """
         out = [
             "\\documentclass[10pt]{article}",
-            "\\usepackage[margin=1.5cm,landscape]{geometry}",
+            "\\usepackage[a4paper,margin=2cm]{geometry}",
             "\\usepackage{amsmath,amssymb,graphicx}",
             "\\setcounter{MaxMatrixCols}{64}",
             "\\allowdisplaybreaks",
@@ -153,7 +153,7 @@ class Derivation:
             eq = f" (Eq.~{s.eq})" if s.eq else ""
             out.append(f"\\subsection*{{{_tex_escape(s.title)}{eq}}}")
             out.append(_tex_escape(s.explanation))
-            out.extend(_tex_step(s, {**self.names, **(names or {})}))
+            out.extend(_tex_step(s))
         out.append("\\end{document}")
         return "\n".join(out) + "\n"
 
@@ -161,49 +161,24 @@ class Derivation:
         return self.to_markdown()
 
 
-_TEX_FIT = 3000  # characters of LaTeX that still fit on a landscape line once shrunk
-_TEX_LINE = 350  # characters of LaTeX per line of a broken entry
-
-
 def _shrink(body: str) -> str:
+    """One display, scaled down to the line width if it is wider (a block matrix that fits the book's column)."""
     return ("\\begin{equation*}\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}"
             "{$\\displaystyle " + body + "$}\\end{equation*}")
 
 
-def _tex_step(step: Step, names: dict) -> list[str]:
-    """LaTeX blocks of one step for the ``.tex`` document."""
-    if len(step.latex) <= _TEX_FIT:
-        return [_shrink(step.latex)]
-    obj = step.obj
-    if isinstance(obj, list) and obj and isinstance(obj[0], list):
-        obj = sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in obj])
-    if not isinstance(obj, sp.MatrixBase):
-        return [_shrink(step.latex)]
-    lhs = step.lhs or "X"
-    out = [f"Entries of ${lhs}$ that are not zero:"]
-    for i in range(obj.shape[0]):
-        for j in range(obj.shape[1]):
-            e = obj[i, j]
-            if e == 0:
-                continue
-            sub = f"{i + 1}" if obj.shape[1] == 1 else f"{i + 1},{j + 1}"
-            e = _display(e)
-            terms = sp.Add.make_args(e)
-            lines, cur = [], ""
-            for k, term in enumerate(terms):
-                tl = printing.latex(term, names)
-                piece = tl if k == 0 else (f"- {tl[1:].lstrip()}" if tl.startswith("-") else f"+ {tl}")
-                if cur and len(cur) + len(piece) > _TEX_LINE:
-                    lines.append(cur)
-                    cur = piece
-                else:
-                    cur = f"{cur} {piece}".strip()
-            lines.append(cur)
-            head = f"\\left({lhs}\\right)_{{{sub}}} = "
-            if len(lines) == 1 and len(lines[0]) <= _TEX_FIT:
-                out.append(_shrink(head + lines[0]))
-            else:
-                out.append("\\begin{multline*}" + head + " \\\\\n".join(lines) + "\\end{multline*}")
+def _tex_step(step: Step) -> list[str]:
+    """The step's blocks (those of the book: aligned sums, "where" lists, entry by entry) for the ``.tex``
+    document: an aligned block as an ``align*`` (its rows may break across pages), any other block as one
+    display."""
+    out = []
+    for block in step.blocks:
+        body = block.removeprefix("\\begin{aligned}")
+        if body != block and body.endswith("\\end{aligned}") and "\\begin{aligned}" not in body:
+            rows = body.removesuffix("\\end{aligned}").split(" \\\\ ")
+            out.append("\\begin{align*}" + " \\\\\n".join(rows) + "\n\\end{align*}")
+        else:
+            out.append(_shrink(block))
     return out
 
 

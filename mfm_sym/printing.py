@@ -240,12 +240,17 @@ def _pieces(expr, names: Mapping, width: float) -> list[str]:
         rest = sp.Mul(*[f for f in factors if f is not inner])
         neg = rest.could_extract_minus_sign()
         rest = -rest if neg else rest
-        coeff = "" if rest == 1 else _doprint(rest, names) + "\\,"
+        head = [] if rest == 1 else _coefficient_pieces(rest, names, width)
         power = "" if isinstance(inner, sp.Add) else f"^{{{inner.exp}}}"
         pieces = _pieces(inner if isinstance(inner, sp.Add) else inner.base, names, width)
-        pieces[0] = ("- " if neg else "") + coeff + "\\big(" + pieces[0]
+        head = head or [""]
+        head[0] = ("- " if neg else "") + head[0]
         pieces[-1] += "\\big)" + power
-        return pieces
+        opening = head[-1] + ("\\," if head[-1].strip("- ") else "") + "\\big("
+        if head[-1].strip("- ") and tex_width(opening + pieces[0]) > width:    # a line may break after the opening
+            return head[:-1] + [opening] + pieces
+        pieces[0] = opening + pieces[0]
+        return head[:-1] + pieces
     out = []
     for k, term in enumerate(sp.Add.make_args(expr)):
         neg = term.could_extract_minus_sign()
@@ -254,6 +259,19 @@ def _pieces(expr, names: Mapping, width: float) -> list[str]:
         out.append(sign + sub[0])
         out.extend(sub[1:])
     return out
+
+
+def _coefficient_pieces(coeff, names: Mapping, width: float) -> list[str]:
+    """Pieces of the factor before a broken sum: one piece if it takes at most half a line, else
+    broken too (a sum in \\big( \\big), a product with a sum as factor as in :func:`_pieces`)."""
+    text = _doprint(coeff, names)
+    if tex_width(text) <= width / 2:
+        return [text]
+    if isinstance(coeff, sp.Add):
+        pieces = _pieces(coeff, names, width)
+        return ["\\big(" + pieces[0]] + pieces[1:-1] + [pieces[-1] + "\\big)"] if len(pieces) > 1 \
+            else ["\\left(" + text + "\\right)"]
+    return _pieces(coeff, names, width)
 
 
 def _fill(pieces: list[str], width: float) -> list[str]:

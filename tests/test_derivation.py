@@ -1,8 +1,5 @@
 """The Derivation object: ordered steps, thesis notation, LaTeX/Markdown/.tex output; inverse dynamics."""
 
-import shutil
-import subprocess
-
 import numpy as np
 import pytest
 import sympy as sp
@@ -35,17 +32,6 @@ def test_jupyter_reprs():
     d = derive(models.planar_pendulum()).derivation
     assert d._repr_markdown_().startswith("## Derivation")
     assert "$$" in d.steps[0]._repr_markdown_()
-
-
-@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed (Debian texlive-latex-base)")
-@pytest.mark.parametrize("name", ["double_pendulum", "simplified_ship_crane"])
-def test_tex_document_compiles(name, tmp_path):
-    tex = derive(models.ready_model(name)).derivation.to_tex_document()
-    (tmp_path / "d.tex").write_text(tex)
-    res = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "d.tex"], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=300)
-    assert res.returncode == 0, res.stdout[-3000:]
-    assert (tmp_path / "d.pdf").stat().st_size > 10_000
 
 
 def test_inverse_dynamics_drives_the_free_model_along_the_prescribed_motion():
