@@ -13,8 +13,11 @@ a fresh profile (an empty HTTP cache) for every repeat, and times
 * ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
   process, for the ratio.
 
+and, without a browser, the main job in CPython: ``mfm derive ship_crane --markdown ship_crane.md
+--tex ship_crane.tex`` in a fresh process (wall and CPU time, the load average before and after).
+
 Run:  python book/build.py --only ch04_pendulum && python benchmarks/bench_live.py [--repeat 1]
-      [--html book/_build/html] [--out benchmarks/results]
+      [--html book/_build/html] [--out benchmarks/results] [--main-job-only]
 Writes live.json and live.md to the output folder.
 """
 
@@ -103,12 +106,51 @@ def cpython(source: str) -> dict:
     return json.loads(proc.stdout.splitlines()[-1])
 
 
+def main_job(source: Path = ROOT) -> dict:
+    """``mfm derive ship_crane --markdown ship_crane.md --tex ship_crane.tex`` in a fresh process, in a temp folder,
+    with the mfm_sym of the checkout ``source``."""
+    import os
+    import resource
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        load_before = os.getloadavg()[0]
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "mfm_sym.cli", "derive", "ship_crane", "--markdown", "ship_crane.md",
+                        "--tex", "ship_crane.tex", "--quiet"], cwd=tmp, check=True, capture_output=True,
+                       env={**os.environ, "PYTHONPATH": str(source)})
+        wall = time.perf_counter() - t0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return {"wall_s": wall, "cpu_s": cpu, "load_before": load_before, "load_after": os.getloadavg()[0]}
+
+
+def report_main_job(repeat: int, sources: list[Path]) -> list[dict]:
+    """The main job ``repeat`` times for each checkout in ``sources``, taking turns (so that they share the load)."""
+    runs = []
+    for _ in range(repeat):
+        for source in sources:
+            r = main_job(source) | {"source": str(source)}
+            runs.append(r)
+            print(f"main job (mfm derive ship_crane --markdown --tex) with {source}: {r['wall_s']:.1f} s wall, "
+                  f"{r['cpu_s']:.1f} s CPU, load {r['load_before']:.1f} → {r['load_after']:.1f}", flush=True)
+    return runs
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--html", type=Path, default=ROOT / "book" / "_build" / "html")
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    ap.add_argument("--main-job-only", action="store_true", help="only the CPython main job (no browser)")
+    ap.add_argument("--compare", type=Path, action="append", default=[],
+                    help="another checkout whose main job to time in turn with this one (e.g. a git worktree of an "
+                         "earlier commit)")
     args = ap.parse_args()
+    jobs = report_main_job(args.repeat, [ROOT, *args.compare])
+    if args.main_job_only:
+        return
     if CHROMIUM is None:
         raise SystemExit("headless Chromium is needed (Debian: apt-get install -y chromium)")
     if not (args.html / "_static" / "live" / "manifest.json").is_file():
@@ -131,6 +173,10 @@ def main() -> None:
     row["cpython_ship_crane_s"] = statistics.median(native)
     row["pyodide_over_cpython"] = row["ship_crane_python_s"] / row["cpython_ship_crane_s"]
     row["steps"] = runs[0]["steps"]
+    mine = [j for j in jobs if j["source"] == str(ROOT)]
+    row["main_job_wall_s"] = statistics.median(j["wall_s"] for j in mine)
+    row["main_job_cpu_s"] = statistics.median(j["cpu_s"] for j in mine)
+    row["main_job_load"] = statistics.median(j["load_before"] for j in mine)
     print(f"CPython {row['cpython_ship_crane_s']:.1f} s; Pyodide/CPython {row['pyodide_over_cpython']:.1f}")
     meta = {"python": platform.python_version(), "machine": platform.machine(), "processor": platform.processor(),
             "repeat": args.repeat, "chromium": subprocess.run([CHROMIUM, "--version"], capture_output=True,
@@ -139,7 +185,7 @@ def main() -> None:
     manifest = json.loads((args.html / "_static" / "live" / "manifest.json").read_text(encoding="utf8"))
     meta |= {"pyodide": manifest["pyodide"], "wheels": manifest["wheels"]}
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "live.json").write_text(json.dumps({"meta": meta, "row": row}, indent=2) + "\n")
+    (args.out / "live.json").write_text(json.dumps({"meta": meta, "row": row, "main_job": jobs}, indent=2) + "\n")
 
     def cell(key: str) -> str:
         return f"{row[key]:.1f} [{row[key + '_min']:.1f}–{row[key + '_max']:.1f}]"
@@ -151,7 +197,9 @@ def main() -> None:
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
-             f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |"]
+             f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |",
+             f"| main job, `mfm derive ship_crane --markdown --tex`, wall (CPU) at load {row['main_job_load']:.1f} | "
+             f"{row['main_job_wall_s']:.1f} ({row['main_job_cpu_s']:.1f}) |"]
     (args.out / "live.md").write_text("\n".join(lines) + "\n")
 
 
