@@ -9,6 +9,7 @@ the messages a student sees for the usual mistakes.
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import json
 import re
@@ -229,3 +230,32 @@ def test_mfm_sym_wheel_is_pure_python_and_holds_the_package(tmp_path):
     for module in ("mfm_sym/__init__.py", "mfm_sym/_optional.py", "mfm_sym/derivation.py",
                    "mfm_sym/codegen/javascript.py"):
         assert module in names
+
+
+def test_a_run_sends_its_head_then_each_step_as_it_is_computed():
+    """The page shows the derivation while it is computed: the head first, then the steps in order,
+    each sent before the next one is derived (the run's result holds the same steps)."""
+    import mfm_sym.derivation as derivation
+
+    events, computed = [], []
+    original = derivation.Step.blocks.func
+
+    def recorded(step):
+        computed.append((step.title, len(events)))
+        return original(step)
+
+    derivation.Step.blocks = property(recorded)
+    try:
+        result = _runner().run_cell("model = models.double_pendulum()\nshow_model(derive(model))",
+                                    lambda text: events.append(json.loads(text)))
+    finally:
+        derivation.Step.blocks = functools.cached_property(original)
+        derivation.Step.blocks.__set_name__(derivation.Step, "blocks")
+    assert result["ok"] and events[0]["event"] == "head" and events[0]["model"] == "double_pendulum"
+    assert [e["step"] for e in events[1:]] == result["steps"] and [e["index"] for e in events[1:]] == \
+        list(range(len(result["steps"])))
+    # step k was computed after step k-1 had been sent (k events so far: the head and k - 1 steps)
+    firsts = {}
+    for title, sent in computed:
+        firsts.setdefault(title, sent)
+    assert [firsts[s["title"]] for s in result["steps"]] == list(range(1, len(result["steps"]) + 1))

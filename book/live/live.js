@@ -54,7 +54,10 @@
       if (msg.kind === "status") live.cells.forEach((c) => c.busy && c.setStatus(msg.text));
       else if (msg.kind === "ready") live.loadedIn = live.loadedIn ?? (performance.now() - started) / 1000;
       else if (msg.kind === "broken") failAll(`Python could not start: ${msg.message}`);
-      else if (pending.has(msg.id)) {
+      else if (msg.kind === "progress") {
+        const job = pending.get(msg.id);
+        if (job && job.onProgress) job.onProgress(msg.event);
+      } else if (pending.has(msg.id)) {
         const { resolve, reject, timer } = pending.get(msg.id);
         pending.delete(msg.id);
         clearTimeout(timer);
@@ -86,8 +89,9 @@
     live.worker = null;
   }
 
-  /** Send one request; a request that outlives the timeout stops the worker (a new one starts next time). */
-  function request(kind, payload) {
+  /** Send one request; a request that outlives the timeout stops the worker (a new one starts next time).
+   *  ``onProgress`` receives the worker's progress events of this request (a run's head, then each step). */
+  function request(kind, payload, onProgress) {
     const worker = live.worker || startWorker();
     const id = ++nextId;
     return new Promise((resolve, reject) => {
@@ -98,7 +102,7 @@
         reject(new LiveError(`stopped after ${seconds} s: the cell ran too long (an endless loop?). ` +
           "Python was restarted; edit the cell and run it again."));
       }, seconds * 1000);
-      pending.set(id, { resolve, reject, timer });
+      pending.set(id, { resolve, reject, timer, onProgress });
       worker.postMessage({ id, kind, ...payload });
     });
   }
@@ -182,29 +186,40 @@
     return box;
   }
 
-  function renderRun(result) {
+  /** What the cell printed and displayed, then (when it derived) the title and the model's summary. */
+  function renderHead(result) {
     const out = el("div", { class: "live-result mathjax_process" });
     if (result.stdout) out.append(el("pre", { class: "live-stdout" }, result.stdout));
     for (const note of result.notes || []) out.append(el("p", { class: "live-note" }, note));
+    let summaryShown = false;
     for (const item of result.display || []) {
       if (item.kind === "math") out.append(displayMath(item.latex));
-      else if (item.kind === "markdown") out.append(markdown(item.text));
-      else out.append(el("pre", {}, item.text));
+      else if (item.kind === "markdown") {
+        out.append(markdown(item.text));
+        summaryShown = summaryShown || item.text === result.summary;
+      } else out.append(el("pre", {}, item.text));
     }
-    if (!result.ok) {
+    if (!result.ok && result.error) {
       out.append(renderError(result.error));
       return out;
     }
     out.append(el("h3", { class: "live-title" }, `The derivation of '${result.model}', step by step`));
-    out.append(markdown(result.summary));
-    for (const step of result.steps) {
-      const section = el("section", { class: "live-step" });
-      const heading = step.title + (step.eq ? ` (Eq. ${step.eq})` : "");
-      section.append(el("h4", { "data-title": heading }, ...inline(heading)));
-      if (step.explanation) section.append(el("p", {}, ...inline(step.explanation)));
-      section.append(step.latex.length > live.largeStep ? deferredMath(step.latex) : displayMath(step.latex));
-      out.append(section);
-    }
+    if (!summaryShown) out.append(markdown(result.summary));   // the cell's show_model(dm) printed it already
+    return out;
+  }
+
+  function renderStep(step) {
+    const section = el("section", { class: "live-step" });
+    const heading = step.title + (step.eq ? ` (Eq. ${step.eq})` : "");
+    section.append(el("h4", { "data-title": heading }, ...inline(heading)));
+    if (step.explanation) section.append(el("p", {}, ...inline(step.explanation)));
+    section.append(step.latex.length > live.largeStep ? deferredMath(step.latex) : displayMath(step.latex));
+    return section;
+  }
+
+  function renderRun(result) {
+    const out = renderHead(result);
+    if (result.ok) for (const step of result.steps) out.append(renderStep(step));
     return out;
   }
 
@@ -301,6 +316,33 @@
 
     setStatus(text) { this.status.textContent = text; }
 
+    /** Show a run's head and steps as the worker sends them, each typeset in turn (an earlier step is
+     *  never held back by a later one); returns the progress handler and the state it fills. */
+    streamer(started) {
+      const stream = { out: null, chain: Promise.resolve(), shown: 0 };
+      this.stepSeconds = [];
+      const show = (node, after) => {
+        stream.chain = stream.chain.then(() => typeset(node)).then(after);
+      };
+      stream.onProgress = (event) => {
+        if (event.event === "head") {
+          stream.out = renderHead({ ...event, ok: true });
+          this.output.replaceChildren(stream.out);
+          this.derived = false;
+          for (const node of [...stream.out.children]) show(node, () => {});
+        } else if (event.event === "step" && stream.out) {
+          const section = renderStep(event.step);
+          stream.out.append(section);
+          show(section, () => {
+            stream.shown += 1;
+            this.stepSeconds.push((performance.now() - started) / 1000);
+            this.setStatus(`deriving… ${stream.shown} steps shown`);
+          });
+        }
+      };
+      return stream;
+    }
+
     async perform(kind, payload, render) {
       if (this.busy) return;
       this.busy = true;
@@ -312,21 +354,28 @@
         `${((performance.now() - started) / 1000).toFixed(0)} s`), 1000);
       this.setStatus(live.worker ? "working…" : "starting Python…");
       let state = "done";
+      const stream = kind === "run" ? this.streamer(started) : null;
       try {
-        const result = await request(kind, payload);
-        const node = render(result);
+        const result = await request(kind, payload, stream && stream.onProgress);
+        clearInterval(tick);
         if (kind === "run") {
           this.result = result;
-          this.output.replaceChildren(node);
           state = result.ok ? "done" : "error";
+          if (result.ok && stream.out) {
+            await stream.chain;                       // every step is on the page already, typeset in turn
+          } else {
+            const node = render(result);
+            this.output.replaceChildren(node);
+            await typeset(node, (text) => this.setStatus(text));
+          }
           this.derived = result.ok;
         } else {
+          const node = render(result);
           this.simulation = result;
           this.output.querySelector(".live-simulation")?.remove();
           this.output.append(node);
+          await typeset(node, (text) => this.setStatus(text));
         }
-        clearInterval(tick);
-        await typeset(node, (text) => this.setStatus(text));
         this.seconds = (performance.now() - started) / 1000;   // request, rendering and typesetting
         this.setStatus(`${state === "done" ? "done" : "error"} in ${((performance.now() - started) / 1000).toFixed(1)} s`);
       } catch (error) {

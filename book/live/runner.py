@@ -9,7 +9,8 @@ under CPython (the tests import it to compare the page with Python).
   ``t``, ``NAMES``) and stand-ins for the book's display helpers (``show``, ``eq``,
   ``show_model``). It returns the printed text, the displayed equations and the derivation
   steps of the model the cell built (``Derivation.steps``: title, thesis Eq., explanation,
-  LaTeX), or the error with the package's own message and the cell line.
+  LaTeX), or the error with the package's own message and the cell line; with ``progress``, each
+  step is also sent as soon as it is computed (the page shows it while the next one is derived).
 * :func:`simulation_setup` generates the JavaScript of the cell's model
   (:func:`mfm_sym.codegen.generate_source`, the code the 3D view runs) with parameter values;
   the worker sets the initial state and integrates it.
@@ -25,9 +26,10 @@ import contextlib
 import difflib
 import inspect
 import io
+import json
 import math
 import traceback
-from typing import Any
+from typing import Any, Callable
 
 import sympy as sp
 
@@ -122,10 +124,19 @@ def _step_record(step) -> dict[str, str]:
     return {"title": step.title, "eq": step.eq, "explanation": step.explanation, "latex": step.latex}
 
 
-def derivation_steps(dm: DerivedModel) -> list[dict[str, str]]:
-    """Every step of ``dm.derivation`` as {title, eq, explanation, latex} (the book's notation)."""
+def derivation_steps(dm: DerivedModel, progress: Callable[[str], Any] | None = None) -> list[dict[str, str]]:
+    """Every step of ``dm.derivation`` as {title, eq, explanation, latex} (the book's notation).
+
+    ``progress`` (if given) receives each step as soon as it is computed, as the JSON text of
+    ``{"event": "step", "index": k, "step": {...}}``, so that a page can show it at once.
+    """
     derivation: Derivation = dm.derivation
-    return [_step_record(s) for s in derivation.steps]
+    out = []
+    for k, s in enumerate(derivation.steps):
+        out.append(_step_record(s))
+        if progress is not None:
+            progress(json.dumps({"event": "step", "index": k, "step": out[-1]}))
+    return out
 
 
 def _derived_model(ns: dict[str, Any]) -> DerivedModel | None:
@@ -137,8 +148,13 @@ def _derived_model(ns: dict[str, Any]) -> DerivedModel | None:
     return derive(built[-1]) if built else None
 
 
-def run_cell(source: str) -> dict[str, Any]:
-    """Run an edited model cell; see the module docstring for what comes back."""
+def run_cell(source: str, progress: Callable[[str], Any] | None = None) -> dict[str, Any]:
+    """Run an edited model cell; see the module docstring for what comes back.
+
+    ``progress`` (if given) receives, as JSON text, the head of the result once the model is
+    derived (``{"event": "head", "model", "summary", "stdout", "display", "notes"}``) and then
+    every step as it is computed (:func:`derivation_steps`).
+    """
     display = _Display()
     ns = _namespace(display)
     out = io.StringIO()
@@ -176,7 +192,10 @@ def run_cell(source: str) -> dict[str, Any]:
         display.names.update(dm.names)
         result["model"] = dm.model.name
         result["summary"] = dm._repr_markdown_()
-        result["steps"] = derivation_steps(dm)
+        if progress is not None:
+            progress(json.dumps({"event": "head", "model": result["model"], "summary": result["summary"],
+                                 "stdout": out.getvalue(), "display": display.items, "notes": notes}))
+        result["steps"] = derivation_steps(dm, progress)
         _last.clear()
         _last.update(dm=dm, ns=ns, source=source)
         result["ok"] = True

@@ -2,8 +2,9 @@
 // the book itself (see manifest.json, written by book/build.py). The page (live.js) sends
 //   {id, kind: "run", source}   run an edited model cell (runner.run_cell)
 //   {id, kind: "simulate", source}  generate the JavaScript of the last derived model and run it here
-// and receives {kind: "status", text} while loading, then {id, kind: "result", result} or
-// {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
+// and receives {kind: "status", text} while loading, {id, kind: "progress", event} while a cell runs
+// (its head, then each derivation step as soon as Python has computed it), then
+// {id, kind: "result", result} or {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
 // worker and starts a new one, so nothing here needs to watch the clock.
 import { loadPyodide } from "./pyodide/pyodide.mjs";
 
@@ -28,12 +29,14 @@ const ready = start();
 ready.then(() => postMessage({ kind: "ready" }),
   (e) => postMessage({ kind: "broken", message: messageOf(e) }));
 
-function callPython(py, expression, args) {
+function callPython(py, expression, args, progress) {
   py.globals.set("LIVE_ARGS", py.toPy(args));
+  py.globals.set("LIVE_PROGRESS", progress || null);
   try {
     return JSON.parse(py.runPython(`json.dumps(${expression})`));
   } finally {
     py.globals.delete("LIVE_ARGS");
+    py.globals.delete("LIVE_PROGRESS");
   }
 }
 
@@ -87,7 +90,8 @@ onmessage = async (event) => {
     let result;
     if (kind === "run") {
       const started = performance.now();
-      result = callPython(py, "R.run_cell(LIVE_ARGS)", source);
+      const progress = (text) => postMessage({ id, kind: "progress", event: JSON.parse(text) });
+      result = callPython(py, "R.run_cell(LIVE_ARGS, LIVE_PROGRESS)", source, progress);
       result.ms = performance.now() - started;
     } else if (kind === "simulate") {
       const setup = callPython(py, "R.simulation_setup(LIVE_ARGS)", source);
