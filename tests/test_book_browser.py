@@ -109,6 +109,14 @@ MEASURE_WIDTHS = r"""(() => {
   article.querySelectorAll('mjx-container:not([display="true"])').forEach(c => {
     check('inline math', c, c.getBoundingClientRect().width);
   });
+  // inline math whose box hides what overflows it (the theme's span.math): nothing of it may be cut
+  article.querySelectorAll('mjx-container:not([display="true"])').forEach(c => {
+    const box = c.parentElement;
+    const st = getComputedStyle(box);
+    if (![st.overflowX, st.overflowY].some(v => v === 'hidden' || v === 'clip')) return;
+    const cut = Math.max(box.scrollWidth - box.clientWidth, box.scrollHeight - box.clientHeight);
+    if (cut > 1) wide.push({what: 'clipped inline math', width: Math.round(cut), text: texOf(c).slice(0, 120)});
+  });
   article.querySelectorAll('.cell_output .output, .cell_output pre, table, img').forEach(e => {
     if (e.closest('mjx-container')) return;
     check(e.tagName.toLowerCase() === 'img' ? 'image' : 'output', e,
@@ -269,6 +277,8 @@ def test_the_width_and_leak_checks_catch_what_they_look_for(html, browser):
     faults = (f'<div class="math notranslate nohighlight">\\[{wide}\\]</div>'
               f'<div class="math notranslate nohighlight">\\[x = 1\\]</div>'
               "<p>a leaked \\tilde\\omega and a name theta_dot in the text</p>"
+              '<p>cut: <span class="math notranslate nohighlight" style="overflow: hidden; max-width: 40px">'
+              "\\(a + b + c + d + e + f\\)</span></p>"
               '<div class="cell_output"><div class="output"><pre>' + "long line " * 200 + "</pre></div></div>")
     page = html / "_width_check.html"
     page.write_text(source[:start] + '<article class="bd-article">' + faults + source[end:], encoding="utf8")
@@ -287,5 +297,6 @@ def test_the_width_and_leak_checks_catch_what_they_look_for(html, browser):
     finally:
         page.unlink()
     assert {"\\tilde", "\\omega", "theta_dot"} <= set(report["rawCommands"]), report["rawCommands"]
-    assert [w["what"] for w in widths["wide"]] == ["equation"], widths     # the printed text wraps
+    assert [w["what"] for w in widths["wide"]] == ["equation", "clipped inline math"], widths  # the printed text wraps
+    assert widths["wide"][1]["width"] > 20 and "a + b" in widths["wide"][1]["text"]
     assert widths["wide"][0]["width"] > widths["column"] and "sin" in widths["wide"][0]["text"]

@@ -22,8 +22,10 @@ def test_sheet_and_feedback_pages_typeset_math_offline(tmp_path):
     (tmp_path / "roster.csv").write_text("id\nada@uni.example\n")
     generate(tmp_path / "set.txt", tmp_path / "roster.csv", 1, tmp_path / "hw")
     manifest = json.loads((tmp_path / "hw" / "manifest.json").read_text())
-    fill(tmp_path / "hw" / "students" / "ada@uni.example.ipynb", key(manifest, "ada@uni.example"),
-         tmp_path / "in" / "x.ipynb")
+    answers = key(manifest, "ada@uni.example")
+    first = next(iter(answers))
+    answers[first] = "(" + answers[first] + ")" + "+0" * 150     # a long typed line, still the right answer
+    fill(tmp_path / "hw" / "students" / "ada@uni.example.ipynb", answers, tmp_path / "in" / "x.ipynb")
     with Gradebook(tmp_path / "gradebook.sqlite") as gb:
         grade_assignment(gb, tmp_path / "hw", tmp_path / "in")
         files = write_feedback(gb, "hw", tmp_path / "feedback", with_key=True)
@@ -37,5 +39,14 @@ def test_sheet_and_feedback_pages_typeset_math_offline(tmp_path):
             assert browser.evaluate(session, "!document.body.innerText.includes('\\\\(')"), page
             assert all(u.startswith(("file://", "data:", "about:")) for u in browser.requests(session))
             assert not browser.problems(session), browser.problems(session)
+            # at a phone's width nothing runs out of its box and the page does not scroll sideways
+            browser.send("Emulation.setDeviceMetricsOverride",
+                         {"width": 420, "height": 800, "deviceScaleFactor": 1, "mobile": False}, session)
+            wide = browser.evaluate(session, "[...document.querySelectorAll('body *')].filter(e => "
+                                             "getComputedStyle(e).overflowX === 'visible' && "
+                                             "e.scrollWidth > e.clientWidth + 1 && !e.closest('mjx-container'))"
+                                             ".map(e => e.tagName + ': ' + e.textContent.slice(0, 60))")
+            assert wide == [] and browser.evaluate(session, "document.documentElement.scrollWidth <= innerWidth"), \
+                (page.name, wide)
     finally:
         browser.close()

@@ -108,7 +108,8 @@ def page_html(title: str, body_html: str, mathjax_src: "str | None") -> str:
     return ('<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">\n'
             f"<title>{html.escape(title)}</title>\n{script}"
             "<style>body{max-width:50em;margin:2em auto;font-family:sans-serif;line-height:1.45}"
-            "pre,code{background:#f4f4f4}pre{padding:.5em}</style>\n"
+            "pre,code{background:#f4f4f4}pre{padding:.5em;white-space:pre-wrap;overflow-wrap:anywhere}"
+            "div.math{overflow-x:auto}</style>\n"
             f"</head><body>\n{body_html}\n</body></html>\n")
 
 
