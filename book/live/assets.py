@@ -9,11 +9,17 @@ enough and no request leaves it:
 * ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
   (``pip download``), and a pure-Python wheel of mfm_sym built from the checkout
   (``pip wheel --no-deps``, offline);
-* ``manifest.json``: the wheel file names and versions, read by the worker.
+* ``manifest.json``: the wheel file names and versions, read by the worker;
+* ``<html>/mfm-live-sw.js``: the service worker (``sw.js``) at the site's root, so that it serves
+  every page; its ``VERSION`` is a hash of the staged files, so each build gets its own cache.
+
+Static hosting: nothing special is needed; serve ``mfm-live-sw.js`` with ``Cache-Control: no-cache``
+(most hosts revalidate it anyway) so that a new build's service worker is found on the next visit.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import subprocess
@@ -24,6 +30,8 @@ from pathlib import Path
 LIVE = Path(__file__).resolve().parent
 REPO = LIVE.parents[1]
 SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py")
+#: the service worker's file name at the site's root (its scope is the whole book)
+SERVICE_WORKER = "mfm-live-sw.js"
 #: the files of the npm package the worker needs (the rest are for Node or the REPL page)
 PYODIDE_FILES = ("pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json",
                  "package.json", "LICENSE")
@@ -104,6 +112,11 @@ def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
     wheels.append(mfm_sym_wheel(dest / "wheels", repo))
     manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels]}
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
+    version = hashlib.sha256()
+    for path in sorted(p for p in dest.rglob("*") if p.is_file()):
+        version.update(path.relative_to(dest).as_posix().encode() + b"\0" + path.read_bytes())
+    service_worker = (LIVE / "sw.js").read_text(encoding="utf8").replace("__VERSION__", version.hexdigest()[:16])
+    (Path(html) / SERVICE_WORKER).write_text(service_worker, encoding="utf8")
     return dest
 
 

@@ -52,7 +52,10 @@
     worker.onmessage = (event) => {
       const msg = event.data;
       if (msg.kind === "status") live.cells.forEach((c) => c.busy && c.setStatus(msg.text));
-      else if (msg.kind === "ready") live.loadedIn = live.loadedIn ?? (performance.now() - started) / 1000;
+      else if (msg.kind === "ready") {
+        live.loadedIn = live.loadedIn ?? (performance.now() - started) / 1000;
+        live.loadPhases = live.loadPhases ?? msg.phases;     // seconds: python, wheels, imports
+      }
       else if (msg.kind === "broken") failAll(`Python could not start: ${msg.message}`);
       else if (msg.kind === "progress") {
         const job = pending.get(msg.id);
@@ -400,7 +403,17 @@
     simulate() { return this.perform("simulate", { source: this.editor.value }, plot); }
   }
 
+  /** The book's service worker (book/live/sw.js at the site's root): after a first visit the pages and the
+   *  live cells' Python come from the browser's cache, also offline. */
+  function registerServiceWorker() {
+    if (!("serviceWorker" in navigator) || !location.protocol.startsWith("http")) return;
+    navigator.serviceWorker.register(new URL("../../mfm-live-sw.js", base)).catch(() => {
+      // no service worker (a private window, a host without the file): the book works as before
+    });
+  }
+
   function init() {
+    registerServiceWorker();
     document.querySelectorAll("div.cell.tag_live-model").forEach((cell, i) => live.cells.push(new LiveCell(cell, i)));
   }
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", init);

@@ -11,22 +11,29 @@ import { loadPyodide } from "./pyodide/pyodide.mjs";
 const base = new URL(".", import.meta.url);
 const status = (text) => postMessage({ kind: "status", text });
 
+const phases = {};   // seconds of each part of the start, reported with "ready"
+
 async function start() {
+  let mark = performance.now();
+  const phase = (name) => { const now = performance.now(); phases[name] = (now - mark) / 1000; mark = now; };
   status("loading Python (Pyodide)…");
   const manifest = await (await fetch(new URL("manifest.json", base))).json();
   const py = await loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {} });
+  phase("python");
   status("loading sympy, mpmath and mfm_sym…");
   await py.loadPackage(manifest.wheels.map((w) => new URL("wheels/" + w, base).href),
     { messageCallback: () => {}, errorCallback: (m) => status(m) });
+  phase("wheels");
   const runner = await (await fetch(new URL("runner.py", base))).text();
   py.FS.mkdirTree("/home/pyodide/live");
   py.FS.writeFile("/home/pyodide/live/mfm_live_runner.py", runner);
   py.runPython("import sys, json; sys.path.insert(0, '/home/pyodide/live'); import mfm_live_runner as R");
+  phase("imports");
   return py;
 }
 
 const ready = start();
-ready.then(() => postMessage({ kind: "ready" }),
+ready.then(() => postMessage({ kind: "ready", phases }),
   (e) => postMessage({ kind: "broken", message: messageOf(e) }));
 
 function callPython(py, expression, args, progress) {
