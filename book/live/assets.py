@@ -9,7 +9,8 @@ enough and no request leaves it:
 * ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
   (``pip download``), and a pure-Python wheel of mfm_sym built from the checkout
   (``pip wheel --no-deps``, offline);
-* ``manifest.json``: the wheel file names and versions, read by the worker;
+* ``manifest.json``: the wheel file names and versions and a hash of the staged files (``version``),
+  read by the worker;
 * ``<html>/mfm-live-sw.js``: the service worker (``sw.js``) at the site's root, so that it serves
   every page; its ``VERSION`` is a hash of the staged files, so each build gets its own cache.
 
@@ -110,12 +111,13 @@ def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
             shutil.copy2(pyodide / name, dest / "pyodide" / name)
     wheels = [shutil.copy2(w, dest / "wheels" / w.name) for w in pinned_wheels(cache)]
     wheels.append(mfm_sym_wheel(dest / "wheels", repo))
-    manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels]}
-    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
-    version = hashlib.sha256()
+    digest = hashlib.sha256()
     for path in sorted(p for p in dest.rglob("*") if p.is_file()):
-        version.update(path.relative_to(dest).as_posix().encode() + b"\0" + path.read_bytes())
-    service_worker = (LIVE / "sw.js").read_text(encoding="utf8").replace("__VERSION__", version.hexdigest()[:16])
+        digest.update(path.relative_to(dest).as_posix().encode() + b"\0" + path.read_bytes())
+    version = digest.hexdigest()[:16]
+    manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels], "version": version}
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
+    service_worker = (LIVE / "sw.js").read_text(encoding="utf8").replace("__VERSION__", version)
     (Path(html) / SERVICE_WORKER).write_text(service_worker, encoding="utf8")
     return dest
 

@@ -20,6 +20,8 @@ async function start() {
   const manifest = await (await fetch(new URL("manifest.json", base))).json();
   const py = await loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {} });
   phase("python");
+  await openBytecodeCache(py, manifest.version);
+  phase("bytecode");
   status("loading sympy, mpmath and mfm_sym…");
   await py.loadPackage(manifest.wheels.map((w) => new URL("wheels/" + w, base).href),
     { messageCallback: () => {}, errorCallback: (m) => status(m) });
@@ -30,6 +32,51 @@ async function start() {
   py.runPython("import sys, json; sys.path.insert(0, '/home/pyodide/live'); import mfm_live_runner as R");
   phase("imports");
   return py;
+}
+
+// Compiled Python (.pyc) of sympy, mpmath and mfm_sym, kept in the browser (IndexedDB) between visits:
+// on a first visit the modules the runner imported are compiled once, after the first request, and
+// stored under this build's version; a later visit imports them without compiling the sources again.
+const BYTECODE = "/mfm-bytecode";
+let bytecode = { prefix: null, stored: false, persistent: false };
+
+function syncfs(py, populate) {
+  return new Promise((resolve, reject) => py.FS.syncfs(populate, (error) => (error ? reject(error) : resolve())));
+}
+
+async function openBytecodeCache(py, version) {
+  if (!version) return;
+  py.FS.mkdirTree(BYTECODE);
+  try {
+    py.FS.mount(py.FS.filesystems.IDBFS, {}, BYTECODE);
+    await syncfs(py, true);
+    bytecode.persistent = true;
+  } catch (e) {
+    // no IndexedDB (a private window): compile as usual
+  }
+  for (const name of py.FS.readdir(BYTECODE)) {       // other builds' bytecode is of no use any more
+    if (name !== version && name !== "." && name !== "..") py.runPython(`import shutil; shutil.rmtree(${JSON.stringify(BYTECODE + "/" + name)})`);
+  }
+  bytecode.prefix = `${BYTECODE}/${version}`;
+  bytecode.stored = py.FS.analyzePath(bytecode.prefix + "/done").exists;
+  py.runPython(`import sys; sys.pycache_prefix = ${JSON.stringify(bytecode.prefix)}`);
+}
+
+/** Compile every imported module of the wheels into the cache (unchecked hash-based .pyc: the files of a
+ *  build never change, and its version names the folder) and store it; once per build and browser. */
+async function storeBytecode(py) {
+  if (!bytecode.prefix || bytecode.stored || !bytecode.persistent) return;
+  bytecode.stored = true;
+  py.runPython(`
+import importlib.util, os, py_compile, sys
+for module in list(sys.modules.values()):
+    source = getattr(module, "__file__", None) or ""
+    if source.endswith(".py") and "/site-packages/" in source:
+        py_compile.compile(source, cfile=importlib.util.cache_from_source(source), doraise=False,
+                           invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
+open(os.path.join(sys.pycache_prefix, "done"), "w").close()
+`);
+  await syncfs(py, false);
 }
 
 const ready = start();
@@ -111,6 +158,11 @@ onmessage = async (event) => {
     postMessage({ id, kind: "result", result });
   } catch (e) {
     postMessage({ id, kind: "failure", message: messageOf(e) });
+  }
+  try {
+    await storeBytecode(await ready);
+  } catch (e) {
+    // the cache is only a speed-up
   }
 };
 
