@@ -120,8 +120,9 @@ def _serve_workers(browser) -> None:
             child = event["params"]["sessionId"]
             if child not in _workers:
                 _workers[child] = event.get("sessionId")
-                for domain in ("Runtime", "Log", "Network"):
-                    browser.send(f"{domain}.enable", {}, child)
+                if event["params"]["targetInfo"].get("type") == "worker":    # not the book's service worker
+                    for domain in ("Runtime", "Log", "Network"):
+                        browser.send(f"{domain}.enable", {}, child)
                 browser.send("Runtime.runIfWaitingForDebugger", {}, child)
 
 
@@ -263,6 +264,36 @@ def test_a_students_mistake_shows_the_packages_message(browser, page, source, wo
     text = browser.evaluate(page, RENDERED)["error"]
     for word in words:
         assert word in text
+
+
+def test_steps_are_shown_as_they_are_computed(browser, page):
+    """The first step is on the page, typeset, before Python has derived the last one."""
+    assert _run(browser, page, DOUBLE) == "done"
+    cell = browser.evaluate(page, "(() => { const c = MFMLive.cells[0]; "
+                                  "return {steps: c.stepSeconds, result: c.resultSeconds, n: c.result.steps.length}; })()")
+    assert len(cell["steps"]) == cell["n"] > 10 and cell["steps"] == sorted(cell["steps"])
+    assert cell["steps"][0] < cell["result"], cell
+
+
+def test_a_second_visit_starts_from_the_cache_and_works_offline(browser, html):
+    """After a first visit the service worker serves the book and its Python files, and the compiled
+    bytecode is kept: with the server gone, the page opens and its live cell derives."""
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(html)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{httpd.server_address[1]}/ch04_pendulum.html"
+    phases = []
+    try:
+        for visit in ("first", "offline"):
+            session = _open(browser, url)
+            browser.evaluate(session, "MFMLive.cells[0].open(), 1")
+            assert _run(browser, session, "model = models.planar_pendulum()") == "done", visit
+            phases.append(browser.evaluate(session, "MFMLive.loadPhases"))
+            _wait(browser, session, "navigator.serviceWorker.controller !== null", 30, "the service worker")
+            time.sleep(2)                       # the bytecode is stored after the first request
+            httpd.shutdown()
+    finally:
+        httpd.server_close()
+    assert [p["bytecodeFromCache"] for p in phases] == [False, True], phases
 
 
 def test_a_large_step_is_typeset_only_on_request(browser, page):

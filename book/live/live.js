@@ -360,6 +360,7 @@
       const stream = kind === "run" ? this.streamer(started) : null;
       try {
         const result = await request(kind, payload, stream && stream.onProgress);
+        this.resultSeconds = (performance.now() - started) / 1000;   // the worker's whole answer is in
         clearInterval(tick);
         if (kind === "run") {
           this.result = result;

@@ -22,6 +22,7 @@ async function start() {
   phase("python");
   await openBytecodeCache(py, manifest.version);
   phase("bytecode");
+  phases.bytecodeFromCache = bytecode.stored;
   status("loading sympy, mpmath and mfm_sym…");
   await py.loadPackage(manifest.wheels.map((w) => new URL("wheels/" + w, base).href),
     { messageCallback: () => {}, errorCallback: (m) => status(m) });
