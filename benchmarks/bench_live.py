@@ -8,8 +8,11 @@ a fresh profile (an empty HTTP cache) for every repeat, and times
 * cold load: a new Web Worker to Pyodide with sympy, mpmath and mfm_sym imported (``MFMLive.loadedIn``);
 * ship–crane in the page: Run on chapter 11's unedited live cell (``models.ship_crane()``, every step
   of the derivation rendered), once in Python (the worker's own time) and until the page shows
-  it typeset (request, rendering and MathJax), and the longest task on the page's main thread
-  meanwhile (how long the page could not answer: MathJax typesetting one step);
+  it typeset (request, rendering and MathJax), the first step shown (steps appear as they are
+  computed), and the longest task on the page's main thread meanwhile (how long the page could
+  not answer: MathJax typesetting one step);
+* second visit: the same page opened again in the same profile, Python started from the service
+  worker's cache and the stored bytecode (``MFMLive.loadedIn``);
 * ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
   process, for the ratio.
 
@@ -86,9 +89,21 @@ def measure(url: str) -> dict:
         assert state == "done", browser.evaluate(session, "MFMLive.cells[0].output.innerText.slice(0, 500)")
         python = browser.evaluate(session, "MFMLive.cells[0].result.ms") / 1000
         shown = browser.evaluate(session, "MFMLive.cells[0].seconds")
+        first = browser.evaluate(session, "MFMLive.cells[0].stepSeconds[0]")
         steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
         longest = browser.evaluate(session, "Math.max(0, ...longTasks)") / 1000
+        # a second visit in the same browser profile: the service worker's cache and the stored bytecode
+        browser.wait_until(session, "navigator.serviceWorker.controller !== null", 60, "the service worker")
+        time.sleep(3)
+        again = browser.open(url)
+        browser.evaluate(again, "MFMLive.cells[0].open(), 1")
+        browser.evaluate(again, "MFMLive.cells[0].editor.value = 'model = models.planar_pendulum()'; "
+                                "MFMLive.cells[0].runButton.click(); 1")
+        _wait(browser, again, "!MFMLive.cells[0].busy", 600)
+        warm = browser.evaluate(again, "MFMLive.loadedIn")
+        assert browser.evaluate(again, "MFMLive.loadPhases.bytecodeFromCache"), "the bytecode was not cached"
         return {"page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
+                "first_step_s": first, "second_visit_load_s": warm,
                 "longest_task_s": longest, "steps": steps, "source": source}
     finally:
         browser.close()
@@ -161,13 +176,15 @@ def main() -> None:
     runs = []
     for k in range(args.repeat):
         runs.append(measure(url))
-        print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, ship–crane "
-              f"{runs[-1]['ship_crane_python_s']:.1f} s in Python, {runs[-1]['ship_crane_shown_s']:.1f} s until shown, "
+        print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, second visit "
+              f"{runs[-1]['second_visit_load_s']:.1f} s, ship–crane {runs[-1]['ship_crane_python_s']:.1f} s in Python, "
+              f"first step shown {runs[-1]['first_step_s']:.1f} s, all {runs[-1]['ship_crane_shown_s']:.1f} s, "
               f"longest main-thread task {runs[-1]['longest_task_s']:.2f} s",
               flush=True)
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
-    keys = ("page_s", "cold_load_s", "ship_crane_python_s", "ship_crane_shown_s", "longest_task_s")
+    keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "ship_crane_shown_s",
+            "longest_task_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
@@ -193,7 +210,9 @@ def main() -> None:
     lines = ["| measure | seconds (median [min–max]) |", "|---|---|",
              f"| page load (static page) | {cell('page_s')} |",
              f"| cold load: Pyodide + sympy + mpmath + mfm_sym in a new worker | {cell('cold_load_s')} |",
+             f"| the same on a second visit (service worker cache, stored bytecode) | {cell('second_visit_load_s')} |",
              f"| ship–crane derivation in the page, Python ({row['steps']} steps) | {cell('ship_crane_python_s')} |",
+             f"| ship–crane: first step shown after Run | {cell('first_step_s')} |",
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",

@@ -98,7 +98,7 @@ class NotationPrinter(LatexPrinter):
 
 
 #: expressions a printer remembers; printers kept (one per set of names)
-_MEMO_SIZE, _PRINTERS_KEPT = 200_000, 32
+_MEMO_SIZE, _PRINTERS_KEPT = 50_000, 32
 _PRINTERS: dict = {}
 
 
