@@ -90,6 +90,7 @@ def measure(url: str) -> dict:
         python = browser.evaluate(session, "MFMLive.cells[0].result.ms") / 1000
         shown = browser.evaluate(session, "MFMLive.cells[0].seconds")
         first = browser.evaluate(session, "MFMLive.cells[0].stepSeconds[0]")
+        last = browser.evaluate(session, "MFMLive.cells[0].stepSeconds.slice(-1)[0]")
         steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
         longest = browser.evaluate(session, "Math.max(0, ...longTasks)") / 1000
         # a second visit in the same browser profile: the service worker's cache and the stored bytecode
@@ -103,7 +104,7 @@ def measure(url: str) -> dict:
         warm = browser.evaluate(again, "MFMLive.loadedIn")
         assert browser.evaluate(again, "MFMLive.loadPhases.bytecodeFromCache"), "the bytecode was not cached"
         return {"page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
-                "first_step_s": first, "second_visit_load_s": warm,
+                "first_step_s": first, "all_steps_s": last, "second_visit_load_s": warm,
                 "longest_task_s": longest, "steps": steps, "source": source}
     finally:
         browser.close()
@@ -178,13 +179,13 @@ def main() -> None:
         runs.append(measure(url))
         print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, second visit "
               f"{runs[-1]['second_visit_load_s']:.1f} s, ship–crane {runs[-1]['ship_crane_python_s']:.1f} s in Python, "
-              f"first step shown {runs[-1]['first_step_s']:.1f} s, all {runs[-1]['ship_crane_shown_s']:.1f} s, "
+              f"first step shown {runs[-1]['first_step_s']:.1f} s, every step {runs[-1]['all_steps_s']:.1f} s, "
               f"longest main-thread task {runs[-1]['longest_task_s']:.2f} s",
               flush=True)
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
-    keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "ship_crane_shown_s",
-            "longest_task_s")
+    keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "all_steps_s",
+            "ship_crane_shown_s", "longest_task_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
@@ -213,6 +214,7 @@ def main() -> None:
              f"| the same on a second visit (service worker cache, stored bytecode) | {cell('second_visit_load_s')} |",
              f"| ship–crane derivation in the page, Python ({row['steps']} steps) | {cell('ship_crane_python_s')} |",
              f"| ship–crane: first step shown after Run | {cell('first_step_s')} |",
+             f"| ship–crane: every step shown (M*, N* as buttons: typeset on request) | {cell('all_steps_s')} |",
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",

@@ -319,13 +319,34 @@
 
     setStatus(text) { this.status.textContent = text; }
 
-    /** Show a run's head and steps as the worker sends them, each typeset in turn (an earlier step is
-     *  never held back by a later one); returns the progress handler and the state it fills. */
+    /** Show a run's head and steps as the worker sends them. Whatever arrived while MathJax was busy is
+     *  typeset together next (one layout pass for several steps), in order, so an earlier step is never
+     *  held back by a later one; a step's LaTeX stays hidden until it is typeset. */
     streamer(started) {
       const stream = { out: null, chain: Promise.resolve(), shown: 0 };
-      this.stepSeconds = [];
+      this.stepSeconds = [];      // after Run: each step typeset on the page
+      this.stepArrivals = [];     // after Run: each step received from the worker
+      const queue = [];
+      let running = false;
+      const flush = async () => {
+        running = true;
+        try {
+          while (queue.length) {
+            const batch = queue.splice(0);
+            if (window.MathJax && MathJax.typesetPromise) {
+              await MathJax.startup.promise;
+              await MathJax.typesetPromise(batch.map((b) => b.node));
+            }
+            batch.forEach((b) => b.after());
+            await new Promise((resolve) => setTimeout(resolve, 0));
+          }
+        } finally {
+          running = false;
+        }
+      };
       const show = (node, after) => {
-        stream.chain = stream.chain.then(() => typeset(node)).then(after);
+        queue.push({ node, after });
+        if (!running) stream.chain = flush();
       };
       stream.onProgress = (event) => {
         if (event.event === "head") {
@@ -334,9 +355,13 @@
           this.derived = false;
           for (const node of [...stream.out.children]) show(node, () => {});
         } else if (event.event === "step" && stream.out) {
+          this.stepArrivals.push((performance.now() - started) / 1000);
           const section = renderStep(event.step);
+          const math = section.querySelector(".live-math:not(.live-deferred)");
+          if (math) math.classList.add("live-pending");
           stream.out.append(section);
           show(section, () => {
+            if (math) math.classList.remove("live-pending");
             stream.shown += 1;
             this.stepSeconds.push((performance.now() - started) / 1000);
             this.setStatus(`deriving… ${stream.shown} steps shown`);

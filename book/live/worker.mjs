@@ -64,19 +64,29 @@ async function openBytecodeCache(py, version) {
 }
 
 /** Compile every imported module of the wheels into the cache (unchecked hash-based .pyc: the files of a
- *  build never change, and its version names the folder) and store it; once per build and browser. */
+ *  build never change, and its version names the folder) and store it; once per build and browser. It runs
+ *  in small chunks between requests, so a request that comes meanwhile waits a fraction of a second at most. */
 async function storeBytecode(py) {
   if (!bytecode.prefix || bytecode.stored || !bytecode.persistent) return;
   bytecode.stored = true;
-  py.runPython(`
-import importlib.util, os, py_compile, sys
-for module in list(sys.modules.values()):
-    source = getattr(module, "__file__", None) or ""
-    if source.endswith(".py") and "/site-packages/" in source:
-        py_compile.compile(source, cfile=importlib.util.cache_from_source(source), doraise=False,
-                           invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
-open(os.path.join(sys.pycache_prefix, "done"), "w").close()
-`);
+  const sources = JSON.parse(py.runPython(`
+import json, sys
+json.dumps(sorted({f for m in list(sys.modules.values()) if (f := getattr(m, "__file__", None) or "").endswith(".py")
+                   and "/site-packages/" in f}))`));
+  for (let k = 0; k < sources.length; k += 20) {
+    py.globals.set("LIVE_SOURCES", py.toPy(sources.slice(k, k + 20)));
+    try {
+      py.runPython(`
+import importlib.util, py_compile
+for source in LIVE_SOURCES:
+    py_compile.compile(source, cfile=importlib.util.cache_from_source(source), doraise=False,
+                       invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)`);
+    } finally {
+      py.globals.delete("LIVE_SOURCES");
+    }
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+  py.runPython(`import os, sys; open(os.path.join(sys.pycache_prefix, "done"), "w").close()`);
   await syncfs(py, false);
 }
 
