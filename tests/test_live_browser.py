@@ -101,8 +101,9 @@ def _open(browser, url: str, before_load: str | None = None) -> str:
     session = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
     for domain in ("Page", "Runtime", "Log", "Network"):
         browser.send(f"{domain}.enable", {}, session)
-    browser.send("Target.setAutoAttach", {"autoAttach": True, "waitForDebuggerOnStart": True, "flatten": True},
-                 session)
+    # the book's service worker is left alone: paused for a debugger, it would hold the page's navigation
+    browser.send("Target.setAutoAttach", {"autoAttach": True, "waitForDebuggerOnStart": True, "flatten": True,
+                                          "filter": [{"type": "service_worker", "exclude": True}, {}]}, session)
     if before_load:
         browser.send("Page.addScriptToEvaluateOnNewDocument", {"source": before_load}, session)
     browser.send("Page.navigate", {"url": url}, session)
