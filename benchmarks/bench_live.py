@@ -142,12 +142,17 @@ def main_job(source: Path = ROOT) -> dict:
     return {"wall_s": wall, "cpu_s": cpu, "load_before": load_before, "load_after": os.getloadavg()[0]}
 
 
+def _label(source: Path) -> str:
+    """A checkout's name in the results: no path of the machine the benchmark ran on."""
+    return "this checkout" if source == ROOT else source.name
+
+
 def report_main_job(repeat: int, sources: list[Path]) -> list[dict]:
     """The main job ``repeat`` times for each checkout in ``sources``, taking turns (so that they share the load)."""
     runs = []
     for _ in range(repeat):
         for source in sources:
-            r = main_job(source) | {"source": str(source)}
+            r = main_job(source) | {"source": _label(source)}
             runs.append(r)
             print(f"main job (mfm derive ship_crane --markdown --tex) with {source}: {r['wall_s']:.1f} s wall, "
                   f"{r['cpu_s']:.1f} s CPU, load {r['load_before']:.1f} → {r['load_after']:.1f}", flush=True)
@@ -191,7 +196,7 @@ def main() -> None:
     row["cpython_ship_crane_s"] = statistics.median(native)
     row["pyodide_over_cpython"] = row["ship_crane_python_s"] / row["cpython_ship_crane_s"]
     row["steps"] = runs[0]["steps"]
-    mine = [j for j in jobs if j["source"] == str(ROOT)]
+    mine = [j for j in jobs if j["source"] == _label(ROOT)]
     row["main_job_wall_s"] = statistics.median(j["wall_s"] for j in mine)
     row["main_job_cpu_s"] = statistics.median(j["cpu_s"] for j in mine)
     row["main_job_load"] = statistics.median(j["load_before"] for j in mine)
