@@ -292,6 +292,7 @@ def test_a_second_visit_starts_from_the_cache_and_works_offline(browser, html):
             _wait(browser, session, "navigator.serviceWorker.controller !== null", 30, "the service worker")
             time.sleep(2)                       # the bytecode is stored after the first request
             httpd.shutdown()
+            httpd.server_close()                # refused at once, not queued: offline
     finally:
         httpd.server_close()
     assert [p["bytecodeFromCache"] for p in phases] == [False, True], phases

@@ -315,6 +315,7 @@
       this.bar.after(this.panel);
       this.button.disabled = true;
       this.cell.dataset.live = "open";
+      if (!live.worker) startWorker();     // Python starts while the student reads and edits the cell
     }
 
     setStatus(text) { this.status.textContent = text; }
@@ -406,6 +407,7 @@
           await typeset(node, (text) => this.setStatus(text));
         }
         this.seconds = (performance.now() - started) / 1000;   // request, rendering and typesetting
+        cacheLiveFiles();
         this.setStatus(`${state === "done" ? "done" : "error"} in ${((performance.now() - started) / 1000).toFixed(1)} s`);
       } catch (error) {
         if (!(error instanceof LiveError)) throw error;
@@ -433,9 +435,24 @@
    *  live cells' Python come from the browser's cache, also offline. */
   function registerServiceWorker() {
     if (!("serviceWorker" in navigator) || !location.protocol.startsWith("http")) return;
-    navigator.serviceWorker.register(new URL("../../mfm-live-sw.js", base)).catch(() => {
-      // no service worker (a private window, a host without the file): the book works as before
-    });
+    navigator.serviceWorker.register(new URL("../../mfm-live-sw.js", base))
+      .then(() => navigator.serviceWorker.ready)
+      .then((registration) => {
+        live.serviceWorker = registration.active;
+        const urls = [location.href, ...performance.getEntriesByType("resource").map((e) => e.name)];
+        registration.active.postMessage({ kind: "cache", urls: urls.map((u) => u.split("#")[0]) });
+      })
+      .catch(() => {
+        // no service worker (a private window, a host without the file): the book works as before
+      });
+  }
+
+  /** After a live cell ran, the service worker keeps the live cells' own files too (Pyodide, wheels). */
+  function cacheLiveFiles() {
+    if (live.serviceWorker && !live.liveFilesCached) {
+      live.liveFilesCached = true;
+      live.serviceWorker.postMessage({ kind: "cache-live" });
+    }
   }
 
   function init() {

@@ -24,6 +24,39 @@ self.addEventListener("activate", (event) => {
   })());
 });
 
+// What a page loaded before this worker controlled it (the first visit) is stored on the page's word:
+// {kind: "cache", urls} lists its resources; {kind: "cache-live"} the live cells' files too.
+self.addEventListener("message", (event) => {
+  const data = event.data || {};
+  if (data.kind === "cache") event.waitUntil(store(data.urls || []));
+  if (data.kind === "cache-live") event.waitUntil(liveFiles().then(store));
+});
+
+async function store(urls) {
+  for (const address of urls) {
+    const url = new URL(address, self.registration.scope);
+    if (url.origin !== self.location.origin) continue;
+    const cache = await caches.open(url.pathname.startsWith(LIVE_PATH) ? LIVE_CACHE : SITE_CACHE);
+    if (await cache.match(url.href)) continue;
+    try {
+      const response = await fetch(url.href);
+      if (response.ok) await cache.put(url.href, response);
+    } catch (e) {
+      // offline already: nothing to store
+    }
+  }
+}
+
+async function liveFiles() {
+  const base = new URL(LIVE_PATH, self.location.origin);
+  const manifest = await (await fetch(new URL("manifest.json", base))).json();
+  const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py",
+    ...["pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json"]
+      .map((name) => "pyodide/" + name),
+    ...manifest.wheels.map((name) => "wheels/" + name)];
+  return files.map((name) => new URL(name, base).href);
+}
+
 self.addEventListener("fetch", (event) => {
   const request = event.request;
   const url = new URL(request.url);
