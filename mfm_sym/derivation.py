@@ -7,7 +7,7 @@ The steps follow thesis section 3 and appendix F: E^(α/p), E^(α) (Eq. 7–8), 
 
 Each step keeps its title, thesis equation number, a one-line explanation and the sympy
 object (``Step.obj``, as computed); it is shown simplified for reading (``Step.shown``: expanded,
-trigsimp, collected by products of velocities, within a time budget per step, cached) and
+tidied by cheap rewrites, grouped by products of velocities, cached; :mod:`mfm_sym.readable`) and
 rendered as LaTeX blocks that fit a text column (``Step.blocks``), a compilable ``.tex``
 document and Markdown. The last step writes Eq. (61) out row by row. Heavy objects (Ḃ, N*) are
 computed only when a step is rendered.
@@ -34,53 +34,17 @@ from .kinematics import Kinematics
 from .kinetics import Kinetics
 from .model import Free, Model
 from ._optional import numeric_layer
+from .readable import readable
 from .variations import derive_restriction
 
 __all__ = ["Step", "Derivation", "DerivedModel", "derive"]
 
-_DISPLAY_SIMPLIFY_OPS = 120  # entries larger than this once expanded are shown as computed (trigsimp takes seconds)
-_DISPLAY_BUDGET_S = 2.0       # seconds of simplification per step; later entries are shown as computed
 
 
-def _display(expr, budget: list[float] | None = None):
-    """The form of ``expr`` shown to a reader (never used for numerics): each entry simplified
-    (expanded, trigsimp, collected by products of velocities) while the step's time budget lasts,
-    and only where that makes it shorter. Cached per entry; the raw form stays in ``Step.obj``.
-    """
-    budget = [_DISPLAY_BUDGET_S] if budget is None else budget
-    if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(lambda e: _display(e, budget))
-    if not isinstance(expr, sp.Expr) or expr.is_number:
-        return expr
-    if budget[0] <= 0 and expr not in _SIMPLIFIED:
-        return expr
-    start = time.perf_counter()
-    out = _display_scalar(expr)
-    budget[0] -= time.perf_counter() - start
-    return out
-
-
-_SIMPLIFIED: dict = {}
-
-
-def _display_scalar(expr: sp.Expr) -> sp.Expr:
-    if expr in _SIMPLIFIED:
-        return _SIMPLIFIED[expr]
-    out = expr
-    expanded = sp.expand(expr) if sp.count_ops(expr) <= 4 * _DISPLAY_SIMPLIFY_OPS else expr
-    if sp.count_ops(expanded) <= _DISPLAY_SIMPLIFY_OPS:
-        speeds = sorted((s for s in expr.free_symbols if s.name.endswith("_dot") or s.name.startswith(("omega", "xdot"))),
-                        key=lambda s: s.name)
-        candidate = sp.trigsimp(sp.factor_terms(expanded))
-        if speeds and isinstance(candidate, sp.Add):
-            products = [a * b for i, a in enumerate(speeds) for b in speeds[i:]] + speeds
-            candidate = sp.collect(sp.expand(candidate), products, func=sp.factor)
-        candidate = min([sp.factor(candidate), candidate], key=sp.count_ops)
-        if sp.count_ops(candidate) <= sp.count_ops(expr):
-            out = candidate
-    if len(_SIMPLIFIED) < 50000:
-        _SIMPLIFIED[expr] = out
-    return out
+def _display(expr):
+    """The form of ``expr`` shown to a reader (never used for numerics): see :mod:`mfm_sym.readable`.
+    The raw form stays in ``Step.obj``."""
+    return readable(expr)
 
 
 @dataclass
@@ -103,7 +67,7 @@ class Step:
 
     @cached_property
     def shown(self):
-        """The object as shown: :attr:`obj` simplified for reading within a time budget."""
+        """The object as shown: :attr:`obj` simplified for reading (:mod:`mfm_sym.readable`)."""
         return _display(self.obj) if self.simplify else self.obj
 
     @cached_property
@@ -167,16 +131,16 @@ class Derivation:
         """The whole derivation as Markdown with display math."""
         return f"## {self.title}\n\n" + "\n".join(s.to_markdown() for s in self.steps)
 
-    def to_tex_document(self, names: dict | None = None) -> str:
-        """A compilable LaTeX document (amsmath, graphicx, geometry).
+    def to_tex_document(self) -> str:
+        """A compilable LaTeX document (amsmath, graphicx, geometry) with the steps as the book shows them.
 
-        A step whose equation fits is one ``equation*`` (shrunk to the line width when wide); a
-        larger matrix is printed entry by entry, each long entry broken after its terms over the
-        lines of a ``multline*``.
+        Long results are broken as in :func:`mfm_sym.printing.display_blocks` (sums over aligned
+        lines, a "where" list of repeated parts, large matrices entry by entry), each aligned block an
+        ``align*`` that may break across pages; nothing runs past the right margin.
         """
         out = [
             "\\documentclass[10pt]{article}",
-            "\\usepackage[margin=1.5cm,landscape]{geometry}",
+            "\\usepackage[a4paper,margin=2cm]{geometry}",
             "\\usepackage{amsmath,amssymb,graphicx}",
             "\\setcounter{MaxMatrixCols}{64}",
             "\\allowdisplaybreaks",
@@ -189,7 +153,7 @@ class Derivation:
             eq = f" (Eq.~{s.eq})" if s.eq else ""
             out.append(f"\\subsection*{{{_tex_escape(s.title)}{eq}}}")
             out.append(_tex_escape(s.explanation))
-            out.extend(_tex_step(s, {**self.names, **(names or {})}))
+            out.extend(_tex_step(s))
         out.append("\\end{document}")
         return "\n".join(out) + "\n"
 
@@ -197,49 +161,24 @@ class Derivation:
         return self.to_markdown()
 
 
-_TEX_FIT = 3000  # characters of LaTeX that still fit on a landscape line once shrunk
-_TEX_LINE = 350  # characters of LaTeX per line of a broken entry
-
-
 def _shrink(body: str) -> str:
+    """One display, scaled down to the line width if it is wider (a block matrix that fits the book's column)."""
     return ("\\begin{equation*}\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}"
             "{$\\displaystyle " + body + "$}\\end{equation*}")
 
 
-def _tex_step(step: Step, names: dict) -> list[str]:
-    """LaTeX blocks of one step for the ``.tex`` document."""
-    if len(step.latex) <= _TEX_FIT:
-        return [_shrink(step.latex)]
-    obj = step.obj
-    if isinstance(obj, list) and obj and isinstance(obj[0], list):
-        obj = sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in obj])
-    if not isinstance(obj, sp.MatrixBase):
-        return [_shrink(step.latex)]
-    lhs = step.lhs or "X"
-    out = [f"Entries of ${lhs}$ that are not zero:"]
-    for i in range(obj.shape[0]):
-        for j in range(obj.shape[1]):
-            e = obj[i, j]
-            if e == 0:
-                continue
-            sub = f"{i + 1}" if obj.shape[1] == 1 else f"{i + 1},{j + 1}"
-            e = _display(e)
-            terms = sp.Add.make_args(e)
-            lines, cur = [], ""
-            for k, term in enumerate(terms):
-                tl = printing.latex(term, names)
-                piece = tl if k == 0 else (f"- {tl[1:].lstrip()}" if tl.startswith("-") else f"+ {tl}")
-                if cur and len(cur) + len(piece) > _TEX_LINE:
-                    lines.append(cur)
-                    cur = piece
-                else:
-                    cur = f"{cur} {piece}".strip()
-            lines.append(cur)
-            head = f"\\left({lhs}\\right)_{{{sub}}} = "
-            if len(lines) == 1 and len(lines[0]) <= _TEX_FIT:
-                out.append(_shrink(head + lines[0]))
-            else:
-                out.append("\\begin{multline*}" + head + " \\\\\n".join(lines) + "\\end{multline*}")
+def _tex_step(step: Step) -> list[str]:
+    """The step's blocks (those of the book: aligned sums, "where" lists, entry by entry) for the ``.tex``
+    document: an aligned block as an ``align*`` (its rows may break across pages), any other block as one
+    display."""
+    out = []
+    for block in step.blocks:
+        body = block.removeprefix("\\begin{aligned}")
+        if body != block and body.endswith("\\end{aligned}") and "\\begin{aligned}" not in body:
+            rows = body.removesuffix("\\end{aligned}").split(" \\\\ ")
+            out.append("\\begin{align*}" + " \\\\\n".join(rows) + "\n\\end{align*}")
+        else:
+            out.append(_shrink(block))
     return out
 
 
@@ -389,16 +328,15 @@ class DerivedModel:
     def equations_of_motion(self) -> list[tuple[list, sp.Expr, sp.Expr]]:
         """Eq. (61) row by row, as shown to a reader: ([(M*_ij, q̈_j) for each j], (N* q̇)_i, F*_i).
 
-        The entries are simplified for reading (within a time budget); the raw forms are
+        The entries are simplified for reading (:mod:`mfm_sym.readable`); the raw forms are
         :attr:`M_star`, :attr:`N_star_qdot` and :attr:`F_star`.
         """
-        budget = [2 * _DISPLAY_BUDGET_S]
         qdd = [_acceleration(u) for u in self.model.speeds]
         Ms, Nq, F = self.M_star, self.N_star_qdot, self.F_star
         rows = []
         for i in range(Ms.rows):
-            inertia = [(_display(Ms[i, j], budget), qdd[j]) for j in range(Ms.cols)]
-            rows.append((inertia, _display(Nq[i], budget), _display(F[i], budget)))
+            inertia = [(_display(Ms[i, j]), qdd[j]) for j in range(Ms.cols)]
+            rows.append((inertia, _display(Nq[i]), _display(F[i])))
         return rows
 
     def _repr_markdown_(self) -> str:

@@ -58,8 +58,24 @@ def symbol_latex(name: str) -> str:
 class NotationPrinter(LatexPrinter):
     """sympy's LaTeX printer with symbol names in the thesis's notation.
 
-    ``symbol_names`` given to the printer win over the rules.
+    ``symbol_names`` given to the printer win over the rules. A printer remembers what it printed
+    (sub-expressions included), so printing the same parts again (a term, then its line, then its
+    matrix) costs nothing.
     """
+
+    def __init__(self, settings=None):
+        super().__init__(settings)
+        self._memo: dict = {}
+
+    def _print(self, expr, **kwargs):
+        if kwargs or not isinstance(expr, sp.Basic) or expr.is_Number:
+            return super()._print(expr, **kwargs)
+        out = self._memo.get(expr)
+        if out is None:
+            out = super()._print(expr)
+            if len(self._memo) < _MEMO_SIZE:
+                self._memo[expr] = out
+        return out
 
     def _print_Symbol(self, expr, style="plain"):
         given = self._settings["symbol_names"].get(expr)
@@ -81,8 +97,23 @@ class NotationPrinter(LatexPrinter):
         return self._deal_with_super_sub(name, style=style)
 
 
+#: expressions a printer remembers; printers kept (one per set of names)
+_MEMO_SIZE, _PRINTERS_KEPT = 50_000, 32
+_PRINTERS: dict = {}
+
+
+def _printer(names: Mapping[sp.Symbol, str]) -> NotationPrinter:
+    key = tuple(names.items())
+    printer = _PRINTERS.get(key)
+    if printer is None:
+        if len(_PRINTERS) >= _PRINTERS_KEPT:
+            _PRINTERS.clear()
+        printer = _PRINTERS[key] = NotationPrinter({"symbol_names": dict(names)})
+    return printer
+
+
 def _doprint(expr, names: Mapping[sp.Symbol, str]) -> str:
-    return NotationPrinter({"symbol_names": dict(names)}).doprint(expr)
+    return _printer(names).doprint(expr)
 
 
 def latex(expr, names: Mapping[sp.Symbol, str] | None = None) -> str:
@@ -209,12 +240,17 @@ def _pieces(expr, names: Mapping, width: float) -> list[str]:
         rest = sp.Mul(*[f for f in factors if f is not inner])
         neg = rest.could_extract_minus_sign()
         rest = -rest if neg else rest
-        coeff = "" if rest == 1 else _doprint(rest, names) + "\\,"
+        head = [] if rest == 1 else _coefficient_pieces(rest, names, width)
         power = "" if isinstance(inner, sp.Add) else f"^{{{inner.exp}}}"
         pieces = _pieces(inner if isinstance(inner, sp.Add) else inner.base, names, width)
-        pieces[0] = ("- " if neg else "") + coeff + "\\big(" + pieces[0]
+        head = head or [""]
+        head[0] = ("- " if neg else "") + head[0]
         pieces[-1] += "\\big)" + power
-        return pieces
+        opening = head[-1] + ("\\," if head[-1].strip("- ") else "") + "\\big("
+        if head[-1].strip("- ") and tex_width(opening + pieces[0]) > width:    # a line may break after the opening
+            return head[:-1] + [opening] + pieces
+        pieces[0] = opening + pieces[0]
+        return head[:-1] + pieces
     out = []
     for k, term in enumerate(sp.Add.make_args(expr)):
         neg = term.could_extract_minus_sign()
@@ -223,6 +259,19 @@ def _pieces(expr, names: Mapping, width: float) -> list[str]:
         out.append(sign + sub[0])
         out.extend(sub[1:])
     return out
+
+
+def _coefficient_pieces(coeff, names: Mapping, width: float) -> list[str]:
+    """Pieces of the factor before a broken sum: one piece if it takes at most half a line, else
+    broken too (a sum in \\big( \\big), a product with a sum as factor as in :func:`_pieces`)."""
+    text = _doprint(coeff, names)
+    if tex_width(text) <= width / 2:
+        return [text]
+    if isinstance(coeff, sp.Add):
+        pieces = _pieces(coeff, names, width)
+        return ["\\big(" + pieces[0]] + pieces[1:-1] + [pieces[-1] + "\\big)"] if len(pieces) > 1 \
+            else ["\\left(" + text + "\\right)"]
+    return _pieces(coeff, names, width)
 
 
 def _fill(pieces: list[str], width: float) -> list[str]:
