@@ -10,6 +10,16 @@
 * :mod:`mfm_sym.thesis.beyond` — the full model afloat (the book's chapter 13 and the 3D view).
 """
 
-from . import appendix_d, errata, parameters
+from importlib import import_module
 
 __all__ = ["parameters", "appendix_d", "errata"]
+
+#: the submodules, imported when first used: the model layer reads ``parameters`` (no numpy),
+#: so a ready model builds where numpy is not installed (the book's live cells)
+_SUBMODULES = ("parameters", "appendix_d", "errata", "reproduction", "chaos", "beyond", "roll_mode", "least_roll")
+
+
+def __getattr__(name: str):
+    if name in _SUBMODULES:
+        return import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
