@@ -427,20 +427,29 @@ class DerivedModel:
         LambdifiedModel = numeric_layer("numeric.lambdified", "DerivedModel.numeric").LambdifiedModel
         return LambdifiedModel(self.model, self.kinematics, self.kinetics, self.numeric_equations)
 
-    def compile(self, *, cache_dir=None, opt: str = "-O2"):
-        """The generated C built into a shared library (:class:`mfm_sym.numeric.CompiledModel`): the same
-        numeric interface as :attr:`numeric`, batches looped in C, whole simulations in C.
+    def compile(self, *, cache_dir=None, opt: str = "-O2", explicit: bool = False):
+        """The model built into a shared library: the same numeric interface as :attr:`numeric`,
+        batches looped in C, whole simulations in C. Needs a C compiler.
+
+        Two paths (the object's ``dynamics`` says which): ``"recursive"``, the passes that follow the
+        tree (:class:`mfm_sym.numeric.tree_compiled.TreeCompiledModel`: u̇ by the articulated-body
+        recursion, a cost and a build linear in the bodies), taken when the model has no prescribed
+        motion and no loads besides gravity and actuators; else, or with ``explicit=True``,
+        ``"explicit"``: the generated C of Eq. 61 (:class:`mfm_sym.numeric.CompiledModel`).
 
         The library is cached on disk (``cache_dir``, else ``$MFM_CACHE_DIR``, else
         ``~/.cache/mfm_sym``), keyed by a hash of the source, compiler and flags; one object per
-        derived model and cache folder is kept. Needs a C compiler.
+        derived model, cache folder and path is kept.
         """
         from .numeric.compiled import CompiledModel
+        from .numeric.tree_compiled import TreeCompiledModel, tree_path_applies
 
-        key = (str(cache_dir) if cache_dir is not None else None, opt)
+        tree = not explicit and tree_path_applies(self.model) is None
+        key = (str(cache_dir) if cache_dir is not None else None, opt, tree)
         cache = self.__dict__.setdefault("_compiled", {})
         if key not in cache:
-            cache[key] = CompiledModel(self, cache_dir=cache_dir, opt=opt)
+            cls = TreeCompiledModel if tree else CompiledModel
+            cache[key] = cls(self, cache_dir=cache_dir, opt=opt)
         return cache[key]
 
     @property

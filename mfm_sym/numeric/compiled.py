@@ -514,6 +514,8 @@ class CompiledModel(NumericBackend):
     """The numeric interface of a derived model, evaluated by its generated C in a shared library."""
 
     backend = "c"
+    #: the path that computes u̇ (:meth:`mfm_sym.DerivedModel.compile`): Eq. 61 written out
+    dynamics = "explicit"
 
     def __init__(self, derived, *, cache_dir=None, opt: str = "-O2"):
         from ..codegen import system_of

@@ -189,9 +189,14 @@ def _check_supported(model: Model) -> None:
         raise RecursiveError(f"{where}: gravity depends on the state")
 
 
-def tree_of(model: Model, p: Mapping[str, float] | None = None) -> Tree:
-    """The tree of ``model`` with the parameters ``p`` (by name; default: the model's defaults)."""
+def tree_of(model: Model, p: Mapping[str, float] | None = None, constant: Callable | None = None) -> Tree:
+    """The tree of ``model`` with the parameters ``p`` (by name; default: the model's defaults).
+
+    ``constant``: with it, the parameters stay symbols and every constant that holds one is
+    ``constant(expr)`` (generated code evaluating it at run time); the others are floats."""
     _check_supported(model)
+    if constant is not None:
+        p = {}
     p = dict(model.default_parameters if p is None else p)
     values = {s: p[s.name] for s in model.parameters if s.name in p}
     d = model.dim
@@ -202,6 +207,9 @@ def tree_of(model: Model, p: Mapping[str, float] | None = None) -> Tree:
     where = f"model {model.name!r}"
 
     def num(e) -> float:
+        if constant is not None:
+            e = sp.sympify(e)
+            return constant(e) if e.free_symbols else float(e)
         return _num(e, values, where)
 
     def vec(v):

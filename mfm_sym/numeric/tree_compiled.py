@@ -1,0 +1,394 @@
+"""The compiled backend by the tree: ``dm.compile()`` for a model the recursive path takes.
+
+The library is the recursive C of :mod:`mfm_sym.codegen.recursive_c` with the parameters as inputs
+(one library for every parameter set, so ``p`` is given at each call as for the explicit backend):
+M* by composite bodies, h = F* − N* q̇ by the backward Newton–Euler pass, u̇ by the
+articulated-body recursion (linear in the bodies, M* never formed), q̇ (Ṙ = R ω̃, Eq. 67), batch
+kernels and the fixed-step simulations of :mod:`mfm_sym.numeric.compiled` on that rhs. Energy and
+momenta are not tree passes here: they come from the explicit library, built on their first call.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import threading
+
+import numpy as np
+
+from ..codegen.c import _LIE
+from ..codegen.printers import printer
+from ..codegen.recursive_c import QUICK_CORE_STATEMENTS, _aba_body, _body, _c_name, _Emitter, _Sym, _value
+from ..model import Model
+from ..progress import stage
+from .build import build_library
+from .compiled import _LOOPS, SIMULATION_METHODS, CompiledModel
+from .interface import BoundParameters, NumericBackend, ParameterError
+from .recursive import RecursiveError, Tree, tree_of
+
+__all__ = ["TreeCompiledModel", "TreeCompiledBound", "recursive_backend_source", "TREE_FUNCTIONS"]
+
+#: the functions the tree library evaluates (the others go to the explicit library)
+TREE_FUNCTIONS = ("mass_matrix", "forcing", "mass_matrix_and_forcing", "accelerations", "qdot", "rhs",
+                  "inverse_dynamics")
+
+_D = ctypes.c_void_p
+_I = ctypes.c_long
+_F = ctypes.c_double
+_F64 = np.dtype(np.float64)
+_ND = np.ndarray
+_T = (float, int, np.float64)
+
+
+# ----------------------------------------------------------------------------- the compiled backend's library
+# The same passes with the parameters as inputs (p[], in model.parameters order), so that one library
+# serves every parameter set: each constant that holds a parameter (a mass m, an inertia m L²/12) is
+# computed once at the top of each function; the others are folded as above.
+
+
+def _qdot_lines(model: Model, tree: Tree) -> list[str]:
+    """q̇ from u: joint rates, ẋ^(1), and Ṙ = R ω̃ row-major for a free or spherical 3D joint (Eq. 67)."""
+    out = []
+    for b in tree.bodies:
+        qi, ui = b.q_index, b.u_index
+        if b.kind in ("free", "spherical") and tree.dim == 3:
+            if b.kind == "free":
+                out += [f"  qd[{qi[k]}] = u[{ui[k]}];" for k in range(3)]
+                qi, ui = qi[3:], ui[3:]
+            w = [f"u[{ui[k]}]" for k in range(3)]
+            W = [["0", f"-{w[2]}", w[1]], [w[2], "0", f"-{w[0]}"], [f"-{w[1]}", w[0], "0"]]
+            for i in range(3):
+                for k in range(3):
+                    terms = [f"q[{qi[3 * i + j]}] * ({W[j][k]})" for j in range(3) if W[j][k] != "0"]
+                    out.append(f"  qd[{qi[3 * i + k]}] = {' + '.join(terms)};")
+        else:
+            out += [f"  qd[{a}] = u[{c}];" for a, c in zip(qi, ui)]
+    return out
+
+
+def recursive_backend_source(model: Model, prefix: str = "mfmt") -> tuple[str, list[str]]:
+    """One C99 translation unit for :class:`mfm_sym.numeric.tree_compiled.TreeCompiledModel`: M*, h,
+    q̇, u̇ (articulated-body recursion) and rhs of ``model`` with the parameters p[] as inputs, batch
+    kernels, the one-state calls and what the fixed-step loops need (``<prefix>_rhs``,
+    ``<prefix>_exp_so3``). Returns the source and the names of the parameters it reads."""
+    if model.loads:
+        raise RecursiveError(f"model {model.name!r}: the recursive C has gravity and actuators only; "
+                             f"the loads {[ld.name or ld.kind for ld in model.loads]} need the explicit Eq. 61")
+    params = list(model.parameters)
+    pr = printer("c", {s: f"p[{i}]" for i, s in enumerate(params)})
+    em = _Emitter()
+    consts: dict = {}  # expression -> (C name, C expression)
+    used: set = set()
+
+    def constant(e):
+        if e not in consts:
+            consts[e] = (f"k{len(consts) + 1}", pr.doprint(e))
+            used.update(e.free_symbols)
+        return _Sym(em, None, consts[e][0])
+
+    tree = tree_of(model, None, constant)
+    act_index = [params.index(next(s for s in params if s.name == a)) for _, a in tree.actuators]
+    used.update(params[i] for i in act_index)
+    nq, nu, na = len(model.coordinates), tree.n_u, max(1, len(tree.actuators))
+    ny = nq + nu
+    pre = prefix
+
+    def preamble() -> list[str]:
+        return [f"  const double {n} = {c};" for n, c in consts.values()]
+
+    em.lines = []
+    M, h = _body(tree, "core", em, nq)
+    core_lines = em.lines
+    quick = len(core_lines) > QUICK_CORE_STATEMENTS
+    em.lines = []
+    acc, pivots = _aba_body(tree, em, nq)
+    aba_lines = em.lines
+    rot = [(b.q_index[3 if b.kind == "free" else 0], b.u_index[3 if b.kind == "free" else 0])
+           for b in tree.bodies if b.kind in ("free", "spherical") and tree.dim == 3]
+    tau_init = ", ".join(f"p[{i}]" for i in act_index) or "0.0"
+    parts = [f"/* {model.name}: M*, h = F* - N* qdot, qdot and forward dynamics (Eq. 61 by the tree), "
+             f"{len(tree.bodies)} bodies, {nq} coordinates, {nu} speeds, parameters p[] in model order. "
+             "Generated by mfm_sym. */",
+             "#include <math.h>", "#include <string.h>",
+             f"#define NQ {nq}", f"#define NU {nu}", f"#define NY {ny}", f"#define NP {len(params)}",
+             f"#define NROT {len(rot)}",
+             "static const int rot_index[NROT > 0 ? NROT : 1][2] = {"
+             + (", ".join(f"{{{a}, {b}}}" for a, b in rot) or "{0, 0}") + "};", ""]
+    if quick:
+        parts += ["#if defined(__GNUC__) && !defined(__clang__)",
+                  '#define MFM_UNOPTIMISED __attribute__((optimize("O0")))', "#else",
+                  "#define MFM_UNOPTIMISED", "#endif"]
+    core = [f"{'MFM_UNOPTIMISED ' if quick else ''}static void core(const double *q, const double *u, "
+            "const double *p, double *M, double *h) {",
+            f"  const double tau[{na}] = {{{tau_init}}};", "  (void)tau; (void)p; (void)u;", *preamble(), *core_lines]
+    core += [f"  M[{i}] = {_value(em, x)};" for i, x in enumerate(M)]
+    core += [f"  h[{i}] = {_value(em, x)};" for i, x in enumerate(h)] + ["}", ""]
+    parts.append("\n".join(core))
+    aba = ["/* u' by the articulated-body recursion; 1 if a pivot D_j is not positive */",
+           "static int aba(const double *q, const double *u, const double *p, double *udot) {",
+           f"  const double tau[{na}] = {{{tau_init}}};", "  (void)tau; (void)p;", *preamble(), *aba_lines]
+    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
+    if checks:
+        aba.append("  if (!(" + " && ".join(f"{c} > 0.0" for c in checks) + ")) return 1;")
+    aba += [f"  udot[{i}] = {_value(em, x)};" for i, x in enumerate(acc)] + ["  return 0;", "}", ""]
+    parts.append("\n".join(aba))
+    parts.append("\n".join(["static void qdot(const double *q, const double *u, double *qd) {",
+                            "  (void)q; (void)u; (void)qd;", *_qdot_lines(model, tree), "}", ""]))
+    parts.append(_BACKEND_KERNELS.replace("PREFIX", pre))
+    lie = _LIE[_LIE.index("/* exp(dt w~)"):]
+    lie = lie[: lie.index("\n}\n") + 3]
+    parts.append(lie.replace("PREFIX", pre))
+    parts.append(_LOOPS.replace("PREFIX", pre))
+    return "\n".join(parts) + "\n", [s.name for s in params if s in used]
+
+
+_BACKEND_KERNELS = r"""
+static int finite(const double *x, int n) { int i; for (i = 0; i < n; ++i) if (!isfinite(x[i])) return 0; return 1; }
+
+/* M* (row-major), h and q' for N states; the parameters of state k at P + k * ps */
+void PREFIX_system(long N, const double *Q, const double *U, const double *P, long ps, double *M, double *F,
+                   double *QD)
+{
+    long k;
+    for (k = 0; k < N; ++k) {
+        core(Q + k * NQ, U + k * NU, P + k * ps, M + k * NU * NU, F + k * NU);
+        qdot(Q + k * NQ, U + k * NU, QD + k * NQ);
+    }
+}
+
+/* u' for N states: -1, or the first state at which M* is not positive definite */
+long PREFIX_accelerations(long N, const double *Q, const double *U, const double *P, long ps, double *UD)
+{
+    long k;
+    for (k = 0; k < N; ++k)
+        if (aba(Q + k * NQ, U + k * NU, P + k * ps, UD + k * NU) != 0) return k;
+    return -1;
+}
+
+int PREFIX_rhs(double t, const double *y, const double *p, double *ydot)
+{
+    (void)t;
+    qdot(y, y + NQ, ydot);
+    return aba(y, y + NQ, p, ydot + NQ);
+}
+
+/* [q', u'] for N states: -1, or the first state at which M* is not positive definite */
+long PREFIX_rhs_batch(long N, const double *Q, const double *U, const double *P, long ps, double *YD)
+{
+    long k;
+    for (k = 0; k < N; ++k) {
+        qdot(Q + k * NQ, U + k * NU, YD + k * NY);
+        if (aba(Q + k * NQ, U + k * NU, P + k * ps, YD + k * NY + NQ) != 0) return k;
+    }
+    return -1;
+}
+
+/* one state on a work buffer w = [q | u | p | out (NY) | t]: -1 done, -2 an input not finite, 0 M* singular */
+long PREFIX_call_accelerations(double *w)
+{
+    if (!finite(w, NQ + NU) || !isfinite(w[NY + NP + NY])) return -2;
+    return aba(w, w + NQ, w + NY, w + NY + NP) != 0 ? 0 : -1;
+}
+
+long PREFIX_call_rhs(double *w)
+{
+    if (!finite(w, NQ + NU) || !isfinite(w[NY + NP + NY])) return -2;
+    return PREFIX_rhs(w[NY + NP + NY], w, w + NY, w + NY + NP) != 0 ? 0 : -1;
+}
+"""
+
+
+class TreeCompiledModel(NumericBackend):
+    """The numeric interface of a derived model evaluated by its recursive C (see the module docstring).
+
+    ``dynamics`` says which path computes u̇: ``"recursive"`` here, ``"explicit"`` on
+    :class:`mfm_sym.numeric.compiled.CompiledModel`.
+    """
+
+    backend = "c"
+    dynamics = "recursive"
+
+    def __init__(self, derived, *, cache_dir=None, opt: str = "-O2"):
+        super().__init__(derived.numeric_equations)
+        self._derived, self._cache_dir, self._opt = derived, cache_dir, opt
+        model = self.model
+        with stage(f"model {model.name!r}: recursive C"):
+            self.source, used = recursive_backend_source(model)
+        used = set(used)
+        self._tree_needs = [i for i, n in enumerate(self.parameters) if n in used]
+        with stage(f"model {model.name!r}: gcc {opt} of the recursive C ({len(self.source) // 1000} kB)"):
+            self.path, self.built = build_library(self.source, f"mfm_{_c_name(model)}_tree", cache_dir=cache_dir,
+                                                  opt=opt)
+        lib = ctypes.CDLL(str(self.path))
+        self._lib = lib
+        self._np = len(self.parameters)
+        self._c = {}
+        for fname, (res, args) in {
+            "mfmt_system": (None, [_I, _D, _D, _D, _I, _D, _D, _D]),
+            "mfmt_accelerations": (_I, [_I, _D, _D, _D, _I, _D]),
+            "mfmt_rhs_batch": (_I, [_I, _D, _D, _D, _I, _D]),
+            "mfmw_simulate": (_I, [_I, _I, _F, _F, _F, _I, _D, _D, _D, _D, _D]),
+        }.items():
+            f = getattr(lib, fname)
+            f.restype, f.argtypes = res, args
+            self._c[fname[5:]] = f
+        one = ctypes.PyDLL(str(self.path))  # single states: a call this short is cheaper holding the GIL
+        self._c_one = {}
+        for what in ("accelerations", "rhs"):
+            f = getattr(one, "mfmt_call_" + what)
+            f.restype, f.argtypes = _I, [_D]
+            self._c_one[what] = f
+        self._explicit_model = None
+        self._last_bound = None
+        self._lock = threading.Lock()
+
+    # ------------------------------------------------------------------ the explicit library, for the rest
+    @property
+    def explicit(self) -> CompiledModel:
+        """The explicit Eq. 61 library of the same model (energy, momenta), built on first use."""
+        if self._explicit_model is None:
+            self._explicit_model = self._derived.compile(cache_dir=self._cache_dir, opt=self._opt, explicit=True)
+        return self._explicit_model
+
+    def _needed(self, function: str) -> list[int]:
+        if function in TREE_FUNCTIONS:
+            return [] if function == "qdot" else self._tree_needs
+        return super()._needed(function)
+
+    # ------------------------------------------------------------------ kernels
+    def _stride(self, P: np.ndarray) -> int:
+        return 0 if P.strides[0] == 0 else self._np
+
+    def _k_system(self, T, Q, U, P):
+        N, n = len(T), self._nf
+        M, f, qd = np.empty((N, n, n)), np.empty((N, n)), np.empty((N, self._nq))
+        self._c["system"](N, Q.ctypes.data, U.ctypes.data, P.ctypes.data, self._stride(P), M.ctypes.data,
+                          f.ctypes.data, qd.ctypes.data)
+        return M, f, qd
+
+    def _k_mass(self, T, Q, P):
+        return self._k_system(T, Q, np.zeros((len(T), self._nf)), P)[0]
+
+    def _k_accelerations(self, T, Q, U, P):
+        out = np.empty((len(T), self._nf))
+        bad = self._c["accelerations"](len(T), Q.ctypes.data, U.ctypes.data, P.ctypes.data, self._stride(P),
+                                       out.ctypes.data)
+        return out, bad
+
+    def _k_rhs(self, T, Q, U, P):
+        out = np.empty((len(T), self._nq + self._nf))
+        bad = self._c["rhs_batch"](len(T), Q.ctypes.data, U.ctypes.data, P.ctypes.data, self._stride(P),
+                                   out.ctypes.data)
+        return out, bad
+
+    def _k_energy(self, T, Q, U, P):
+        return self.explicit._k_energy(T, Q, U, P)
+
+    def _k_momenta(self, T, Q, U, P):
+        return self.explicit._k_momenta(T, Q, U, P)
+
+    def _k_joint(self, T, Q, U, P):  # pragma: no cover - no prescribed motion on this path
+        return self.explicit._k_joint(T, Q, U, P)
+
+    def _k_prescribed(self, T, P):  # pragma: no cover - no prescribed motion on this path
+        return self.explicit._k_prescribed(T, P)
+
+    # ------------------------------------------------------------------ one state, fast
+    def bind(self, p) -> "TreeCompiledBound":
+        """The numeric functions with ``p`` fixed; ``accelerations(t, q, u)`` and ``rhs(t, y)`` are the
+        fastest single-state calls from Python."""
+        return TreeCompiledBound(self, p)
+
+    def _bound(self, p):
+        last = self._last_bound
+        if last is not None and last.source is p and last.p == p:
+            return last
+        if type(p) is not dict or any(callable(v) for v in p.values()):
+            return None
+        b = TreeCompiledBound(self, p)
+        b.source = p
+        self._last_bound = b
+        return b
+
+    def accelerations(self, t_val, q, u, p):
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
+        return b.accelerations(t_val, q, u) if b is not None else super().accelerations(t_val, q, u, p)
+
+    def rhs(self, t_val, y, p):
+        b = self._last_bound
+        if b is None or b.source is not p or b.p != p:
+            b = self._bound(p)
+        return b.rhs(t_val, y) if b is not None else super().rhs(t_val, y, p)
+
+    simulate_fixed = CompiledModel.simulate_fixed
+
+
+class TreeCompiledBound(BoundParameters):
+    """The tree library's functions with the parameters fixed (:meth:`TreeCompiledModel.bind`): one
+    state goes through a work buffer [q | u | p | out | t] and one pointer to C (under a lock);
+    anything else, and any error, takes the general path, which checks and explains."""
+
+    source = None
+
+    def __init__(self, backend: TreeCompiledModel, p):
+        super().__init__(backend, p)
+        nq, nf, npar = backend._nq, backend._nf, backend._np
+        ny = nq + nf
+        self._qs, self._us, self._ys = (nq,), (nf,), (ny,)
+        w = self._w = np.zeros(ny + npar + ny + 1)
+        self._c_acc = self._c_rhs = None
+        if not any(callable(v) for v in self.p.values()):
+            try:
+                w[ny: ny + npar] = backend.parameter_vector(self.p, 0.0, "accelerations")
+                self._c_acc, self._c_rhs = backend._c_one["accelerations"], backend._c_one["rhs"]
+            except ParameterError:
+                pass
+        self._q, self._u, self._y = w[:nq], w[nq:ny], w[:ny]
+        o = ny + npar
+        self._a, self._ay = w[o: o + nf], w[o: o + ny]
+        self._it = o + ny
+        self._wp = w.ctypes.data
+        self._lock = threading.Lock()
+
+    def accelerations(self, t_val, q, u) -> np.ndarray:
+        c = self._c_acc
+        if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
+                and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._q[...] = q
+                self._u[...] = u
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._a.copy()
+            finally:
+                lock.release()
+        return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
+
+    def rhs(self, t_val, y) -> np.ndarray:
+        c = self._c_rhs
+        if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
+            lock = self._lock
+            lock.acquire()
+            try:
+                self._y[...] = y
+                self._w[self._it] = t_val
+                if c(self._wp) == -1:
+                    return self._ay.copy()
+            finally:
+                lock.release()
+        return NumericBackend.rhs(self.backend, t_val, y, self.p)
+
+
+def tree_path_applies(model: Model) -> str | None:
+    """None when the tree library can evaluate ``model``, else the reason it cannot (prescribed
+    motion, loads other than gravity and actuators, constants that depend on the state)."""
+    if model.loads:
+        return "loads other than gravity and actuators"
+    try:
+        tree_of(model, None, lambda e: 0.0)
+    except RecursiveError as exc:
+        return str(exc)
+    return None
