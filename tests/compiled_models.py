@@ -45,4 +45,11 @@ def derived(name: str):
 
 @lru_cache(maxsize=None)
 def compiled(name: str):
+    """``compile()``: the recursive path where the model allows it (``.dynamics`` says which)."""
     return derived(name).compile(cache_dir=CACHE)
+
+
+@lru_cache(maxsize=None)
+def compiled_explicit(name: str):
+    """The explicit Eq. 61 library (``compile(explicit=True)``), whichever path ``compile()`` takes."""
+    return derived(name).compile(cache_dir=CACHE, explicit=True)

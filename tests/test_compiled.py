@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, MODELS, compiled, derived, needs_compiler
+from compiled_models import CACHE, MODELS, compiled, compiled_explicit, derived, needs_compiler
 from mfm_sym import derive, models
 from mfm_sym.codegen.checking import relative_error, sample_inputs
 from mfm_sym.numeric import BuildError, CompilerNotFoundError, ParameterError, SingularMassMatrixError, StateError
@@ -37,10 +37,17 @@ def _flat(x) -> np.ndarray:
     return np.ravel(np.asarray(x, dtype=float))
 
 
+def _error(a, b, dynamics: str) -> float:
+    # the recursive passes sum in another order than Eq. 61 written out: a row that cancels is
+    # judged on the scale of the whole vector (the explicit C has Eq. 61's own rounding, row by row)
+    return relative_error(a, b) if dynamics == "explicit" else relative_error(a, b, floor=1.0)
+
+
+@pytest.mark.parametrize("explicit", [False, True], ids=["compile", "explicit"])
 @pytest.mark.parametrize("name", sorted(MODELS))
-def test_every_function_agrees_with_lambdify(name):
+def test_every_function_agrees_with_lambdify(name, explicit):
     dm, states = _states(name)
-    c, py = compiled(name), dm.numeric
+    c, py = (compiled_explicit if explicit else compiled)(name), dm.numeric
     assert (c.coordinates, c.speeds, c.parameters) == (py.coordinates, py.speeds, py.parameters)
     worst = {}
     for t, q, u, p in states:
@@ -63,7 +70,7 @@ def test_every_function_agrees_with_lambdify(name):
         for fn, call in calls.items():
             a, b = _flat(call(c)), _flat(call(py))
             assert a.shape == b.shape, fn
-            worst[fn] = max(worst.get(fn, 0.0), relative_error(a, b) if b.size else 0.0)
+            worst[fn] = max(worst.get(fn, 0.0), _error(a, b, c.dynamics) if b.size else 0.0)
     bad = {k: v for k, v in worst.items() if not v <= TOL}
     assert not bad, f"{name}: compiled differs from lambdify: {bad}"
 
@@ -347,7 +354,7 @@ def test_batches_two_states_at_a_time_agree_with_single_states(name):
     # the batch kernels evaluate states in pairs (two doubles per vector instruction), the last of
     # an odd batch alone; the single-state path is the scalar code
     dm, states = _states(name, n=5, seed=7)
-    c = compiled(name)
+    c = compiled_explicit(name)
     # every ready model but the one with a branch (a piecewise prescribed motion) has the kernel
     branches = name == "simplified_ship_crane_boom_rate"
     assert ("#define MFMW_TWO_LANES 1" in c.source) is not branches

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, compiled, derived, needs_compiler
+from compiled_models import CACHE, compiled, compiled_explicit, derived, needs_compiler
 from mfm_sym.cli import main
 from mfm_sym.numeric import ParameterError, SingularMassMatrixError
 from mfm_sym.simulation import SimulationError, simulate
@@ -27,15 +27,20 @@ def _sea():
     return default_parameters("ship_crane_at_sea"), {"roll1": 0.05, "omega1_2": 0.01}, 0.02, 2.0
 
 
+@pytest.mark.parametrize("explicit", [True, False], ids=["explicit", "compile"])
 @pytest.mark.parametrize("method", ["rk4", "midpoint", "lie-rk4"])
 @pytest.mark.parametrize("name", ["heavy_top", "two_link_arm", "ship_crane_at_sea"])
-def test_c_loop_equals_python_loop(name, method):
+def test_c_loop_equals_python_loop(name, method, explicit):
+    # the explicit library against the lambdified Eq. 61; compile()'s library (the recursive path
+    # where it applies) against the Python loop on its own functions: rk4's stages leave SO(3), where
+    # the two forms of Eq. 61 need not agree (test_compiled checks them against each other on SO(3))
     p, initial, dt, t_end = _sea() if name == "ship_crane_at_sea" else CASES[name]
-    compiled(name)  # built once into the session cache
-    py = simulate(derived(name), t_end, dt, method, p, initial, record_every=3)
-    c = simulate(compiled(name), t_end, dt, method, p, initial, record_every=3)
+    cm = (compiled_explicit if explicit else compiled)(name)  # built once into the session cache
+    reference = derived(name) if cm.dynamics == "explicit" else cm
+    py = simulate(reference, t_end, dt, method, p, initial, record_every=3, backend="python")
+    c = simulate(cm, t_end, dt, method, p, initial, record_every=3)
     assert (c.stats["backend"], c.stats["loop"]) == ("c", "c")
-    assert (py.stats["backend"], py.stats["loop"]) == ("lambdify", "python")
+    assert py.stats["loop"] == "python"
     assert c.stats["steps"] == py.stats["steps"]
     np.testing.assert_array_equal(c.t, py.t)
     scale = max(1.0, float(np.max(np.abs(py.q))), float(np.max(np.abs(py.u))))
