@@ -427,24 +427,36 @@ class DerivedModel:
         LambdifiedModel = numeric_layer("numeric.lambdified", "DerivedModel.numeric").LambdifiedModel
         return LambdifiedModel(self.model, self.kinematics, self.kinetics, self.numeric_equations)
 
-    def compile(self, *, cache_dir=None, opt: str = "-O2", explicit: bool = False):
+    def compile(self, *, cache_dir=None, opt: str = "-O2", explicit: bool | None = None):
         """The model built into a shared library: the same numeric interface as :attr:`numeric`,
         batches looped in C, whole simulations in C. Needs a C compiler.
 
         Two paths (the object's ``dynamics`` says which): ``"recursive"``, the passes that follow the
         tree (:class:`mfm_sym.numeric.tree_compiled.TreeCompiledModel`: u̇ by the articulated-body
-        recursion, a cost and a build linear in the bodies), taken when the model has no prescribed
-        motion and no loads besides gravity and actuators; else, or with ``explicit=True``,
-        ``"explicit"``: the generated C of Eq. 61 (:class:`mfm_sym.numeric.CompiledModel`).
+        recursion, code and build linear in the bodies, no symbolic M* needed), and ``"explicit"``,
+        the generated C of Eq. 61 (:class:`mfm_sym.numeric.CompiledModel`). By default the recursive
+        path is taken for a model it can evaluate (no prescribed motion, no loads besides gravity and
+        actuators) with at least ``RECURSIVE_FROM_SPEEDS`` (10) speeds: below, the explicit library
+        runs as fast or faster and builds in about a second (``benchmarks/bench_compile_paths.py``).
+        ``explicit=True`` forces Eq. 61; ``explicit=False`` the recursive path (an error names why a
+        model cannot take it).
 
         The library is cached on disk (``cache_dir``, else ``$MFM_CACHE_DIR``, else
         ``~/.cache/mfm_sym``), keyed by a hash of the source, compiler and flags; one object per
         derived model, cache folder and path is kept.
         """
         from .numeric.compiled import CompiledModel
-        from .numeric.tree_compiled import TreeCompiledModel, tree_path_applies
+        from .numeric.recursive import RecursiveError
+        from .numeric.tree_compiled import RECURSIVE_FROM_SPEEDS, TreeCompiledModel, tree_path_applies
 
-        tree = not explicit and tree_path_applies(self.model) is None
+        if explicit:
+            tree = False
+        else:
+            why = tree_path_applies(self.model)
+            if explicit is False and why is not None:
+                raise RecursiveError(f"model {self.model.name!r}: compile(explicit=False): the recursive path "
+                                     f"cannot evaluate it ({why})")
+            tree = why is None and (explicit is False or len(self.model.speeds) >= RECURSIVE_FROM_SPEEDS)
         key = (str(cache_dir) if cache_dir is not None else None, opt, tree)
         cache = self.__dict__.setdefault("_compiled", {})
         if key not in cache:

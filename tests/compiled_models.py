@@ -45,7 +45,7 @@ def derived(name: str):
 
 @lru_cache(maxsize=None)
 def compiled(name: str):
-    """``compile()``: the recursive path where the model allows it (``.dynamics`` says which)."""
+    """``compile()``: the path its rule picks (``.dynamics`` says which)."""
     return derived(name).compile(cache_dir=CACHE)
 
 
@@ -53,3 +53,19 @@ def compiled(name: str):
 def compiled_explicit(name: str):
     """The explicit Eq. 61 library (``compile(explicit=True)``), whichever path ``compile()`` takes."""
     return derived(name).compile(cache_dir=CACHE, explicit=True)
+
+
+@lru_cache(maxsize=None)
+def compiled_recursive(name: str):
+    """The recursive library (``compile(explicit=False)``; for the models of ``TREE_MODELS``)."""
+    return derived(name).compile(cache_dir=CACHE, explicit=False)
+
+
+def _tree_models() -> list[str]:
+    from mfm_sym.numeric.tree_compiled import tree_path_applies
+
+    return [n for n in MODELS if tree_path_applies(MODELS[n]()) is None]
+
+
+#: the models the recursive path can evaluate (no prescribed motion, no loads besides gravity and actuators)
+TREE_MODELS = _tree_models()

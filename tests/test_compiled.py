@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, MODELS, compiled, compiled_explicit, derived, needs_compiler
+from compiled_models import CACHE, MODELS, TREE_MODELS, compiled, compiled_explicit, compiled_recursive, derived, needs_compiler
 from mfm_sym import derive, models
 from mfm_sym.codegen.checking import relative_error, sample_inputs
 from mfm_sym.numeric import BuildError, CompilerNotFoundError, ParameterError, SingularMassMatrixError, StateError
@@ -43,11 +43,12 @@ def _error(a, b, dynamics: str) -> float:
     return relative_error(a, b) if dynamics == "explicit" else relative_error(a, b, floor=1.0)
 
 
-@pytest.mark.parametrize("explicit", [False, True], ids=["compile", "explicit"])
-@pytest.mark.parametrize("name", sorted(MODELS))
-def test_every_function_agrees_with_lambdify(name, explicit):
+@pytest.mark.parametrize("name,path", [(n, "explicit") for n in sorted(MODELS)]
+                         + [(n, "recursive") for n in sorted(TREE_MODELS)])
+def test_every_function_agrees_with_lambdify(name, path):
     dm, states = _states(name)
-    c, py = (compiled_explicit if explicit else compiled)(name), dm.numeric
+    c, py = (compiled_explicit if path == "explicit" else compiled_recursive)(name), dm.numeric
+    assert c.dynamics == path
     assert (c.coordinates, c.speeds, c.parameters) == (py.coordinates, py.speeds, py.parameters)
     worst = {}
     for t, q, u, p in states:

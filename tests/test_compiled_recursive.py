@@ -10,7 +10,8 @@ import pytest
 
 from compiled_models import CACHE, needs_compiler
 from mfm_sym import Model, derive, models
-from mfm_sym.numeric.tree_compiled import tree_path_applies
+from mfm_sym.numeric.recursive import RecursiveError
+from mfm_sym.numeric.tree_compiled import RECURSIVE_FROM_SPEEDS, tree_path_applies
 
 from .reference.pinocchio_models import robot_file
 from .test_recursive import _random_state, needs_pin
@@ -26,7 +27,7 @@ def _rel(a, b) -> float:
 
 
 def _worst(dm, n_states: int, seed: int, p=None) -> dict[str, float]:
-    tree, eq61 = dm.compile(cache_dir=CACHE), dm.compile(cache_dir=CACHE, explicit=True)
+    tree, eq61 = dm.compile(cache_dir=CACHE, explicit=False), dm.compile(cache_dir=CACHE, explicit=True)
     assert (tree.dynamics, eq61.dynamics) == ("recursive", "explicit")
     rng = np.random.default_rng(seed)
     p = p if p is not None else {n: rng.uniform(0.5, 2.0) for n in dm.parameters}
@@ -93,13 +94,28 @@ def test_ur5_equals_the_explicit_library():
     assert max(worst.values()) <= TOL, worst
 
 
-def test_the_path_is_visible_and_the_explicit_one_can_be_forced():
+def test_the_rule_and_the_keyword(monkeypatch):
+    # from RECURSIVE_FROM_SPEEDS (10) speeds on, compile() takes the recursive path; below, Eq. 61
+    # (here from 3 speeds on, so that the test builds small libraries)
+    import mfm_sym.numeric.tree_compiled as tc
+
+    assert RECURSIVE_FROM_SPEEDS == 10
+    monkeypatch.setattr(tc, "RECURSIVE_FROM_SPEEDS", 3)
+    assert derive(models.chain(2)).compile(cache_dir=CACHE).dynamics == "explicit"
+    big = derive(models.chain(3))
+    assert big.compile(cache_dir=CACHE).dynamics == "recursive"
+    assert big.compile(cache_dir=CACHE) is big.compile(cache_dir=CACHE, explicit=None)
+    with pytest.raises(RecursiveError, match="ship_crane.*explicit=False.*loads"):
+        derive(models.ship_crane()).compile(cache_dir=CACHE, explicit=False)
+
+
+def test_the_path_is_visible_and_either_can_be_forced():
     dm = derive(models.two_link_arm())
-    c = dm.compile(cache_dir=CACHE)
-    assert c.dynamics == "recursive" and c.backend == "c"
-    assert dm.compile(cache_dir=CACHE) is c
-    e = dm.compile(cache_dir=CACHE, explicit=True)
-    assert e.dynamics == "explicit" and e is not c
+    e = dm.compile(cache_dir=CACHE)
+    assert e.dynamics == "explicit" and e.backend == "c"
+    assert dm.compile(cache_dir=CACHE, explicit=True) is e
+    c = dm.compile(cache_dir=CACHE, explicit=False)
+    assert c.dynamics == "recursive" and c.backend == "c" and c is not e
     # energy is not a tree pass: it comes from the explicit library of the same model
     q, u, p = np.array([0.3, -0.5]), np.array([1.0, 0.2]), models.default_parameters("two_link_arm")
     assert c.energy(0.0, q, u, p) == e.energy(0.0, q, u, p)
@@ -114,13 +130,13 @@ def test_prescribed_motion_and_loads_take_the_explicit_path(name, why):
     assert derive(m).compile(cache_dir=CACHE).dynamics == "explicit"
 
 
-def test_simulation_in_c_on_the_tree_conserves_energy(monkeypatch):
-    monkeypatch.setenv("MFM_CACHE_DIR", CACHE)
+def test_simulation_in_c_on_the_tree_conserves_energy():
     dm = derive(models.heavy_top())
     from mfm_sym.simulation import simulate
 
     p = {"m": 1.0, "A": 0.02, "C": 0.04, "l": 0.1, "g": 9.81}
-    res = simulate(dm, 2.0, 0.002, "lie-rk4", p, {"pitch1": 0.3, "omega1_3": 30.0}, backend="c", record_every=100)
-    assert res.stats["loop"] == "c" and dm.compile().dynamics == "recursive"
+    c = dm.compile(cache_dir=CACHE, explicit=False)
+    res = simulate(c, 2.0, 0.002, "lie-rk4", p, {"pitch1": 0.3, "omega1_3": 30.0}, backend="c", record_every=100)
+    assert res.stats["loop"] == "c" and c.dynamics == "recursive"
     assert res.orthogonality_error().max() < 1e-12
     assert abs(res.E[-1] - res.E[0]) < 1e-7

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, compiled, compiled_explicit, derived, needs_compiler
+from compiled_models import CACHE, compiled, compiled_explicit, compiled_recursive, derived, needs_compiler
 from mfm_sym.cli import main
 from mfm_sym.numeric import ParameterError, SingularMassMatrixError
 from mfm_sym.simulation import SimulationError, simulate
@@ -27,15 +27,16 @@ def _sea():
     return default_parameters("ship_crane_at_sea"), {"roll1": 0.05, "omega1_2": 0.01}, 0.02, 2.0
 
 
-@pytest.mark.parametrize("explicit", [True, False], ids=["explicit", "compile"])
 @pytest.mark.parametrize("method", ["rk4", "midpoint", "lie-rk4"])
-@pytest.mark.parametrize("name", ["heavy_top", "two_link_arm", "ship_crane_at_sea"])
-def test_c_loop_equals_python_loop(name, method, explicit):
-    # the explicit library against the lambdified Eq. 61; compile()'s library (the recursive path
-    # where it applies) against the Python loop on its own functions: rk4's stages leave SO(3), where
+@pytest.mark.parametrize("name,path", [("heavy_top", "explicit"), ("two_link_arm", "explicit"),
+                                       ("ship_crane_at_sea", "explicit"), ("heavy_top", "recursive"),
+                                       ("two_link_arm", "recursive")])
+def test_c_loop_equals_python_loop(name, path, method):
+    # the explicit library against the lambdified Eq. 61; the recursive library against the Python
+    # loop on its own functions: rk4's stages leave SO(3), where
     # the two forms of Eq. 61 need not agree (test_compiled checks them against each other on SO(3))
     p, initial, dt, t_end = _sea() if name == "ship_crane_at_sea" else CASES[name]
-    cm = (compiled_explicit if explicit else compiled)(name)  # built once into the session cache
+    cm = (compiled_explicit if path == "explicit" else compiled_recursive)(name)  # built once into the session cache
     reference = derived(name) if cm.dynamics == "explicit" else cm
     py = simulate(reference, t_end, dt, method, p, initial, record_every=3, backend="python")
     c = simulate(cm, t_end, dt, method, p, initial, record_every=3)

@@ -25,11 +25,17 @@ from .compiled import _LOOPS, SIMULATION_METHODS, CompiledModel
 from .interface import BoundParameters, NumericBackend, ParameterError
 from .recursive import RecursiveError, Tree, tree_of
 
-__all__ = ["TreeCompiledModel", "TreeCompiledBound", "recursive_backend_source", "TREE_FUNCTIONS"]
+__all__ = ["TreeCompiledModel", "TreeCompiledBound", "recursive_backend_source", "tree_path_applies", "TREE_FUNCTIONS",
+           "RECURSIVE_FROM_SPEEDS"]
 
 #: the functions the tree library evaluates (the others go to the explicit library)
 TREE_FUNCTIONS = ("mass_matrix", "forcing", "mass_matrix_and_forcing", "accelerations", "qdot", "rhs",
                   "inverse_dynamics")
+
+#: ``compile()`` takes the recursive path from this many speeds on (benchmarks/bench_compile_paths.py: below,
+#: the explicit library's batches run up to 1.6× faster and it builds in about a second; from 10 speeds the
+#: two run alike and the explicit build takes ~4× longer, growing much faster with the bodies)
+RECURSIVE_FROM_SPEEDS = 10
 
 _D = ctypes.c_void_p
 _I = ctypes.c_long
