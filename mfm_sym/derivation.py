@@ -32,7 +32,7 @@ import sympy as sp
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model
+from .model import Free, Model, acceleration_symbol
 from ._optional import numeric_layer
 from .variations import derive_restriction
 
@@ -289,14 +289,7 @@ def _render_equations(rows: list[tuple[list, sp.Expr, sp.Expr]], names: dict) ->
     return printing.aligned_blocks(out)
 
 
-def _acceleration(u: sp.Symbol) -> sp.Symbol:
-    """The symbol of the rate of an essential velocity: theta_dot → theta_ddot, xdot1_2 → x1_2_ddot."""
-    n = u.name
-    if n.endswith("_dot"):
-        return sp.Symbol(n[:-4] + "_ddot", real=True)
-    if n.startswith("xdot"):
-        return sp.Symbol("x" + n[4:] + "_ddot", real=True)
-    return sp.Symbol(n + "_dot", real=True)
+_acceleration = acceleration_symbol  # (the symbol of u̇; defined with the model)
 
 
 def _tex_escape(text: str) -> str:

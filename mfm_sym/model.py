@@ -47,6 +47,7 @@ __all__ = [
     "ModelError",
     "t",
     "compact_constant",
+    "acceleration_symbol",
 ]
 
 #: The time symbol shared by all models.
@@ -885,3 +886,13 @@ def iter_symbols(exprs: Iterable) -> set[sp.Symbol]:
     for e in exprs:
         out |= sp.sympify(e).free_symbols
     return out
+
+
+def acceleration_symbol(u: sp.Symbol) -> sp.Symbol:
+    """The symbol of the rate of an essential velocity: theta_dot → theta_ddot, xdot1_2 → x1_2_ddot."""
+    n = u.name
+    if n.endswith("_dot"):
+        return sp.Symbol(n[:-4] + "_ddot", real=True)
+    if n.startswith("xdot"):
+        return sp.Symbol("x" + n[4:] + "_ddot", real=True)
+    return sp.Symbol(n + "_dot", real=True)

@@ -43,9 +43,9 @@ from typing import Any
 
 import sympy as sp
 
-from .derivation import _acceleration
 from .lie.symbolic import tilde
 from .model import Free, Model, ModelError, Prismatic, Revolute, Spherical, t
+from .model import acceleration_symbol as _acceleration
 
 __all__ = ["JointReactionExpressions", "JointReaction", "ReactionForces", "reaction_expressions",
            "reaction_forces"]
@@ -110,7 +110,7 @@ def _directions(b, d: int, r: int) -> sp.Matrix:
 
 def reaction_expressions(dm) -> list[JointReactionExpressions]:
     """λ^(α) = (f^(α), n^(α)) of every joint, symbolically, from Newton–Euler leaf to root (see the
-    module docstring); q̈ appears as the symbols of :func:`mfm_sym.derivation._acceleration`
+    module docstring); q̈ appears as the symbols of :func:`mfm_sym.model.acceleration_symbol`
     (θ̈ as ``theta_ddot``, ω̇ as ``omega1_1_dot``)."""
     m, kin = dm.model, dm.kinematics
     d, r = m.dim, m.rot_dim
