@@ -372,13 +372,14 @@ PAYLOAD_DEFAULTS: dict[str, float] = {"m4": 40.0, "J41": 60.0, "J42": 60.0, "J43
 
 def ship_crane_payload_parameters(**overrides: float) -> dict[str, float]:
     """Parameters of :func:`ship_crane_payload` (tonne, metre, second): the ship–crane afloat of
-    :func:`mfm_sym.thesis.beyond.afloat_parameters`, the payload of :data:`PAYLOAD_DEFAULTS`, the
-    boom tip at the end of the uniform boom (b1 = c1: the CM is at half the outreach) and GMt, GMl
-    of the box hull carrying Δ = m1 + m2 + m3 + m4 (:func:`mfm_sym.thesis.beyond.box_hydrostatics`);
-    ``overrides`` by name (the hydrostatics follow an overridden m4)."""
-    from .thesis.beyond import afloat_parameters, box_hydrostatics
+    :func:`mfm_sym.hydrostatics.at_sea_parameters` (those of :func:`mfm_sym.thesis.beyond.afloat_parameters`),
+    the payload of :data:`PAYLOAD_DEFAULTS`, the boom tip at the end of the uniform boom (b1 = c1: the
+    CM is at half the outreach) and GMt, GMl of the box hull carrying Δ = m1 + m2 + m3 + m4
+    (:func:`mfm_sym.hydrostatics.box_hydrostatics`); ``overrides`` by name (the hydrostatics follow an
+    overridden m4)."""
+    from .hydrostatics import at_sea_parameters, box_hydrostatics
 
-    p = afloat_parameters()
+    p = at_sea_parameters()
     p.update(PAYLOAD_DEFAULTS)
     p["b1"] = p["c1"]
     known = set(p)

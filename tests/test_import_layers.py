@@ -124,11 +124,9 @@ def full_import_graph() -> dict[str, set[str]]:
     return graph
 
 
-#: deferred imports that still close a cycle (each to be moved to the lower layer): the ready model of
-#: the ship-crane with a payload takes its afloat parameters from the thesis's chapter "beyond", which
-#: builds on the ready models; the exercise authoring and bank modules call each other
-KNOWN_DEFERRED = {("mfm_sym.models", "mfm_sym.thesis.beyond"),
-                  ("mfm_sym.exercises.bank", "mfm_sym.exercises.authoring.banks"),
+#: deferred imports that still close a cycle (each to be moved to the lower layer): the exercise
+#: authoring and bank modules call each other
+KNOWN_DEFERRED = {("mfm_sym.exercises.bank", "mfm_sym.exercises.authoring.banks"),
                   ("mfm_sym.exercises.course.sheets", "mfm_sym.exercises.authoring.pdf")}
 
 
