@@ -1,13 +1,14 @@
 """Numeric functions of a derived model: one interface, two backends tested against each other.
 
 * :mod:`mfm_sym.numeric.lambdified` — ``sympy.lambdify`` with cse (``dm.numeric``; works everywhere);
-* :mod:`mfm_sym.numeric.compiled` — the generated C built into a shared library (``dm.compile()``;
+* :mod:`mfm_sym.numeric.compiled` — the generated C of Eq. 61 built into a shared library (``dm.compile()``;
   needs a C compiler), with batch kernels and whole simulations in C.
 
 Eq. 61 can also be evaluated by following the tree, at a cost linear in the bodies (real robots):
 :mod:`mfm_sym.numeric.recursive` (``RecursiveModel(model)``, floats) and
 :mod:`mfm_sym.numeric.recursive_compiled` (``compile_recursive(model)``, the robot's C with its
-constants folded), tested against the explicit Eq. 61.
+constants folded), tested against the explicit Eq. 61; ``dm.compile()`` takes it from 10 speeds on
+(:mod:`mfm_sym.numeric.tree_compiled`, the same interface with the parameters as inputs).
 
 Both implement :class:`mfm_sym.numeric.interface.NumericBackend` (the stable interface):
 
