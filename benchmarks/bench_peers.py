@@ -26,7 +26,9 @@ from the system (``apt-get install libeigen3-dev``); without them that row stays
 With ``--recursive [SYSTEM ...]`` it measures the recursive C instead (``humanoid``: talos_reduced
 with a floating base, ``tiago``: the full TIAGo, ``chain10/20/30``): model → library wall time,
 single calls and batches of 200 against ``pinocchio.aba``, and the operation counts of forward and
-inverse dynamics beside the classic recursive Newton–Euler's 150n − 48 multiplications.
+inverse dynamics beside the classic recursive Newton–Euler's 150n − 48 multiplications — for
+``compile_recursive`` (constants folded) and for ``dm.compile()`` (the path it takes, parameters as
+inputs).
 """
 
 from __future__ import annotations
@@ -368,20 +370,34 @@ def bench_recursive(name: str, repeat: int) -> dict:
     N = 200
     Q, U = np.tile(q, (N, 1)), np.tile(u, (N, 1))
     QP, VP = np.tile(qp, (N, 1)), np.tile(vp, (N, 1))
+    # dm.compile(): the same passes with the parameters as inputs (the numeric interface's t, q, u, p)
+    from mfm_sym import derive
+
+    t0 = time.perf_counter()
+    cm = derive(Model.from_urdf(path, floating_base=floating, locked=locked)).compile(
+        cache_dir=tempfile.mkdtemp(prefix="mfm-bench-cache-"))
+    compile_build = time.perf_counter() - t0
+    p = cm.model.default_parameters
+    bound = cm.bind(p)
     fns = {"recursive C single": lambda: lib.accelerations(q, u),
            "pin.aba single": lambda: pin.aba(pm, pd, qp, vp, tau),
+           "compile() bound single": lambda: bound.accelerations(0.0, q, u),
            "recursive C batch": lambda: lib.accelerations(Q, U),
+           "compile() batch": lambda: cm.accelerations(0.0, Q, U, p),
            "pin.aba loop": lambda: [pin.aba(pm, pd, a, b, tau) for a, b in zip(QP, VP)]}
-    rates = _rates(fns, {"recursive C single": 2000, "pin.aba single": 2000, "recursive C batch": 10,
-                         "pin.aba loop": 10}, repeat)
-    rates["recursive C batch"] *= N  # states per second
-    rates["pin.aba loop"] *= N
+    rates = _rates(fns, {"recursive C single": 2000, "pin.aba single": 2000, "compile() bound single": 2000,
+                         "recursive C batch": 10, "compile() batch": 10, "pin.aba loop": 10}, repeat)
+    for k in ("recursive C batch", "compile() batch", "pin.aba loop"):
+        rates[k] *= N  # states per second
     ops = operation_counts(model)
     n_bodies = len(model.bodies)
     return {"system": name, "bodies": n_bodies, "speeds": nu, "model_to_library_s": round(build, 2),
             "gcc_s": round(lib.build_seconds, 2), "source_kB": len(lib.source) // 1000, "rates": rates,
             "single_vs_pin": rates["recursive C single"] / rates["pin.aba single"],
             "batch_vs_pin": rates["recursive C batch"] / rates["pin.aba loop"],
+            "compile_path": cm.dynamics, "compile_model_to_library_s": round(compile_build, 2),
+            "compile_single_vs_pin": rates["compile() bound single"] / rates["pin.aba single"],
+            "compile_batch_vs_pin": rates["compile() batch"] / rates["pin.aba loop"],
             "ops": ops, "rnea_150n_48": 150 * nu - 48}
 
 
@@ -393,6 +409,12 @@ def recursive_markdown(results: list[dict], header: str) -> str:
         rows.append(f"| {r['system']} | {r['bodies']} | {r['speeds']} | {r['model_to_library_s']} | {r['gcc_s']} | "
                     f"{r['single_vs_pin']:.2f}× | {r['batch_vs_pin']:.2f}× | {fd['mul']} / {fd['add']} / "
                     f"{fd['sincos']} | {id_['mul']} / {id_['add']} | {r['rnea_150n_48']} |")
+    rows += ["", "`dm.compile()` on the same systems (the path it takes; parameters as inputs, bound once):", "",
+             "| system | path | model → library (s) | bound single / pin.aba | batch / pin.aba loop |",
+             "|---|---|---|---|---|"]
+    for r in results:
+        rows.append(f"| {r['system']} | {r['compile_path']} | {r['compile_model_to_library_s']} | "
+                    f"{r['compile_single_vs_pin']:.2f}× | {r['compile_batch_vs_pin']:.2f}× |")
     return header + "\n\n" + "\n".join(rows) + "\n"
 
 
