@@ -21,7 +21,7 @@ from ..codegen.recursive_c import QUICK_CORE_STATEMENTS, _aba_body, _body, _c_na
 from ..model import Model
 from ..progress import stage
 from .build import build_library
-from .compiled import _LOOPS, SIMULATION_METHODS, CompiledModel
+from .compiled import _LOOPS, CompiledModel
 from .interface import BoundParameters, NumericBackend, ParameterError
 from .recursive import RecursiveError, Tree, tree_of
 
