@@ -32,7 +32,7 @@ import sympy as sp
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model
+from .model import Free, Model, acceleration_symbol
 from ._optional import numeric_layer
 from .readable import readable
 from .variations import derive_restriction
@@ -228,14 +228,7 @@ def _render_equations(rows: list[tuple[list, sp.Expr, sp.Expr]], names: dict) ->
     return printing.aligned_blocks(out)
 
 
-def _acceleration(u: sp.Symbol) -> sp.Symbol:
-    """The symbol of the rate of an essential velocity: theta_dot → theta_ddot, xdot1_2 → x1_2_ddot."""
-    n = u.name
-    if n.endswith("_dot"):
-        return sp.Symbol(n[:-4] + "_ddot", real=True)
-    if n.startswith("xdot"):
-        return sp.Symbol("x" + n[4:] + "_ddot", real=True)
-    return sp.Symbol(n + "_dot", real=True)
+_acceleration = acceleration_symbol  # (the symbol of u̇; defined with the model)
 
 
 def _tex_escape(text: str) -> str:
@@ -365,20 +358,41 @@ class DerivedModel:
         LambdifiedModel = numeric_layer("numeric.lambdified", "DerivedModel.numeric").LambdifiedModel
         return LambdifiedModel(self.model, self.kinematics, self.kinetics, self.numeric_equations)
 
-    def compile(self, *, cache_dir=None, opt: str = "-O2"):
-        """The generated C built into a shared library (:class:`mfm_sym.numeric.CompiledModel`): the same
-        numeric interface as :attr:`numeric`, batches looped in C, whole simulations in C.
+    def compile(self, *, cache_dir=None, opt: str = "-O2", explicit: bool | None = None):
+        """The model built into a shared library: the same numeric interface as :attr:`numeric`,
+        batches looped in C, whole simulations in C. Needs a C compiler.
+
+        Two paths (the object's ``dynamics`` says which): ``"recursive"``, the passes that follow the
+        tree (:class:`mfm_sym.numeric.tree_compiled.TreeCompiledModel`: u̇ by the articulated-body
+        recursion, code and build linear in the bodies, no symbolic M* needed), and ``"explicit"``,
+        the generated C of Eq. 61 (:class:`mfm_sym.numeric.CompiledModel`). By default the recursive
+        path is taken for a model it can evaluate (no prescribed motion, no loads besides gravity and
+        actuators) with at least ``RECURSIVE_FROM_SPEEDS`` (10) speeds: below, the explicit library
+        runs as fast or faster and builds in about a second (``benchmarks/bench_compile_paths.py``).
+        ``explicit=True`` forces Eq. 61; ``explicit=False`` the recursive path (an error names why a
+        model cannot take it).
 
         The library is cached on disk (``cache_dir``, else ``$MFM_CACHE_DIR``, else
         ``~/.cache/mfm_sym``), keyed by a hash of the source, compiler and flags; one object per
-        derived model and cache folder is kept. Needs a C compiler.
+        derived model, cache folder and path is kept.
         """
         from .numeric.compiled import CompiledModel
+        from .numeric.recursive import RecursiveError
+        from .numeric.tree_compiled import RECURSIVE_FROM_SPEEDS, TreeCompiledModel, tree_path_applies
 
-        key = (str(cache_dir) if cache_dir is not None else None, opt)
+        if explicit:
+            tree = False
+        else:
+            why = tree_path_applies(self.model)
+            if explicit is False and why is not None:
+                raise RecursiveError(f"model {self.model.name!r}: compile(explicit=False): the recursive path "
+                                     f"cannot evaluate it ({why})")
+            tree = why is None and (explicit is False or len(self.model.speeds) >= RECURSIVE_FROM_SPEEDS)
+        key = (str(cache_dir) if cache_dir is not None else None, opt, tree)
         cache = self.__dict__.setdefault("_compiled", {})
         if key not in cache:
-            cache[key] = CompiledModel(self, cache_dir=cache_dir, opt=opt)
+            cls = TreeCompiledModel if tree else CompiledModel
+            cache[key] = cls(self, cache_dir=cache_dir, opt=opt)
         return cache[key]
 
     @property
