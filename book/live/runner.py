@@ -13,7 +13,9 @@ under CPython (the tests import it to compare the page with Python).
   step is also sent as soon as it is computed (the page shows it while the next one is derived).
 * :func:`simulation_setup` generates the JavaScript of the cell's model
   (:func:`mfm_sym.codegen.generate_source`, the code the 3D view runs) with parameter values;
-  the worker sets the initial state and integrates it.
+  the worker sets the initial state and integrates it. It also gives the 3D view's scene
+  (:func:`mfm_sym.poses.scene`: each body's equivalent-inertia box, each joint's location and axis);
+  :func:`body_poses` then gives every body's frame E^(α) at the recorded states (Eq. 6–7).
 
 A statement that fails only because it uses a name from an earlier cell of the chapter (not the
 model) is skipped with a note once the model is derived, so an unedited cell runs as printed.
@@ -36,6 +38,7 @@ import sympy as sp
 import mfm_sym
 from mfm_sym import Derivation, DerivedModel, Model, derive, models, printing
 from mfm_sym.codegen import generate_source
+from mfm_sym.poses import BodyPoses, scene
 
 CELL = "<live cell>"
 #: the state of the worker: the model the last cell derived (simulate uses it)
@@ -234,8 +237,24 @@ def simulation_setup(source: str, t_end: float = 5.0, dt: float = 0.01) -> dict[
     script = next(src for name, src in files.items() if name.endswith(".js"))
     parameters = _default_parameters(dm)
     parameters.update({k: float(v) for k, v in dict(options.get("parameters") or {}).items()})
-    return {"script": script, "global": "MFM_" + dm.model.name, "parameters": parameters,
+    try:
+        _last["poses"] = BodyPoses(dm, parameters)
+        drawn = scene(dm, parameters)
+    except Exception as error:  # the plot still works; the 3D view says why it is missing
+        _last.pop("poses", None)
+        drawn = {"error": f"{type(error).__name__}: {error}"}
+    return {"script": script, "global": "MFM_" + dm.model.name, "parameters": parameters, "scene": drawn,
             "q0": [float(v) for v in options["q0"]] if "q0" in options else None,
             "u0": [float(v) for v in options["u0"]] if "u0" in options else None,
             "t_end": float(options.get("t_end", t_end)), "dt": float(options.get("dt", dt)),
             "coordinates": list(dm.coordinates), "speeds": list(dm.speeds)}
+
+
+def body_poses(frames: dict[str, list]) -> list[list[float]]:
+    """E^(α) of every body at each recorded state of the last :func:`simulation_setup`'s model.
+
+    ``frames`` = {"times": [t_k], "q": [q_k]} (free coordinates); one row per time: for each
+    body R^(α) row-major (9 numbers) then x_C^(α) (3), planar frames embedded in 3D.
+    """
+    poses: BodyPoses = _last["poses"]
+    return [[v for R, x in poses.pose(time, q) for v in (*R, *x)] for time, q in zip(frames["times"], frames["q"])]

@@ -2,6 +2,7 @@
 // the book itself (see manifest.json, written by book/build.py). The page (live.js) sends
 //   {id, kind: "run", source}   run an edited model cell (runner.run_cell)
 //   {id, kind: "simulate", source}  generate the JavaScript of the last derived model and run it here
+//                                   (with the body poses of the recorded states, for the 3D view)
 // and receives {kind: "status", text} while loading, {id, kind: "progress", event} while a cell runs
 // (its head, then each derivation step as soon as Python has computed it), then
 // {id, kind: "result", result} or {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
@@ -130,8 +131,10 @@ function simulate(setup) {
   mfm.ROTATIONS.forEach(([iq], r) => names.push(`roll(R${r + 1})`, `pitch(R${r + 1})`, `yaw(R${r + 1})`));
   const series = names.map(() => []);
   const times = [];
+  const states = [];      // the recorded configurations q, for the body poses of the 3D view
   const record = (t, y) => {
     times.push(t);
+    states.push(y.slice(0, mfm.NQ));
     let k = 0;
     for (const [, i] of scalar) series[k++].push(y[i]);
     for (const [iq] of mfm.ROTATIONS) for (const a of mfm.rollPitchYaw(y.slice(iq, iq + 9))) series[k++].push(a);
@@ -145,7 +148,7 @@ function simulate(setup) {
     if (s % every === 0 || s === n) record(s * setup.dt, y);
   }
   return { model: mfm.MODEL, y0, y: y, t_end: n * setup.dt, dt: setup.dt, steps: n, parameters: setup.parameters,
-    times, names, series };
+    times, names, series, states };
 }
 
 onmessage = async (event) => {
@@ -163,6 +166,15 @@ onmessage = async (event) => {
       const started = performance.now();
       result = simulate(setup);
       result.ms = performance.now() - started;
+      result.scene = setup.scene;
+      if (!setup.scene.error) {
+        try {
+          result.poses = callPython(py, "R.body_poses(LIVE_ARGS)", { times: result.times, q: result.states });
+        } catch (e) {
+          result.scene = { error: messageOf(e) };
+        }
+      }
+      delete result.states;
     } else {
       throw new Error(`unknown request ${kind}`);
     }
