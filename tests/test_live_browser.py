@@ -34,7 +34,7 @@ from pathlib import Path
 
 import pytest
 
-from chromium import CHROMIUM, SKIP_REASON, Chromium
+from chromium import CHROMIUM, SKIP_REASON, WEBGL_FLAGS, Chromium
 
 REPO = Path(__file__).resolve().parents[1]
 BOOK = REPO / "book"
@@ -85,7 +85,7 @@ def server(html):
 
 @pytest.fixture(scope="module")
 def browser():
-    chromium = Chromium(CHROMIUM)
+    chromium = Chromium(CHROMIUM, WEBGL_FLAGS)  # the 3D view of Simulate draws with WebGL (SwiftShader)
     yield chromium
     chromium.close()
 
@@ -217,6 +217,39 @@ def _check_derivation_and_simulation(browser, session, source: str, seed: int):
     assert sim["y"] == pytest.approx(expected, rel=1e-9, abs=1e-9)
     moved = max(abs(a - b) for a, b in zip(sim["y"], sim["y0"]))
     assert moved > 1e-3  # the comparison is about a state that really changed
+    _check_drawn_poses(browser, session, dm, parameters, python)
+
+
+def _check_drawn_poses(browser, session, dm, parameters, python):
+    """The 3D view draws every body at E^(α) of Python's simulation, and every joint at its place, at a few times."""
+    from mfm_sym.poses import BodyPoses, scene
+
+    _wait(browser, session, "MFMLive.cells[0].view !== undefined && MFMLive.cells[0].view !== null", 30, "the 3D view")
+    assert browser.evaluate(session, "MFMLive.cells[0].view.renderer.info.render.triangles") > 0
+    times = browser.evaluate(session, "MFMLive.cells[0].view.times")
+    poses = BodyPoses(dm, parameters)
+    joints = scene(dm, parameters)["joints"]
+    names = [b.name for b in dm.model.bodies]
+    checked = 0
+    for k in (0, len(times) // 3, len(times) - 1):
+        drawn = browser.evaluate(session, f"(() => {{ const v = MFMLive.cells[0].view; v.show({k}); return v.drawn(); }})()")
+        step = int(round(times[k] / python.dt))
+        assert python.t[step] == pytest.approx(times[k], abs=1e-12)
+        expected = dict(zip(names, poses.pose(python.t[step], python.q[step])))
+        for name, (R, x) in expected.items():
+            assert drawn["bodies"][name]["R"] == pytest.approx(R, abs=1e-9)
+            assert drawn["bodies"][name]["x"] == pytest.approx(x, abs=1e-9)
+        for j in joints:  # a joint is fixed in its parent's frame: x^(p) + R^(p) location, axis R^(p) a
+            if j["kind"] == "free":
+                continue
+            Rp, xp = expected[j["parent"]] if j["parent"] else ([1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 0, 0])
+            point = [xp[i] + sum(Rp[3 * i + c] * j["location"][c] for c in range(3)) for i in range(3)]
+            assert drawn["joints"][j["body"]]["point"] == pytest.approx(point, abs=1e-9)
+            if j["axis"]:
+                axis = [sum(Rp[3 * i + c] * j["axis"][c] for c in range(3)) for i in range(3)]
+                assert drawn["joints"][j["body"]]["axis"] == pytest.approx(axis, abs=1e-9)
+        checked += 1
+    assert checked == 3
 
 
 DOUBLE = '''pendulum = Model("pendulum", dim=2)

@@ -3,7 +3,8 @@
 Everything the live cells load is served by the book itself, so a plain local HTTP server is
 enough and no request leaves it:
 
-* ``live.js``, ``live.css``, ``worker.mjs``, ``runner.py`` from this folder;
+* ``live.js``, ``live.css``, ``worker.mjs``, ``runner.py`` from this folder, and ``dist/viewer.js``
+  (the 3D view bundled with three.js by ``build.mjs``, committed) with three.js's license;
 * ``pyodide/``: the Pyodide core (interpreter, standard library, lock file) from the npm package
   pinned in the repository's ``package-lock.json``, installed with ``npm ci`` when missing;
 * ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
@@ -32,7 +33,7 @@ from mfm_sym import external_tools
 
 LIVE = Path(__file__).resolve().parent
 REPO = LIVE.parents[1]
-SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py")
+SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py", "dist/viewer.js", "dist/LICENSE.three.txt")
 #: the service worker's file name at the site's root (its scope is the whole book)
 SERVICE_WORKER = "mfm-live-sw.js"
 #: the files of the npm package the worker needs (the rest are for Node or the REPL page)
@@ -106,6 +107,7 @@ def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
     (dest / "pyodide").mkdir(parents=True)
     (dest / "wheels").mkdir()
     for name in SOURCES:
+        (dest / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(LIVE / name, dest / name)
     pyodide = pyodide_folder(repo)
     for name in PYODIDE_FILES:

@@ -5,7 +5,9 @@
 // to a Web Worker (worker.mjs) running Pyodide with sympy and mfm_sym, all served by the book
 // itself; the derivation comes back as the package's steps (title, thesis Eq., LaTeX) and is
 // typeset by the book's MathJax. "Simulate" generates the JavaScript of the derived model
-// (mfm_sym.codegen, the code the 3D view runs), integrates it in the worker and plots it as SVG.
+// (mfm_sym.codegen, the code the 3D view runs), integrates it in the worker and plots it as SVG,
+// and beside the plot plays the motion in 3D (viewer.js: each body's equivalent-inertia box at its
+// frame E^(α), computed by Python at each recorded state; play/pause and a time slider).
 // A request that runs longer than MFMLive.timeoutSeconds terminates the worker (an endless loop
 // cannot freeze the page) and a new one starts. Nothing is fetched from another host.
 (function () {
@@ -24,6 +26,7 @@
     loads: 0,
     loadedIn: null,       // seconds from the first request to a ready worker (cold load)
     unavailable: unavailableReason(),
+    view3d: true,         // Simulate also plays the motion in 3D (dist/viewer.js)
   };
   window.MFMLive = live;
 
@@ -261,8 +264,46 @@
     const box = el("div", { class: "live-simulation" });
     box.append(el("p", {}, `The generated JavaScript of '${sim.model}' (mfm_sym.codegen), ${sim.steps} steps of dt = ${sim.dt} ` +
       `to t = ${sim.t_end.toPrecision(3)} in ${sim.ms.toFixed(0)} ms; parameters ` +
-      Object.entries(sim.parameters).map(([k, v]) => `${k} = ${v}`).join(", ") + "."), svg, legend);
+      Object.entries(sim.parameters).map(([k, v]) => `${k} = ${v}`).join(", ") + "."),
+      el("div", { class: "live-sim-row" }, el("div", { class: "live-plot-box" }, svg, legend)));
     return box;
+  }
+
+  // ------------------------------------------------------------------ the 3D view (dist/viewer.js, with three.js)
+  let viewerScript = null;
+
+  /** dist/viewer.js, loaded once, when the first simulation is shown. */
+  function loadViewer() {
+    if (window.mfmLiveViewer) return Promise.resolve(window.mfmLiveViewer);
+    viewerScript = viewerScript || new Promise((resolve, reject) => {
+      const tag = el("script", { src: new URL("dist/viewer.js", base).href });
+      tag.onload = () => resolve(window.mfmLiveViewer);
+      tag.onerror = () => reject(new Error("the 3D view's script could not be loaded"));
+      document.head.append(tag);
+    });
+    return viewerScript;
+  }
+
+  /** The simulated motion in 3D beside the plot: every body's equivalent-inertia box at its frame. */
+  async function show3d(cell, box, sim) {
+    if (cell.view) { cell.view.dispose(); cell.view = null; }
+    if (!live.view3d) return;
+    const row = box.querySelector(".live-sim-row");
+    const note = (text) => row.append(el("p", { class: "live-note live-view3d-note" }, text));
+    if (!sim.scene || sim.scene.error || !sim.poses) {
+      note(`No 3D view: ${(sim.scene && sim.scene.error) || "the simulation gave no body poses"}.`);
+      return;
+    }
+    const container = el("div", { class: "live-view3d", role: "img",
+      "aria-label": `3D view of ${sim.model}: each body as the box of its inertia at its frame` });
+    row.append(container);
+    try {
+      const viewer = await loadViewer();
+      cell.view = viewer.create(container, sim);
+    } catch (error) {
+      container.remove();
+      note(`No 3D view: ${error.message || error} (WebGL may be off in this browser); the plot has the motion.`);
+    }
   }
 
   // ------------------------------------------------------------------ one live cell
@@ -404,6 +445,7 @@
           this.simulation = result;
           this.output.querySelector(".live-simulation")?.remove();
           this.output.append(node);
+          await show3d(this, node, result);
           await typeset(node, (text) => this.setStatus(text));
         }
         this.seconds = (performance.now() - started) / 1000;   // request, rendering and typesetting

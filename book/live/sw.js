@@ -50,7 +50,7 @@ async function store(urls) {
 async function liveFiles() {
   const base = new URL(LIVE_PATH, self.location.origin);
   const manifest = await (await fetch(new URL("manifest.json", base))).json();
-  const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py",
+  const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py", "dist/viewer.js",
     ...["pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json"]
       .map((name) => "pyodide/" + name),
     ...manifest.wheels.map((name) => "wheels/" + name)];
