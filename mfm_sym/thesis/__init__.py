@@ -10,6 +10,16 @@
 * :mod:`mfm_sym.thesis.beyond` — the full model afloat (the book's chapter 13 and the 3D view).
 """
 
-from . import appendix_d, errata, parameters
+import importlib
+
+from . import parameters
 
 __all__ = ["parameters", "appendix_d", "errata"]
+
+
+def __getattr__(name: str):
+    """appendix_d and errata (which need numpy) are imported on first use, so that the ready models'
+    defaults (:mod:`.parameters`) load where numpy is absent (the book's in-page Python)."""
+    if name in ("appendix_d", "errata"):
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
