@@ -179,9 +179,9 @@ def _python_derivation(source: str):
     import sympy as sp
 
     import mfm_sym
-    from mfm_sym import DerivedModel, Model, derive
+    from mfm_sym import DerivedModel, Model, derive, models
 
-    ns = {"sp": sp, "NAMES": {}, **{n: getattr(mfm_sym, n) for n in mfm_sym.__all__}}
+    ns = {"sp": sp, "NAMES": {}, "models": models, **{n: getattr(mfm_sym, n) for n in mfm_sym.__all__}}
     exec(compile(source, "<cell>", "exec"), ns)
     derived = [v for v in ns.values() if isinstance(v, DerivedModel)]
     return derived[-1] if derived else derive([v for v in ns.values() if isinstance(v, Model)][-1])
@@ -281,6 +281,20 @@ def test_change_the_boom_axis_derive_and_simulate_in_the_page(browser, page):
     e2 = _python_derivation(CRANE.format(axis="(0, 1, 0)"))
     shown = browser.evaluate(page, RENDERED)
     assert shown["latex"] != e2.derivation.to_latex()  # the edit really changed what the page shows
+
+
+def test_the_3d_view_of_a_ready_model_turns_its_rotation_matrix_like_python(browser, page):
+    """The heavy top (a ball joint, R^(1) in the state, the Lie-group step): drawn poses equal Python's."""
+    from mfm_sym.simulation import simulate
+
+    q0, u0 = [1, 0, 0, 0, 1, 0, 0, 0, 1], [0.7, -0.4, 9.0]
+    source = f"model = models.heavy_top()\nsimulation = {{'t_end': 1.0, 'dt': 0.01, 'q0': {q0!r}, 'u0': {u0!r}}}\n"
+    assert _run(browser, page, source) == "done"
+    assert _run(browser, page, source, kind="simulate") == "done"
+    parameters = browser.evaluate(page, "MFMLive.cells[0].simulation.parameters")
+    dm = _python_derivation("model = models.heavy_top()\n")
+    python = simulate(dm, 1.0, dt=0.01, method="lie-rk4", parameters=parameters, initial=(q0, u0), energy=False)
+    _check_drawn_poses(browser, page, dm, parameters, python)
 
 
 @pytest.mark.parametrize("source, words", [
