@@ -259,3 +259,18 @@ def test_a_run_sends_its_head_then_each_step_as_it_is_computed():
     for title, sent in computed:
         firsts.setdefault(title, sent)
     assert [firsts[s["title"]] for s in result["steps"]] == list(range(1, len(result["steps"]) + 1))
+
+
+def test_the_3d_views_bundle_is_built_from_viewer_js_and_the_pinned_three():
+    """dist/viewer.js's first line records the SHA-256 of viewer.js and the versions it was built with
+    (book/live/build.mjs); they must be the committed source's and mfm_sym/web/package-lock.json's."""
+    import hashlib
+
+    bundle = (LIVE / "dist" / "viewer.js").read_text(encoding="utf8")
+    header = json.loads(bundle.split("\n", 1)[0].removeprefix("/* ").removesuffix(" */"))
+    assert header["sources"] == {"viewer.js": hashlib.sha256((LIVE / "viewer.js").read_bytes()).hexdigest()}, \
+        "dist/viewer.js is older than viewer.js: run node book/live/build.mjs"
+    lock = json.loads((REPO / "mfm_sym" / "web" / "package-lock.json").read_text(encoding="utf8"))
+    for name in ("three", "esbuild"):
+        assert header[name] == lock["packages"][f"node_modules/{name}"]["version"]
+    assert (LIVE / "dist" / "LICENSE.three.txt").read_text(encoding="utf8").startswith("The MIT License")

@@ -188,13 +188,15 @@ function create(container, sim) {
     controls.dispose();
     renderer.dispose();
     renderer.forceContextLoss();
+    window.removeEventListener("resize", onResize);
     const i = api.views.indexOf(view);
     if (i >= 0) api.views.splice(i, 1);
   };
   playButton.addEventListener("click", () => (view.playing ? view.pause() : view.play()));
   slider.addEventListener("input", () => { view.pause(); view.show(Number(slider.value)); });
   controls.addEventListener("change", render);
-  window.addEventListener("resize", () => { resize(); render(); });
+  const onResize = () => { resize(); render(); };
+  window.addEventListener("resize", onResize);
 
   resize();
   view.show(0);
