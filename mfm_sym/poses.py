@@ -1,7 +1,7 @@
 """Body poses E^(α)(t) of a simulated motion and the shapes that draw the bodies (the live cells' 3D view).
 
 * :class:`BodyPoses` evaluates each body's frame connection E^(α) = [[R^(α), x_C^(α)], [0ᵀ, 1]]
-  (Eq. 6–7) from the model's own kinematics (:mod:`mfm_sym.kinematics`), lambdified to scalar
+  (Eq. 6–7) from the model's own kinematics (``mfm_sym.kinematics``), lambdified to scalar
   ``math`` code, at states (t, q) of a simulation; prescribed coordinates take their motion q_c(t).
   A planar model's frames are embedded in 3D: R = [[R2, 0], [0, 1]], x = (x1, x2, 0).
 * :func:`equivalent_box` gives the half-sizes and axes of the uniform box with a body's mass and
