@@ -17,12 +17,15 @@ Pure Python and sympy (mpmath for principal axes): it runs in the book's in-page
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import sympy as sp
 
 from .kinematics import kinematics
 from .model import Fixed, Free, Prismatic, Revolute, Spherical, t
+
+if TYPE_CHECKING:
+    from .derivation import DerivedModel
 
 __all__ = ["BodyPoses", "equivalent_box", "scene", "DEGENERATE"]
 
@@ -43,7 +46,7 @@ class BodyPoses:
     components) for the free coordinates ``q`` in the order of ``dm.coordinates``.
     """
 
-    def __init__(self, dm, parameters: Mapping[str, float]):
+    def __init__(self, dm: "DerivedModel", parameters: Mapping[str, float]):
         model = dm.model
         missing = [p for p in dm.parameters if p not in parameters]
         if missing:
@@ -114,7 +117,7 @@ def _floats(vector, values) -> list[float]:
     return out + [0.0] * (3 - len(out))
 
 
-def scene(dm, parameters: Mapping[str, float]) -> dict:
+def scene(dm: "DerivedModel", parameters: Mapping[str, float]) -> dict:
     """What the 3D view draws, for parameter values by name: ``{"bodies": [...], "joints": [...], "scale"}``.
 
     Each body: ``name``, ``parent`` (None: the inertial frame), ``half_sizes`` and ``axes`` (rows:
