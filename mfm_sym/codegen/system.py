@@ -116,7 +116,9 @@ class System:
     def __init__(self, derived):
         from .. import __version__
         # a DerivedModel by what it has (the code generators sit below the derivation: no import of it)
-        if not all(hasattr(derived, a) for a in ("model", "kinematics", "kinetics", "numeric_equations")):
+        # (looked up on the type: an instance lookup would build the lazy numeric equations, and numpy with them)
+        if not (all(hasattr(derived, a) for a in ("model", "kinematics", "kinetics"))
+                and hasattr(type(derived), "numeric_equations")):
             raise TypeError(f"code generation needs a DerivedModel (from mfm_sym.derive), got {type(derived).__name__}")
         self.derived = derived
         model: Model = derived.model
