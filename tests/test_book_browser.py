@@ -89,7 +89,7 @@ MEASURE_WIDTHS = r"""(() => {
   const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
   const style = getComputedStyle(article);
   const column = article.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
-  const items = MathJax && MathJax.startup && MathJax.startup.document
+  const items = window.MathJax && MathJax.startup && MathJax.startup.document
     ? [...MathJax.startup.document.math] : [];
   const texOf = node => {
     const item = items.find(m => m.typesetRoot === node);
