@@ -510,7 +510,7 @@ class DerivedModel:
         return self.numeric.mass_matrix_and_forcing(t, q, u, self._with_inputs(p, inputs))
 
     def inverse_dynamics(self, t, q, u, u_dot, p, inputs=None):
-        """Generalized forces M* u̇ − forcing the free speeds need for the accelerations u_dot."""
+        """Generalized forces M* u̇ − forcing the free speeds need for the accelerations ``u_dot``."""
         return self.numeric.inverse_dynamics(t, q, u, u_dot, self._with_inputs(p, inputs))
 
     def rhs(self, t, y, p, inputs=None):

@@ -889,7 +889,7 @@ def iter_symbols(exprs: Iterable) -> set[sp.Symbol]:
 
 
 def acceleration_symbol(u: sp.Symbol) -> sp.Symbol:
-    """The symbol of the rate of an essential velocity: theta_dot → theta_ddot, xdot1_2 → x1_2_ddot."""
+    """The symbol of the rate of an essential velocity: ``theta_dot`` → ``theta_ddot``, ``xdot1_2`` → ``x1_2_ddot``."""
     n = u.name
     if n.endswith("_dot"):
         return sp.Symbol(n[:-4] + "_ddot", real=True)

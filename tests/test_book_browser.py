@@ -62,7 +62,7 @@ WAIT_FOR_MATHJAX = """new Promise(done => {
 INSPECT_PAGE = r"""(() => {
   const math = [...document.querySelectorAll('.math')];
   const visible = document.body.cloneNode(true);
-  visible.querySelectorAll('pre, code, script, style, textarea, mjx-container').forEach(e => e.remove());
+  visible.querySelectorAll('pre, code, script, style, textarea, mjx-container, .sig').forEach(e => e.remove());
   const text = visible.textContent;
   const solutions = [...document.querySelectorAll('div.solution')];
   return {
@@ -224,7 +224,7 @@ def test_math_is_typeset_everywhere(rendered):
 def test_no_tex_command_or_dot_name_in_the_visible_text(rendered):
     """Outside typeset math and code, a page shows no TeX command (``\\tilde``) and no ``theta_dot``.
 
-    The text checked is the page's title and body with code, code output listings and MathJax's
+    The text checked is the page's title and body with code, code output listings, API signatures and MathJax's
     output removed: a leak is a formula that was not typeset or a symbol name printed as text.
     """
     leaks = {name: page["rawCommands"] for name, page in rendered.items() if page["rawCommands"]}

@@ -41,7 +41,7 @@ only when ``T`` is one of the exercise's names and the base is a scalar).  An an
 ``$…$``, ``$$…$$``, ``\\(…\\)`` or ``\\[…\\]`` is unwrapped (positions stay those of the typed
 text); inside, ``\\frac{a}{b}``, ``\\sqrt{x}``, ``\\left( … \\right)``, ``\\cdot``, ``\\times`` and
 the spacing commands ``\\, \\; \\! \\:`` are read.  A name such as ``dphi`` for a rate is refused
-with the rate's real name ("write it as phi_dot or φ̇").
+with the rate's real name ("write it as ``phi_dot`` or φ̇").
 
 Unicode: Greek letters stand for their names (``θ`` is ``theta``, ``ω`` is ``omega``, ``π`` is
 ``pi``), a combining dot or diaeresis above a name adds ``_dot``/``_ddot`` (``θ̇`` is
