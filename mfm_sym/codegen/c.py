@@ -10,13 +10,10 @@ Compiles cleanly with ``gcc -std=c99 -Wall -Wextra -Werror``; link with ``-lm``.
 
 from __future__ import annotations
 
-import sympy as sp
-
-from ..model import t
 from .header import comment_block, header_lines
-from .naming import RESERVED, NameTable, identifier
-from .printers import printer
-from .system import Block, CodegenError, System
+from .naming import identifier
+from .system import System
+from .writer import StatementWriter
 
 __all__ = ["generate_c", "c_prefix"]
 
@@ -31,45 +28,27 @@ def c_prefix(system: System) -> str:
     return "mfm_" + identifier(system.name)
 
 
-class _Writer:
+class _Writer(StatementWriter):
+    language, title, nan = "c", "C", "NAN"
+    otherwise, branch_end, chain_end = "else {", "}", "}"
+
     def __init__(self, system: System):
-        self.s = system
-        self.names = NameTable(RESERVED["c"] | _TEMPLATE_NAMES)
-        self.names.fix(t, "t")
-        for sym in system.all_symbols:
-            self.names.add(sym, system.base_name(sym))
-        self.pr = printer("c", self.names.mapping)
+        super().__init__(system, _TEMPLATE_NAMES)
 
-    def expr(self, e) -> str:
-        try:
-            return self.pr.doprint(sp.sympify(e))
-        except Exception as exc:  # a function C has no equivalent for
-            raise CodegenError(f"model {self.s.name!r}: cannot write {e} in C: {exc}") from None
+    def read(self, name: str, array: str, i: int) -> str:
+        return f"const double {name} = {array}[{i}];"
 
-    def body(self, block: Block) -> list[str]:
-        out = []
-        for array, i, sym in block.inputs:
-            out.append(f"    const double {self.names[sym]} = {array}[{i}];")
-        for d in block.definitions:
-            name = self.names[d.symbol]
-            if d.kind == "piecewise":
-                out.append(f"    double {name};")
-                out += self.piecewise(name, d.expr)
-            else:
-                out.append(f"    const double {name} = {self.expr(d.expr)};")
-        return out
+    def constant(self, name: str, code: str) -> str:
+        return f"const double {name} = {code};"
 
-    def piecewise(self, name: str, pw: sp.Piecewise) -> list[str]:
-        out = []
-        for k, (e, c) in enumerate(pw.args):
-            if c == sp.true:
-                if k == 0:
-                    return [f"    {name} = {self.expr(e)};"]
-                out += ["    else {", f"        {name} = {self.expr(e)};", "    }"]
-                return out
-            out += [f"    {'if' if k == 0 else 'else if'} ({self.expr(c)}) {{", f"        {name} = {self.expr(e)};", "    }"]
-        out += ["    else {", f"        {name} = NAN;", "    }"]
-        return out
+    def assign(self, name: str, code: str) -> str:
+        return f"{name} = {code};"
+
+    def declare(self, name: str) -> str:
+        return f"double {name};"
+
+    def branch(self, first: bool, condition: str) -> str:
+        return f"{'if' if first else 'else if'} ({condition}) {{"
 
 
 def _void(*args: str) -> str:

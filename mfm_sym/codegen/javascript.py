@@ -16,13 +16,10 @@ from __future__ import annotations
 
 import json
 
-import sympy as sp
-
-from ..model import t
 from .header import STEPPERS, comment_block, header_lines
-from .naming import RESERVED, NameTable, identifier
-from .printers import printer
-from .system import Block, CodegenError, System
+from .naming import identifier
+from .system import CodegenError, System
+from .writer import StatementWriter
 
 __all__ = ["generate_javascript", "global_name"]
 
@@ -41,46 +38,27 @@ def global_name(system: System) -> str:
     return "MFM_" + identifier(system.name)
 
 
-class _Writer:
+class _Writer(StatementWriter):
+    language, title, nan, pad, step = "javascript", "JavaScript", "NaN", "  ", "  "
+    otherwise, chain_end = "} else {", "}"
+
     def __init__(self, system: System):
-        self.s = system
-        self.names = NameTable(RESERVED["javascript"] | _TEMPLATE_NAMES)
-        self.names.fix(t, "t")
-        for sym in system.all_symbols:
-            self.names.add(sym, system.base_name(sym))
-        self.pr = printer("javascript", self.names.mapping)
+        super().__init__(system, _TEMPLATE_NAMES)
 
-    def expr(self, e) -> str:
-        try:
-            return self.pr.doprint(sp.sympify(e))
-        except Exception as exc:
-            raise CodegenError(f"model {self.s.name!r}: cannot write {e} in JavaScript: {exc}") from None
+    def read(self, name: str, array: str, i: int) -> str:
+        return f"const {name} = {array}[{i}];"
 
-    def body(self, block: Block) -> list[str]:
-        out = []
-        for array, i, sym in block.inputs:
-            out.append(f"  const {self.names[sym]} = {array}[{i}];")
-        for d in block.definitions:
-            name = self.names[d.symbol]
-            if d.kind == "piecewise":
-                out.append(f"  let {name};")
-                out += self.piecewise(name, d.expr)
-            else:
-                out.append(f"  const {name} = {self.expr(d.expr)};")
-        return out
+    def constant(self, name: str, code: str) -> str:
+        return f"const {name} = {code};"
 
-    def piecewise(self, name: str, pw: sp.Piecewise) -> list[str]:
-        out = []
-        for k, (e, c) in enumerate(pw.args):
-            if c == sp.true:
-                if k == 0:
-                    return [f"  {name} = {self.expr(e)};"]
-                return out + [f"  }} else {{", f"    {name} = {self.expr(e)};", "  }"]
-            out += [f"  {'if' if k == 0 else '} else if'} ({self.expr(c)}) {{", f"    {name} = {self.expr(e)};"]
-        return out + ["  } else {", f"    {name} = NaN;", "  }"]
+    def assign(self, name: str, code: str) -> str:
+        return f"{name} = {code};"
 
-    def array(self, exprs) -> str:
-        return "[" + ", ".join(self.expr(e) for e in exprs) + "]"
+    def declare(self, name: str) -> str:
+        return f"let {name};"
+
+    def branch(self, first: bool, condition: str) -> str:
+        return f"{'if' if first else '} else if'} ({condition}) {{"
 
 
 def _code(s: System) -> list[str]:

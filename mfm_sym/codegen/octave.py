@@ -12,13 +12,10 @@ header are 1-based.
 
 from __future__ import annotations
 
-import sympy as sp
-
-from ..model import t
 from .header import comment_block, header_lines
-from .naming import RESERVED, NameTable, identifier
-from .printers import printer
-from .system import Block, CodegenError, System
+from .naming import identifier
+from .system import CodegenError, System
+from .writer import StatementWriter
 
 __all__ = ["generate_octave", "octave_prefix"]
 
@@ -45,43 +42,24 @@ def _cell(names) -> str:
     return "{" + ", ".join("'" + n.replace("'", "''") + "'" for n in names) + "}"
 
 
-class _Writer:
+class _Writer(StatementWriter):
+    language, title, nan, pad, step = "octave", "Octave", "NaN", "  ", "  "
+    otherwise, chain_end = "else", "end"
+
     def __init__(self, system: System, pre: str):
-        self.s = system
-        reserved = RESERVED["octave"] | _TEMPLATE_NAMES | {f"{pre}_{n}" for n in _MFM_FUNCTIONS}
-        self.names = NameTable(reserved, leading_letter=True, max_length=63)
-        self.names.fix(t, "t")
-        for sym in system.all_symbols:
-            self.names.add(sym, system.base_name(sym))
-        self.pr = printer("octave", self.names.mapping)
+        reserved = _TEMPLATE_NAMES | {f"{pre}_{n}" for n in _MFM_FUNCTIONS}
+        super().__init__(system, reserved, leading_letter=True, max_length=63)
 
-    def expr(self, e) -> str:
-        try:
-            return self.pr.doprint(sp.sympify(e))
-        except Exception as exc:
-            raise CodegenError(f"model {self.s.name!r}: cannot write {e} in Octave: {exc}") from None
+    def read(self, name: str, array: str, i: int) -> str:
+        return f"{name} = {array}({i + 1});"
 
-    def body(self, block: Block) -> list[str]:
-        out = []
-        for array, i, sym in block.inputs:
-            out.append(f"  {self.names[sym]} = {array}({i + 1});")
-        for d in block.definitions:
-            name = self.names[d.symbol]
-            if d.kind == "piecewise":
-                out += self.piecewise(name, d.expr)
-            else:
-                out.append(f"  {name} = {self.expr(d.expr)};")
-        return out
+    def constant(self, name: str, code: str) -> str:
+        return f"{name} = {code};"
 
-    def piecewise(self, name: str, pw: sp.Piecewise) -> list[str]:
-        out = []
-        for k, (e, c) in enumerate(pw.args):
-            if c == sp.true:
-                if k == 0:
-                    return [f"  {name} = {self.expr(e)};"]
-                return out + ["  else", f"    {name} = {self.expr(e)};", "  end"]
-            out += [f"  {'if' if k == 0 else 'elseif'} {self.expr(c)}", f"    {name} = {self.expr(e)};"]
-        return out + ["  else", f"    {name} = NaN;", "  end"]
+    assign = constant
+
+    def branch(self, first: bool, condition: str) -> str:
+        return f"{'if' if first else 'elseif'} {condition}"
 
     def column(self, exprs) -> str:
         items = [self.expr(e) for e in exprs]

@@ -11,13 +11,9 @@ the public functions return numpy arrays.
 
 from __future__ import annotations
 
-import sympy as sp
-
-from ..model import t
 from .header import comment_block, header_lines
-from .naming import RESERVED, NameTable
-from .printers import printer
-from .system import Block, System
+from .system import System
+from .writer import StatementWriter
 
 __all__ = ["generate_python", "module_name"]
 
@@ -38,45 +34,23 @@ def module_name(system: System) -> str:
     return "mfm_" + identifier(system.name)
 
 
-class _Writer:
+class _Writer(StatementWriter):
+    language, title, nan, pad, step = "python", "Python", "math.nan", _INDENT, _INDENT
+    otherwise = "else:"
+
     def __init__(self, system: System):
-        self.s = system
-        self.names = NameTable(RESERVED["python"] | _TEMPLATE_NAMES)
-        self.names.fix(t, "t")
-        for sym in system.all_symbols:
-            self.names.add(sym, system.base_name(sym))
-        self.pr = printer("python", self.names.mapping)
+        super().__init__(system, _TEMPLATE_NAMES)
 
-    def expr(self, e) -> str:
-        return self.pr.doprint(sp.sympify(e))
+    def read(self, name: str, array: str, i: int) -> str:
+        return f"{name} = {array}[{i}]"
 
-    def body(self, block: Block, indent: int = 1) -> list[str]:
-        """Statements that read the inputs and evaluate the definitions of ``block``."""
-        pad = _INDENT * indent
-        out = []
-        for array, i, sym in block.inputs:
-            out.append(f"{pad}{self.names[sym]} = {array}[{i}]")
-        for d in block.definitions:
-            name = self.names[d.symbol]
-            if d.kind == "piecewise":
-                out += self.piecewise(name, d.expr, pad)
-            else:
-                out.append(f"{pad}{name} = {self.expr(d.expr)}")
-        return out
+    def constant(self, name: str, code: str) -> str:
+        return f"{name} = {code}"
 
-    def piecewise(self, name: str, pw: sp.Piecewise, pad: str) -> list[str]:
-        out = []
-        for k, (e, c) in enumerate(pw.args):
-            if c == sp.true:
-                out += ([f"{pad}else:"] if k else []) + [f"{pad}{_INDENT if k else ''}{name} = {self.expr(e)}"]
-                return out
-            out.append(f"{pad}{'if' if k == 0 else 'elif'} {self.expr(c)}:")
-            out.append(f"{pad}{_INDENT}{name} = {self.expr(e)}")
-        out += [f"{pad}else:", f"{pad}{_INDENT}{name} = math.nan"]
-        return out
+    assign = constant
 
-    def list_of(self, exprs) -> str:
-        return "[" + ", ".join(self.expr(e) for e in exprs) + "]"
+    def branch(self, first: bool, condition: str) -> str:
+        return f"{'if' if first else 'elif'} {condition}:"
 
 
 def generate_python(system: System) -> dict[str, str]:
@@ -173,20 +147,20 @@ def generate_python(system: System) -> dict[str, str]:
     ]
     # ---------------------------------------------------------------- evaluation kernels
     b = s.block("prescribed")
-    L += ["def _prescribed(t, p):", *w.body(b), f"    return {w.list_of(b.outputs['prescribed'])}", "", ""]
+    L += ["def _prescribed(t, p):", *w.body(b), f"    return {w.array(b.outputs['prescribed'])}", "", ""]
     b = s.block("mass")
     L += ["def _mass_packed(t, q, p):", '    """M* lower triangle, row by row."""', *w.body(b),
-          f"    return {w.list_of(b.outputs['mass'])}", "", ""]
+          f"    return {w.array(b.outputs['mass'])}", "", ""]
     b = s.block("forcing")
-    L += ["def _forcing(t, q, u, p):", *w.body(b), f"    return {w.list_of(b.outputs['forcing'])}", "", ""]
+    L += ["def _forcing(t, q, u, p):", *w.body(b), f"    return {w.array(b.outputs['forcing'])}", "", ""]
     b = s.block("qdot")
-    L += ["def _qdot(t, q, u, p):", *w.body(b), f"    return {w.list_of(b.outputs['qdot'])}", "", ""]
+    L += ["def _qdot(t, q, u, p):", *w.body(b), f"    return {w.array(b.outputs['qdot'])}", "", ""]
     b = s.block("mass", "forcing", "qdot")
     L += ["def _dynamics(t, q, u, p):", '    """(M* lower triangle, forcing, dq/dt), sharing the common subexpressions."""',
           *w.body(b),
-          f"    return ({w.list_of(b.outputs['mass'])},",
-          f"            {w.list_of(b.outputs['forcing'])},",
-          f"            {w.list_of(b.outputs['qdot'])})", "", ""]
+          f"    return ({w.array(b.outputs['mass'])},",
+          f"            {w.array(b.outputs['forcing'])},",
+          f"            {w.array(b.outputs['qdot'])})", "", ""]
     L += (_unrolled_solve(n) if n <= _UNROLL_MAX else _SOLVE).splitlines()
     L += _STEPPERS.splitlines()
     L += _PUBLIC.splitlines()
