@@ -166,16 +166,31 @@ class ExerciseFile:
         """The variant's draws, in file order (JSON-able values)."""
         values = {}
         for name, spec in self.draws.items():
+            path = ("draw", name)
+            spec = substitute(spec, values, self, path)  # an earlier draw may set a list or a bound
             if "choice" in spec:
-                values[name] = copy.deepcopy(draw.choice(spec["choice"]))
+                options = spec["choice"]
+                if "exclude" in spec:
+                    options = [o for o in options if o not in spec["exclude"]]
+                if not isinstance(options, list) or not options:
+                    raise self.error(path, f"[draw] '{name}': nothing left to choose from ({spec['choice']!r} "
+                                           f"without {spec.get('exclude')!r})")
+                values[name] = copy.deepcopy(draw.choice(options))
             elif "integer" in spec:
-                lo, hi = spec["integer"]
+                lo, hi = self._bounds(spec["integer"], (int,), path, name)
                 values[name] = draw.integer(lo, hi, nonzero=bool(spec.get("nonzero", False)))
             else:
-                lo, hi = spec["range"]
+                lo, hi = self._bounds(spec["range"], (int, float), path, name)
                 digits = spec.get("digits", 2)
                 values[name] = float(round(float(draw.decimal(lo, hi, digits)), digits))
         return values
+
+    def _bounds(self, lo_hi, numeric: tuple, path: tuple, name: str) -> tuple:
+        """``[lo, hi]`` of a draw, once earlier draws are put in."""
+        if (not isinstance(lo_hi, list) or len(lo_hi) != 2
+                or any(isinstance(v, bool) or not isinstance(v, numeric) for v in lo_hi) or lo_hi[0] > lo_hi[1]):
+            raise self.error(path, f"[draw] '{name}': the bounds {lo_hi!r} are not [lo, hi] with lo <= hi")
+        return lo_hi[0], lo_hi[1]
 
     def build(self, draw: Draw) -> Spec:
         """One variant: the draws put in, the model derived, every key computed."""
@@ -309,8 +324,9 @@ class ExerciseFile:
                         s = b.R[i, j]
                         if isinstance(s, sp.Symbol):
                             rotation[s] = (f"R{b.index}", i + 1, j + 1)
-        for name in declared:
-            used.add(sp.Symbol(name, real=True))
+        for name, d in declared.items():
+            if not isinstance(d, dict) or d.get("offer", True):
+                used.add(sp.Symbol(name, real=True))
         meanings = _meanings(model, data.get("model", {}))
         params = {s.name for s in model.parameters}
         out = []
@@ -320,7 +336,8 @@ class ExerciseFile:
             meaning = d.get("meaning") or meanings.get(s.name) or s.name
             positive = d.get("positive", s.name in params)
             rng = tuple(d["range"]) if "range" in d else None
-            out.append(SymbolInfo(s.name, s, meaning, bool(positive), rng, (), rotation.get(s)))
+            aliases = tuple(d.get("aliases", ()))
+            out.append(SymbolInfo(s.name, s, meaning, bool(positive), rng, aliases, rotation.get(s)))
         return out
 
 
@@ -401,6 +418,13 @@ def _lookup(m: re.Match, draws: Mapping[str, Any], ef, path: tuple):
             raise ef.error(path, msg) if ef else AuthoringError(msg)
         v = v[key]
     return v
+
+
+def _draw_reference(value) -> bool:
+    """Whether a draw's list or bounds refer to an earlier draw (checked when the variant is drawn)."""
+    if isinstance(value, str):
+        return bool(_PLACEHOLDER.search(value))
+    return isinstance(value, list) and any(isinstance(v, str) and _PLACEHOLDER.search(v) for v in value)
 
 
 def _format(v) -> str:
@@ -557,7 +581,14 @@ class _Structure:
             if not (n.isidentifier() and n.isascii()):
                 self.fail(("names", n), f"[names]: {n!r} is not a name")
             if isinstance(v, dict):
-                self.keys(v, ("meaning", "positive", "range"), ("names", n), f"[names] '{n}'")
+                self.keys(v, ("meaning", "positive", "range", "aliases", "offer"), ("names", n), f"[names] '{n}'")
+                aliases = v.get("aliases", [])
+                if not isinstance(aliases, list) or not all(isinstance(a, str) and a.isidentifier() and a.isascii()
+                                                            for a in aliases):
+                    self.fail(("names", n, "aliases"), f"[names] '{n}': aliases must be a list of names")
+                offer = v.get("offer", True)
+                if not isinstance(offer, bool) and not (isinstance(offer, str) and _PLACEHOLDER.fullmatch(offer)):
+                    self.fail(("names", n, "offer"), f"[names] '{n}': offer is true, false or a draw \"{{{{name}}}}\"")
             elif not isinstance(v, str):
                 self.fail(("names", n), f"[names] '{n}': give its meaning (a string) or a table")
         parts = d.get("part")
@@ -583,12 +614,17 @@ class _Structure:
             kinds = [k for k in ("choice", "range", "integer") if k in spec]
             if len(kinds) != 1:
                 self.fail(path, f"[draw] '{name}': give exactly one of choice, range, integer")
-            allowed = {"choice": ("choice",), "range": ("range", "digits"), "integer": ("integer", "nonzero")}[kinds[0]]
+            allowed = {"choice": ("choice", "exclude"), "range": ("range", "digits"),
+                       "integer": ("integer", "nonzero")}[kinds[0]]
             self.keys(spec, allowed, path, f"[draw] '{name}'")
+            earlier = _draw_reference(spec[kinds[0]])
             if kinds[0] == "choice":
-                if not isinstance(spec["choice"], list) or not spec["choice"]:
+                if not earlier and (not isinstance(spec["choice"], list) or not spec["choice"]):
                     self.fail(path, f"[draw] '{name}': choice must be a non-empty list")
-            else:
+                if "exclude" in spec and not isinstance(spec["exclude"], list):
+                    self.fail((*path, "exclude"), f"[draw] '{name}': exclude must be a list (of values, or of "
+                                                  "earlier draws \"{{name}}\")")
+            elif not earlier:
                 lo_hi = spec[kinds[0]]
                 numeric = (int,) if kinds[0] == "integer" else (int, float)
                 if (not isinstance(lo_hi, list) or len(lo_hi) != 2 or any(isinstance(v, bool) or

@@ -211,14 +211,15 @@ def _select(value, spec, dm: DerivedModel):
             raise QuantityError(f"no body {spec['body']!r}; the bodies are "
                                 f"{[b.name for b in dm.model.bodies]}") from None
         M = M[rows, :]
-        if q in ("M", "D") and "columns" not in spec:
+        if q in ("M", "D"):  # block diagonal: the body's block; rows and columns are then within it
             M = M[:, rows]
     if "rows" in spec:
         lo, hi = _span(spec["rows"], M.rows, "rows")
         M = M[lo:hi, :]
     if "columns" in spec:
         cols = spec["columns"]
-        if all(isinstance(c, str) for c in cols):
+        cols = [cols] if isinstance(cols, str) else cols
+        if isinstance(cols, list) and all(isinstance(c, str) for c in cols):
             if M.cols != len(dm.model.speeds):
                 raise QuantityError("columns by name select essential velocities: only for quantities with one "
                                     "column per speed (B, B_dot, M_star, N_star)")

@@ -1,18 +1,15 @@
-"""Chapter 8, variations and Hamilton's principle: δΠ (Eq. 42), the restriction
-δω = d/dt δπ + ω̃ δπ (Eq. 46, as derived by mfm_sym), the [D] block (Eq. 49) and the velocity
-term N* q̇ (Eq. 61)."""
+"""Chapter 8, variations and Hamilton's principle: δΠ (Eq. 42) and the restriction
+δω = d/dt δπ + ω̃ δπ (Eq. 46, as derived by mfm_sym).  The [D] block (Eq. 49) and the velocity
+term N* q̇ (Eq. 61) are exercise files (``mfm_sym/exercises/builtin/ch08_*.toml``)."""
 
 from __future__ import annotations
 
 import sympy as sp
 
-from ...kinetics import Kinetics
-from ...kinematics import Kinematics
 from ...lie.symbolic import rot1, rot2, rot3
 from ...variations import delta_Pi, derive_restriction
 from ..bank import Draw, Part, Spec, info, symbol, template
 from ._shared import tex, vec
-from .ch07_chains import _axes, _describe, _joint_symbols, chain
 
 _ROT = {1: rot1, 2: rot2, 3: rot3}
 
@@ -55,16 +52,7 @@ def variation_of_E(d: Draw) -> Spec:
     return Spec(prompt, [Part("delta_Pi", P, "$\\delta\\Pi$ (4×4)", "omega_matrix")], syms, {"axis": k})
 
 
-@template("ch08.variations.D_block", "A block of the D matrix", "the rotational block of body 2 in [D] (Eq. 49)")
-def D_block(d: Draw) -> Spec:
-    axes = _axes(d, 2)
-    kin = Kinematics(chain(axes, False))
-    kn = Kinetics(kin)
-    block = sp.ImmutableMatrix(sp.simplify(kn.D[9:12, 9:12]))
-    prompt = _describe(axes, False) + (
-        " $[D] = \\mathrm{diag}(0, A^{(1)}, 0, A^{(2)})$ collects the restriction matrices of Eq. 46 (Eq. 48-49). "
-        "Give the rotational block $A^{(2)}$ of link 2 in terms of the joint angles and rates.")
-    return Spec(prompt, [Part("D2", block, "the 3×3 block", "skew")], _joint_symbols(2), {"axes": axes})
+# ch08.variations.D_block is an exercise file: mfm_sym/exercises/builtin/ch08_variations_D_block.toml
 
 
 # ch08.hamilton.velocity_term is an exercise file: mfm_sym/exercises/builtin/ch08_hamilton_velocity_term.toml
