@@ -30,6 +30,7 @@ CONVERTED = {
     "ch05.double.M_star_entry", "ch07.chain.B_block", "ch07.chain.E2", "ch07.chain.omega3", "ch07.chain.xdot2",
     "ch08.hamilton.velocity_term", "ch08.variations.D_block", "ch11.ship_crane.B_block",
     "ch11.ship_crane.crane_moment", "ch11.ship_crane.omega", "ch11.ship_crane.xdot2",
+    "ch04.pendulum.spring_in_Q", "ch13.at_sea.heave_force", "ch13.hydrostatic.heel", "ch13.hydrostatic.moment",
 }
 
 

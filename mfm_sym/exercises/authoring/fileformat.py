@@ -86,7 +86,7 @@ from typing import Any, Mapping
 
 import sympy as sp
 
-from ...model_file import TomlLines, parse_toml, read_text_file
+from ...model_file import RESERVED_NAMES, TomlLines, parse_toml, read_text_file
 from ..bank import STRUCTURES, Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
 from ..safe_parse import AnswerError, parse_answer
 from .quantities import (BODY_QUANTITIES, EXPRESSION_TRANSFORMS, MODEL_TRANSFORMS, QUANTITIES, TRANSFORMS,
@@ -287,7 +287,8 @@ class ExerciseFile:
             return sp.Rational(repr(value))
         if not isinstance(value, str):
             raise self.error(path, f"{key}: expected a number or an expression, got {type(value).__name__}")
-        names = {m: sp.Symbol(m, real=True) for m in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", value)}
+        names = {m: sp.Symbol(m, real=True) for m in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", value)
+                 if m not in RESERVED_NAMES or m == "t"}  # sin, cos, pi, ... are read as themselves
         try:
             return parse_answer(value, names)
         except AnswerError as exc:
@@ -675,7 +676,8 @@ class _Structure:
             self.fail((*path, "structure"), f"structure is one of {', '.join(STRUCTURES)}", k)
         if p.get("simplify", "auto") not in ("auto", "none", "trigsimp", "simplify", "factor", "expand"):
             self.fail((*path, "simplify"), "simplify is one of auto, none, trigsimp, simplify, factor, expand", k)
-        if "at" in p and not isinstance(p["at"], dict):
+        if "at" in p and not isinstance(p["at"], dict) and not (isinstance(p["at"], str)
+                                                              and _PLACEHOLDER.fullmatch(p["at"].strip())):
             self.fail((*path, "at"), "at must be a table of values, such as at = { theta = 0.3 }", k)
         if q in BODY_QUANTITIES and "body" in p and not isinstance(p["body"], str):
             self.fail((*path, "body"), "body must be a body's name", k)
