@@ -31,6 +31,8 @@ CONVERTED = {
     "ch08.hamilton.velocity_term", "ch08.variations.D_block", "ch11.ship_crane.B_block",
     "ch11.ship_crane.crane_moment", "ch11.ship_crane.omega", "ch11.ship_crane.xdot2",
     "ch04.pendulum.spring_in_Q", "ch13.at_sea.heave_force", "ch13.hydrostatic.heel", "ch13.hydrostatic.moment",
+    "ch09.euler.torque_free", "ch09.euler.with_moment", "ch09.rigid.kinetic_energy", "ch10.top.F_star",
+    "ch10.top.M_star", "ch10.top.energy", "ch10.top.velocity_term",
 }
 
 
@@ -160,7 +162,7 @@ def test_draws_refer_to_earlier_draws_and_names_are_offered_per_variant(tmp_path
 
 
 @pytest.mark.parametrize("change, expected", [
-    (('exclude = ["{{a1}}"]', 'exclude = [1, 2, 3]'), "nothing left to choose from"),
+    (('exclude = ["{{a1}}"]', 'exclude = [1, 2, 3]'), "not enough left to choose from"),
     (('integer = [1, "{{k}}"]', 'integer = [1, "{{kk}}"]'), "{{kk}} is not a draw"),
     (('integer = [1, "{{k}}"]', 'integer = ["{{k}}", 0]'), "are not [lo, hi]"),
     (('aliases = ["ell"]', 'aliases = "ell"'), "aliases must be a list"),

@@ -98,13 +98,13 @@ KINDS = ("expression", "matrix", "vector", "rotation", "number")
 _TOP_KEYS = ("exercise", "draw", "model", "names", "part")
 _EXERCISE_KEYS = ("id", "title", "summary", "statement", "params")
 _PART_KEYS = ("name", "ask", "quantity", "body", "rows", "columns", "entry", "coordinate", "step", "at", "kind",
-              "structure", "tolerance", "points", "hints", "simplify", "wrong")
+              "structure", "tolerance", "points", "hints", "simplify", "rotation_free", "wrong")
 _WRONG_KEYS = ("name", "transform", "feedback", "factor", "substitute", "zero", "use")
 _USE_KEYS = ("quantity", "body", "rows", "columns", "entry", "coordinate", "step")
 _MODEL_REFERENCES = ("file", "urdf", "ready")
 _INLINE_MODEL_META = ("name", "dim", "description")
 _ID = re.compile(r"^[a-z][a-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+$")
-_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)(?:\.([A-Za-z_][A-Za-z0-9_]*))?\s*\}\}")
+_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)(?:\.([A-Za-z_][A-Za-z0-9_]*|[1-9][0-9]*))?\s*\}\}")
 _NUMBER_TOLERANCE = 1e-3
 
 
@@ -167,15 +167,20 @@ class ExerciseFile:
         values = {}
         for name, spec in self.draws.items():
             path = ("draw", name)
-            spec = substitute(spec, values, self, path)  # an earlier draw may set a list or a bound
-            if "choice" in spec:
-                options = spec["choice"]
-                if "exclude" in spec:
+            # a list, a bound or an exclusion may be an earlier draw; the options themselves are put in below
+            spec = {k: (substitute(v, values, self, path) if k != "choice" or isinstance(v, str) else v)
+                    for k, v in spec.items()}
+            if "choice" in spec or "sample" in spec:
+                options = spec.get("choice", spec.get("sample"))
+                if isinstance(options, list) and "exclude" in spec:
                     options = [o for o in options if o not in spec["exclude"]]
-                if not isinstance(options, list) or not options:
-                    raise self.error(path, f"[draw] '{name}': nothing left to choose from ({spec['choice']!r} "
-                                           f"without {spec.get('exclude')!r})")
-                values[name] = copy.deepcopy(draw.choice(options))
+                count = spec.get("count", 1) if "sample" in spec else 1
+                if not isinstance(options, list) or len(options) < count or not options:
+                    raise self.error(path, f"[draw] '{name}': not enough left to choose from "
+                                           f"({spec.get('choice', spec.get('sample'))!r}"
+                                           + (f" without {spec['exclude']!r})" if "exclude" in spec else ")"))
+                picked = draw.sample(options, count) if "sample" in spec else draw.choice(options)
+                values[name] = copy.deepcopy(picked)
             elif "integer" in spec:
                 lo, hi = self._bounds(spec["integer"], (int,), path, name)
                 values[name] = draw.integer(lo, hi, nonzero=bool(spec.get("nonzero", False)))
@@ -183,7 +188,8 @@ class ExerciseFile:
                 lo, hi = self._bounds(spec["range"], (int, float), path, name)
                 digits = spec.get("digits", 2)
                 values[name] = float(round(float(draw.decimal(lo, hi, digits)), digits))
-        return values
+        # a drawn value may itself use the draws (an option's "-{{a}}*I0" takes the drawn a; one level)
+        return {name: substitute(v, values, self, ("draw", name)) for name, v in values.items()}
 
     def _bounds(self, lo_hi, numeric: tuple, path: tuple, name: str) -> tuple:
         """``[lo, hi]`` of a draw, once earlier draws are put in."""
@@ -413,7 +419,12 @@ def _lookup(m: re.Match, draws: Mapping[str, Any], ef, path: tuple):
         msg = f"{{{{{name}}}}} is not a draw; the draws are {', '.join(draws) or 'none'}"
         raise ef.error(path, msg) if ef else AuthoringError(msg)
     v = draws[name]
-    if key is not None:
+    if key is not None and key.isdigit():  # {{name.2}}: an element of a drawn list, from 1
+        if not isinstance(v, list) or not 1 <= int(key) <= len(v):
+            msg = f"{{{{{name}.{key}}}}}: the drawn value {v!r} has no element {key} (counted from 1)"
+            raise ef.error(path, msg) if ef else AuthoringError(msg)
+        v = v[int(key) - 1]
+    elif key is not None:
         if not isinstance(v, dict) or key not in v:
             msg = f"{{{{{name}.{key}}}}}: the drawn value {v!r} has no key {key!r}"
             raise ef.error(path, msg) if ef else AuthoringError(msg)
@@ -612,16 +623,20 @@ class _Structure:
             if not isinstance(spec, dict):
                 self.fail(path, f"[draw] '{name}': give {{ choice = [...] }}, {{ range = [lo, hi] }} or "
                                 "{ integer = [lo, hi] }")
-            kinds = [k for k in ("choice", "range", "integer") if k in spec]
+            kinds = [k for k in ("choice", "sample", "range", "integer") if k in spec]
             if len(kinds) != 1:
-                self.fail(path, f"[draw] '{name}': give exactly one of choice, range, integer")
-            allowed = {"choice": ("choice", "exclude"), "range": ("range", "digits"),
-                       "integer": ("integer", "nonzero")}[kinds[0]]
+                self.fail(path, f"[draw] '{name}': give exactly one of choice, sample, range, integer")
+            allowed = {"choice": ("choice", "exclude"), "sample": ("sample", "count", "exclude"),
+                       "range": ("range", "digits"), "integer": ("integer", "nonzero")}[kinds[0]]
             self.keys(spec, allowed, path, f"[draw] '{name}'")
             earlier = _draw_reference(spec[kinds[0]])
-            if kinds[0] == "choice":
-                if not earlier and (not isinstance(spec["choice"], list) or not spec["choice"]):
-                    self.fail(path, f"[draw] '{name}': choice must be a non-empty list")
+            if kinds[0] == "sample":
+                count = spec.get("count")
+                if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+                    self.fail(path, f"[draw] '{name}': sample needs count = how many distinct elements (1 or more)")
+            if kinds[0] in ("choice", "sample"):
+                if not earlier and (not isinstance(spec[kinds[0]], list) or not spec[kinds[0]]):
+                    self.fail(path, f"[draw] '{name}': {kinds[0]} must be a non-empty list")
                 if "exclude" in spec and not isinstance(spec["exclude"], list):
                     self.fail((*path, "exclude"), f"[draw] '{name}': exclude must be a list (of values, or of "
                                                   "earlier draws \"{{name}}\")")
@@ -676,6 +691,8 @@ class _Structure:
             self.fail((*path, "structure"), f"structure is one of {', '.join(STRUCTURES)}", k)
         if p.get("simplify", "auto") not in ("auto", "none", "trigsimp", "simplify", "factor", "expand"):
             self.fail((*path, "simplify"), "simplify is one of auto, none, trigsimp, simplify, factor, expand", k)
+        if "rotation_free" in p and not isinstance(p["rotation_free"], bool):
+            self.fail((*path, "rotation_free"), "rotation_free is true or false", k)
         if "at" in p and not isinstance(p["at"], dict) and not (isinstance(p["at"], str)
                                                               and _PLACEHOLDER.fullmatch(p["at"].strip())):
             self.fail((*path, "at"), "at must be a table of values, such as at = { theta = 0.3 }", k)

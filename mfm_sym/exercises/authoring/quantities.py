@@ -93,6 +93,8 @@ def compute(spec: Mapping[str, Any], dm: DerivedModel):
     value = _select(value, spec, dm)
     if spec.get("at"):
         value = _substitute(value, spec["at"])
+    if spec.get("rotation_free"):
+        value = without_rotations(q, value, spec, dm)
     return simplified(value, spec.get("simplify", "auto"))
 
 
@@ -249,6 +251,65 @@ def _substitute(value, at: Mapping[str, sp.Expr]):
     if "t" in at:
         subs[t] = at["t"]
     return value.xreplace(subs) if isinstance(value, (sp.Basic, sp.MatrixBase)) else value
+
+
+def rotation_free(expr, R: sp.Matrix, n_checks: int = 2):
+    """``expr`` with the rotation-matrix symbols ``R`` set to the identity, after checking at random
+    rotations that it does not depend on R on SO(3) (it depends on R only through RᵀR = I).
+
+    Expressions such as BᵀMB of a body on a spherical joint contain products of the entries R_ij
+    that cancel only because R is orthogonal; the key is shorter without them.  (Where the entries
+    are declared with ``bank.rotation_entries`` the checker samples them on SO(3), so an answer
+    that keeps them is accepted too.)
+    """
+    import numpy as np
+
+    from ...lie.numeric import exp_so3
+
+    symbols = list(R)
+    at_identity = (sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr).xreplace(
+        {s: int(i == j) for (i, j), s in zip([(i, j) for i in range(3) for j in range(3)], symbols)})
+    rng = np.random.default_rng(12345)
+    others = sorted((sp.ImmutableMatrix([expr]) if not isinstance(expr, sp.MatrixBase) else sp.ImmutableMatrix(expr))
+                    .free_symbols - set(symbols), key=str)
+    f = sp.lambdify(symbols + others, expr, "numpy")
+    g = sp.lambdify(others, at_identity, "numpy")
+    for _ in range(n_checks):
+        Rn = exp_so3(rng.normal(size=3))
+        vals = list(rng.uniform(0.5, 2.0, len(others)))
+        a, b = np.asarray(f(*Rn.ravel(), *vals), dtype=float), np.asarray(g(*vals), dtype=float)
+        if not np.allclose(a, b, rtol=1e-9, atol=1e-9 * max(1.0, float(np.abs(b).max()))):
+            raise ValueError("rotation_free: the expression depends on R on SO(3); keep the R entries")
+    return at_identity
+
+
+def without_rotations(q: str, value, spec: Mapping[str, Any], dm: DerivedModel):
+    """``value`` with R = I in every entry that does not depend on the rotation matrices on SO(3)
+    (``rotation_free = true``: keys such as BᵀMB of a spherical body are shorter without R; an
+    entry that does depend on R is kept). The energy and the Lagrangian are reduced term by term:
+    K without R, U as it is."""
+    rotations = [sp.Matrix(b.R) for b in dm.model.bodies
+                 if b.R is not None and dm.model.dim == 3 and all(isinstance(s, sp.Symbol) for s in b.R)]
+    if not rotations:
+        raise QuantityError("rotation_free: the model has no free or spherical body (no rotation-matrix entries)")
+
+    def reduce(expr):
+        for R in rotations:
+            if not isinstance(expr, (sp.Basic, sp.MatrixBase)) or not (set(R) & expr.free_symbols):
+                continue
+            try:
+                expr = rotation_free(expr, R)
+            except ValueError:
+                if isinstance(expr, sp.MatrixBase):
+                    expr = sp.Matrix(expr).applyfunc(lambda e: reduce(e))
+        return expr
+
+    if q in ("energy", "lagrangian") and not any(k in spec for k in ("rows", "columns", "entry")):
+        K, U = dm.kinetics.kinetic_energy, dm.kinetics.potential_energy
+        if spec.get("at"):
+            K, U = _substitute(K, spec["at"]), _substitute(U, spec["at"])
+        return reduce(K) + (U if q == "energy" else -U)
+    return reduce(value)
 
 
 def simplified(value, how: str = "auto"):

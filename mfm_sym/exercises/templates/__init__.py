@@ -2,8 +2,8 @@
 
 Each template is a function ``build(draw) -> Spec`` decorated with
 :func:`mfm_sym.exercises.bank.template`: it draws the variant's parameters with ``draw`` and
-computes every expected answer with mfm_sym.  Chapters 4, 5, 7 and 11 have no module: their
-exercises are exercise files (``mfm_sym/exercises/builtin/``), as are some of chapters 8 and 13.
+computes every expected answer with mfm_sym.  Chapters 4, 5, 7, 10 and 11 have no module: their
+exercises are exercise files (``mfm_sym/exercises/builtin/``), as are most of chapters 8, 9 and 13.
 """
 
 from importlib import import_module
@@ -15,7 +15,6 @@ CHAPTER_MODULES = (
     "ch06_rotations",
     "ch08_variations",
     "ch09_rigid_body",
-    "ch10_heavy_top",
     "ch12_simplified",
     "ch14_codegen",
     "ch13b_linearization",

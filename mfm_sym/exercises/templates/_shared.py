@@ -6,6 +6,7 @@ import sympy as sp
 
 from ...model import Model
 from ...printing import NotationPrinter
+from ..authoring.quantities import rotation_free  # noqa: F401 (the templates' helper, kept here)
 from ..bank import SymbolInfo, info
 
 _GREEK = {"theta": "θ", "phi": "φ", "xi": "ξ", "psi": "ψ", "omega": "ω", "alpha": "α", "beta": "β", "tau": "τ"}
@@ -69,33 +70,3 @@ def without_duplicates(infos: list[SymbolInfo]) -> list[SymbolInfo]:
             seen.add(i.name)
             out.append(i)
     return out
-
-
-def rotation_free(expr, R: sp.Matrix, n_checks: int = 2):
-    """``expr`` with the rotation-matrix symbols ``R`` set to the identity, after checking at random
-    rotations that it does not depend on R on SO(3) (it depends on R only through RᵀR = I).
-
-    Expressions such as BᵀMB of a body on a spherical joint contain products of the entries R_ij
-    that cancel only because R is orthogonal; the key is shorter without them.  (Where the entries
-    are declared with ``bank.rotation_entries`` the checker samples them on SO(3), so an answer
-    that keeps them is accepted too.)
-    """
-    import numpy as np
-
-    from ...lie.numeric import exp_so3
-
-    symbols = list(R)
-    at_identity = (sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr).xreplace(
-        {s: int(i == j) for (i, j), s in zip([(i, j) for i in range(3) for j in range(3)], symbols)})
-    rng = np.random.default_rng(12345)
-    others = sorted((sp.ImmutableMatrix([expr]) if not isinstance(expr, sp.MatrixBase) else sp.ImmutableMatrix(expr))
-                    .free_symbols - set(symbols), key=str)
-    f = sp.lambdify(symbols + others, expr, "numpy")
-    g = sp.lambdify(others, at_identity, "numpy")
-    for _ in range(n_checks):
-        Rn = exp_so3(rng.normal(size=3))
-        vals = list(rng.uniform(0.5, 2.0, len(others)))
-        a, b = np.asarray(f(*Rn.ravel(), *vals), dtype=float), np.asarray(g(*vals), dtype=float)
-        if not np.allclose(a, b, rtol=1e-9, atol=1e-9 * max(1.0, float(np.abs(b).max()))):
-            raise ValueError("rotation_free: the expression depends on R on SO(3); keep the R entries")
-    return at_identity

@@ -1,22 +1,15 @@
-"""Chapter 9, the rigid body: Euler's equations for random principal moments, with and without
-an applied moment; the kinetic energy of a free body (Eq. 38); the parallel-axis M* of a body
-turning about a point off its centre of mass."""
+"""Chapter 9, the rigid body: the parallel-axis M* of a body turning about a point off its centre
+of mass. Its offset is drawn again when all three components come out zero, a conditional draw
+the exercise-file format does not have; the chapter's other exercises are exercise files."""
 
 from __future__ import annotations
 
 import sympy as sp
 
 from ...derivation import derive
-from ...model import Free, Model, Spherical
+from ...model import Model, Spherical
 from ..bank import Draw, Part, Spec, info, symbol, template
-from ._shared import rotation_free, tex, vec
-
-_MOMENT_SETS = [(2, 3, 4), (1, 2, 2), (3, 4, 5), (2, 2, 3), (4, 5, 6), (2, 5, 6)]  # not all equal
-
-
-def _omega_symbols() -> list:
-    return [info(f"omega1_{k}", f"ω_{k}, the body component {k} of the angular velocity",
-                 aliases=(f"omega_{k}", f"omega{k}", f"w{k}")) for k in (1, 2, 3)]
+from ._shared import rotation_free, vec
 
 
 def spinning_body(moments, moment=None, cm_offset=None, gravity=False) -> Model:
@@ -29,59 +22,8 @@ def spinning_body(moments, moment=None, cm_offset=None, gravity=False) -> Model:
     return m
 
 
-def _omega_dot(dm) -> sp.Matrix:
-    Ms, rhs, _ = dm.free_equations()
-    return sp.simplify(Ms.LUsolve(rhs))
-
-
-@template("ch09.euler.torque_free", "Euler's equations for given principal moments", "ω̇ of a torque-free body (Euler)")
-def torque_free(d: Draw) -> Spec:
-    moments = list(d.choice(_MOMENT_SETS))
-    moments = d.sample(moments, 3)
-    dm = derive(spinning_body([sp.Integer(v) for v in moments]))
-    prompt = (f"A rigid body turns freely about its centre of mass with principal moments of inertia "
-              f"$J = \\mathrm{{diag}}({moments[0]}, {moments[1]}, {moments[2]})$ (body axes) and no applied moment. "
-              "From $[M^*]\\dot\\omega + [N^*]\\omega = \\{F^*\\}$ (Eq. 61) give $\\dot\\omega$ in terms of $\\omega$.")
-    return Spec(prompt, [Part("omega_dot", sp.ImmutableMatrix(_omega_dot(dm)), "$\\dot\\omega$ (3×1, body components)")],
-                _omega_symbols(), {"moments": moments})
-
-
-@template("ch09.euler.with_moment", "Euler's equations with an applied moment", "ω̇ = J⁻¹(M − ω × Jω), symbolic J")
-def with_moment(d: Draw) -> Spec:
-    k = d.choice([1, 2, 3])
-    moment = [0, 0, 0]
-    moment[k - 1] = symbol("Mu")
-    dm = derive(spinning_body(("J1", "J2", "J3"), moment))
-    prompt = (f"A rigid body with principal moments $J_1, J_2, J_3$ turns about its centre of mass under a moment of "
-              f"magnitude $\\mu$ about its own axis $\\mathbf{{e}}_{k}$ (body components ${vec(*[c if c == 0 else sp.Symbol('mu') for c in moment])}$). "
-              "Give $\\dot\\omega$.")
-    syms = _omega_symbols() + [info(f"J{i}", f"J_{i}", positive=True) for i in (1, 2, 3)] + [info("Mu", "the moment μ", aliases=("mu",))]
-    return Spec(prompt, [Part("omega_dot", sp.ImmutableMatrix(_omega_dot(dm)), "$\\dot\\omega$ (3×1)")], syms, {"axis": k})
-
-
-@template("ch09.rigid.kinetic_energy", "Kinetic energy of a free rigid body", "K = ½ẋᵀmẋ + ½ωᵀJω (Eq. 38)")
-def kinetic_energy(d: Draw) -> Spec:
-    diag = d.choice([True, False])
-    if diag:
-        J = ("J1", "J2", "J3")
-        jt = "\\mathrm{diag}(J_1, J_2, J_3)"
-    else:
-        a, b = d.integer(1, 2), d.integer(1, 2)
-        J = sp.Matrix([[4 * symbol("I0"), -a * symbol("I0"), 0], [-a * symbol("I0"), 5 * symbol("I0"), 0],
-                       [0, 0, (3 + b) * symbol("I0")]])
-        jt = tex(J)
-    m = Model("free", dim=3)
-    m.add_body("body", mass="m", inertia=J, joint=Free())
-    dm = derive(m)
-    K = sp.expand(dm.kinetics.kinetic_energy)
-    prompt = (f"A free rigid body of mass $m$ and inertia $J = {jt}$ about its centre of mass (body axes) moves with "
-              "centre-of-mass velocity $\\dot x = (\\dot x_1, \\dot x_2, \\dot x_3)^T$ (inertial components) and angular "
-              "velocity $\\omega = (\\omega_1, \\omega_2, \\omega_3)^T$ (body components). Give its kinetic energy "
-              "$K = \\frac12\\{\\dot X\\}^T[M]\\{\\dot X\\}$ (Eq. 38).")
-    syms = [info(f"xdot1_{k}", f"ẋ_{k}", aliases=(f"x_dot_{k}", f"xdot{k}")) for k in (1, 2, 3)] + _omega_symbols()
-    syms += [info("m", "the mass", True)]
-    syms += ([info(f"J{i}", f"J_{i}", True) for i in (1, 2, 3)] if diag else [info("I0", "the unit of inertia I₀", True)])
-    return Spec(prompt, [Part("K", K, "the scalar $K$")], syms, {"diagonal": diag})
+# ch09.euler.torque_free, ch09.euler.with_moment and ch09.rigid.kinetic_energy are exercise files:
+# mfm_sym/exercises/builtin/ch09_*.toml
 
 
 @template("ch09.rigid.offset_M_star", "Turning about a point off the centre of mass",
