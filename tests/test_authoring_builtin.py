@@ -33,7 +33,7 @@ CONVERTED = {
     "ch04.pendulum.spring_in_Q", "ch13.at_sea.heave_force", "ch13.hydrostatic.heel", "ch13.hydrostatic.moment",
     "ch09.euler.torque_free", "ch09.euler.with_moment", "ch09.rigid.kinetic_energy", "ch10.top.F_star",
     "ch10.top.M_star", "ch10.top.energy", "ch10.top.velocity_term", "ch12.simplified.M_star",
-    "ch12.simplified.yaw_row",
+    "ch12.simplified.yaw_row", "ch06.rotation.axis_angle", "ch06.rotation.body_omega", "ch06.rotation.sequence",
 }
 
 

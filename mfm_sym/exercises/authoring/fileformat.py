@@ -104,7 +104,7 @@ _USE_KEYS = ("quantity", "body", "rows", "columns", "entry", "coordinate", "step
 _MODEL_REFERENCES = ("file", "urdf", "ready")
 _INLINE_MODEL_META = ("name", "dim", "description")
 _ID = re.compile(r"^[a-z][a-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+$")
-_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)(?:\.([A-Za-z_][A-Za-z0-9_]*|[1-9][0-9]*))?\s*\}\}")
+_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)((?:\.(?:[A-Za-z_][A-Za-z0-9_]*|[1-9][0-9]*))*)\s*\}\}")
 _NUMBER_TOLERANCE = 1e-3
 
 
@@ -414,21 +414,25 @@ def substitute(value, draws: Mapping[str, Any], ef: "ExerciseFile | None" = None
 
 
 def _lookup(m: re.Match, draws: Mapping[str, Any], ef, path: tuple):
-    name, key = m.group(1), m.group(2)
+    """The drawn value of ``{{name}}``, ``{{name.key}}`` (a drawn table's entry) or ``{{name.2}}``
+    (a drawn list's element, from 1), and so on down: ``{{axes.1.e}}``."""
+    name, keys = m.group(1), [k for k in m.group(2).split(".") if k]
     if name not in draws:
         msg = f"{{{{{name}}}}} is not a draw; the draws are {', '.join(draws) or 'none'}"
         raise ef.error(path, msg) if ef else AuthoringError(msg)
-    v = draws[name]
-    if key is not None and key.isdigit():  # {{name.2}}: an element of a drawn list, from 1
-        if not isinstance(v, list) or not 1 <= int(key) <= len(v):
-            msg = f"{{{{{name}.{key}}}}}: the drawn value {v!r} has no element {key} (counted from 1)"
-            raise ef.error(path, msg) if ef else AuthoringError(msg)
-        v = v[int(key) - 1]
-    elif key is not None:
-        if not isinstance(v, dict) or key not in v:
-            msg = f"{{{{{name}.{key}}}}}: the drawn value {v!r} has no key {key!r}"
-            raise ef.error(path, msg) if ef else AuthoringError(msg)
-        v = v[key]
+    v, seen = draws[name], name
+    for key in keys:
+        if key.isdigit():
+            if not isinstance(v, list) or not 1 <= int(key) <= len(v):
+                msg = f"{{{{{seen}.{key}}}}}: the drawn value {v!r} has no element {key} (counted from 1)"
+                raise ef.error(path, msg) if ef else AuthoringError(msg)
+            v = v[int(key) - 1]
+        else:
+            if not isinstance(v, dict) or key not in v:
+                msg = f"{{{{{seen}.{key}}}}}: the drawn value {v!r} has no key {key!r}"
+                raise ef.error(path, msg) if ef else AuthoringError(msg)
+            v = v[key]
+        seen += f".{key}"
     return v
 
 
