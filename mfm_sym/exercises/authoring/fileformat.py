@@ -58,9 +58,11 @@ Quantities (:mod:`.quantities`): of a body (``body = "name"``) ``E``, ``E_rel``,
 :class:`~mfm_sym.derivation.Derivation`).  Options: ``body`` (for B, Ḃ, M, D, Q, H: that body's
 rows), ``rows = [first, last]``, ``columns = [first, last]`` or ``["theta"]``, ``entry = [i, j]``
 (from 1), ``at = { theta = 0.3 }`` (values put in; with ``kind = "number"`` the key is a number,
-graded with ``tolerance``, relative, default 1e-3), ``simplify`` (auto, none, trigsimp, simplify,
-factor, expand), ``ask`` (Markdown; a default names the quantity), ``structure`` (rotation, skew,
-spd, frame_connection, omega_matrix: checked on a wrong answer to say what is wrong with it).
+graded with ``tolerance``, relative, default 1e-3), ``rotation_free = true`` (R = I wherever the
+key does not depend on the rotation matrices on SO(3)), ``simplify`` (auto, none, trigsimp,
+simplify, factor, expand), ``ask`` (Markdown; a default names the quantity), ``structure``
+(rotation, skew, spd, frame_connection, omega_matrix: checked on a wrong answer to say what is
+wrong with it).  On M and D, ``body`` takes the body's diagonal block.
 
 Named wrong answers (``[[part.wrong]]``): ``transform`` is one of, or a list of, ``transpose``,
 ``negate``, ``inverse``, ``scale`` (``factor = 2``), ``substitute`` (``substitute = { l = "2*l" }``),
@@ -68,9 +70,14 @@ Named wrong answers (``[[part.wrong]]``): ``transform`` is one of, or a list of,
 reversed or removed); ``use = { quantity = "M", body = "rod" }`` takes another quantity of the
 derivation as the mistake.  ``feedback`` is what a student who gives that answer is told.
 
-Draws: ``{{name}}`` (or ``{{name.key}}`` for a drawn table) anywhere in a string is replaced by
-the drawn value; a string that is only ``"{{name}}"`` becomes the drawn value itself (a number,
-a list).  Nothing in the file is executed: expressions are read by the safe parser.
+Draws: ``choice``, ``sample`` (with ``count``: distinct elements), ``range``, ``integer``; a draw
+may use the draws above it (``exclude = ["{{a1}}"]``, a bound or a list ``"{{k}}"``), and a drawn
+value may hold placeholders of other draws (one level).  ``{{name}}``, ``{{name.key}}`` (a drawn
+table's entry), ``{{name.2}}`` (a drawn list's element, from 1), at any depth, anywhere in a
+string is replaced by the drawn value; a string that is only ``"{{name}}"`` becomes the drawn
+value itself (a number, a list).  ``[names]`` entries may give ``aliases`` and ``offer`` (false
+or a drawn boolean: the name is listed only where a key uses it or the draw says so).  Nothing
+in the file is executed: expressions are read by the safe parser.
 """
 
 from __future__ import annotations
