@@ -34,6 +34,7 @@ CONVERTED = {
     "ch09.euler.torque_free", "ch09.euler.with_moment", "ch09.rigid.kinetic_energy", "ch10.top.F_star",
     "ch10.top.M_star", "ch10.top.energy", "ch10.top.velocity_term", "ch12.simplified.M_star",
     "ch12.simplified.yaw_row", "ch06.rotation.axis_angle", "ch06.rotation.body_omega", "ch06.rotation.sequence",
+    "ch03.planar.compose",
 }
 
 

@@ -1,11 +1,13 @@
-"""Chapter 3, rotations and frame connection matrices in 2D: composition, the closed-form
-inverse, Ω = E⁻¹Ė (Eq. 6, 8, 11-13 in the plane)."""
+"""Chapter 3, rotations and frame connection matrices in 2D: the closed-form inverse and
+Ω = E⁻¹Ė for laws of time (Eq. 6, 11-13 in the plane). The laws are built from drawn numbers
+and shown by their computed LaTeX, and E⁻¹ is an operation on a given matrix: not what an
+exercise file expresses. The composition E^(2) = E^(1)E^(2/1) (Eq. 8) is an exercise file."""
 
 from __future__ import annotations
 
 import sympy as sp
 
-from ...lie.symbolic import Omega_from_E, compose, frame_connection, frame_connection_inverse, rot2d
+from ...lie.symbolic import Omega_from_E, frame_connection, frame_connection_inverse, rot2d
 from ...model import t
 from ..bank import Draw, Part, Spec, info, symbol, template
 from ._shared import tex, vec
@@ -50,16 +52,7 @@ def planar_velocity(d: Draw) -> Spec:
                 {"theta": str(th), "x": [str(c) for c in x]})
 
 
-@template("ch03.planar.compose", "Composing planar frame connections", "E^(2) = E^(1) E^(2/1) (Eq. 8)")
-def planar_compose(d: Draw) -> Spec:
-    th1, th2 = symbol("theta1"), symbol("theta2")
-    a, b, c = d.integer(1, 3), d.integer(-2, 2), d.integer(1, 3)
-    E1 = frame_connection(rot2d(th1), sp.Matrix([0, 0]) if d.choice([True, False]) else sp.Matrix([a, 0]))
-    E21 = frame_connection(rot2d(th2), sp.Matrix([c, b]))
-    prompt = (f"$E^{{(1)}} = {tex(E1)}$ and $E^{{(2/1)}} = {tex(E21)}$. Compute $E^{{(2)}} = E^{{(1)}}E^{{(2/1)}}$ (Eq. 8).")
-    syms = [info("theta1", "θ₁", aliases=("theta_1",)), info("theta2", "θ₂", aliases=("theta_2",))]
-    return Spec(prompt, [Part("E2", sp.ImmutableMatrix(sp.trigsimp(compose(E1, E21))), "the 3×3 matrix $E^{(2)}$",
-                              "frame_connection")], syms, {"E1": str(E1.tolist()), "E21": str(E21.tolist())})
+# ch03.planar.compose is an exercise file: mfm_sym/exercises/builtin/ch03_planar_compose.toml
 
 
 @template("ch03.planar.inverse", "The inverse of a planar frame connection", "E⁻¹ = [[Rᵀ, −Rᵀx], [0ᵀ, 1]]")
