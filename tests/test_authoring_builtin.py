@@ -177,3 +177,76 @@ def test_bad_draw_references_and_names_are_refused_with_file_and_line(tmp_path, 
         _variants(text, tmp_path, seeds=range(3))
     message = str(info.value)
     assert message.startswith(str(tmp_path / "axes.toml") + ":") and expected in message, message
+
+
+TOP = '''
+[exercise]
+id = "course.top.parts"
+title = "A top"
+params = { order = ["{{ij.1.k}}", "{{ij.2.k}}"] }
+statement = """
+A top on its tip, centre of mass at $l$ along $\\\\mathbf{e}_{{ij.1.k}}$; the moments $A$, $C$, mass $m$, gravity $g$.
+"""
+
+[draw]
+ij = { sample = [{ k = 1, c = ["l", 0, 0] }, { k = 2, c = [0, "l", 0] }, { k = 3, c = [0, 0, "l"] }], count = 2 }
+
+[model]
+dim = 3
+parameters = { m = 1.0, A = 0.02, C = 0.04, l = 0.1, g = 9.81 }
+gravity = { magnitude = "g" }
+[[model.body]]
+name = "top"
+mass = "m"
+inertia = ["A", "A", "C"]
+cm_offset = "{{ij.1.c}}"
+joint = { type = "spherical" }
+
+[[part]]
+name = "M_star"
+quantity = "M_star"
+kind = "matrix"
+rotation_free = true
+
+[[part]]
+name = "F_star"
+quantity = "F_star"
+kind = "vector"
+rotation_free = true
+
+[[part]]
+name = "energy"
+quantity = "energy"
+rotation_free = true
+'''
+
+
+def test_sample_draws_nested_placeholders_and_rotation_free(tmp_path):
+    import sympy as sp
+
+    variants = _variants(TOP, tmp_path, seeds=range(6))
+    d = bank.Draw("course.top.parts", 4)
+    assert variants[4].params["order"] == d.sample([1, 2, 3], 2)  # the call a template makes
+    assert all(len(set(ex.params["order"])) == 2 for ex in variants)
+    for ex in variants:
+        rotation = {s for s in ex.vocabulary.quantities if s.name.startswith("R1_")}
+        # M* of a spherical body does not depend on R on SO(3): written with R = I (diagonal here)
+        M = ex.expected("M_star")
+        assert not (M.free_symbols & rotation) and M.is_diagonal()
+        k = ex.params["order"][0]
+        m, l, A, C = (sp.Symbol(n, real=True) for n in ("m", "l", "A", "C"))
+        # parallel axes: J + m (l² I − c cᵀ), nothing added along the offset c = l e_k
+        parallel = [J + (0 if i == k - 1 else m * l**2) for i, J in enumerate((A, A, C))]
+        assert [sp.simplify(M[i, i] - parallel[i]) for i in range(3)] == [0, 0, 0]
+        # the gravity moment does depend on R: kept; the energy keeps R in U only
+        assert ex.expected("F_star").free_symbols & rotation
+        K, U = ex.expected("energy").as_independent(sp.Symbol("g", real=True))
+        assert not (K.free_symbols & rotation) and U.free_symbols & rotation
+        assert ex.check(ex.answer_text("M_star"), "M_star").status == "correct"
+
+
+def test_a_sample_larger_than_its_list_is_refused(tmp_path):
+    with pytest.raises(AuthoringError, match="not enough left to choose from"):
+        _variants(TOP.replace("count = 2", "count = 4"), tmp_path, seeds=range(1))
+    with pytest.raises(AuthoringError, match=r"\{\{ij.3\}\}: the drawn value .* has no element 3"):
+        _variants(TOP.replace("{{ij.2.k}}", "{{ij.3.k}}"), tmp_path, seeds=range(1))
