@@ -365,18 +365,6 @@ def test_pdf_sheet_has_name_id_numbered_parts_and_boxes():
     assert markdown_to_latex("**a** $x_1$ `t_1` θ̇ ²") == "\\textbf{a} $x_1$ \\texttt{t\\_1} $\\theta$ $^2$"
 
 
-def test_builtin_exercise_files_pass_the_checker():
-    """The bank's own exercise files (the converted templates) pass the same checks; their
-    references (closed forms, Lagrange) are in tests/test_bank.py, run on the same ids."""
-    folder = ROOT / "mfm_sym" / "exercises" / "builtin"
-    reports = check_bank(folder, seeds=3)
-    assert {r.exercise_id for r in reports} >= {"ch04.pendulum.B", "ch04.pendulum.steps", "ch05.cart.derivation"}
-    assert all(r.ok for r in reports), [str(p) for r in reports for p in r.problems]
-    ex = bank.exercise("ch04.pendulum.steps", 1)
-    assert ex.part("E").structure == "frame_connection" and ex.part("Omega").structure == "omega_matrix"
-    assert bank.get_template("ch04.pendulum.B").chapter == "ch04"
-
-
 @pytest.mark.skipif(external_tools.find("node") is None, reason="node is not installed: the browser checker runs in node")
 def test_widget_data_carries_the_named_mistakes_for_the_browser_checker():
     """The widget's data holds each named mistake's values (not a formula) at the key's sample points;

@@ -47,9 +47,13 @@ def _is_file(exercise_id: str) -> bool:
 
 
 def test_the_whole_builtin_folder_passes_the_checker():
-    reports = check_bank(BUILTIN, seeds=2)
+    """The bank's own files pass the checks a course's files do (three variants each)."""
+    reports = check_bank(BUILTIN, seeds=3)
     assert {r.exercise_id for r in reports} >= CONVERTED
     assert all(r.ok for r in reports), [str(p) for r in reports for p in r.problems]
+    ex = bank.exercise("ch04.pendulum.steps", 1)
+    assert ex.part("E").structure == "frame_connection" and ex.part("Omega").structure == "omega_matrix"
+    assert bank.get_template("ch04.pendulum.B").chapter == "ch04"
 
 
 def test_every_builtin_id_resolves_and_a_file_grades_its_own_key():
