@@ -632,8 +632,8 @@ class _Structure:
             if not (name.isidentifier() and name.isascii()):
                 self.fail(path, f"[draw]: {name!r} is not a name")
             if not isinstance(spec, dict):
-                self.fail(path, f"[draw] '{name}': give {{ choice = [...] }}, {{ range = [lo, hi] }} or "
-                                "{ integer = [lo, hi] }")
+                self.fail(path, f"[draw] '{name}': give {{ choice = [...] }}, {{ sample = [...], count = 2 }}, "
+                                "{ range = [lo, hi] } or { integer = [lo, hi] }")
             kinds = [k for k in ("choice", "sample", "range", "integer") if k in spec]
             if len(kinds) != 1:
                 self.fail(path, f"[draw] '{name}': give exactly one of choice, sample, range, integer")
