@@ -58,9 +58,11 @@ Quantities (:mod:`.quantities`): of a body (``body = "name"``) ``E``, ``E_rel``,
 :class:`~mfm_sym.derivation.Derivation`).  Options: ``body`` (for B, Ḃ, M, D, Q, H: that body's
 rows), ``rows = [first, last]``, ``columns = [first, last]`` or ``["theta"]``, ``entry = [i, j]``
 (from 1), ``at = { theta = 0.3 }`` (values put in; with ``kind = "number"`` the key is a number,
-graded with ``tolerance``, relative, default 1e-3), ``simplify`` (auto, none, trigsimp, simplify,
-factor, expand), ``ask`` (Markdown; a default names the quantity), ``structure`` (rotation, skew,
-spd, frame_connection, omega_matrix: checked on a wrong answer to say what is wrong with it).
+graded with ``tolerance``, relative, default 1e-3), ``rotation_free = true`` (R = I wherever the
+key does not depend on the rotation matrices on SO(3)), ``simplify`` (auto, none, trigsimp,
+simplify, factor, expand), ``ask`` (Markdown; a default names the quantity), ``structure``
+(rotation, skew, spd, frame_connection, omega_matrix: checked on a wrong answer to say what is
+wrong with it).  On M and D, ``body`` takes the body's diagonal block.
 
 Named wrong answers (``[[part.wrong]]``): ``transform`` is one of, or a list of, ``transpose``,
 ``negate``, ``inverse``, ``scale`` (``factor = 2``), ``substitute`` (``substitute = { l = "2*l" }``),
@@ -68,9 +70,14 @@ Named wrong answers (``[[part.wrong]]``): ``transform`` is one of, or a list of,
 reversed or removed); ``use = { quantity = "M", body = "rod" }`` takes another quantity of the
 derivation as the mistake.  ``feedback`` is what a student who gives that answer is told.
 
-Draws: ``{{name}}`` (or ``{{name.key}}`` for a drawn table) anywhere in a string is replaced by
-the drawn value; a string that is only ``"{{name}}"`` becomes the drawn value itself (a number,
-a list).  Nothing in the file is executed: expressions are read by the safe parser.
+Draws: ``choice``, ``sample`` (with ``count``: distinct elements), ``range``, ``integer``; a draw
+may use the draws above it (``exclude = ["{{a1}}"]``, a bound or a list ``"{{k}}"``), and a drawn
+value may hold placeholders of other draws (one level).  ``{{name}}``, ``{{name.key}}`` (a drawn
+table's entry), ``{{name.2}}`` (a drawn list's element, from 1), at any depth, anywhere in a
+string is replaced by the drawn value; a string that is only ``"{{name}}"`` becomes the drawn
+value itself (a number, a list).  ``[names]`` entries may give ``aliases`` and ``offer`` (false
+or a drawn boolean: the name is listed only where a key uses it or the draw says so).  Nothing
+in the file is executed: expressions are read by the safe parser.
 """
 
 from __future__ import annotations
@@ -86,7 +93,7 @@ from typing import Any, Mapping
 
 import sympy as sp
 
-from ...model_file import TomlLines, parse_toml, read_text_file
+from ...model_file import RESERVED_NAMES, TomlLines, parse_toml, read_text_file
 from ..bank import STRUCTURES, Draw, ExerciseTemplate, Part, Spec, SymbolInfo, WrongAnswer
 from ..safe_parse import AnswerError, parse_answer
 from .quantities import (BODY_QUANTITIES, EXPRESSION_TRANSFORMS, MODEL_TRANSFORMS, QUANTITIES, TRANSFORMS,
@@ -98,13 +105,13 @@ KINDS = ("expression", "matrix", "vector", "rotation", "number")
 _TOP_KEYS = ("exercise", "draw", "model", "names", "part")
 _EXERCISE_KEYS = ("id", "title", "summary", "statement", "params")
 _PART_KEYS = ("name", "ask", "quantity", "body", "rows", "columns", "entry", "coordinate", "step", "at", "kind",
-              "structure", "tolerance", "points", "hints", "simplify", "wrong")
+              "structure", "tolerance", "points", "hints", "simplify", "rotation_free", "wrong")
 _WRONG_KEYS = ("name", "transform", "feedback", "factor", "substitute", "zero", "use")
 _USE_KEYS = ("quantity", "body", "rows", "columns", "entry", "coordinate", "step")
 _MODEL_REFERENCES = ("file", "urdf", "ready")
 _INLINE_MODEL_META = ("name", "dim", "description")
 _ID = re.compile(r"^[a-z][a-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+$")
-_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)(?:\.([A-Za-z_][A-Za-z0-9_]*))?\s*\}\}")
+_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)((?:\.(?:[A-Za-z_][A-Za-z0-9_]*|[1-9][0-9]*))*)\s*\}\}")
 _NUMBER_TOLERANCE = 1e-3
 
 
@@ -166,16 +173,37 @@ class ExerciseFile:
         """The variant's draws, in file order (JSON-able values)."""
         values = {}
         for name, spec in self.draws.items():
-            if "choice" in spec:
-                values[name] = copy.deepcopy(draw.choice(spec["choice"]))
+            path = ("draw", name)
+            # a list, a bound or an exclusion may be an earlier draw; the options themselves are put in below
+            spec = {k: (substitute(v, values, self, path) if k != "choice" or isinstance(v, str) else v)
+                    for k, v in spec.items()}
+            if "choice" in spec or "sample" in spec:
+                options = spec.get("choice", spec.get("sample"))
+                if isinstance(options, list) and "exclude" in spec:
+                    options = [o for o in options if o not in spec["exclude"]]
+                count = spec.get("count", 1) if "sample" in spec else 1
+                if not isinstance(options, list) or len(options) < count or not options:
+                    raise self.error(path, f"[draw] '{name}': not enough left to choose from "
+                                           f"({spec.get('choice', spec.get('sample'))!r}"
+                                           + (f" without {spec['exclude']!r})" if "exclude" in spec else ")"))
+                picked = draw.sample(options, count) if "sample" in spec else draw.choice(options)
+                values[name] = copy.deepcopy(picked)
             elif "integer" in spec:
-                lo, hi = spec["integer"]
+                lo, hi = self._bounds(spec["integer"], (int,), path, name)
                 values[name] = draw.integer(lo, hi, nonzero=bool(spec.get("nonzero", False)))
             else:
-                lo, hi = spec["range"]
+                lo, hi = self._bounds(spec["range"], (int, float), path, name)
                 digits = spec.get("digits", 2)
                 values[name] = float(round(float(draw.decimal(lo, hi, digits)), digits))
-        return values
+        # a drawn value may itself use the draws (an option's "-{{a}}*I0" takes the drawn a; one level)
+        return {name: substitute(v, values, self, ("draw", name)) for name, v in values.items()}
+
+    def _bounds(self, lo_hi, numeric: tuple, path: tuple, name: str) -> tuple:
+        """``[lo, hi]`` of a draw, once earlier draws are put in."""
+        if (not isinstance(lo_hi, list) or len(lo_hi) != 2
+                or any(isinstance(v, bool) or not isinstance(v, numeric) for v in lo_hi) or lo_hi[0] > lo_hi[1]):
+            raise self.error(path, f"[draw] '{name}': the bounds {lo_hi!r} are not [lo, hi] with lo <= hi")
+        return lo_hi[0], lo_hi[1]
 
     def build(self, draw: Draw) -> Spec:
         """One variant: the draws put in, the model derived, every key computed."""
@@ -272,7 +300,8 @@ class ExerciseFile:
             return sp.Rational(repr(value))
         if not isinstance(value, str):
             raise self.error(path, f"{key}: expected a number or an expression, got {type(value).__name__}")
-        names = {m: sp.Symbol(m, real=True) for m in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", value)}
+        names = {m: sp.Symbol(m, real=True) for m in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", value)
+                 if m not in RESERVED_NAMES or m == "t"}  # sin, cos, pi, ... are read as themselves
         try:
             return parse_answer(value, names)
         except AnswerError as exc:
@@ -309,8 +338,9 @@ class ExerciseFile:
                         s = b.R[i, j]
                         if isinstance(s, sp.Symbol):
                             rotation[s] = (f"R{b.index}", i + 1, j + 1)
-        for name in declared:
-            used.add(sp.Symbol(name, real=True))
+        for name, d in declared.items():
+            if not isinstance(d, dict) or d.get("offer", True):
+                used.add(sp.Symbol(name, real=True))
         meanings = _meanings(model, data.get("model", {}))
         params = {s.name for s in model.parameters}
         out = []
@@ -320,7 +350,8 @@ class ExerciseFile:
             meaning = d.get("meaning") or meanings.get(s.name) or s.name
             positive = d.get("positive", s.name in params)
             rng = tuple(d["range"]) if "range" in d else None
-            out.append(SymbolInfo(s.name, s, meaning, bool(positive), rng, (), rotation.get(s)))
+            aliases = tuple(d.get("aliases", ()))
+            out.append(SymbolInfo(s.name, s, meaning, bool(positive), rng, aliases, rotation.get(s)))
         return out
 
 
@@ -390,17 +421,33 @@ def substitute(value, draws: Mapping[str, Any], ef: "ExerciseFile | None" = None
 
 
 def _lookup(m: re.Match, draws: Mapping[str, Any], ef, path: tuple):
-    name, key = m.group(1), m.group(2)
+    """The drawn value of ``{{name}}``, ``{{name.key}}`` (a drawn table's entry) or ``{{name.2}}``
+    (a drawn list's element, from 1), and so on down: ``{{axes.1.e}}``."""
+    name, keys = m.group(1), [k for k in m.group(2).split(".") if k]
     if name not in draws:
         msg = f"{{{{{name}}}}} is not a draw; the draws are {', '.join(draws) or 'none'}"
         raise ef.error(path, msg) if ef else AuthoringError(msg)
-    v = draws[name]
-    if key is not None:
-        if not isinstance(v, dict) or key not in v:
-            msg = f"{{{{{name}.{key}}}}}: the drawn value {v!r} has no key {key!r}"
-            raise ef.error(path, msg) if ef else AuthoringError(msg)
-        v = v[key]
+    v, seen = draws[name], name
+    for key in keys:
+        if key.isdigit():
+            if not isinstance(v, list) or not 1 <= int(key) <= len(v):
+                msg = f"{{{{{seen}.{key}}}}}: the drawn value {v!r} has no element {key} (counted from 1)"
+                raise ef.error(path, msg) if ef else AuthoringError(msg)
+            v = v[int(key) - 1]
+        else:
+            if not isinstance(v, dict) or key not in v:
+                msg = f"{{{{{seen}.{key}}}}}: the drawn value {v!r} has no key {key!r}"
+                raise ef.error(path, msg) if ef else AuthoringError(msg)
+            v = v[key]
+        seen += f".{key}"
     return v
+
+
+def _draw_reference(value) -> bool:
+    """Whether a draw's list or bounds refer to an earlier draw (checked when the variant is drawn)."""
+    if isinstance(value, str):
+        return bool(_PLACEHOLDER.search(value))
+    return isinstance(value, list) and any(isinstance(v, str) and _PLACEHOLDER.search(v) for v in value)
 
 
 def _format(v) -> str:
@@ -557,7 +604,14 @@ class _Structure:
             if not (n.isidentifier() and n.isascii()):
                 self.fail(("names", n), f"[names]: {n!r} is not a name")
             if isinstance(v, dict):
-                self.keys(v, ("meaning", "positive", "range"), ("names", n), f"[names] '{n}'")
+                self.keys(v, ("meaning", "positive", "range", "aliases", "offer"), ("names", n), f"[names] '{n}'")
+                aliases = v.get("aliases", [])
+                if not isinstance(aliases, list) or not all(isinstance(a, str) and a.isidentifier() and a.isascii()
+                                                            for a in aliases):
+                    self.fail(("names", n, "aliases"), f"[names] '{n}': aliases must be a list of names")
+                offer = v.get("offer", True)
+                if not isinstance(offer, bool) and not (isinstance(offer, str) and _PLACEHOLDER.fullmatch(offer)):
+                    self.fail(("names", n, "offer"), f"[names] '{n}': offer is true, false or a draw \"{{{{name}}}}\"")
             elif not isinstance(v, str):
                 self.fail(("names", n), f"[names] '{n}': give its meaning (a string) or a table")
         parts = d.get("part")
@@ -578,17 +632,26 @@ class _Structure:
             if not (name.isidentifier() and name.isascii()):
                 self.fail(path, f"[draw]: {name!r} is not a name")
             if not isinstance(spec, dict):
-                self.fail(path, f"[draw] '{name}': give {{ choice = [...] }}, {{ range = [lo, hi] }} or "
-                                "{ integer = [lo, hi] }")
-            kinds = [k for k in ("choice", "range", "integer") if k in spec]
+                self.fail(path, f"[draw] '{name}': give {{ choice = [...] }}, {{ sample = [...], count = 2 }}, "
+                                "{ range = [lo, hi] } or { integer = [lo, hi] }")
+            kinds = [k for k in ("choice", "sample", "range", "integer") if k in spec]
             if len(kinds) != 1:
-                self.fail(path, f"[draw] '{name}': give exactly one of choice, range, integer")
-            allowed = {"choice": ("choice",), "range": ("range", "digits"), "integer": ("integer", "nonzero")}[kinds[0]]
+                self.fail(path, f"[draw] '{name}': give exactly one of choice, sample, range, integer")
+            allowed = {"choice": ("choice", "exclude"), "sample": ("sample", "count", "exclude"),
+                       "range": ("range", "digits"), "integer": ("integer", "nonzero")}[kinds[0]]
             self.keys(spec, allowed, path, f"[draw] '{name}'")
-            if kinds[0] == "choice":
-                if not isinstance(spec["choice"], list) or not spec["choice"]:
-                    self.fail(path, f"[draw] '{name}': choice must be a non-empty list")
-            else:
+            earlier = _draw_reference(spec[kinds[0]])
+            if kinds[0] == "sample":
+                count = spec.get("count")
+                if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+                    self.fail(path, f"[draw] '{name}': sample needs count = how many distinct elements (1 or more)")
+            if kinds[0] in ("choice", "sample"):
+                if not earlier and (not isinstance(spec[kinds[0]], list) or not spec[kinds[0]]):
+                    self.fail(path, f"[draw] '{name}': {kinds[0]} must be a non-empty list")
+                if "exclude" in spec and not isinstance(spec["exclude"], list):
+                    self.fail((*path, "exclude"), f"[draw] '{name}': exclude must be a list (of values, or of "
+                                                  "earlier draws \"{{name}}\")")
+            elif not earlier:
                 lo_hi = spec[kinds[0]]
                 numeric = (int,) if kinds[0] == "integer" else (int, float)
                 if (not isinstance(lo_hi, list) or len(lo_hi) != 2 or any(isinstance(v, bool) or
@@ -639,7 +702,10 @@ class _Structure:
             self.fail((*path, "structure"), f"structure is one of {', '.join(STRUCTURES)}", k)
         if p.get("simplify", "auto") not in ("auto", "none", "trigsimp", "simplify", "factor", "expand"):
             self.fail((*path, "simplify"), "simplify is one of auto, none, trigsimp, simplify, factor, expand", k)
-        if "at" in p and not isinstance(p["at"], dict):
+        if "rotation_free" in p and not isinstance(p["rotation_free"], bool):
+            self.fail((*path, "rotation_free"), "rotation_free is true or false", k)
+        if "at" in p and not isinstance(p["at"], dict) and not (isinstance(p["at"], str)
+                                                              and _PLACEHOLDER.fullmatch(p["at"].strip())):
             self.fail((*path, "at"), "at must be a table of values, such as at = { theta = 0.3 }", k)
         if q in BODY_QUANTITIES and "body" in p and not isinstance(p["body"], str):
             self.fail((*path, "body"), "body must be a body's name", k)
