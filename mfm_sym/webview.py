@@ -22,6 +22,7 @@ both; :data:`PARAMETER_NOTES` says where each value comes from.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -41,6 +42,10 @@ __all__ = [
     "DEFAULT_PARAMETERS",
     "PARAMETER_NOTES",
     "DISPLAY_GEOMETRY",
+    "ROLL_TABLE_GMT",
+    "ROLL_TABLE_XI_MAX",
+    "ROLL_TABLE_TOLERANCE",
+    "roll_table",
     "TRAJECTORY_FORMAT",
     "WebViewError",
     "default_parameters",
@@ -110,6 +115,84 @@ def page_parameters(params: Mapping[str, Any] | None = None) -> dict[str, float]
     if p["hs"] not in (0.0, 1.0):
         raise WebViewError(f"parameter 'hs' switches restoring off (0) or on (1), got {p['hs']}")
     return p
+
+
+# ------------------------------------------------------------------------------ roll read-out
+# The page's roll-period read-out is mfm_sym.thesis.roll_mode.roll_readout (the linearised roll mode
+# with the crane and boom held), tabulated here on a grid of the slew angle φ, the boom angle ξ and
+# GMt (the one parameter of the read-out the page lets the user change) and interpolated in the page
+# (src/rolltable.js): four-point Lagrange in each variable, exact at the grid points.
+
+#: GMt nodes of the table (m): the page's GMt range, denser where the heel of a soft ship bends |λ|²(GMt).
+ROLL_TABLE_GMT: tuple[float, ...] = (1.0, 1.125, 1.25, 1.375, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0, 5.0, 6.5, 8.0, 11.0, 15.0)
+#: The boom angles of the table span ±ROLL_TABLE_XI_MAX (rad), the page's largest boom amplitude (81°).
+ROLL_TABLE_XI_MAX: float = math.radians(81.0)
+_ROLL_TABLE_NXI = 13  # 13.5° apart
+_ROLL_TABLE_NPHI_QUARTER = 9  # 0 … 90°, 11.25° apart, when the ship and crane are mirror-symmetric
+_ROLL_TABLE_NPHI_CIRCLE = 32  # 0 … 360°, 11.25° apart, otherwise
+#: The interpolation error of the page's read-out against roll_readout between the grid points:
+#: relative on the periods, absolute on the damping ratio. Over 800 random (φ, ξ, GMt) of the default
+#: ship the largest errors were 5.0e-5 and 7.3e-6; these bounds leave a factor 2 of margin
+#: (tests/test_webview_browser.py checks them at random points; at the grid points the read-out is
+#: roll_readout's to round-off).
+ROLL_TABLE_TOLERANCE: dict[str, float] = {"period": 1e-4, "damping_ratio": 2e-5}
+
+
+def _held(params: Mapping[str, float]) -> dict[str, float]:
+    from .thesis.roll_mode import EXCITATION_PARAMETERS
+
+    return {k: float(v) for k, v in params.items() if k not in EXCITATION_PARAMETERS + ("GMt", "hs")}
+
+
+def _mirror_symmetric(held: Mapping[str, float]) -> bool:
+    """Whether the roll mode at φ equals that at −φ and at π − φ: the crane amidships on the centre line
+    and the boom in the crane's plane (h1 = h2 = d2 = c2 = 0; the hull is symmetric), confirmed at two points."""
+    from .thesis.roll_mode import roll_mode
+
+    if any(held.get(k, 0.0) != 0.0 for k in ("h1", "h2", "d2", "c2")):
+        return False
+    p = {**held, "hs": 1.0}
+    for phi, xi in ((0.4, 0.3), (1.1, -0.6)):
+        ref = roll_mode(phi, xi, p).eigenvalue
+        for mirrored in (-phi, math.pi - phi):
+            if abs(roll_mode(mirrored, xi, p).eigenvalue - ref) > 1e-9 * abs(ref):
+                return False
+    return True
+
+
+@functools.lru_cache(maxsize=8)
+def _roll_table_cached(held_items: tuple[tuple[str, float], ...], gmt_nodes: tuple[float, ...]) -> str:
+    from .thesis.roll_mode import roll_readout_table
+
+    held = dict(held_items)
+    if _mirror_symmetric(held):
+        phis, symmetry = np.linspace(0.0, math.pi / 2, _ROLL_TABLE_NPHI_QUARTER), "quarter"
+    else:
+        phis, symmetry = 2 * math.pi * np.arange(_ROLL_TABLE_NPHI_CIRCLE) / _ROLL_TABLE_NPHI_CIRCLE, "circle"
+    xis = np.linspace(-ROLL_TABLE_XI_MAX, ROLL_TABLE_XI_MAX, _ROLL_TABLE_NXI)
+    values = roll_readout_table(phis, xis, gmt_nodes, held)
+    table = {"function": "mfm_sym.thesis.roll_mode.roll_readout", "phi_symmetry": symmetry,
+             "phi": phis.tolist(), "xi": xis.tolist(), "GMt": list(gmt_nodes), **values,
+             "tolerance": dict(ROLL_TABLE_TOLERANCE)}
+    return json.dumps(table, allow_nan=False)
+
+
+def roll_table(params: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The page's roll read-out table for the parameter set ``params`` (checked by :func:`page_parameters`).
+
+    :func:`mfm_sym.thesis.roll_mode.roll_readout_table` on φ (``phi``: 0 … π/2 with ``phi_symmetry``
+    ``"quarter"`` when the roll mode is the same at ±φ and π ± φ, else 0 … 2π, ``"circle"``), ξ
+    (``xi``: ±:data:`ROLL_TABLE_XI_MAX`) and GMt (``GMt``: :data:`ROLL_TABLE_GMT` and the GMt of ``params``),
+    with restoring on;
+    the other parameters are those of ``params``. Keys ``decay_rate`` (−Re λ, 1/s) and ``omega_n2``
+    (|λ|², 1/s²) hold the values, indexed [GMt][ξ][φ]; ``tolerance`` is :data:`ROLL_TABLE_TOLERANCE`.
+    Computed once per parameter set and process (a few seconds).
+    """
+    p = page_parameters(params)
+    nodes = set(ROLL_TABLE_GMT)
+    if ROLL_TABLE_GMT[0] < p["GMt"] < ROLL_TABLE_GMT[-1]:
+        nodes.add(p["GMt"])  # the page's starting value is a grid point: its first read-out is roll_readout's own
+    return json.loads(_roll_table_cached(tuple(sorted(_held(p).items())), tuple(sorted(nodes))))
 
 
 # ------------------------------------------------------------------------------ simulation
@@ -304,6 +387,7 @@ def build_page(
         "geometry": DISPLAY_GEOMETRY,
         "dt": float(dt),
         "trajectory": traj,
+        "rollTable": roll_table(p),
     }
     # JSON inside <script type="application/json">: "<" escaped, so no "</script>" can occur
     config_text = json.dumps(config, allow_nan=False, ensure_ascii=False, separators=(",", ":"))

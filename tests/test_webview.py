@@ -324,3 +324,77 @@ def test_command_line_export_and_refusals(tmp_path, capsys):
     assert webview.main(["build", str(tmp_path / "site"), "--set", "GMt"]) == 2
     assert "write name=value" in capsys.readouterr().err
     assert not (tmp_path / "site").exists()
+
+
+# ------------------------------------------------------------------ the page's roll read-out table
+NEEDS_NODE_ONLY = pytest.mark.skipif(external_tools.find("node") is None,
+                                     reason="running the page's module needs Node.js (Debian: apt-get install -y nodejs)")
+
+
+def _run_rolltable(script: str):
+    """Run ``script`` (an ES module body with rolltable.js's exports imported) in Node.js; its JSON output."""
+    module = (WEB / "src" / "rolltable.js").as_uri()
+    code = f'import {{ foldPhi, interpolateEigenvalue, rollReadout, stencil }} from "{module}";\n{script}'
+    proc = external_tools.run("node", ["--input-type=module", "-e", code], timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def _synthetic_table(phi_symmetry, phis, a, b):
+    xis, gmts = [-1.2, -0.5, 0.1, 0.6, 1.2], [1.0, 1.5, 2.5, 4.0, 7.0, 15.0]  # uneven GMt nodes, as the page's
+    grid = lambda f: [[[f(p, x, g) for p in phis] for x in xis] for g in gmts]
+    return {"phi_symmetry": phi_symmetry, "phi": phis, "xi": xis, "GMt": gmts, "decay_rate": grid(a), "omega_n2": grid(b)}
+
+
+@NEEDS_NODE_ONLY
+def test_roll_table_interpolation_closed_forms():
+    """The page's interpolation (src/rolltable.js): exact at the nodes; cubic polynomials in ξ and GMt
+    reproduced to round-off; in φ, cos 2φ on the quarter table (mirrored at 0 and π/2) and cos φ on the circle
+    table within the cubic Lagrange bound 9 h⁴ max|f''''| / 384; φ folded by the mirror symmetry."""
+    quarter = [math.pi / 16 * k for k in range(9)]
+    circle = [2 * math.pi / 32 * k for k in range(32)]
+    cubic = lambda p, x, g: 0.3 + 0.2 * x - 0.1 * x**3 + 0.05 * g - 0.002 * g**3 + 0.01 * x * g**2
+    tq = _synthetic_table("quarter", quarter, lambda p, x, g: math.cos(2 * p), cubic)
+    tc = _synthetic_table("circle", circle, lambda p, x, g: math.cos(p), cubic)
+    rng = np.random.default_rng(3)
+    pts = [[float(rng.uniform(-7, 7)), float(rng.uniform(-1.2, 1.2)), float(rng.uniform(1.0, 15.0))] for _ in range(40)]
+    nodes = [[quarter[k], tq["xi"][j], tq["GMt"][i]] for k, j, i in ((0, 0, 0), (8, 4, 5), (3, 2, 4), (5, 1, 2))]
+    out = _run_rolltable(f"""
+        const tq = {json.dumps(tq)}, tc = {json.dumps(tc)}, pts = {json.dumps(pts)}, nodes = {json.dumps(nodes)};
+        const at = (t, [p, x, g]) => interpolateEigenvalue(t, p, x, g);
+        console.log(JSON.stringify({{
+          quarter: pts.map((q) => at(tq, q)), circle: pts.map((q) => at(tc, q)), nodes: nodes.map((q) => at(tq, q)),
+          folds: pts.map(([p]) => [foldPhi(p, "quarter"), foldPhi(-p, "quarter"), foldPhi(Math.PI - p, "quarter")]),
+          inQuarter: {json.dumps(quarter)}.map((p) => foldPhi(p, "quarter")),
+          readout: rollReadout(tq, {quarter[3]!r}, 0.1, 2.5), off: rollReadout(tq, 0.3, 0.2, 2.0, 0), outside: at(tq, [0, 1.3, 2]),
+        }}));""")
+    h = math.pi / 16
+    for (p, x, g), q, c in zip(pts, out["quarter"], out["circle"]):
+        assert abs(q["omegaN2"] - cubic(p, x, g)) < 1e-12 and abs(c["omegaN2"] - cubic(p, x, g)) < 1e-12
+        assert abs(q["decayRate"] - math.cos(2 * p)) <= 9 * h**4 * 16 / 384
+        assert abs(c["decayRate"] - math.cos(p)) <= 9 * (2 * h) ** 4 / 384
+    for (p, x, g), n in zip(nodes, out["nodes"]):  # exact at the grid points
+        assert n == {"decayRate": math.cos(2 * p), "omegaN2": cubic(p, x, g)}
+    assert out["inQuarter"] == quarter  # a node stays a node
+    for (p, *_), folds in zip(pts, out["folds"]):
+        assert all(0 <= f <= math.pi / 2 for f in folds)
+        assert max(folds) - min(folds) < 1e-12 and abs(math.cos(2 * folds[0]) - math.cos(2 * p)) < 1e-12
+    a, b = math.cos(2 * quarter[3]), cubic(quarter[3], 0.1, 2.5)
+    r = out["readout"]  # at a node, from the eigenvalue as roll_mode.readout_from_eigenvalue
+    from mfm_sym.thesis.roll_mode import readout_from_eigenvalue
+
+    expected = readout_from_eigenvalue(a, b)
+    for key in expected:
+        assert abs(r[key] - expected[key]) < 1e-14 * abs(expected[key]), key
+    assert out["off"] is None and out["outside"] is None
+
+
+def test_roll_table_grid_and_symmetry():
+    """The table's grid (roll_table's keys) and its choice of φ range: a crane off the centre line breaks the
+    mirror symmetry, so the table must go round the circle (checked without computing it)."""
+    held = webview._held(webview.page_parameters())
+    assert "GMt" not in held and "phi_rate" not in held and "hs" not in held
+    assert webview._mirror_symmetric(held)
+    assert not webview._mirror_symmetric({**held, "h2": 1.5})
+    assert not webview._mirror_symmetric({**held, "h1": 4.0})
+    assert webview.ROLL_TABLE_GMT[0] == 1.0 and webview.ROLL_TABLE_GMT[-1] == 15.0

@@ -212,23 +212,72 @@ def test_static_trim_under_a_still_boom(browser, built):
 
 
 def test_natural_roll_period_readout_and_gmt_slider(browser, built):
-    """The panel shows the natural roll period of mfm_sym.thesis.beyond.roll_natural_period and the load
-    periods; moving the GMt slider to 3.7 m restarts the run and flags the resonance with 2ω + φ̇."""
+    """The panel shows roll_readout's natural period and damping ratio (crane and boom along the bow, a
+    grid point of the page's table) and the load periods; moving the GMt slider to 3.7 m restarts the run,
+    changes the read-out and flags the resonance with 2ω + φ̇."""
     from mfm_sym.thesis import beyond
+    from mfm_sym.thesis.roll_mode import roll_readout
 
     session = _open_ready(browser, built["plain"].as_uri())
     shown = browser.evaluate(session, "window.mfmTest.periods()")
-    T_box = beyond.roll_natural_period(webview.page_parameters())
-    assert abs(shown["roll"] - T_box) < 1e-6 * T_box and shown["shown"] == f"{T_box:.2f}"
+    bow = roll_readout(webview.page_parameters())
+    assert abs(shown["roll"] - bow["natural_period"]) < 1e-12 and shown["shown"] == f"{bow['natural_period']:.2f}"
+    assert shown["damping"] == f"{bow['damping_ratio']:.3f}" and shown["now"] not in ("", "–")
     for key, value in beyond.excitation_periods(webview.page_parameters()).items():
         assert abs(shown["loads"][key] - value) < 1e-12 * value, key
     assert browser.evaluate(session, "document.getElementById('resonance').textContent") == ""
     browser.evaluate(session, """(() => { const r = document.getElementById('GMt_range'); r.value = '3.7';
                                         r.dispatchEvent(new Event('input')); r.dispatchEvent(new Event('change')); })()""")
     assert browser.evaluate(session, "window.mfmTest.parameters()")["GMt"] == 3.7
-    T = beyond.roll_natural_period(webview.page_parameters({"GMt": 3.7}))
-    assert browser.evaluate(session, "document.getElementById('roll-period').textContent") == f"{T:.2f}"
+    soft = roll_readout(webview.page_parameters({"GMt": 3.7}))
+    shown_soft = float(browser.evaluate(session, "document.getElementById('roll-period').textContent"))
+    assert abs(shown_soft - soft["natural_period"]) <= 0.005 + webview.ROLL_TABLE_TOLERANCE["period"] * soft["natural_period"]
     assert "2ω+φ̇" in browser.evaluate(session, "document.getElementById('resonance').textContent")
+    # the read-out at the angles of the moment: the table at the crane's φ and the boom's ξ now
+    c = browser.evaluate(session, "window.mfmTest.seek(7.3)")
+    now = roll_readout(webview.page_parameters({"GMt": 3.7}), c["joints"]["phi"], c["joints"]["xi"])
+    text = browser.evaluate(session, "document.getElementById('roll-now').textContent")
+    T_text, zeta_text = text.split(" s, ζ ")
+    tol = webview.ROLL_TABLE_TOLERANCE  # 3.7 m lies between the table's GMt nodes: interpolated
+    assert abs(float(T_text) - now["natural_period"]) <= 0.005 + tol["period"] * now["natural_period"], (text, now)
+    assert abs(float(zeta_text) - now["damping_ratio"]) <= 0.0005 + tol["damping_ratio"], (text, now)
+    # restoring off: no roll stiffness, no read-out
+    browser.evaluate(session, """(() => { const h = document.getElementById('hs'); h.checked = false;
+                                        h.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "document.getElementById('roll-period').textContent") == "none (no restoring)"
+    assert browser.problems(session) == []
+
+
+def test_roll_readout_table_is_roll_readout(browser, built):
+    """The page's read-out is mfm_sym.thesis.roll_mode.roll_readout: at the table's grid points to 1e-12 (the
+    periods in s, the damping ratio), between them (random φ over two turns, ξ within ±81°, GMt in the page's
+    range) within webview.ROLL_TABLE_TOLERANCE; nothing outside the table or with restoring off."""
+    from mfm_sym.thesis.roll_mode import roll_readout
+
+    session = _open_ready(browser, built["plain"].as_uri())
+    table = browser.evaluate(session, "window.mfmTest.rollTable()")
+    assert table == webview.roll_table() and table["phi_symmetry"] == "quarter"
+    assert webview.page_parameters()["GMt"] in table["GMt"]  # the page's starting GMt is a grid point
+    lo, hi = (float(browser.evaluate(session, f"document.getElementById('GMt').{a}")) for a in ("min", "max"))
+    assert (table["GMt"][0], table["GMt"][-1]) == (lo, hi)  # the table covers the field's range
+    p = webview.page_parameters()
+    ph, xi, G = table["phi"], table["xi"], table["GMt"]
+    nodes = [(ph[0], xi[0], G[0]), (ph[-1], xi[-1], G[-1]), (ph[3], xi[6], G[7]), (ph[8], xi[2], G[1]),
+             (ph[5], xi[11], G[12]), (ph[1], xi[9], G[4])]
+    rng = np.random.default_rng(20261224)
+    between = [(float(rng.uniform(-2 * math.pi, 2 * math.pi)), float(rng.uniform(xi[0], xi[-1])),
+                float(rng.uniform(G[0], G[-1]))) for _ in range(24)]
+    got = browser.evaluate(session, f"window.mfmTest.rollReadouts({json.dumps(nodes + between)})")
+    tol = webview.ROLL_TABLE_TOLERANCE
+    for (phi, x, GMt), js in zip(nodes + between, got):
+        ref = roll_readout({**p, "GMt": GMt}, phi, x)
+        at_node = (phi, x, GMt) in nodes
+        for key in ("period", "natural_period", "damping_ratio"):
+            bound = 1e-12 if at_node else (tol["damping_ratio"] if key == "damping_ratio" else tol["period"] * ref[key])
+            assert abs(js[key] - ref[key]) <= bound, (key, phi, x, GMt, js[key], ref[key])
+    outside = [(0.3, xi[-1] + 0.01, 5.0), (0.3, 0.2, G[0] - 0.01), (0.3, 0.2, G[-1] + 0.01), (float("nan"), 0.0, 5.0)]
+    assert browser.evaluate(session, f"window.mfmTest.rollReadouts({json.dumps(outside)})") == [None] * 4
+    assert browser.evaluate(session, "window.mfmTest.rollReadouts([[0.3, 0.2, 5.0]], 0)") == [None]
     assert browser.problems(session) == []
 
 

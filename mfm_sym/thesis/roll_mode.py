@@ -30,7 +30,8 @@ import numpy as np
 
 from .reproduction import ReproductionError
 
-__all__ = ["RollMode", "roll_mode", "roll_mode_map", "roll_readout", "derived_actuated_at_sea", "plot_roll_period_map"]
+__all__ = ["RollMode", "roll_mode", "roll_mode_map", "roll_readout", "roll_readout_table", "readout_from_eigenvalue",
+           "derived_actuated_at_sea", "plot_roll_period_map"]
 
 #: parameters of the prescribed-motion model (the 3D page's) that do not act on the held crane's roll mode
 EXCITATION_PARAMETERS = ("phi_rate", "A", "T_boom")
@@ -144,6 +145,39 @@ def roll_readout(parameters: Mapping[str, float] | None = None, phi: float = 0.0
     m = roll_mode(phi, xi, held)
     return {"period": m.period, "natural_period": m.natural_period, "damping_ratio": m.damping_ratio,
             "hydrostatic_period": m.hydrostatic_period, "heel": m.heel}
+
+
+def readout_from_eigenvalue(decay_rate: float, omega_n2: float) -> dict[str, float]:
+    """``period``, ``natural_period`` (s) and ``damping_ratio`` of the roll eigenvalue λ given by
+    its decay rate a = −Re λ (1/s) and |λ|² (1/s²): 2π/√(|λ|² − a²), 2π/|λ| and a/|λ|. The 3D page
+    (:mod:`mfm_sym.webview`) interpolates a and |λ|² in :func:`roll_readout_table` and does the same."""
+    if not (omega_n2 > decay_rate * decay_rate):
+        raise ReproductionError(f"readout_from_eigenvalue: |λ|² = {omega_n2!r} must exceed (Re λ)² = {decay_rate ** 2!r}")
+    w = math.sqrt(omega_n2)
+    return {"period": 2 * math.pi / math.sqrt(omega_n2 - decay_rate * decay_rate), "natural_period": 2 * math.pi / w,
+            "damping_ratio": decay_rate / w}
+
+
+def roll_readout_table(phis: Sequence[float], xis: Sequence[float], GMts: Sequence[float],
+                       parameters: Mapping[str, float] | None = None) -> dict[str, list]:
+    """:func:`roll_readout` on the grid ``GMts`` × ``xis`` × ``phis`` (restoring on, ``hs`` = 1), as the
+    roll eigenvalue's decay rate a = −Re λ (``decay_rate``, 1/s) and ``omega_n2`` = |λ|² (1/s²), nested
+    lists indexed [GMt][ξ][φ]. These two vary smoothly with the grid's variables (|λ|² ≈ k/I nearly
+    linearly with GMt, a ≈ c_roll/(2I) hardly at all), so they interpolate better than the periods;
+    :func:`readout_from_eigenvalue` turns them back into the read-out. The excitation parameters
+    (:data:`EXCITATION_PARAMETERS`) are ignored, as in :func:`roll_readout`."""
+    held = {k: v for k, v in (parameters or {}).items() if k not in EXCITATION_PARAMETERS}
+    held["hs"] = 1.0
+    a, b = [], []
+    for G in GMts:
+        rows_a, rows_b = [], []
+        for xi in xis:
+            lams = [roll_mode(float(phi), float(xi), {**held, "GMt": float(G)}).eigenvalue for phi in phis]
+            rows_a.append([float(-lam.real) for lam in lams])
+            rows_b.append([float(abs(lam) ** 2) for lam in lams])
+        a.append(rows_a)
+        b.append(rows_b)
+    return {"decay_rate": a, "omega_n2": b}
 
 
 def roll_mode_map(phis: Sequence[float], xis: Sequence[float],

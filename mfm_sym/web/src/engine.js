@@ -146,47 +146,6 @@ export function simulateHeadless(api, params, seconds, dt) {
            wallMs: performance.now() - started };
 }
 
-/**
- * Natural period (s) of small rolls, from the generated M* and forcing, as
- * mfm_sym.thesis.beyond.roll_natural_period: crane and boom held along the bow, the ship upright
- * at rest; stiffness k = -dF_roll/dtheta (central difference), inertia M*_roll,roll less its
- * coupling to the free translations (Schur complement); T = 2 pi sqrt(J / k). NaN when k <= 0.
- */
-export function rollNaturalPeriod(api, params, theta = 1e-5) {
-  const p = parameterVector(api, { ...params, phi_rate: 0, A: 0 });
-  const q0 = initialState(api).slice(0, api.nq);
-  const u0 = new Array(api.nu).fill(0);
-  const roll = api.speeds.indexOf("omega1_1");
-  const x = ["xdot1_1", "xdot1_2", "xdot1_3"].map((n) => api.speeds.indexOf(n));
-  if (roll < 0 || x.some((i) => i < 0)) throw new Error("the model has no free ship (omega1_1, xdot1_1..3)");
-  const moment = (a) => {
-    const q = q0.slice();
-    const c = Math.cos(a), s = Math.sin(a);
-    [["R1_22", c], ["R1_23", -s], ["R1_32", s], ["R1_33", c]].forEach(([n, v]) => { q[api.index(n)] = v; });
-    return api.forcing(0, q, u0, p)[roll];
-  };
-  const k = -(moment(theta) - moment(-theta)) / (2 * theta);
-  const M = api.massMatrix(0, q0, p);
-  // J = M_rr - M_rx M_xx^-1 M_xr (3 x 3 solve by Gaussian elimination)
-  const A = x.map((i) => x.map((j) => M[i][j]));
-  const b = x.map((i) => M[i][roll]);
-  for (let c = 0; c < 3; c++) {
-    for (let r = c + 1; r < 3; r++) {
-      const f = A[r][c] / A[c][c];
-      for (let j = c; j < 3; j++) A[r][j] -= f * A[c][j];
-      b[r] -= f * b[c];
-    }
-  }
-  const z = [0, 0, 0];
-  for (let r = 2; r >= 0; r--) {
-    let v = b[r];
-    for (let j = r + 1; j < 3; j++) v -= A[r][j] * z[j];
-    z[r] = v / A[r][r];
-  }
-  const J = M[roll][roll] - x.reduce((acc, i, n) => acc + M[roll][i] * z[n], 0);
-  return k > 0 ? 2 * Math.PI * Math.sqrt(J / k) : NaN;
-}
-
 /** The periods (s) at which the crane and boom load the ship (mfm_sym.thesis.beyond.excitation_periods). */
 export function excitationPeriods(params) {
   const rate = Math.abs(params.phi_rate), w2 = 4 * Math.PI / params.T_boom;

@@ -2,7 +2,8 @@
 
 import { createScene, buildShip, poseShip, resize } from "./scene.js";
 import { AnglePlot } from "./plot.js";
-import { adaptModel, excitationPeriods, rollNaturalPeriod, Simulation, simulateHeadless } from "./engine.js";
+import { adaptModel, excitationPeriods, Simulation, simulateHeadless } from "./engine.js";
+import { rollReadout } from "./rolltable.js";
 import { checkTrajectory, sampleTrajectory } from "./trajectory.js";
 
 const DEG = 180 / Math.PI;
@@ -61,7 +62,7 @@ function start() {
              set: (p, v) => { p.A = v / DEG; } },
     T_boom: { label: "boom period", lo: 2, hi: 120, unit: "s", get: (p) => p.T_boom,
               set: (p, v) => { p.T_boom = v; } },
-    GMt: { label: "metacentric height GMt", lo: 0.5, hi: 15, unit: "m", get: (p) => p.GMt,
+    GMt: { label: "metacentric height GMt", lo: 1, hi: 15, unit: "m", get: (p) => p.GMt,
            set: (p, v) => { p.GMt = v; } },
   };
   const inputs = { phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), GMt: $("GMt"), hs: $("hs") };
@@ -91,10 +92,14 @@ function start() {
     return v;
   }
   const fmtPeriod = (T) => (Number.isFinite(T) ? T.toFixed(2) : "∞");
+  // the roll read-out: mfm_sym.thesis.roll_mode.roll_readout, tabulated by the page build (rolltable.js)
+  const readout = (p, phi, xi) => rollReadout(config.rollTable, phi, xi, p.GMt, p.hs);
   function showPeriods(p) {
-    const T = rollNaturalPeriod(api, p);
+    const bow = readout(p, 0, 0);
+    const T = bow ? bow.natural_period : NaN;
     const loads = excitationPeriods(p);
-    $("roll-period").textContent = Number.isFinite(T) ? T.toFixed(2) : "none (no roll stiffness)";
+    $("roll-period").textContent = bow ? T.toFixed(2) : (p.hs === 1 ? "–" : "none (no restoring)");
+    $("roll-damping").textContent = bow ? bow.damping_ratio.toFixed(3) : "–";
     const lines = [["slewing", loads.slewing], ["luffing", loads.luffing], ["T/2", loads.luffing_harmonic],
                    ["2ω+φ̇", loads.harmonic_plus_slewing], ["2ω−φ̇", loads.harmonic_minus_slewing]];
     $("load-periods").textContent = lines.map(([n, v]) => `${fmtPeriod(v)} (${n})`).join(", ");
@@ -102,6 +107,12 @@ function start() {
     $("resonance").textContent = near.length
       ? `Near resonance: the roll period is within 10 % of ${near.map(([n]) => n).join(" and ")}.` : "";
     return { roll: T, loads };
+  }
+  /** The read-out at the crane's and boom's angles now (the roll mode with them held where they are). */
+  function showRollNow(p, j) {
+    const now = readout(p, j.phi, j.xi);
+    $("roll-now").textContent = now ? `${now.natural_period.toFixed(2)} s, ζ ${now.damping_ratio.toFixed(3)}` : "–";
+    return now;
   }
   function restart(params) {
     sim.setParameters(params);
@@ -180,6 +191,7 @@ function start() {
     const angles = sim.angles();
     const j = sim.joints();
     poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi);
+    showRollNow(sim.params, j);
     $("t-js").textContent = sim.t.toFixed(2);
     ["roll", "pitch", "yaw"].forEach((n, i) => { $(`${n}-js`).textContent = fmt(angles[i]); });
     plot.push(sim.t, angles);
@@ -233,10 +245,15 @@ function start() {
     get time() { return sim.t; },
     parameterNames: api.parameters.slice(),
     parameters: () => ({ ...sim.params }),
-    /** The natural roll period and the load periods shown in the panel, for parameters (default: the run's). */
-    periods(overrides) { return { roll: rollNaturalPeriod(api, { ...sim.params, ...(overrides || {}) }),
-                                  loads: excitationPeriods({ ...sim.params, ...(overrides || {}) }),
-                                  shown: $("roll-period").textContent }; },
+    /** The natural roll period along the bow and the load periods, for parameters (default: the run's), and the panel's text. */
+    periods(overrides) {
+      const p = { ...sim.params, ...(overrides || {}) }, bow = readout(p, 0, 0);
+      return { roll: bow ? bow.natural_period : NaN, loads: excitationPeriods(p), shown: $("roll-period").textContent,
+               damping: $("roll-damping").textContent, now: $("roll-now").textContent };
+    },
+    /** The roll read-out (roll_readout's period, natural_period, damping_ratio) at each [phi, xi, GMt], or null. */
+    rollReadouts(points, hs = 1) { return points.map(([phi, xi, GMt]) => rollReadout(config.rollTable, phi, xi, GMt, hs)); },
+    rollTable: () => config.rollTable,
     /** Run the generated integrator headlessly from rest for `seconds` with step `dt` (default: the page's). */
     simulate(seconds, dt, overrides) {
       return simulateHeadless(api, { ...sim.params, ...(overrides || {}) }, seconds, dt === undefined ? config.dt : dt);
