@@ -48,6 +48,8 @@ __all__ = [
     "roll_table",
     "TRAJECTORY_FORMAT",
     "WebViewError",
+    "PAGE_MODELS",
+    "PAYLOAD_MODEL",
     "default_parameters",
     "page_parameters",
     "derived_model",
@@ -66,6 +68,10 @@ __all__ = [
 TRAJECTORY_FORMAT = "mfm_sym.webview.trajectory"
 _TRAJECTORY_VERSION = 1
 MODEL_NAME = "ship_crane_at_sea"
+#: The second page: :func:`mfm_sym.models.ship_crane_payload`, a payload on a rope from the boom tip.
+PAYLOAD_MODEL = "ship_crane_payload"
+#: The models a page can show.
+PAGE_MODELS = (MODEL_NAME, PAYLOAD_MODEL)
 
 
 class WebViewError(RuntimeError):
@@ -92,24 +98,39 @@ DISPLAY_GEOMETRY: dict[str, float] = {
 }
 
 
-def default_parameters() -> dict[str, float]:
-    """A fresh copy of :data:`DEFAULT_PARAMETERS`."""
+def _check_model(model: str) -> str:
+    if model not in PAGE_MODELS:
+        raise WebViewError(f"the page shows one of the models {', '.join(PAGE_MODELS)}, not {model!r}")
+    return model
+
+
+#: Edge of the cube the payload page draws (m): the 3 m container of :data:`mfm_sym.models.PAYLOAD_DEFAULTS`.
+PAYLOAD_DISPLAY_SIZE = 3.0
+
+
+def default_parameters(model: str = MODEL_NAME) -> dict[str, float]:
+    """A fresh copy of :data:`DEFAULT_PARAMETERS`, or for the payload page
+    :func:`mfm_sym.models.ship_crane_payload_parameters` (the same ship, crane and boom, and the payload)."""
+    if _check_model(model) == PAYLOAD_MODEL:
+        from .models import ship_crane_payload_parameters
+
+        return ship_crane_payload_parameters()
     return dict(DEFAULT_PARAMETERS)
 
 
-def page_parameters(params: Mapping[str, Any] | None = None) -> dict[str, float]:
-    """:data:`DEFAULT_PARAMETERS` updated by ``params``, checked: known names, finite numbers,
-    positive masses of the ship and boom, positive boom period, ``hs`` 0 or 1."""
-    p = default_parameters()
+def page_parameters(params: Mapping[str, Any] | None = None, model: str = MODEL_NAME) -> dict[str, float]:
+    """:func:`default_parameters` of ``model`` updated by ``params``, checked: known names, finite numbers,
+    positive masses of the ship and boom (and payload, and rope length), positive boom period, ``hs`` 0 or 1."""
+    p = default_parameters(model)
     for name, value in (params or {}).items():
         if name not in p:
-            raise WebViewError(f"unknown parameter {name!r} for model {MODEL_NAME!r}; known: {', '.join(sorted(p))}")
+            raise WebViewError(f"unknown parameter {name!r} for model {model!r}; known: {', '.join(sorted(p))}")
         if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
             raise WebViewError(f"parameter {name!r}: {value!r} is not a number")
         if not math.isfinite(float(value)):
             raise WebViewError(f"parameter {name!r}: {value!r} is not finite")
         p[name] = float(value)
-    for name in ("m1", "m3", "T_boom", "J11", "J12", "J13"):
+    for name in ("m1", "m3", "T_boom", "J11", "J12", "J13") + (("m4", "L_rope") if model == PAYLOAD_MODEL else ()):
         if p[name] <= 0:
             raise WebViewError(f"parameter {name!r} must be positive, got {p[name]}")
     if p["hs"] not in (0.0, 1.0):
@@ -197,9 +218,20 @@ def roll_table(params: Mapping[str, Any] | None = None) -> dict[str, Any]:
 
 # ------------------------------------------------------------------------------ simulation
 
-def derived_model():
-    """``derive(ship_crane_at_sea())``, computed once per process (shared with :mod:`mfm_sym.thesis.beyond`)."""
+def derived_model(model: str = MODEL_NAME):
+    """``derive(ship_crane_at_sea())``, computed once per process (shared with :mod:`mfm_sym.thesis.beyond`),
+    or ``derive(ship_crane_payload())`` for ``model`` = :data:`PAYLOAD_MODEL`."""
+    if _check_model(model) == PAYLOAD_MODEL:
+        return _derived_payload()
     return derived_at_sea()
+
+
+@functools.lru_cache(maxsize=None)
+def _derived_payload():
+    from . import models
+    from .derivation import derive
+
+    return derive(models.ship_crane_payload())
 
 
 def simulate_trajectory(
@@ -316,16 +348,16 @@ def web_source_dir() -> Path:
 PAGE_FILES = ("src/index.html", "src/style.css", "dist/app.js")
 
 
-def generated_javascript() -> tuple[str, str]:
+def generated_javascript(model: str = MODEL_NAME) -> tuple[str, str]:
     """(global name, source) of the generated classic browser script of the model."""
     from .codegen import generate_source
 
-    files = generate_source(derived_model(), "js")
+    files = generate_source(derived_model(model), "js")
     classic = {name: text for name, text in files.items() if name.endswith(".js")}  # the ES module is .mjs
     if len(classic) != 1:
         raise WebViewError(f"code generation gave {sorted(files)}; expected one classic browser script (.js)")
     name, text = next(iter(classic.items()))
-    global_name = "MFM_" + MODEL_NAME
+    global_name = "MFM_" + model
     if global_name not in text:
         raise WebViewError(f"the generated script {name} does not define {global_name}")
     return global_name, text
@@ -355,6 +387,7 @@ def build_page(
     trajectory: str | os.PathLike | Mapping[str, Any] | None = None,
     dt: float = 0.01,
     filename: str = "index.html",
+    model: str = MODEL_NAME,
 ) -> Path:
     """Build the standalone page into ``out_dir`` and return the path of the HTML file.
 
@@ -363,12 +396,19 @@ def build_page(
     ``trajectory``: a JSON file from :func:`export_trajectory` (or its dict) embedded in the
     page, to compare with the page's own integration; the page then starts with the
     trajectory's parameters (``params`` that contradict them are refused). ``dt`` is the page's integration step (s).
+    ``model``: :data:`MODEL_NAME` (the default) or :data:`PAYLOAD_MODEL`, the ship–crane with a payload on
+    the rope from the boom tip (:func:`mfm_sym.models.ship_crane_payload`, its parameters
+    :func:`default_parameters`), drawn with its rope and payload; that page has no roll read-out (the
+    table is of the ship without payload) and takes no trajectory.
     """
+    _check_model(model)
     if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= 0.1):
         raise WebViewError(f"dt must be a number in (0, 0.1] s, got {dt!r}")
     if not filename.endswith(".html") or "/" in filename or "\\" in filename:
         raise WebViewError(f"filename must be a plain *.html name, got {filename!r}")
-    p = page_parameters(params)
+    p = page_parameters(params, model)
+    if model == PAYLOAD_MODEL and trajectory is not None:
+        raise WebViewError(f"a Python trajectory can be played on the {MODEL_NAME!r} page only, not on {model!r}")
     traj = None
     if trajectory is not None:
         traj = (_check_trajectory(dict(trajectory), "trajectory") if isinstance(trajectory, Mapping)
@@ -378,16 +418,19 @@ def build_page(
             raise WebViewError(f"params {', '.join(clash)} differ from the trajectory's; the page runs with the "
                                "trajectory's parameters, so give only the trajectory")
     files = _read_page_files()
-    global_name, model_js = generated_javascript()
+    global_name, model_js = generated_javascript(model)
+    geometry = dict(DISPLAY_GEOMETRY)
+    if model == PAYLOAD_MODEL:
+        geometry["payload_size"] = PAYLOAD_DISPLAY_SIZE
     config = {
-        "model": MODEL_NAME,
+        "model": model,
         "modelGlobal": global_name,
         "parameters": p,
         "parameterNotes": PARAMETER_NOTES,
-        "geometry": DISPLAY_GEOMETRY,
+        "geometry": geometry,
         "dt": float(dt),
         "trajectory": traj,
-        "rollTable": roll_table(p),
+        "rollTable": roll_table(p) if model == MODEL_NAME else None,
     }
     # JSON inside <script type="application/json">: "<" escaped, so no "</script>" can occur
     config_text = json.dumps(config, allow_nan=False, ensure_ascii=False, separators=(",", ":"))
@@ -473,6 +516,8 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("out_dir")
     b.add_argument("--trajectory", help="a JSON file from 'export' to embed and compare with")
     b.add_argument("--dt", type=float, default=0.01, help="the page's integration step, s (default 0.01)")
+    b.add_argument("--model", default=MODEL_NAME, choices=PAGE_MODELS,
+                   help=f"the model the page shows (default {MODEL_NAME}; {PAYLOAD_MODEL}: with a payload on the rope)")
     e = sub.add_parser("export", help="simulate in Python and write the trajectory JSON the page plays")
     e.add_argument("path")
     e.add_argument("--t-end", type=float, default=60.0, help="s (default 60)")
@@ -485,7 +530,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         params = _parse_assignments(args.set)
         if args.command == "build":
-            print(build_page(args.out_dir, params, trajectory=args.trajectory, dt=args.dt))
+            print(build_page(args.out_dir, params, trajectory=args.trajectory, dt=args.dt, model=args.model))
         else:
             print(export_trajectory(args.path, params, t_end=args.t_end, dt=args.dt, method=args.method))
     except WebViewError as err:

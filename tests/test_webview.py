@@ -398,3 +398,29 @@ def test_roll_table_grid_and_symmetry():
     assert not webview._mirror_symmetric({**held, "h2": 1.5})
     assert not webview._mirror_symmetric({**held, "h1": 4.0})
     assert webview.ROLL_TABLE_GMT[0] == 1.0 and webview.ROLL_TABLE_GMT[-1] == 15.0
+
+
+# ------------------------------------------------------------------ the payload page
+def test_payload_page_build(tmp_path, exported):
+    """webview.build_page(model=PAYLOAD_MODEL): the generated script of models.ship_crane_payload, its ready
+    parameters, the payload's drawing size and no roll table; a trajectory or an unknown model is refused."""
+    from mfm_sym import models
+
+    out = webview.build_page(tmp_path / "payload", model=webview.PAYLOAD_MODEL)
+    text = out.read_text(encoding="utf-8")
+    config = _config(text)
+    assert config["model"] == "ship_crane_payload" and config["modelGlobal"] == "MFM_ship_crane_payload"
+    assert "window.MFM_ship_crane_payload" in text and config["rollTable"] is None
+    assert config["parameters"] == models.ship_crane_payload_parameters()
+    assert config["parameters"]["L_rope"] == 10.0 and config["geometry"]["payload_size"] == 3.0
+    with pytest.raises(WebViewError, match="trajectory can be played on the 'ship_crane_at_sea' page only"):
+        webview.build_page(tmp_path / "bad", model=webview.PAYLOAD_MODEL, trajectory=exported[0])
+    with pytest.raises(WebViewError, match="one of the models ship_crane_at_sea, ship_crane_payload, not 'heavy_top'"):
+        webview.build_page(tmp_path / "bad", model="heavy_top")
+    with pytest.raises(WebViewError, match="parameter 'L_rope' must be positive"):
+        webview.page_parameters({"L_rope": 0.0}, model=webview.PAYLOAD_MODEL)
+    with pytest.raises(WebViewError, match="unknown parameter 'L_rope' for model 'ship_crane_at_sea'"):
+        webview.page_parameters({"L_rope": 5.0})
+    assert not (tmp_path / "bad").exists()
+    assert webview.main(["build", str(tmp_path / "cli"), "--model", "ship_crane_payload", "--set", "L_rope=12"]) == 0
+    assert _config((tmp_path / "cli" / "index.html").read_text(encoding="utf-8"))["parameters"]["L_rope"] == 12.0

@@ -51,7 +51,7 @@ def built(tmp_path_factory):
                                           record_every=5)
     plain = webview.build_page(root / "plain")
     embedded = webview.build_page(root / "embedded", trajectory=traj_path)
-    return {"plain": plain, "embedded": embedded, "trajectory": traj_path}
+    return {"plain": plain, "embedded": embedded, "trajectory": traj_path, "root": root}
 
 
 @pytest.fixture(scope="module")
@@ -438,3 +438,42 @@ def test_control_panel_restarts_with_new_parameters(browser, built):
                                         e.dispatchEvent(new Event('change')); })()""")
     assert "boom amplitude" in browser.evaluate(session, "document.getElementById('A_deg-msg').textContent")
     assert abs(browser.evaluate(session, "window.mfmTest.parameters()")["A"] - math.radians(20)) < 1e-15
+
+
+def test_payload_page_draws_the_payload_where_python_simulates_it(browser, built):
+    """The page of models.ship_crane_payload draws the rope and the payload; its payload's centre of mass,
+    read from the drawn scene, is where Python's simulation puts it (lie-rk4, the same Δt), to 1e-9 m at
+    three times. Python's position is composed by hand, Eq. 8: x^(1) + R^(1)(h + R3(φ)(d + R2(ξ)(c + b
+    + R^(4/3)(0, 0, −L_r))))."""
+    from mfm_sym.lie.numeric import rot2, rot3
+    from mfm_sym.simulation import simulate
+
+    page = webview.build_page(built["root"] / "payload", model=webview.PAYLOAD_MODEL)
+    session = _open_ready(browser, page.as_uri())
+    assert browser.evaluate(session, "window.mfmTest.parameterNames").count("L_rope") == 1
+    assert "payload" in browser.evaluate(session, "document.querySelector('#panel h1').textContent")
+    p = webview.page_parameters(model=webview.PAYLOAD_MODEL)
+    run = simulate(webview.derived_model(webview.PAYLOAD_MODEL), t_end=6.0, dt=0.01, method="lie-rk4", parameters=p,
+                   energy=False, record_every=100)
+    vec = lambda name: np.array([p[name + "1"], p[name + "2"], p[name + "3"]])
+    phi = run.prescribed[:, run.prescribed_names.index("phi"), 0]
+    xi = run.prescribed[:, run.prescribed_names.index("xi"), 0]
+    R1, R43 = run.R("ship"), run.R("payload")
+    moved = 0.0
+    for t in (4.0, 6.0, 2.0):  # the screenshot at t = 2 s: the payload hangs on the camera's side
+        k = int(np.argmin(np.abs(run.t - t)))
+        assert abs(run.t[k] - t) < 1e-9
+        boom = rot3(phi[k]) @ rot2(xi[k])
+        expected = run.q[k, :3] + R1[k] @ (vec("h") + rot3(phi[k]) @ vec("d")
+                                            + boom @ (vec("c") + vec("b") + R43[k] @ np.array([0.0, 0.0, -p["L_rope"]])))
+        browser.evaluate(session, f"window.mfmTest.seek({t})")
+        drawn = browser.evaluate(session, "window.mfmTest.drawnPayload()")
+        assert abs(drawn["t"] - t) < 1e-9
+        np.testing.assert_allclose(drawn["x"], expected, rtol=0, atol=1e-9)
+        moved = max(moved, np.linalg.norm(R43[k] - np.eye(3)))
+    assert moved > 0.05  # the payload really swings relative to the boom
+    assert browser.evaluate(session, "document.getElementById('roll-line').hidden")  # the table is of the ship alone
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / "webview_ship_crane_payload.png").write_bytes(base64.b64decode(shot))
+    assert browser.problems(session) == []

@@ -58,10 +58,10 @@ export function parameterVector(api, values) {
   });
 }
 
-/** The ship at rest: x^(1) = 0, R^(1) = I, all velocities zero. */
+/** At rest: x^(1) = 0, every rotation (R^(1), and R^(4/3) of a payload) I, all velocities zero. */
 export function initialState(api) {
   const s = new Array(api.nq + api.nu).fill(0);
-  for (const n of ["R1_11", "R1_22", "R1_33"]) s[api.index(n)] = 1;
+  api.coordinates.forEach((n, i) => { if (/^R\d+_(11|22|33)$/.test(n)) s[i] = 1; });
   return s;
 }
 
@@ -115,6 +115,12 @@ export class Simulation {
   R() {
     const i = this.api.index("R1_11");
     return this.state.slice(i, i + 9);
+  }
+
+  /** R^(4/3) of the payload relative to the boom (row-major), or null for a model without one. */
+  payloadR() {
+    const i = this.api.coordinates.indexOf("R4_11");
+    return i < 0 ? null : this.state.slice(i, i + 9);
   }
 
   /** [roll, pitch, yaw] of R^(1), from the generated rollPitchYaw. */

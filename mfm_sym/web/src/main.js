@@ -22,8 +22,12 @@ function start() {
   const defaults = { ...config.parameters };
   const sim = new Simulation(api, defaults, config.dt);
   const view = createScene($("view"), { ...config.geometry, h: [defaults.h1, defaults.h2, defaults.h3],
-    d: [defaults.d1, defaults.d2, defaults.d3], c: [defaults.c1, defaults.c2, defaults.c3] });
+    d: [defaults.d1, defaults.d2, defaults.d3], c: [defaults.c1, defaults.c2, defaults.c3],
+    b: [defaults.b1, defaults.b2, defaults.b3], L_rope: defaults.L_rope });
   const plot = new AnglePlot($("plot"));
+  if (config.model === "ship_crane_payload") {
+    document.querySelector("#panel h1").textContent = "Ship and crane at sea, a payload on the rope";
+  }
   let trajectory = null;
   let playing = true;
   let simTarget = 0;
@@ -98,6 +102,7 @@ function start() {
     const bow = readout(p, 0, 0);
     const T = bow ? bow.natural_period : NaN;
     const loads = excitationPeriods(p);
+    $("roll-line").hidden = !config.rollTable; // tabulated for the ship without payload only
     $("roll-period").textContent = bow ? T.toFixed(2) : (p.hs === 1 ? "–" : "none (no restoring)");
     $("roll-damping").textContent = bow ? bow.damping_ratio.toFixed(3) : "–";
     const lines = [["slewing", loads.slewing], ["luffing", loads.luffing], ["T/2", loads.luffing_harmonic],
@@ -190,7 +195,7 @@ function start() {
   function update() {
     const angles = sim.angles();
     const j = sim.joints();
-    poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi);
+    poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi, sim.payloadR());
     showRollNow(sim.params, j);
     $("t-js").textContent = sim.t.toFixed(2);
     ["roll", "pitch", "yaw"].forEach((n, i) => { $(`${n}-js`).textContent = fmt(angles[i]); });
@@ -279,6 +284,13 @@ function start() {
       const v = new view.THREE.Vector3().setFromMatrixPosition(view.ship.root.matrixWorld).project(view.camera);
       const r = view.renderer.domElement.getBoundingClientRect();
       return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+    },
+    /** Where the payload's centre of mass is drawn (inertial, m; null without a payload) and the time. */
+    drawnPayload() {
+      if (!view.ship.payloadCM) return null;
+      view.scene.updateMatrixWorld(true);
+      const v = new view.THREE.Vector3().setFromMatrixPosition(view.ship.payloadCM.matrixWorld);
+      return { t: sim.t, x: [v.x, v.y, v.z] };
     },
     pause() { playing = false; },
     play() { playing = true; },

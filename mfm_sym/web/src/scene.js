@@ -167,11 +167,31 @@ export function buildShip(g, ghost) {
   cm.position.set(g.c[0], g.c[1], g.c[2]);
   hinge.add(cm);
   if (!ghost) cm.add(triad(FRAME_COLOURS.boom, 5));
-  return { root, crane, hinge };
+  if (!g.payload_size) return { root, crane, hinge, payload: null };
+
+  // payload (body 4): a ball joint at the boom tip b from the boom's CM (boom frame), turned by R^(4/3);
+  // the rope along -e3 of the payload frame to the payload's CM, L_rope below the tip
+  const tip = new THREE.Group();
+  tip.position.set(g.c[0] + g.b[0], g.c[1] + g.b[1], g.c[2] + g.b[2]);
+  hinge.add(tip);
+  const payload = new THREE.Group();
+  payload.matrixAutoUpdate = false;
+  tip.add(payload);
+  const rope = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(0, 0, 0),
+    new THREE.Vector3(0, 0, -g.L_rope)]), new THREE.LineBasicMaterial({ color: 0x222222 }));
+  payload.add(rope);
+  const payloadCM = new THREE.Group();
+  payloadCM.position.set(0, 0, -g.L_rope);
+  payload.add(payloadCM);
+  const s = g.payload_size;
+  payloadCM.add(solid(new THREE.BoxGeometry(s, s, s), 0xc0392b));
+  if (!ghost) payloadCM.add(triad(0x7a1fa2, 3.5));
+  return { root, crane, hinge, payload, payloadCM };
 }
 
-/** Place a ship: position x^(1), rotation R^(1) (row-major, body → inertial), crane angle φ, boom angle ξ. */
-export function poseShip(ship, x, R, phi, xi) {
+/** Place a ship: position x^(1), rotation R^(1) (row-major, body → inertial), crane angle φ, boom angle ξ
+ * and, for a payload, R^(4/3) (row-major, payload → boom). */
+export function poseShip(ship, x, R, phi, xi, R43) {
   const m = new THREE.Matrix4().set(
     R[0], R[1], R[2], x[0],
     R[3], R[4], R[5], x[1],
@@ -183,6 +203,10 @@ export function poseShip(ship, x, R, phi, xi) {
   ship.root.matrixWorldNeedsUpdate = true;
   ship.crane.rotation.set(0, 0, phi);
   ship.hinge.rotation.set(0, xi, 0);
+  if (ship.payload && R43) {
+    ship.payload.matrix.set(R43[0], R43[1], R43[2], 0, R43[3], R43[4], R43[5], 0, R43[6], R43[7], R43[8], 0, 0, 0, 0, 1);
+    ship.payload.matrixWorldNeedsUpdate = true;
+  }
 }
 
 export function resize(view, container) {
