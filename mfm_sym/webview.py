@@ -14,6 +14,10 @@ Node.js nor a network: the page's code and three.js come bundled inside the pack
 of the same model and writes it as JSON; the page plays it next to its own integration
 (button "Load Python trajectory", or ``build_page(..., trajectory=...)`` to embed one).
 
+The page's roll read-out is :func:`mfm_sym.thesis.roll_mode.roll_readout`, tabulated by
+:func:`roll_table` and interpolated in the page. ``build_page(..., model=PAYLOAD_MODEL)`` builds the
+page of :func:`mfm_sym.models.ship_crane_payload` instead, with the rope and the payload drawn.
+
 The model is :func:`mfm_sym.models.ship_crane_at_sea`. Units are tonne, metre, second
 throughout (force kN, moment kN·m, inertia t·m²). :data:`DEFAULT_PARAMETERS` are those of
 :func:`mfm_sym.thesis.beyond.afloat_parameters` (the book's chapter 13), one parameter set for
