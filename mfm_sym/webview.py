@@ -64,6 +64,8 @@ __all__ = [
     "generated_javascript",
     "build_page",
     "embed_html",
+    "playback_run",
+    "build_playback_page",
     "EMBED_HEIGHT",
     "web_source_dir",
     "PAGE_FILES",
@@ -436,6 +438,11 @@ def build_page(
         "trajectory": traj,
         "rollTable": roll_table(p) if model == MODEL_NAME else None,
     }
+    return _write_page(out_dir, filename, files, config, model_js)
+
+
+def _write_page(out_dir, filename: str, files: Mapping[str, str], config: Mapping[str, Any], model_js: str) -> Path:
+    """The template with the stylesheet, ``config`` (JSON), the model script and the bundle inlined."""
     # JSON inside <script type="application/json">: "<" escaped, so no "</script>" can occur
     config_text = json.dumps(config, allow_nan=False, ensure_ascii=False, separators=(",", ":"))
     config_text = config_text.replace("<", "\\u003c")
@@ -453,6 +460,62 @@ def build_page(
     target = out / filename
     target.write_text(page, encoding="utf-8")
     return target
+
+
+def playback_run(run: Any, label: str | None = None, offset: float = 0.0) -> dict[str, Any]:
+    """A recorded run of the ship–crane (an object with ``t``, ``q``, ``coordinates`` holding x1_*, R1_*,
+    ``phi`` and ``xi``, and ``label``: e.g. a :class:`mfm_sym.thesis.least_roll.SlewRun`) as the playback
+    page draws it: ``t``, ``x``, ``R`` (row-major), ``roll``, ``pitch``, ``yaw`` (R = R3(yaw) R2(pitch) R1(roll)),
+    ``phi``, ``xi``, ``label`` and ``offset`` (m along e2, where the page draws it)."""
+    names = list(getattr(run, "coordinates", ()))
+    missing = [n for n in ("x1_1", "x1_2", "x1_3", "R1_11", "phi", "xi") if n not in names]
+    if missing:
+        raise WebViewError(f"playback_run: the run has no coordinates {', '.join(missing)}")
+    q, t = np.asarray(run.q, dtype=float), np.asarray(run.t, dtype=float)
+    if q.ndim != 2 or q.shape != (len(t), len(names)) or len(t) < 2 or np.any(np.diff(t) <= 0):
+        raise WebViewError("playback_run: t must increase and q have one row of the coordinates per time")
+    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(t))):
+        raise WebViewError("playback_run: the run has non-finite values")
+    i = names.index("R1_11")
+    R = q[:, i:i + 9]
+    return {"label": str(label if label is not None else getattr(run, "label", "run")), "offset": float(offset),
+            "t": t.tolist(), "x": q[:, [names.index(f"x1_{k}") for k in (1, 2, 3)]].tolist(), "R": R.tolist(),
+            "roll": np.arctan2(R[:, 7], R[:, 8]).tolist(), "pitch": np.arcsin(np.clip(-R[:, 6], -1, 1)).tolist(),
+            "yaw": np.arctan2(R[:, 3], R[:, 0]).tolist(),
+            "phi": q[:, names.index("phi")].tolist(), "xi": q[:, names.index("xi")].tolist()}
+
+
+def build_playback_page(
+    out_dir: str | os.PathLike,
+    runs: Any,
+    *,
+    title: str = "Two crane slews side by side",
+    description: str = "",
+    separation: float = 64.0,
+    exaggeration: int = 1,
+    filename: str = "slews.html",
+) -> Path:
+    """A page that plays one or two recorded runs of the ship–crane side by side (no integration in
+    the page): ``runs`` as :func:`playback_run` takes them (e.g. the constant-rate and the least-roll
+    slew of :mod:`mfm_sym.thesis.least_roll`), drawn ``separation`` metres apart along e2, the first
+    to starboard. The panel shows both runs' roll, pitch and yaw and their difference, and the plot
+    the first run's angles (solid) and the second's (dashed); the roll and pitch can be drawn exaggerated
+    (``exaggeration``: 1, 10, 30 or 100 to start with; the drawing only, the read-outs are the runs')."""
+    runs = list(runs)
+    if not 1 <= len(runs) <= 2:
+        raise WebViewError(f"build_playback_page: give one or two runs, got {len(runs)}")
+    if not filename.endswith(".html") or "/" in filename or "\\" in filename:
+        raise WebViewError(f"filename must be a plain *.html name, got {filename!r}")
+    if not (isinstance(separation, (int, float)) and math.isfinite(separation) and separation >= 0):
+        raise WebViewError(f"separation must be a distance in metres, got {separation!r}")
+    if exaggeration not in (1, 10, 30, 100):
+        raise WebViewError(f"exaggeration must be 1, 10, 30 or 100, got {exaggeration!r}")
+    offsets = [-separation / 2, separation / 2] if len(runs) == 2 else [0.0]
+    data = [playback_run(r, offset=o) for r, o in zip(runs, offsets)]
+    files = _read_page_files()
+    config = {"model": MODEL_NAME, "parameters": default_parameters(), "geometry": dict(DISPLAY_GEOMETRY),
+              "playback": {"title": title, "description": description, "exaggeration": exaggeration, "runs": data}}
+    return _write_page(out_dir, filename, files, config, "// a playback page: no model script")
 
 
 #: Height (CSS px) of the page embedded in the book: the scene and the panel's controls, period

@@ -424,3 +424,54 @@ def test_payload_page_build(tmp_path, exported):
     assert not (tmp_path / "bad").exists()
     assert webview.main(["build", str(tmp_path / "cli"), "--model", "ship_crane_payload", "--set", "L_rope=12"]) == 0
     assert _config((tmp_path / "cli" / "index.html").read_text(encoding="utf-8"))["parameters"]["L_rope"] == 12.0
+
+
+# ------------------------------------------------------------------ the playback page (two slews side by side)
+class _Run:
+    """A recorded run as mfm_sym.thesis.least_roll.SlewRun holds one (t, q, coordinates, label)."""
+
+    coordinates = ("x1_1", "x1_2", "x1_3", "R1_11", "R1_12", "R1_13", "R1_21", "R1_22", "R1_23", "R1_31", "R1_32",
+                   "R1_33", "phi", "xi")
+
+    def __init__(self, label, rate, roll_amplitude):
+        from mfm_sym.lie.numeric import rot1, rot2, rot3
+
+        self.label, self.t = label, np.linspace(0.0, 10.0, 101)
+        rows = []
+        for t in self.t:
+            roll, pitch, yaw = roll_amplitude * math.sin(1.3 * t), 0.002 * math.cos(0.7 * t), 0.001 * t
+            R = rot3(yaw) @ rot2(pitch) @ rot1(roll)
+            rows.append([0.01 * t, -0.02 * t, 0.05 * math.sin(t), *R.ravel(), rate * t, 0.1])
+        self.q = np.array(rows)
+
+
+def synthetic_runs():
+    return [_Run("constant rate", 0.15, 0.01), _Run("least roll", 0.12, 0.002)]
+
+
+def test_playback_run_and_page(tmp_path):
+    runs = synthetic_runs()
+    data = webview.playback_run(runs[0], offset=-5.0)
+    assert data["label"] == "constant rate" and data["offset"] == -5.0 and len(data["t"]) == 101
+    np.testing.assert_allclose(data["roll"], 0.01 * np.sin(1.3 * runs[0].t), atol=1e-14)
+    np.testing.assert_allclose(data["pitch"], 0.002 * np.cos(0.7 * runs[0].t), atol=1e-14)
+    np.testing.assert_allclose(data["yaw"], 0.001 * runs[0].t, atol=1e-14)
+    np.testing.assert_allclose(data["phi"], 0.15 * runs[0].t, atol=1e-14)
+    out = webview.build_playback_page(tmp_path / "site", runs, title="Two slews", separation=60.0)
+    config = _config(out.read_text(encoding="utf-8"))
+    assert out.name == "slews.html" and config["playback"]["title"] == "Two slews"
+    assert [r["offset"] for r in config["playback"]["runs"]] == [-30.0, 30.0]
+    assert "window.MFM_" not in out.read_text(encoding="utf-8")  # nothing is integrated on this page
+    bad = _Run("bad", 0.1, 0.0)
+    bad.coordinates = bad.coordinates[:-1]
+    with pytest.raises(WebViewError, match="has no coordinates xi"):
+        webview.playback_run(bad)
+    bad = _Run("bad", 0.1, 0.0)
+    bad.t = bad.t[::-1].copy()
+    with pytest.raises(WebViewError, match="t must increase"):
+        webview.playback_run(bad)
+    with pytest.raises(WebViewError, match="exaggeration must be 1, 10, 30 or 100"):
+        webview.build_playback_page(tmp_path / "x", runs, exaggeration=5)
+    with pytest.raises(WebViewError, match="one or two runs, got 3"):
+        webview.build_playback_page(tmp_path / "x", runs + runs[:1])
+    assert not (tmp_path / "x").exists()

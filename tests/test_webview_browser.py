@@ -477,3 +477,46 @@ def test_payload_page_draws_the_payload_where_python_simulates_it(browser, built
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     (SCREENSHOTS / "webview_ship_crane_payload.png").write_bytes(base64.b64decode(shot))
     assert browser.problems(session) == []
+
+
+def test_playback_page_draws_the_recorded_runs(browser, built):
+    """webview.build_playback_page: two recorded runs side by side, each ship drawn at its run's x^(1) (shifted
+    along e2) and R^(1), its boom hinge at x^(1) + R^(1)(h + R3(φ) d) and turned by R^(1) R3(φ) R2(ξ), exactly
+    at the samples (1e-12); the read-outs are the runs' angles; exaggeration changes the drawing only."""
+    from mfm_sym.lie.numeric import rot2, rot3
+    from test_webview import synthetic_runs
+
+    runs = synthetic_runs()
+    page = webview.build_playback_page(built["root"] / "slews", runs, description="two test runs")
+    session = _open_ready(browser, page.as_uri())
+    assert browser.evaluate(session, "window.mfmTest.labels") == ["constant rate", "least roll"]
+    p = webview.page_parameters()
+    h, d = np.array([p["h1"], p["h2"], p["h3"]]), np.array([p["d1"], p["d2"], p["d3"]])
+    for k in (0, 37, 100):
+        t = float(runs[0].t[k])
+        drawn = browser.evaluate(session, f"window.mfmTest.seek({t!r})")
+        for run, offset, got in zip(runs, (-32.0, 32.0), drawn):
+            x, R, phi, xi = run.q[k, :3], run.q[k, 3:12].reshape(3, 3), run.q[k, 12], run.q[k, 13]
+            base = x + np.array([0.0, offset, 0.0])
+            np.testing.assert_allclose(got["ship"], base, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(np.reshape(got["R"], (3, 3)), R, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(got["hinge"], base + R @ (h + rot3(phi) @ d), rtol=0, atol=1e-12)
+            np.testing.assert_allclose(np.reshape(got["boomR"], (3, 3)), R @ rot3(phi) @ rot2(xi), rtol=0, atol=1e-12)
+        shown = browser.evaluate(session, "window.mfmTest.readouts()")
+        roll_a, roll_b = (math.degrees(math.atan2(r.q[k, 10], r.q[k, 11])) for r in runs)
+        assert shown["roll"]["a"] == f"{roll_a:.4f}" and shown["roll"]["b"] == f"{roll_b:.4f}"
+    browser.evaluate(session, """(() => { const e = document.getElementById('exaggerate'); e.value = '10';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    k = 37
+    drawn = browser.evaluate(session, f"window.mfmTest.seek({float(runs[0].t[k])!r})")
+    R_drawn = np.reshape(drawn[0]["R"], (3, 3))
+    roll = math.atan2(runs[0].q[k, 10], runs[0].q[k, 11])
+    assert abs(math.atan2(R_drawn[2, 1], R_drawn[2, 2]) - 10 * roll) < 1e-12  # drawn ten times the roll
+    shown = browser.evaluate(session, "window.mfmTest.readouts()")
+    assert shown["roll"]["a"] == f"{math.degrees(roll):.4f}"  # the read-out is the run's
+    assert browser.evaluate(session, "document.getElementById('playback-info').textContent") == "two test runs"
+    time.sleep(0.3)
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / "webview_playback.png").write_bytes(base64.b64decode(shot))
+    assert browser.problems(session) == []

@@ -3,6 +3,7 @@
 import { createScene, buildShip, poseShip, resize } from "./scene.js";
 import { AnglePlot } from "./plot.js";
 import { adaptModel, excitationPeriods, Simulation, simulateHeadless } from "./engine.js";
+import { startPlayback } from "./playback.js";
 import { rollReadout } from "./rolltable.js";
 import { checkTrajectory, sampleTrajectory } from "./trajectory.js";
 
@@ -18,6 +19,7 @@ function showError(err) {
 
 function start() {
   const config = JSON.parse($("mfm-config").textContent);
+  if (config.playback) { startPlayback(config); return; } // recorded runs only, no integration
   const api = adaptModel(window[config.modelGlobal], config.model);
   const defaults = { ...config.parameters };
   const sim = new Simulation(api, defaults, config.dt);
