@@ -17,6 +17,8 @@ of the same model and writes it as JSON; the page plays it next to its own integ
 The page's roll read-out is :func:`mfm_sym.thesis.roll_mode.roll_readout`, tabulated by
 :func:`roll_table` and interpolated in the page. ``build_page(..., model=PAYLOAD_MODEL)`` builds the
 page of :func:`mfm_sym.models.ship_crane_payload` instead, with the rope and the payload drawn.
+:func:`build_playback_page` plays recorded runs side by side instead of integrating (the crane
+slews of :mod:`mfm_sym.thesis.least_roll`).
 
 The model is :func:`mfm_sym.models.ship_crane_at_sea`. Units are tonne, metre, second
 throughout (force kN, moment kN·m, inertia t·m²). :data:`DEFAULT_PARAMETERS` are those of
