@@ -226,6 +226,10 @@ def test_natural_roll_period_readout_and_gmt_slider(browser, built):
     for key, value in beyond.excitation_periods(webview.page_parameters()).items():
         assert abs(shown["loads"][key] - value) < 1e-12 * value, key
     assert browser.evaluate(session, "document.getElementById('resonance').textContent") == ""
+    # the payload's and the playback page's controls are not shown on this page
+    for hidden in ("L_rope-row", "playback-controls", "playback-info"):
+        assert browser.evaluate(session, f"document.getElementById('{hidden}').getBoundingClientRect().height") == 0
+    assert browser.evaluate(session, "document.getElementById('roll-line').getBoundingClientRect().height") > 0
     browser.evaluate(session, """(() => { const r = document.getElementById('GMt_range'); r.value = '3.7';
                                         r.dispatchEvent(new Event('input')); r.dispatchEvent(new Event('change')); })()""")
     assert browser.evaluate(session, "window.mfmTest.parameters()")["GMt"] == 3.7
@@ -472,7 +476,16 @@ def test_payload_page_draws_the_payload_where_python_simulates_it(browser, built
         np.testing.assert_allclose(drawn["x"], expected, rtol=0, atol=1e-9)
         moved = max(moved, np.linalg.norm(R43[k] - np.eye(3)))
     assert moved > 0.05  # the payload really swings relative to the boom
-    assert browser.evaluate(session, "document.getElementById('roll-line').hidden")  # the table is of the ship alone
+    assert browser.evaluate(session, "document.getElementById('roll-line').getBoundingClientRect().height") == 0
+    assert browser.evaluate(session, "document.getElementById('L_rope-row').getBoundingClientRect().height") > 0
+    # a longer rope: the page restarts with it and draws the payload L_r below the tip
+    browser.evaluate(session, """(() => { const e = document.getElementById('L_rope'); e.value = '16';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "window.mfmTest.parameters()")["L_rope"] == 16.0
+    browser.evaluate(session, "window.mfmTest.seek(0)")
+    at_rest = run.q[0, :3] + R1[0] @ (vec("h") + rot3(phi[0]) @ vec("d") + rot3(phi[0]) @ rot2(xi[0])
+                                       @ (vec("c") + vec("b") + np.array([0.0, 0.0, -16.0])))
+    np.testing.assert_allclose(browser.evaluate(session, "window.mfmTest.drawnPayload()")["x"], at_rest, rtol=0, atol=1e-12)
     shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     (SCREENSHOTS / "webview_ship_crane_payload.png").write_bytes(base64.b64decode(shot))

@@ -1,6 +1,6 @@
 // The page: scene, control panel, read-outs, plot, Python trajectory playback and the test hook.
 
-import { createScene, buildShip, poseShip, resize } from "./scene.js";
+import { createScene, buildShip, poseShip, resize, setRopeLength } from "./scene.js";
 import { AnglePlot } from "./plot.js";
 import { adaptModel, excitationPeriods, Simulation, simulateHeadless } from "./engine.js";
 import { startPlayback } from "./playback.js";
@@ -72,6 +72,12 @@ function start() {
            set: (p, v) => { p.GMt = v; } },
   };
   const inputs = { phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), GMt: $("GMt"), hs: $("hs") };
+  if (api.parameters.includes("L_rope")) { // the payload's rope (models.ship_crane_payload)
+    fields.L_rope = { label: "rope length", lo: 1, hi: 30, unit: "m", get: (p) => p.L_rope,
+                      set: (p, v) => { p.L_rope = v; } };
+    inputs.L_rope = $("L_rope");
+    $("L_rope-row").hidden = false;
+  }
   function showParameters(p) {
     inputs.phi_rate.value = +p.phi_rate.toFixed(4);
     inputs.A_deg.value = +(p.A * DEG).toFixed(3);
@@ -79,6 +85,7 @@ function start() {
     inputs.GMt.value = +p.GMt.toFixed(3);
     $("GMt_range").value = p.GMt;
     inputs.hs.checked = p.hs === 1;
+    if (inputs.L_rope) inputs.L_rope.value = +p.L_rope.toFixed(3);
     for (const id of Object.keys(fields)) markField(id, null);
   }
   function markField(id, message) {
@@ -123,6 +130,7 @@ function start() {
   }
   function restart(params) {
     sim.setParameters(params);
+    if (view.ship.payload) setRopeLength(view.ship, sim.params.L_rope);
     simTarget = 0;
     plot.clear();
     plot.setReference(trajectory);

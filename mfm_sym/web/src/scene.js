@@ -186,7 +186,7 @@ export function buildShip(g, ghost) {
   const s = g.payload_size;
   payloadCM.add(solid(new THREE.BoxGeometry(s, s, s), 0xc0392b));
   if (!ghost) payloadCM.add(triad(0x7a1fa2, 3.5));
-  return { root, crane, hinge, payload, payloadCM };
+  return { root, crane, hinge, payload, payloadCM, rope };
 }
 
 /** Place a ship: position x^(1), rotation R^(1) (row-major, body → inertial), crane angle φ, boom angle ξ
@@ -207,6 +207,15 @@ export function poseShip(ship, x, R, phi, xi, R43) {
     ship.payload.matrix.set(R43[0], R43[1], R43[2], 0, R43[3], R43[4], R43[5], 0, R43[6], R43[7], R43[8], 0, 0, 0, 0, 1);
     ship.payload.matrixWorldNeedsUpdate = true;
   }
+}
+
+/** Redraw a payload's rope for the length L (m): the rope from the tip to the payload's CM, L below it. */
+export function setRopeLength(ship, L) {
+  const points = ship.rope.geometry.attributes.position;
+  points.setXYZ(1, 0, 0, -L);
+  points.needsUpdate = true;
+  ship.rope.geometry.computeBoundingSphere();
+  ship.payloadCM.position.set(0, 0, -L);
 }
 
 export function resize(view, container) {
