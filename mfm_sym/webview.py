@@ -89,7 +89,8 @@ class WebViewError(RuntimeError):
 # ------------------------------------------------------------------------------ parameters
 # One parameter set for the page and chapter 13: mfm_sym.thesis.beyond.afloat_parameters (the
 # thesis's box hull afloat, its hydrostatics, damping, crane and boom). The page only changes
-# the excitation, GMt and the restoring switch, and shows the natural roll period of the set.
+# the excitation, GMt and the restoring switch (and the payload page the rope length), and shows the
+# roll mode of the set (roll_table).
 
 #: Parameter values of the page and of :func:`export_trajectory` (tonne, metre, second): those of
 #: :func:`mfm_sym.thesis.beyond.afloat_parameters`, the values chapter 13 uses.
