@@ -14,6 +14,12 @@ Node.js nor a network: the page's code and three.js come bundled inside the pack
 of the same model and writes it as JSON; the page plays it next to its own integration
 (button "Load Python trajectory", or ``build_page(..., trajectory=...)`` to embed one).
 
+The page's roll read-out is :func:`mfm_sym.thesis.roll_mode.roll_readout`, tabulated by
+:func:`roll_table` and interpolated in the page. ``build_page(..., model=PAYLOAD_MODEL)`` builds the
+page of :func:`mfm_sym.models.ship_crane_payload` instead, with the rope and the payload drawn.
+:func:`build_playback_page` plays recorded runs side by side instead of integrating (the crane
+slews of :mod:`mfm_sym.thesis.least_roll`).
+
 The model is :func:`mfm_sym.models.ship_crane_at_sea`. Units are tonne, metre, second
 throughout (force kN, moment kN·m, inertia t·m²). :data:`DEFAULT_PARAMETERS` are those of
 :func:`mfm_sym.thesis.beyond.afloat_parameters` (the book's chapter 13), one parameter set for
@@ -22,6 +28,7 @@ both; :data:`PARAMETER_NOTES` says where each value comes from.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -41,8 +48,14 @@ __all__ = [
     "DEFAULT_PARAMETERS",
     "PARAMETER_NOTES",
     "DISPLAY_GEOMETRY",
+    "ROLL_TABLE_GMT",
+    "ROLL_TABLE_XI_MAX",
+    "ROLL_TABLE_TOLERANCE",
+    "roll_table",
     "TRAJECTORY_FORMAT",
     "WebViewError",
+    "PAGE_MODELS",
+    "PAYLOAD_MODEL",
     "default_parameters",
     "page_parameters",
     "derived_model",
@@ -53,6 +66,8 @@ __all__ = [
     "generated_javascript",
     "build_page",
     "embed_html",
+    "playback_run",
+    "build_playback_page",
     "EMBED_HEIGHT",
     "web_source_dir",
     "PAGE_FILES",
@@ -61,6 +76,10 @@ __all__ = [
 TRAJECTORY_FORMAT = "mfm_sym.webview.trajectory"
 _TRAJECTORY_VERSION = 1
 MODEL_NAME = "ship_crane_at_sea"
+#: The second page: :func:`mfm_sym.models.ship_crane_payload`, a payload on a rope from the boom tip.
+PAYLOAD_MODEL = "ship_crane_payload"
+#: The models a page can show.
+PAGE_MODELS = (MODEL_NAME, PAYLOAD_MODEL)
 
 
 class WebViewError(RuntimeError):
@@ -70,7 +89,8 @@ class WebViewError(RuntimeError):
 # ------------------------------------------------------------------------------ parameters
 # One parameter set for the page and chapter 13: mfm_sym.thesis.beyond.afloat_parameters (the
 # thesis's box hull afloat, its hydrostatics, damping, crane and boom). The page only changes
-# the excitation, GMt and the restoring switch, and shows the natural roll period of the set.
+# the excitation, GMt and the restoring switch (and the payload page the rope length), and shows the
+# roll mode of the set (roll_table).
 
 #: Parameter values of the page and of :func:`export_trajectory` (tonne, metre, second): those of
 #: :func:`mfm_sym.thesis.beyond.afloat_parameters`, the values chapter 13 uses.
@@ -87,24 +107,39 @@ DISPLAY_GEOMETRY: dict[str, float] = {
 }
 
 
-def default_parameters() -> dict[str, float]:
-    """A fresh copy of :data:`DEFAULT_PARAMETERS`."""
+def _check_model(model: str) -> str:
+    if model not in PAGE_MODELS:
+        raise WebViewError(f"the page shows one of the models {', '.join(PAGE_MODELS)}, not {model!r}")
+    return model
+
+
+#: Edge of the cube the payload page draws (m): the 3 m container of :data:`mfm_sym.models.PAYLOAD_DEFAULTS`.
+PAYLOAD_DISPLAY_SIZE = 3.0
+
+
+def default_parameters(model: str = MODEL_NAME) -> dict[str, float]:
+    """A fresh copy of :data:`DEFAULT_PARAMETERS`, or for the payload page
+    :func:`mfm_sym.models.ship_crane_payload_parameters` (the same ship, crane and boom, and the payload)."""
+    if _check_model(model) == PAYLOAD_MODEL:
+        from .models import ship_crane_payload_parameters
+
+        return ship_crane_payload_parameters()
     return dict(DEFAULT_PARAMETERS)
 
 
-def page_parameters(params: Mapping[str, Any] | None = None) -> dict[str, float]:
-    """:data:`DEFAULT_PARAMETERS` updated by ``params``, checked: known names, finite numbers,
-    positive masses of the ship and boom, positive boom period, ``hs`` 0 or 1."""
-    p = default_parameters()
+def page_parameters(params: Mapping[str, Any] | None = None, model: str = MODEL_NAME) -> dict[str, float]:
+    """:func:`default_parameters` of ``model`` updated by ``params``, checked: known names, finite numbers,
+    positive masses of the ship and boom (and payload, and rope length), positive boom period, ``hs`` 0 or 1."""
+    p = default_parameters(model)
     for name, value in (params or {}).items():
         if name not in p:
-            raise WebViewError(f"unknown parameter {name!r} for model {MODEL_NAME!r}; known: {', '.join(sorted(p))}")
+            raise WebViewError(f"unknown parameter {name!r} for model {model!r}; known: {', '.join(sorted(p))}")
         if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
             raise WebViewError(f"parameter {name!r}: {value!r} is not a number")
         if not math.isfinite(float(value)):
             raise WebViewError(f"parameter {name!r}: {value!r} is not finite")
         p[name] = float(value)
-    for name in ("m1", "m3", "T_boom", "J11", "J12", "J13"):
+    for name in ("m1", "m3", "T_boom", "J11", "J12", "J13") + (("m4", "L_rope") if model == PAYLOAD_MODEL else ()):
         if p[name] <= 0:
             raise WebViewError(f"parameter {name!r} must be positive, got {p[name]}")
     if p["hs"] not in (0.0, 1.0):
@@ -112,11 +147,100 @@ def page_parameters(params: Mapping[str, Any] | None = None) -> dict[str, float]
     return p
 
 
+# ------------------------------------------------------------------------------ roll read-out
+# The page's roll-period read-out is mfm_sym.thesis.roll_mode.roll_readout (the linearised roll mode
+# with the crane and boom held), tabulated here on a grid of the slew angle φ, the boom angle ξ and
+# GMt (the one parameter of the read-out the page lets the user change) and interpolated in the page
+# (src/rolltable.js): four-point Lagrange in each variable, exact at the grid points.
+
+#: GMt nodes of the table (m): the page's GMt range, denser where the heel of a soft ship bends |λ|²(GMt).
+ROLL_TABLE_GMT: tuple[float, ...] = (1.0, 1.125, 1.25, 1.375, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0, 5.0, 6.5, 8.0, 11.0, 15.0)
+#: The boom angles of the table span ±ROLL_TABLE_XI_MAX (rad), the page's largest boom amplitude (81°).
+ROLL_TABLE_XI_MAX: float = math.radians(81.0)
+_ROLL_TABLE_NXI = 13  # 13.5° apart
+_ROLL_TABLE_NPHI_QUARTER = 9  # 0 … 90°, 11.25° apart, when the ship and crane are mirror-symmetric
+_ROLL_TABLE_NPHI_CIRCLE = 32  # 0 … 360°, 11.25° apart, otherwise
+#: The interpolation error of the page's read-out against roll_readout between the grid points:
+#: relative on the periods, absolute on the damping ratio. Over 800 random (φ, ξ, GMt) of the default
+#: ship the largest errors were 5.0e-5 and 7.3e-6; these bounds leave a factor 2 of margin
+#: (tests/test_webview_browser.py checks them at random points; at the grid points the read-out is
+#: roll_readout's to round-off).
+ROLL_TABLE_TOLERANCE: dict[str, float] = {"period": 1e-4, "damping_ratio": 2e-5}
+
+
+def _held(params: Mapping[str, float]) -> dict[str, float]:
+    from .thesis.roll_mode import EXCITATION_PARAMETERS
+
+    return {k: float(v) for k, v in params.items() if k not in EXCITATION_PARAMETERS + ("GMt", "hs")}
+
+
+def _mirror_symmetric(held: Mapping[str, float]) -> bool:
+    """Whether the roll mode at φ equals that at −φ and at π − φ: the crane amidships on the centre line
+    and the boom in the crane's plane (h1 = h2 = d2 = c2 = 0; the hull is symmetric), confirmed at two points."""
+    from .thesis.roll_mode import roll_mode
+
+    if any(held.get(k, 0.0) != 0.0 for k in ("h1", "h2", "d2", "c2")):
+        return False
+    p = {**held, "hs": 1.0}
+    for phi, xi in ((0.4, 0.3), (1.1, -0.6)):
+        ref = roll_mode(phi, xi, p).eigenvalue
+        for mirrored in (-phi, math.pi - phi):
+            if abs(roll_mode(mirrored, xi, p).eigenvalue - ref) > 1e-9 * abs(ref):
+                return False
+    return True
+
+
+@functools.lru_cache(maxsize=8)
+def _roll_table_cached(held_items: tuple[tuple[str, float], ...], gmt_nodes: tuple[float, ...]) -> str:
+    from .thesis.roll_mode import roll_readout_table
+
+    held = dict(held_items)
+    if _mirror_symmetric(held):
+        phis, symmetry = np.linspace(0.0, math.pi / 2, _ROLL_TABLE_NPHI_QUARTER), "quarter"
+    else:
+        phis, symmetry = 2 * math.pi * np.arange(_ROLL_TABLE_NPHI_CIRCLE) / _ROLL_TABLE_NPHI_CIRCLE, "circle"
+    xis = np.linspace(-ROLL_TABLE_XI_MAX, ROLL_TABLE_XI_MAX, _ROLL_TABLE_NXI)
+    values = roll_readout_table(phis, xis, gmt_nodes, held)
+    table = {"function": "mfm_sym.thesis.roll_mode.roll_readout", "phi_symmetry": symmetry,
+             "phi": phis.tolist(), "xi": xis.tolist(), "GMt": list(gmt_nodes), **values,
+             "tolerance": dict(ROLL_TABLE_TOLERANCE)}
+    return json.dumps(table, allow_nan=False)
+
+
+def roll_table(params: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The page's roll read-out table for the parameter set ``params`` (checked by :func:`page_parameters`).
+
+    :func:`mfm_sym.thesis.roll_mode.roll_readout_table` on φ (``phi``: 0 … π/2 with ``phi_symmetry``
+    ``"quarter"`` when the roll mode is the same at ±φ and π ± φ, else 0 … 2π, ``"circle"``), ξ
+    (``xi``: ±:data:`ROLL_TABLE_XI_MAX`) and GMt (``GMt``: :data:`ROLL_TABLE_GMT` and the GMt of ``params``),
+    with restoring on;
+    the other parameters are those of ``params``. Keys ``decay_rate`` (−Re λ, 1/s) and ``omega_n2``
+    (|λ|², 1/s²) hold the values, indexed [GMt][ξ][φ]; ``tolerance`` is :data:`ROLL_TABLE_TOLERANCE`.
+    Computed once per parameter set and process (a few seconds).
+    """
+    p = page_parameters(params)
+    nodes = set(ROLL_TABLE_GMT)
+    if ROLL_TABLE_GMT[0] < p["GMt"] < ROLL_TABLE_GMT[-1]:
+        nodes.add(p["GMt"])  # the page's starting value is a grid point: its first read-out is roll_readout's own
+    return json.loads(_roll_table_cached(tuple(sorted(_held(p).items())), tuple(sorted(nodes))))
+
+
 # ------------------------------------------------------------------------------ simulation
 
-def derived_model():
-    """``derive(ship_crane_at_sea())``, computed once per process (shared with :mod:`mfm_sym.thesis.beyond`)."""
+def derived_model(model: str = MODEL_NAME):
+    """``derive(ship_crane_at_sea())``, computed once per process (shared with :mod:`mfm_sym.thesis.beyond`),
+    or ``derive(ship_crane_payload())`` for ``model`` = :data:`PAYLOAD_MODEL`."""
+    if _check_model(model) == PAYLOAD_MODEL:
+        return _derived_payload()
     return derived_at_sea()
+
+
+@functools.lru_cache(maxsize=None)
+def _derived_payload():
+    from . import models
+    from .derivation import derive
+
+    return derive(models.ship_crane_payload())
 
 
 def simulate_trajectory(
@@ -233,16 +357,16 @@ def web_source_dir() -> Path:
 PAGE_FILES = ("src/index.html", "src/style.css", "dist/app.js")
 
 
-def generated_javascript() -> tuple[str, str]:
+def generated_javascript(model: str = MODEL_NAME) -> tuple[str, str]:
     """(global name, source) of the generated classic browser script of the model."""
     from .codegen import generate_source
 
-    files = generate_source(derived_model(), "js")
+    files = generate_source(derived_model(model), "js")
     classic = {name: text for name, text in files.items() if name.endswith(".js")}  # the ES module is .mjs
     if len(classic) != 1:
         raise WebViewError(f"code generation gave {sorted(files)}; expected one classic browser script (.js)")
     name, text = next(iter(classic.items()))
-    global_name = "MFM_" + MODEL_NAME
+    global_name = "MFM_" + model
     if global_name not in text:
         raise WebViewError(f"the generated script {name} does not define {global_name}")
     return global_name, text
@@ -272,6 +396,7 @@ def build_page(
     trajectory: str | os.PathLike | Mapping[str, Any] | None = None,
     dt: float = 0.01,
     filename: str = "index.html",
+    model: str = MODEL_NAME,
 ) -> Path:
     """Build the standalone page into ``out_dir`` and return the path of the HTML file.
 
@@ -280,12 +405,19 @@ def build_page(
     ``trajectory``: a JSON file from :func:`export_trajectory` (or its dict) embedded in the
     page, to compare with the page's own integration; the page then starts with the
     trajectory's parameters (``params`` that contradict them are refused). ``dt`` is the page's integration step (s).
+    ``model``: :data:`MODEL_NAME` (the default) or :data:`PAYLOAD_MODEL`, the ship–crane with a payload on
+    the rope from the boom tip (:func:`mfm_sym.models.ship_crane_payload`, its parameters
+    :func:`default_parameters`), drawn with its rope and payload; that page has no roll read-out (the
+    table is of the ship without payload) and takes no trajectory.
     """
+    _check_model(model)
     if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= 0.1):
         raise WebViewError(f"dt must be a number in (0, 0.1] s, got {dt!r}")
     if not filename.endswith(".html") or "/" in filename or "\\" in filename:
         raise WebViewError(f"filename must be a plain *.html name, got {filename!r}")
-    p = page_parameters(params)
+    p = page_parameters(params, model)
+    if model == PAYLOAD_MODEL and trajectory is not None:
+        raise WebViewError(f"a Python trajectory can be played on the {MODEL_NAME!r} page only, not on {model!r}")
     traj = None
     if trajectory is not None:
         traj = (_check_trajectory(dict(trajectory), "trajectory") if isinstance(trajectory, Mapping)
@@ -295,16 +427,25 @@ def build_page(
             raise WebViewError(f"params {', '.join(clash)} differ from the trajectory's; the page runs with the "
                                "trajectory's parameters, so give only the trajectory")
     files = _read_page_files()
-    global_name, model_js = generated_javascript()
+    global_name, model_js = generated_javascript(model)
+    geometry = dict(DISPLAY_GEOMETRY)
+    if model == PAYLOAD_MODEL:
+        geometry["payload_size"] = PAYLOAD_DISPLAY_SIZE
     config = {
-        "model": MODEL_NAME,
+        "model": model,
         "modelGlobal": global_name,
         "parameters": p,
         "parameterNotes": PARAMETER_NOTES,
-        "geometry": DISPLAY_GEOMETRY,
+        "geometry": geometry,
         "dt": float(dt),
         "trajectory": traj,
+        "rollTable": roll_table(p) if model == MODEL_NAME else None,
     }
+    return _write_page(out_dir, filename, files, config, model_js)
+
+
+def _write_page(out_dir, filename: str, files: Mapping[str, str], config: Mapping[str, Any], model_js: str) -> Path:
+    """The template with the stylesheet, ``config`` (JSON), the model script and the bundle inlined."""
     # JSON inside <script type="application/json">: "<" escaped, so no "</script>" can occur
     config_text = json.dumps(config, allow_nan=False, ensure_ascii=False, separators=(",", ":"))
     config_text = config_text.replace("<", "\\u003c")
@@ -322,6 +463,62 @@ def build_page(
     target = out / filename
     target.write_text(page, encoding="utf-8")
     return target
+
+
+def playback_run(run: Any, label: str | None = None, offset: float = 0.0) -> dict[str, Any]:
+    """A recorded run of the ship–crane (an object with ``t``, ``q``, ``coordinates`` holding x1_*, R1_*,
+    ``phi`` and ``xi``, and ``label``: e.g. a :class:`mfm_sym.thesis.least_roll.SlewRun`) as the playback
+    page draws it: ``t``, ``x``, ``R`` (row-major), ``roll``, ``pitch``, ``yaw`` (R = R3(yaw) R2(pitch) R1(roll)),
+    ``phi``, ``xi``, ``label`` and ``offset`` (m along e2, where the page draws it)."""
+    names = list(getattr(run, "coordinates", ()))
+    missing = [n for n in ("x1_1", "x1_2", "x1_3", "R1_11", "phi", "xi") if n not in names]
+    if missing:
+        raise WebViewError(f"playback_run: the run has no coordinates {', '.join(missing)}")
+    q, t = np.asarray(run.q, dtype=float), np.asarray(run.t, dtype=float)
+    if q.ndim != 2 or q.shape != (len(t), len(names)) or len(t) < 2 or np.any(np.diff(t) <= 0):
+        raise WebViewError("playback_run: t must increase and q have one row of the coordinates per time")
+    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(t))):
+        raise WebViewError("playback_run: the run has non-finite values")
+    i = names.index("R1_11")
+    R = q[:, i:i + 9]
+    return {"label": str(label if label is not None else getattr(run, "label", "run")), "offset": float(offset),
+            "t": t.tolist(), "x": q[:, [names.index(f"x1_{k}") for k in (1, 2, 3)]].tolist(), "R": R.tolist(),
+            "roll": np.arctan2(R[:, 7], R[:, 8]).tolist(), "pitch": np.arcsin(np.clip(-R[:, 6], -1, 1)).tolist(),
+            "yaw": np.arctan2(R[:, 3], R[:, 0]).tolist(),
+            "phi": q[:, names.index("phi")].tolist(), "xi": q[:, names.index("xi")].tolist()}
+
+
+def build_playback_page(
+    out_dir: str | os.PathLike,
+    runs: Any,
+    *,
+    title: str = "Two crane slews side by side",
+    description: str = "",
+    separation: float = 64.0,
+    exaggeration: int = 1,
+    filename: str = "slews.html",
+) -> Path:
+    """A page that plays one or two recorded runs of the ship–crane side by side (no integration in
+    the page): ``runs`` as :func:`playback_run` takes them (e.g. the constant-rate and the least-roll
+    slew of :mod:`mfm_sym.thesis.least_roll`), drawn ``separation`` metres apart along e2, the first
+    to starboard. The panel shows both runs' roll, pitch and yaw and their difference, and the plot
+    the first run's angles (solid) and the second's (dashed); the roll and pitch can be drawn exaggerated
+    (``exaggeration``: 1, 10, 30 or 100 to start with; the drawing only, the read-outs are the runs')."""
+    runs = list(runs)
+    if not 1 <= len(runs) <= 2:
+        raise WebViewError(f"build_playback_page: give one or two runs, got {len(runs)}")
+    if not filename.endswith(".html") or "/" in filename or "\\" in filename:
+        raise WebViewError(f"filename must be a plain *.html name, got {filename!r}")
+    if not (isinstance(separation, (int, float)) and math.isfinite(separation) and separation >= 0):
+        raise WebViewError(f"separation must be a distance in metres, got {separation!r}")
+    if exaggeration not in (1, 10, 30, 100):
+        raise WebViewError(f"exaggeration must be 1, 10, 30 or 100, got {exaggeration!r}")
+    offsets = [-separation / 2, separation / 2] if len(runs) == 2 else [0.0]
+    data = [playback_run(r, offset=o) for r, o in zip(runs, offsets)]
+    files = _read_page_files()
+    config = {"model": MODEL_NAME, "parameters": default_parameters(), "geometry": dict(DISPLAY_GEOMETRY),
+              "playback": {"title": title, "description": description, "exaggeration": exaggeration, "runs": data}}
+    return _write_page(out_dir, filename, files, config, "// a playback page: no model script")
 
 
 #: Height (CSS px) of the page embedded in the book: the scene and the panel's controls, period
@@ -389,6 +586,8 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("out_dir")
     b.add_argument("--trajectory", help="a JSON file from 'export' to embed and compare with")
     b.add_argument("--dt", type=float, default=0.01, help="the page's integration step, s (default 0.01)")
+    b.add_argument("--model", default=MODEL_NAME, choices=PAGE_MODELS,
+                   help=f"the model the page shows (default {MODEL_NAME}; {PAYLOAD_MODEL}: with a payload on the rope)")
     e = sub.add_parser("export", help="simulate in Python and write the trajectory JSON the page plays")
     e.add_argument("path")
     e.add_argument("--t-end", type=float, default=60.0, help="s (default 60)")
@@ -401,7 +600,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         params = _parse_assignments(args.set)
         if args.command == "build":
-            print(build_page(args.out_dir, params, trajectory=args.trajectory, dt=args.dt))
+            print(build_page(args.out_dir, params, trajectory=args.trajectory, dt=args.dt, model=args.model))
         else:
             print(export_trajectory(args.path, params, t_end=args.t_end, dt=args.dt, method=args.method))
     except WebViewError as err:

@@ -51,7 +51,7 @@ def built(tmp_path_factory):
                                           record_every=5)
     plain = webview.build_page(root / "plain")
     embedded = webview.build_page(root / "embedded", trajectory=traj_path)
-    return {"plain": plain, "embedded": embedded, "trajectory": traj_path}
+    return {"plain": plain, "embedded": embedded, "trajectory": traj_path, "root": root}
 
 
 @pytest.fixture(scope="module")
@@ -212,23 +212,76 @@ def test_static_trim_under_a_still_boom(browser, built):
 
 
 def test_natural_roll_period_readout_and_gmt_slider(browser, built):
-    """The panel shows the natural roll period of mfm_sym.thesis.beyond.roll_natural_period and the load
-    periods; moving the GMt slider to 3.7 m restarts the run and flags the resonance with 2ω + φ̇."""
+    """The panel shows roll_readout's natural period and damping ratio (crane and boom along the bow, a
+    grid point of the page's table) and the load periods; moving the GMt slider to 3.7 m restarts the run,
+    changes the read-out and flags the resonance with 2ω + φ̇."""
     from mfm_sym.thesis import beyond
+    from mfm_sym.thesis.roll_mode import roll_readout
 
     session = _open_ready(browser, built["plain"].as_uri())
     shown = browser.evaluate(session, "window.mfmTest.periods()")
-    T_box = beyond.roll_natural_period(webview.page_parameters())
-    assert abs(shown["roll"] - T_box) < 1e-6 * T_box and shown["shown"] == f"{T_box:.2f}"
+    bow = roll_readout(webview.page_parameters())
+    assert abs(shown["roll"] - bow["natural_period"]) < 1e-12 and shown["shown"] == f"{bow['natural_period']:.2f}"
+    assert shown["damping"] == f"{bow['damping_ratio']:.3f}" and shown["now"] not in ("", "–")
     for key, value in beyond.excitation_periods(webview.page_parameters()).items():
         assert abs(shown["loads"][key] - value) < 1e-12 * value, key
     assert browser.evaluate(session, "document.getElementById('resonance').textContent") == ""
+    # the payload's and the playback page's controls are not shown on this page
+    for hidden in ("L_rope-row", "playback-controls", "playback-info"):
+        assert browser.evaluate(session, f"document.getElementById('{hidden}').getBoundingClientRect().height") == 0
+    assert browser.evaluate(session, "document.getElementById('roll-line').getBoundingClientRect().height") > 0
     browser.evaluate(session, """(() => { const r = document.getElementById('GMt_range'); r.value = '3.7';
                                         r.dispatchEvent(new Event('input')); r.dispatchEvent(new Event('change')); })()""")
     assert browser.evaluate(session, "window.mfmTest.parameters()")["GMt"] == 3.7
-    T = beyond.roll_natural_period(webview.page_parameters({"GMt": 3.7}))
-    assert browser.evaluate(session, "document.getElementById('roll-period').textContent") == f"{T:.2f}"
+    soft = roll_readout(webview.page_parameters({"GMt": 3.7}))
+    shown_soft = float(browser.evaluate(session, "document.getElementById('roll-period').textContent"))
+    assert abs(shown_soft - soft["natural_period"]) <= 0.005 + webview.ROLL_TABLE_TOLERANCE["period"] * soft["natural_period"]
     assert "2ω+φ̇" in browser.evaluate(session, "document.getElementById('resonance').textContent")
+    # the read-out at the angles of the moment: the table at the crane's φ and the boom's ξ now
+    c = browser.evaluate(session, "window.mfmTest.seek(7.3)")
+    now = roll_readout(webview.page_parameters({"GMt": 3.7}), c["joints"]["phi"], c["joints"]["xi"])
+    text = browser.evaluate(session, "document.getElementById('roll-now').textContent")
+    T_text, zeta_text = text.split(" s, ζ ")
+    tol = webview.ROLL_TABLE_TOLERANCE  # 3.7 m lies between the table's GMt nodes: interpolated
+    assert abs(float(T_text) - now["natural_period"]) <= 0.005 + tol["period"] * now["natural_period"], (text, now)
+    assert abs(float(zeta_text) - now["damping_ratio"]) <= 0.0005 + tol["damping_ratio"], (text, now)
+    # restoring off: no roll stiffness, no read-out
+    browser.evaluate(session, """(() => { const h = document.getElementById('hs'); h.checked = false;
+                                        h.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "document.getElementById('roll-period').textContent") == "none (no restoring)"
+    assert browser.problems(session) == []
+
+
+def test_roll_readout_table_is_roll_readout(browser, built):
+    """The page's read-out is mfm_sym.thesis.roll_mode.roll_readout: at the table's grid points to 1e-12 (the
+    periods in s, the damping ratio), between them (random φ over two turns, ξ within ±81°, GMt in the page's
+    range) within webview.ROLL_TABLE_TOLERANCE; nothing outside the table or with restoring off."""
+    from mfm_sym.thesis.roll_mode import roll_readout
+
+    session = _open_ready(browser, built["plain"].as_uri())
+    table = browser.evaluate(session, "window.mfmTest.rollTable()")
+    assert table == webview.roll_table() and table["phi_symmetry"] == "quarter"
+    assert webview.page_parameters()["GMt"] in table["GMt"]  # the page's starting GMt is a grid point
+    lo, hi = (float(browser.evaluate(session, f"document.getElementById('GMt').{a}")) for a in ("min", "max"))
+    assert (table["GMt"][0], table["GMt"][-1]) == (lo, hi)  # the table covers the field's range
+    p = webview.page_parameters()
+    ph, xi, G = table["phi"], table["xi"], table["GMt"]
+    nodes = [(ph[0], xi[0], G[0]), (ph[-1], xi[-1], G[-1]), (ph[3], xi[6], G[7]), (ph[8], xi[2], G[1]),
+             (ph[5], xi[11], G[12]), (ph[1], xi[9], G[4])]
+    rng = np.random.default_rng(20261224)
+    between = [(float(rng.uniform(-2 * math.pi, 2 * math.pi)), float(rng.uniform(xi[0], xi[-1])),
+                float(rng.uniform(G[0], G[-1]))) for _ in range(24)]
+    got = browser.evaluate(session, f"window.mfmTest.rollReadouts({json.dumps(nodes + between)})")
+    tol = webview.ROLL_TABLE_TOLERANCE
+    for (phi, x, GMt), js in zip(nodes + between, got):
+        ref = roll_readout({**p, "GMt": GMt}, phi, x)
+        at_node = (phi, x, GMt) in nodes
+        for key in ("period", "natural_period", "damping_ratio"):
+            bound = 1e-12 if at_node else (tol["damping_ratio"] if key == "damping_ratio" else tol["period"] * ref[key])
+            assert abs(js[key] - ref[key]) <= bound, (key, phi, x, GMt, js[key], ref[key])
+    outside = [(0.3, xi[-1] + 0.01, 5.0), (0.3, 0.2, G[0] - 0.01), (0.3, 0.2, G[-1] + 0.01), (float("nan"), 0.0, 5.0)]
+    assert browser.evaluate(session, f"window.mfmTest.rollReadouts({json.dumps(outside)})") == [None] * 4
+    assert browser.evaluate(session, "window.mfmTest.rollReadouts([[0.3, 0.2, 5.0]], 0)") == [None]
     assert browser.problems(session) == []
 
 
@@ -389,3 +442,94 @@ def test_control_panel_restarts_with_new_parameters(browser, built):
                                         e.dispatchEvent(new Event('change')); })()""")
     assert "boom amplitude" in browser.evaluate(session, "document.getElementById('A_deg-msg').textContent")
     assert abs(browser.evaluate(session, "window.mfmTest.parameters()")["A"] - math.radians(20)) < 1e-15
+
+
+def test_payload_page_draws_the_payload_where_python_simulates_it(browser, built):
+    """The page of models.ship_crane_payload draws the rope and the payload; its payload's centre of mass,
+    read from the drawn scene, is where Python's simulation puts it (lie-rk4, the same Δt), to 1e-9 m at
+    three times. Python's position is composed by hand, Eq. 8: x^(1) + R^(1)(h + R3(φ)(d + R2(ξ)(c + b
+    + R^(4/3)(0, 0, −L_r))))."""
+    from mfm_sym.lie.numeric import rot2, rot3
+    from mfm_sym.simulation import simulate
+
+    page = webview.build_page(built["root"] / "payload", model=webview.PAYLOAD_MODEL)
+    session = _open_ready(browser, page.as_uri())
+    assert browser.evaluate(session, "window.mfmTest.parameterNames").count("L_rope") == 1
+    assert "payload" in browser.evaluate(session, "document.querySelector('#panel h1').textContent")
+    p = webview.page_parameters(model=webview.PAYLOAD_MODEL)
+    run = simulate(webview.derived_model(webview.PAYLOAD_MODEL), t_end=6.0, dt=0.01, method="lie-rk4", parameters=p,
+                   energy=False, record_every=100)
+    vec = lambda name: np.array([p[name + "1"], p[name + "2"], p[name + "3"]])
+    phi = run.prescribed[:, run.prescribed_names.index("phi"), 0]
+    xi = run.prescribed[:, run.prescribed_names.index("xi"), 0]
+    R1, R43 = run.R("ship"), run.R("payload")
+    moved = 0.0
+    for t in (4.0, 6.0, 2.0):  # the screenshot at t = 2 s: the payload hangs on the camera's side
+        k = int(np.argmin(np.abs(run.t - t)))
+        assert abs(run.t[k] - t) < 1e-9
+        boom = rot3(phi[k]) @ rot2(xi[k])
+        expected = run.q[k, :3] + R1[k] @ (vec("h") + rot3(phi[k]) @ vec("d")
+                                            + boom @ (vec("c") + vec("b") + R43[k] @ np.array([0.0, 0.0, -p["L_rope"]])))
+        browser.evaluate(session, f"window.mfmTest.seek({t})")
+        drawn = browser.evaluate(session, "window.mfmTest.drawnPayload()")
+        assert abs(drawn["t"] - t) < 1e-9
+        np.testing.assert_allclose(drawn["x"], expected, rtol=0, atol=1e-9)
+        moved = max(moved, np.linalg.norm(R43[k] - np.eye(3)))
+    assert moved > 0.05  # the payload really swings relative to the boom
+    assert browser.evaluate(session, "document.getElementById('roll-line').getBoundingClientRect().height") == 0
+    assert browser.evaluate(session, "document.getElementById('L_rope-row').getBoundingClientRect().height") > 0
+    # a longer rope: the page restarts with it and draws the payload L_r below the tip
+    browser.evaluate(session, """(() => { const e = document.getElementById('L_rope'); e.value = '16';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    assert browser.evaluate(session, "window.mfmTest.parameters()")["L_rope"] == 16.0
+    browser.evaluate(session, "window.mfmTest.seek(0)")
+    at_rest = run.q[0, :3] + R1[0] @ (vec("h") + rot3(phi[0]) @ vec("d") + rot3(phi[0]) @ rot2(xi[0])
+                                       @ (vec("c") + vec("b") + np.array([0.0, 0.0, -16.0])))
+    np.testing.assert_allclose(browser.evaluate(session, "window.mfmTest.drawnPayload()")["x"], at_rest, rtol=0, atol=1e-12)
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / "webview_ship_crane_payload.png").write_bytes(base64.b64decode(shot))
+    assert browser.problems(session) == []
+
+
+def test_playback_page_draws_the_recorded_runs(browser, built):
+    """webview.build_playback_page: two recorded runs side by side, each ship drawn at its run's x^(1) (shifted
+    along e2) and R^(1), its boom hinge at x^(1) + R^(1)(h + R3(φ) d) and turned by R^(1) R3(φ) R2(ξ), exactly
+    at the samples (1e-12); the read-outs are the runs' angles; exaggeration changes the drawing only."""
+    from mfm_sym.lie.numeric import rot2, rot3
+    from test_webview import synthetic_runs
+
+    runs = synthetic_runs()
+    page = webview.build_playback_page(built["root"] / "slews", runs, description="two test runs")
+    session = _open_ready(browser, page.as_uri())
+    assert browser.evaluate(session, "window.mfmTest.labels") == ["constant rate", "least roll"]
+    p = webview.page_parameters()
+    h, d = np.array([p["h1"], p["h2"], p["h3"]]), np.array([p["d1"], p["d2"], p["d3"]])
+    for k in (0, 37, 100):
+        t = float(runs[0].t[k])
+        drawn = browser.evaluate(session, f"window.mfmTest.seek({t!r})")
+        for run, offset, got in zip(runs, (-32.0, 32.0), drawn):
+            x, R, phi, xi = run.q[k, :3], run.q[k, 3:12].reshape(3, 3), run.q[k, 12], run.q[k, 13]
+            base = x + np.array([0.0, offset, 0.0])
+            np.testing.assert_allclose(got["ship"], base, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(np.reshape(got["R"], (3, 3)), R, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(got["hinge"], base + R @ (h + rot3(phi) @ d), rtol=0, atol=1e-12)
+            np.testing.assert_allclose(np.reshape(got["boomR"], (3, 3)), R @ rot3(phi) @ rot2(xi), rtol=0, atol=1e-12)
+        shown = browser.evaluate(session, "window.mfmTest.readouts()")
+        roll_a, roll_b = (math.degrees(math.atan2(r.q[k, 10], r.q[k, 11])) for r in runs)
+        assert shown["roll"]["a"] == f"{roll_a:.4f}" and shown["roll"]["b"] == f"{roll_b:.4f}"
+    browser.evaluate(session, """(() => { const e = document.getElementById('exaggerate'); e.value = '10';
+                                        e.dispatchEvent(new Event('change')); })()""")
+    k = 37
+    drawn = browser.evaluate(session, f"window.mfmTest.seek({float(runs[0].t[k])!r})")
+    R_drawn = np.reshape(drawn[0]["R"], (3, 3))
+    roll = math.atan2(runs[0].q[k, 10], runs[0].q[k, 11])
+    assert abs(math.atan2(R_drawn[2, 1], R_drawn[2, 2]) - 10 * roll) < 1e-12  # drawn ten times the roll
+    shown = browser.evaluate(session, "window.mfmTest.readouts()")
+    assert shown["roll"]["a"] == f"{math.degrees(roll):.4f}"  # the read-out is the run's
+    assert browser.evaluate(session, "document.getElementById('playback-info').textContent") == "two test runs"
+    time.sleep(0.3)
+    shot = browser.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    (SCREENSHOTS / "webview_playback.png").write_bytes(base64.b64decode(shot))
+    assert browser.problems(session) == []

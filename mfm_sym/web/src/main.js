@@ -1,8 +1,10 @@
 // The page: scene, control panel, read-outs, plot, Python trajectory playback and the test hook.
 
-import { createScene, buildShip, poseShip, resize } from "./scene.js";
+import { createScene, buildShip, poseShip, resize, setRopeLength } from "./scene.js";
 import { AnglePlot } from "./plot.js";
-import { adaptModel, excitationPeriods, rollNaturalPeriod, Simulation, simulateHeadless } from "./engine.js";
+import { adaptModel, excitationPeriods, Simulation, simulateHeadless } from "./engine.js";
+import { startPlayback } from "./playback.js";
+import { rollReadout } from "./rolltable.js";
 import { checkTrajectory, sampleTrajectory } from "./trajectory.js";
 
 const DEG = 180 / Math.PI;
@@ -17,12 +19,17 @@ function showError(err) {
 
 function start() {
   const config = JSON.parse($("mfm-config").textContent);
+  if (config.playback) { startPlayback(config); return; } // recorded runs only, no integration
   const api = adaptModel(window[config.modelGlobal], config.model);
   const defaults = { ...config.parameters };
   const sim = new Simulation(api, defaults, config.dt);
   const view = createScene($("view"), { ...config.geometry, h: [defaults.h1, defaults.h2, defaults.h3],
-    d: [defaults.d1, defaults.d2, defaults.d3], c: [defaults.c1, defaults.c2, defaults.c3] });
+    d: [defaults.d1, defaults.d2, defaults.d3], c: [defaults.c1, defaults.c2, defaults.c3],
+    b: [defaults.b1, defaults.b2, defaults.b3], L_rope: defaults.L_rope });
   const plot = new AnglePlot($("plot"));
+  if (config.model === "ship_crane_payload") {
+    document.querySelector("#panel h1").textContent = "Ship and crane at sea, a payload on the rope";
+  }
   let trajectory = null;
   let playing = true;
   let simTarget = 0;
@@ -61,10 +68,16 @@ function start() {
              set: (p, v) => { p.A = v / DEG; } },
     T_boom: { label: "boom period", lo: 2, hi: 120, unit: "s", get: (p) => p.T_boom,
               set: (p, v) => { p.T_boom = v; } },
-    GMt: { label: "metacentric height GMt", lo: 0.5, hi: 15, unit: "m", get: (p) => p.GMt,
+    GMt: { label: "metacentric height GMt", lo: 1, hi: 15, unit: "m", get: (p) => p.GMt,
            set: (p, v) => { p.GMt = v; } },
   };
   const inputs = { phi_rate: $("phi_rate"), A_deg: $("A_deg"), T_boom: $("T_boom"), GMt: $("GMt"), hs: $("hs") };
+  if (api.parameters.includes("L_rope")) { // the payload's rope (models.ship_crane_payload)
+    fields.L_rope = { label: "rope length", lo: 1, hi: 30, unit: "m", get: (p) => p.L_rope,
+                      set: (p, v) => { p.L_rope = v; } };
+    inputs.L_rope = $("L_rope");
+    $("L_rope-row").hidden = false;
+  }
   function showParameters(p) {
     inputs.phi_rate.value = +p.phi_rate.toFixed(4);
     inputs.A_deg.value = +(p.A * DEG).toFixed(3);
@@ -72,6 +85,7 @@ function start() {
     inputs.GMt.value = +p.GMt.toFixed(3);
     $("GMt_range").value = p.GMt;
     inputs.hs.checked = p.hs === 1;
+    if (inputs.L_rope) inputs.L_rope.value = +p.L_rope.toFixed(3);
     for (const id of Object.keys(fields)) markField(id, null);
   }
   function markField(id, message) {
@@ -91,10 +105,15 @@ function start() {
     return v;
   }
   const fmtPeriod = (T) => (Number.isFinite(T) ? T.toFixed(2) : "∞");
+  // the roll read-out: mfm_sym.thesis.roll_mode.roll_readout, tabulated by the page build (rolltable.js)
+  const readout = (p, phi, xi) => rollReadout(config.rollTable, phi, xi, p.GMt, p.hs);
   function showPeriods(p) {
-    const T = rollNaturalPeriod(api, p);
+    const bow = readout(p, 0, 0);
+    const T = bow ? bow.natural_period : NaN;
     const loads = excitationPeriods(p);
-    $("roll-period").textContent = Number.isFinite(T) ? T.toFixed(2) : "none (no roll stiffness)";
+    $("roll-line").hidden = !config.rollTable; // tabulated for the ship without payload only
+    $("roll-period").textContent = bow ? T.toFixed(2) : (p.hs === 1 ? "–" : "none (no restoring)");
+    $("roll-damping").textContent = bow ? bow.damping_ratio.toFixed(3) : "–";
     const lines = [["slewing", loads.slewing], ["luffing", loads.luffing], ["T/2", loads.luffing_harmonic],
                    ["2ω+φ̇", loads.harmonic_plus_slewing], ["2ω−φ̇", loads.harmonic_minus_slewing]];
     $("load-periods").textContent = lines.map(([n, v]) => `${fmtPeriod(v)} (${n})`).join(", ");
@@ -103,8 +122,15 @@ function start() {
       ? `Near resonance: the roll period is within 10 % of ${near.map(([n]) => n).join(" and ")}.` : "";
     return { roll: T, loads };
   }
+  /** The read-out at the crane's and boom's angles now (the roll mode with them held where they are). */
+  function showRollNow(p, j) {
+    const now = readout(p, j.phi, j.xi);
+    $("roll-now").textContent = now ? `${now.natural_period.toFixed(2)} s, ζ ${now.damping_ratio.toFixed(3)}` : "–";
+    return now;
+  }
   function restart(params) {
     sim.setParameters(params);
+    if (view.ship.payload) setRopeLength(view.ship, sim.params.L_rope);
     simTarget = 0;
     plot.clear();
     plot.setReference(trajectory);
@@ -179,7 +205,8 @@ function start() {
   function update() {
     const angles = sim.angles();
     const j = sim.joints();
-    poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi);
+    poseShip(view.ship, sim.x(), sim.R(), j.phi, j.xi, sim.payloadR());
+    showRollNow(sim.params, j);
     $("t-js").textContent = sim.t.toFixed(2);
     ["roll", "pitch", "yaw"].forEach((n, i) => { $(`${n}-js`).textContent = fmt(angles[i]); });
     plot.push(sim.t, angles);
@@ -233,10 +260,15 @@ function start() {
     get time() { return sim.t; },
     parameterNames: api.parameters.slice(),
     parameters: () => ({ ...sim.params }),
-    /** The natural roll period and the load periods shown in the panel, for parameters (default: the run's). */
-    periods(overrides) { return { roll: rollNaturalPeriod(api, { ...sim.params, ...(overrides || {}) }),
-                                  loads: excitationPeriods({ ...sim.params, ...(overrides || {}) }),
-                                  shown: $("roll-period").textContent }; },
+    /** The natural roll period along the bow and the load periods, for parameters (default: the run's), and the panel's text. */
+    periods(overrides) {
+      const p = { ...sim.params, ...(overrides || {}) }, bow = readout(p, 0, 0);
+      return { roll: bow ? bow.natural_period : NaN, loads: excitationPeriods(p), shown: $("roll-period").textContent,
+               damping: $("roll-damping").textContent, now: $("roll-now").textContent };
+    },
+    /** The roll read-out (roll_readout's period, natural_period, damping_ratio) at each [phi, xi, GMt], or null. */
+    rollReadouts(points, hs = 1) { return points.map(([phi, xi, GMt]) => rollReadout(config.rollTable, phi, xi, GMt, hs)); },
+    rollTable: () => config.rollTable,
     /** Run the generated integrator headlessly from rest for `seconds` with step `dt` (default: the page's). */
     simulate(seconds, dt, overrides) {
       return simulateHeadless(api, { ...sim.params, ...(overrides || {}) }, seconds, dt === undefined ? config.dt : dt);
@@ -262,6 +294,13 @@ function start() {
       const v = new view.THREE.Vector3().setFromMatrixPosition(view.ship.root.matrixWorld).project(view.camera);
       const r = view.renderer.domElement.getBoundingClientRect();
       return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+    },
+    /** Where the payload's centre of mass is drawn (inertial, m; null without a payload) and the time. */
+    drawnPayload() {
+      if (!view.ship.payloadCM) return null;
+      view.scene.updateMatrixWorld(true);
+      const v = new view.THREE.Vector3().setFromMatrixPosition(view.ship.payloadCM.matrixWorld);
+      return { t: sim.t, x: [v.x, v.y, v.z] };
     },
     pause() { playing = false; },
     play() { playing = true; },
