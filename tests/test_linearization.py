@@ -336,8 +336,9 @@ def test_roll_mode_with_the_crane_slewed_and_the_hydrostatic_estimate():
 
 
 def test_the_page_roll_readout_from_the_linearised_mode():
-    """The 3D page's parameter set (with its excitation names) gives the held-crane roll mode; the
-    page's own recipe (beyond.roll_natural_period, no damping, no products of inertia) agrees to 0.2 %."""
+    """The 3D page's parameter set (with its excitation names) gives the held-crane roll mode (the page
+    shows it from webview.roll_table); chapter 13's hydrostatic estimate (beyond.roll_natural_period,
+    no damping, no products of inertia) agrees with it to 0.2 %."""
     from mfm_sym import webview
     from mfm_sym.thesis.beyond import roll_natural_period
     from mfm_sym.thesis.roll_mode import roll_readout
