@@ -32,7 +32,8 @@ import sympy as sp
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model, acceleration_symbol
+from .model import Free, Model, ModelError, acceleration_symbol
+from .progress import stage
 from ._optional import numeric_layer
 from .readable import readable
 from .variations import derive_restriction
@@ -249,10 +250,22 @@ class DerivedModel:
     """
 
     def __init__(self, model: Model):
+        if not model.bodies:
+            raise ModelError(f"model {model.name!r} has no bodies")
         self.model = model
-        self.kinematics = Kinematics(model)
-        self.kinetics = Kinetics(self.kinematics)
         self.names = dict(model.latex_names)
+
+    @cached_property
+    def kinematics(self) -> Kinematics:
+        """E^(α), ω^(α), ẋ^(α), [B] (Eq. 6–33), built on first use: the compiled path by the tree
+        (:meth:`compile`) never needs them, and a deep chain's nested rotation products take minutes."""
+        with stage(f"model {self.model.name!r}: symbolic kinematics"):
+            return Kinematics(self.model)
+
+    @cached_property
+    def kinetics(self) -> Kinetics:
+        """[M], {Q}, M*, N* q̇, F* (Eq. 40–61), on first use."""
+        return Kinetics(self.kinematics)
 
     # ------------------------------------------------------------------ symbolic results
     @property
@@ -350,7 +363,7 @@ class DerivedModel:
         """The expressions the numeric backends evaluate (:class:`mfm_sym.numeric.Equations`)."""
         from .numeric.equations import Equations
 
-        return Equations(self.model, self.kinematics, self.kinetics)
+        return Equations(self.model, lambda: self.kinematics, lambda: self.kinetics)
 
     @cached_property
     def numeric(self):

@@ -140,3 +140,20 @@ def test_simulation_in_c_on_the_tree_conserves_energy():
     assert res.stats["loop"] == "c" and c.dynamics == "recursive"
     assert res.orthogonality_error().max() < 1e-12
     assert abs(res.E[-1] - res.E[0]) < 1e-7
+
+
+def test_the_tree_library_waits_for_no_symbolic_work():
+    # derive() builds nothing, and the recursive library is generated from the model's tree alone: a deep
+    # chain goes to a library without the nested rotation products of the symbolic kinematics
+    dm = derive(models.chain(3))
+    c = dm.compile(cache_dir=CACHE, explicit=False)
+    rng = np.random.default_rng(3)
+    p = {n: rng.uniform(0.5, 2.0) for n in dm.parameters}
+    q, u = _random_state(dm.model, rng)
+    Q, U = np.array([q, q]), np.array([u, -u])
+    fast = [c.bind(p).accelerations(0.0, q, u), c.accelerations(0.0, Q, U, p), c.mass_matrix(0.0, q, p),
+            c.forcing(0.0, q, u, p), c.rhs(0.0, np.concatenate([q, u]), p)]
+    assert "kinematics" not in dm.__dict__ and "kinetics" not in dm.__dict__
+    # the explicit Eq. 61 is there on first use, and the tree agrees with it
+    assert _rel(fast[2], dm.mass_matrix(0.0, q, p)) < TOL and _rel(fast[0], dm.accelerations(0.0, q, u, p)) < 1e-10
+    assert "kinematics" in dm.__dict__ and dm.derivation.find("Reduced mass matrix").obj == dm.M_star

@@ -39,9 +39,10 @@ class Equations:
     """The numeric-ready expressions of a derived model, by group (see the module docstring)."""
 
     def __init__(self, model: Model, kin, kinetics):
+        """``kin``, ``kinetics``: the model's :class:`~mfm_sym.kinematics.Kinematics` and
+        :class:`~mfm_sym.kinetics.Kinetics`, or functions that build them when a group first needs them."""
         self.model = model
-        self._kin = kin
-        self._kinetics = kinetics
+        self._sources = (kin, kinetics)
         self.param_symbols: list[sp.Symbol] = list(model.parameters)
         self.parameters: list[str] = [s.name for s in self.param_symbols]
         self.coordinates: list[str] = [s.name for s in model.free_coordinates]
@@ -61,6 +62,16 @@ class Equations:
             sub[model.speed_of(q)] = pr.rate
         self.substitution = sub
         self.args = [t, *model.free_coordinates, *model.free_speeds, *self.param_symbols]
+
+    @property
+    def _kin(self):
+        k = self._sources[0]
+        return k() if callable(k) else k
+
+    @property
+    def _kinetics(self):
+        k = self._sources[1]
+        return k() if callable(k) else k
 
     # ------------------------------------------------------------------ the groups
     @cached_property
