@@ -157,3 +157,26 @@ def test_the_tree_library_waits_for_no_symbolic_work():
     # the explicit Eq. 61 is there on first use, and the tree agrees with it
     assert _rel(fast[2], dm.mass_matrix(0.0, q, p)) < TOL and _rel(fast[0], dm.accelerations(0.0, q, u, p)) < 1e-10
     assert "kinematics" in dm.__dict__ and dm.derivation.find("Reduced mass matrix").obj == dm.M_star
+
+
+def test_lanes_give_each_state_its_own_parameters_and_find_the_singular_one():
+    # the batch kernels run several states at once (one per vector lane): 7 states (not a multiple of the
+    # lanes), a mass that changes with t (each state its own parameters), then the masses and inertias
+    # all zero from the fifth state on (M* singular there, found at that state)
+    dm = derive(models.chain(3))
+    c, e = dm.compile(cache_dir=CACHE, explicit=False), dm.compile(cache_dir=CACHE, explicit=True)
+    rng = np.random.default_rng(8)
+    p = {n: rng.uniform(0.5, 2.0) for n in dm.parameters}
+    p["m2"] = lambda t: 1.0 + t
+    states = [_random_state(dm.model, rng) for _ in range(7)]
+    Q, U = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+    T = np.linspace(0.0, 3.0, 7)
+    batch = c.accelerations(T, Q, U, p)
+    assert _rel(batch, e.accelerations(T, Q, U, p)) < TOL
+    for k in range(7):  # a lane gives the bits of the single state
+        assert np.array_equal(batch[k], c.accelerations(T[k], Q[k], U[k], p))
+    inert = [n for n in dm.parameters if n.startswith(("m", "J"))]
+    pz = {**p, **{n: (lambda t, v=p[n]: 0.0 if t > 1.9 else (v(t) if callable(v) else v)) for n in inert}}
+    P = c._parameters("accelerations", pz, T)
+    assert c._k_accelerations(T, Q, U, P)[1] == 4 and c._k_rhs(T, Q, U, P)[1] == 4
+    assert c._k_accelerations(T[:4], Q[:4], U[:4], P[:4])[1] == -1

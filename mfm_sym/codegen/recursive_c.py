@@ -186,6 +186,62 @@ def _value(em: _Emitter, x) -> str:
     return (x if isinstance(x, _Sym) else _Sym(em, float(x)))._s()
 
 
+#: The forward dynamics runs on several states at once, one per lane of a vector (GCC's and clang's
+#: vector extension): 4 with AVX, 2 with SSE2 (any x86-64), else one. The straight-line code is the
+#: same; only sin and cos go lane by lane, and only for the lanes in use (a single state pays for one).
+LANES_C = r"""#if defined(__GNUC__) && !defined(__TINYC__)
+#if defined(__AVX__)
+#define MFM_LANES 4
+#else
+#define MFM_LANES 2
+#endif
+typedef double mfm_v __attribute__((vector_size(8 * MFM_LANES)));
+#define MFM_LANE(v, l) ((v)[l])
+#define MFM_V(x) ((mfm_v){0} + (x))
+#define MFM_OK(c) ((c) > MFM_V(0.0))
+static inline mfm_v mfm_sin(mfm_v x, int n) {
+  mfm_v r = MFM_V(sin(x[0]));
+  for (int l = 1; l < n; ++l) r[l] = sin(x[l]);
+  return r;
+}
+static inline mfm_v mfm_cos(mfm_v x, int n) {
+  mfm_v r = MFM_V(cos(x[0]));
+  for (int l = 1; l < n; ++l) r[l] = cos(x[l]);
+  return r;
+}
+#else
+#define MFM_LANES 1
+typedef double mfm_v;
+#define MFM_LANE(v, l) (v)
+#define MFM_V(x) ((double)(x))
+#define MFM_OK(c) ((c) > 0.0)
+#define mfm_sin(x, n) sin(x)
+#define mfm_cos(x, n) cos(x)
+#endif
+"""
+
+_FUNCTION_CALL = re.compile(r"= (sin|cos)\((\w+(?:\[\d+\])?)\);$")
+
+
+def lane_lines(lines: list[str]) -> list[str]:
+    """The emitted statements on ``mfm_v`` (one state per lane; ``n`` lanes in use): see :data:`LANES_C`."""
+    out = []
+    for ln in lines:
+        ln = ln.replace("  const double ", "  const mfm_v ", 1)
+        out.append(_FUNCTION_CALL.sub(r"= mfm_\1(\2, n);", ln))
+    return out
+
+
+def lane_checks(em: _Emitter, pivots: list) -> list[str]:
+    """0, or 1 + the first lane in use whose pivot D_j is not positive (M* not positive definite there)."""
+    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
+    if not checks:
+        return ["  (void)n;", "  return 0;"]
+    cond = " & ".join(f"MFM_OK({c})" for c in checks)
+    return [f"  const __typeof__(MFM_OK(MFM_V(1.0))) ok = {cond};",
+            "  for (int l = 0; l < n; ++l) if (!MFM_LANE(ok, l)) return l + 1;", "  return 0;"]
+
+
 def _tree_checked(model: Model, p) -> Tree:
     if model.loads:
         raise RecursiveError(f"model {model.name!r}: the recursive C has gravity and actuators only; "
@@ -236,15 +292,28 @@ def recursive_c_source(model: Model, p: Mapping[str, float] | None = None) -> st
     parts.append("\n".join(core))
     em = _Emitter()
     acc, pivots = _aba_body(tree, em, nq)
-    aba = [f"/* forward dynamics by the articulated-body recursion; 1 if a pivot D_j is not positive */",
-           f"static int {name}_aba(const double *q, const double *u, const double *tau, double *udot) {{",
-           *em.lines]
-    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
-    if checks:
-        aba.append("  if (!(" + " && ".join(f"{c} > 0.0" for c in checks) + ")) return 1;")
-    aba += [f"  udot[{i}] = {_value(em, x)};" for i, x in enumerate(acc)] + ["  return 0;", "}", ""]
-    parts.append("\n".join(aba))
     na = max(1, len(tree.actuators))
+    aba = [LANES_C, "/* forward dynamics by the articulated-body recursion, one state per lane (n in use); "
+           "0, or 1 + the lane whose pivot D_j is not positive */",
+           f"static int {name}_aba(const mfm_v *q, const mfm_v *u, const mfm_v *tau, mfm_v *udot, int n) {{",
+           "  (void)tau;", *lane_lines(em.lines)]
+    aba += [f"  udot[{i}] = MFM_V({_value(em, x)});" for i, x in enumerate(acc)] + lane_checks(em, pivots) + ["}", ""]
+    aba.append(f"""/* n <= MFM_LANES states (strides {nq}, {nu}, {na}) through the lanes; as {name}_aba */
+static int {name}_aba_n(int n, const double *Q, const double *U, const double *TAU, double *UD) {{
+  mfm_v q[{max(1, nq)}], u[{max(1, nu)}], tau[{na}], ud[{max(1, nu)}];
+  for (int l = 0; l < MFM_LANES; ++l) {{
+    const int s = l < n ? l : 0;
+    for (int i = 0; i < {nq}; ++i) MFM_LANE(q[i], l) = Q[s * {nq} + i];
+    for (int i = 0; i < {nu}; ++i) MFM_LANE(u[i], l) = U[s * {nu} + i];
+    for (int i = 0; i < {na}; ++i) MFM_LANE(tau[i], l) = TAU[s * {na} + i];
+  }}
+  const int bad = {name}_aba(q, u, tau, ud, n);
+  for (int l = 0; l < n; ++l)
+    for (int i = 0; i < {nu}; ++i) UD[l * {nu} + i] = MFM_LANE(ud[i], l);
+  return bad;
+}}
+""")
+    parts.append("\n".join(aba))
     parts.append(f"""void {name}_mass_matrix(const double *q, double *M) {{
   double u[{max(1, nu)}] = {{0}}, tau[{na}] = {{0}}, h[{max(1, nu)}];
   for (int i = 0; i < {nu * nu}; ++i) M[i] = 0.0;
@@ -261,7 +330,7 @@ int {name}_accelerations(const double *q, const double *u, const double *tau, do
   for (int i = 0; i < {nq}; ++i) if (!isfinite(q[i])) return 2;
   for (int i = 0; i < {nu}; ++i) if (!isfinite(u[i])) return 2;
   for (int i = 0; i < {len(tree.actuators)}; ++i) if (!isfinite(tau[i])) return 2;
-  return {name}_aba(q, u, tau, udot);
+  return {name}_aba_n(1, q, u, tau, udot) != 0;
 }}
 
 /* tau_out = M* udot - h (Eq. 61): the generalized forces on top of the modelled loads */
@@ -283,8 +352,15 @@ int {name}_accelerations_packed(double *w) {{
 
 int {name}_accelerations_batch(int N, const double *Q, const double *U, const double *TAU, double *UDOT) {{
   int bad = 0;
-  for (int k = 0; k < N; ++k)
-    bad |= {name}_accelerations(Q + (long)k * {nq}, U + (long)k * {nu}, TAU + (long)k * {na}, UDOT + (long)k * {nu});
+  for (long k = 0; k < N; k += MFM_LANES) {{
+    const int n = N - k < MFM_LANES ? (int)(N - k) : MFM_LANES;
+    int finite = 1;
+    for (long i = k * {nq}; i < (k + n) * {nq}; ++i) finite &= isfinite(Q[i]) != 0;
+    for (long i = k * {nu}; i < (k + n) * {nu}; ++i) finite &= isfinite(U[i]) != 0;
+    for (long i = k * {na}; i < (k + n) * {na}; ++i) finite &= {"isfinite(TAU[i]) != 0" if tree.actuators else "1"};
+    if (!finite) {{ bad |= 2; continue; }}
+    bad |= {name}_aba_n(n, Q + k * {nq}, U + k * {nu}, TAU + k * {na}, UDOT + k * {nu}) != 0;
+  }}
   return bad;
 }}
 """)

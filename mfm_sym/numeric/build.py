@@ -94,16 +94,44 @@ def library_key(source: str, cmd: list[str], flags: list[str]) -> str:
     return h.hexdigest()[:32]
 
 
-def build_library(source: str, name: str, *, cache_dir=None, opt: str = "-O2") -> tuple[Path, bool]:
+@lru_cache(maxsize=None)
+def _processor_identity() -> str:
+    """The processor's model and instruction-set flags (a library built for this processor is keyed by them)."""
+    import platform
+
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as f:
+            lines = [ln for ln in f if ln.startswith(("model name", "flags", "Features", "CPU part"))]
+        return "".join(sorted(set(lines)))
+    except OSError:
+        return platform.processor() + platform.machine()
+
+
+def build_library(source: str, name: str, *, cache_dir=None, opt: str = "-O2",
+                  native: bool = False) -> tuple[Path, bool]:
     """Compile ``source`` (one C99 translation unit) into a shared library; (path, built_now).
 
+    ``native``: for the instructions of this processor (``-march=native``: fused multiply-adds and
+    wider vectors where it has them), keyed by the processor too, so a cache folder shared with another
+    machine never loads it there; a compiler that refuses the flag builds without it.
     An existing library for the same key is reused. Raises :class:`CompilerNotFoundError` or
     :class:`BuildError` with the compiler's first error lines.
     """
+    if native:
+        try:
+            return _build(source, name, cache_dir, [opt, "-march=native", *FLAGS], _processor_identity())
+        except CompilerNotFoundError:
+            raise
+        except BuildError as exc:
+            if not str(exc).startswith("compiling the C code"):
+                raise
+    return _build(source, name, cache_dir, [opt, *FLAGS], "")
+
+
+def _build(source: str, name: str, cache_dir, flags: list[str], machine: str) -> tuple[Path, bool]:
     cmd = find_compiler()
-    flags = [opt, *FLAGS]
     folder = cache_folder(cache_dir)
-    key = library_key(source, cmd, flags)
+    key = library_key(source + machine, cmd, flags)
     target = folder / f"{name}-{key}{_SUFFIX}"
     if target.exists():
         return target, False

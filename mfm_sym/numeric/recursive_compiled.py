@@ -46,7 +46,8 @@ class RecursiveCompiled:
         name = _c_name(model)
         t0 = time.perf_counter()
         with stage(f"model {model.name!r}: gcc {opt} of the recursive C ({len(self.source) // 1000} kB)"):
-            self.path, self.built = build_library(self.source, f"{name}_recursive", cache_dir=cache_dir, opt=opt)
+            self.path, self.built = build_library(self.source, f"{name}_recursive", cache_dir=cache_dir, opt=opt,
+                                                  native=True)
         self.build_seconds = time.perf_counter() - t0
         lib = ctypes.CDLL(str(self.path))
         self._lib = lib

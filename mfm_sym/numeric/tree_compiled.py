@@ -11,13 +11,15 @@ momenta are not tree passes here: they come from the explicit library, built on 
 from __future__ import annotations
 
 import ctypes
+import re
 import threading
 
 import numpy as np
 
 from ..codegen.c import _LIE
 from ..codegen.printers import printer
-from ..codegen.recursive_c import QUICK_CORE_STATEMENTS, _aba_body, _body, _c_name, _Emitter, _Sym, _value
+from ..codegen.recursive_c import (LANES_C, QUICK_CORE_STATEMENTS, _aba_body, _body, _c_name, _Emitter, _Sym, _value,
+                                   lane_checks, lane_lines)
 from ..model import Model
 from ..progress import stage
 from .build import build_library
@@ -129,13 +131,44 @@ def recursive_backend_source(model: Model, prefix: str = "mfmt") -> tuple[str, l
     core += [f"  M[{i}] = {_value(em, x)};" for i, x in enumerate(M)]
     core += [f"  h[{i}] = {_value(em, x)};" for i, x in enumerate(h)] + ["}", ""]
     parts.append("\n".join(core))
-    aba = ["/* u' by the articulated-body recursion; 1 if a pivot D_j is not positive */",
-           "static int aba(const double *q, const double *u, const double *p, double *udot) {",
-           f"  const double tau[{na}] = {{{tau_init}}};", "  (void)tau; (void)p;", *preamble(), *aba_lines]
-    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
-    if checks:
-        aba.append("  if (!(" + " && ".join(f"{c} > 0.0" for c in checks) + ")) return 1;")
-    aba += [f"  udot[{i}] = {_value(em, x)};" for i, x in enumerate(acc)] + ["  return 0;", "}", ""]
+    # u' on mfm_v lanes (several states at once; LANES_C): the parameters each state's lane, the
+    # constants that hold them computed lane by lane where they call a function (sqrt, cos)
+    p_used = sorted(params.index(s) for s in used)
+    lane_consts = []
+    for n, c in consts.values():
+        if re.search(r"[A-Za-z_]\w*\s*\(", c):
+            lane_consts += [f"  mfm_v {n};", f"  for (int l = 0; l < MFM_LANES; ++l) MFM_LANE({n}, l) = "
+                            + re.sub(r"p\[(\d+)\]", r"MFM_LANE(p[\1], l)", c) + ";"]
+        else:
+            lane_consts.append(f"  const mfm_v {n} = MFM_V({c});")
+    aba = [LANES_C, "/* u' by the articulated-body recursion, one state per lane (n in use); 0, or 1 + the lane "
+           "whose pivot D_j is not positive */",
+           "static int aba_lanes(const mfm_v *q, const mfm_v *u, const mfm_v *p, mfm_v *udot, int n) {",
+           f"  const mfm_v tau[{na}] = {{{tau_init if act_index else 'MFM_V(0.0)'}}};", "  (void)tau; (void)p;",
+           *lane_consts, *lane_lines(aba_lines)]
+    aba += [f"  udot[{i}] = MFM_V({_value(em, x)});" for i, x in enumerate(acc)] + lane_checks(em, pivots) + ["}", ""]
+    aba.append(f"""static const int p_used[{max(1, len(p_used))}] = {{{", ".join(map(str, p_used)) or "0"}}};
+
+/* n <= MFM_LANES states through the lanes: Q, U, P (strides NQ, NU, ps) to UD (stride us); as aba_lanes */
+static int aba_n(int n, const double *Q, const double *U, const double *P, long ps, double *UD, long us) {{
+  mfm_v q[NQ > 0 ? NQ : 1], u[NU > 0 ? NU : 1], p[NP > 0 ? NP : 1], ud[NU > 0 ? NU : 1];
+  for (int l = 0; l < MFM_LANES; ++l) {{
+    const int s = l < n ? l : 0;
+    for (int i = 0; i < NQ; ++i) MFM_LANE(q[i], l) = Q[s * NQ + i];
+    for (int i = 0; i < NU; ++i) MFM_LANE(u[i], l) = U[s * NU + i];
+    for (int i = 0; i < {len(p_used)}; ++i) MFM_LANE(p[p_used[i]], l) = P[s * ps + p_used[i]];
+  }}
+  const int bad = aba_lanes(q, u, p, ud, n);
+  for (int l = 0; l < n; ++l)
+    for (int i = 0; i < NU; ++i) UD[l * us + i] = MFM_LANE(ud[i], l);
+  return bad;
+}}
+
+/* u' of one state: 1 if a pivot D_j is not positive */
+static int aba(const double *q, const double *u, const double *p, double *udot) {{
+  return aba_n(1, q, u, p, 0, udot, NU) != 0;
+}}
+""")
     parts.append("\n".join(aba))
     parts.append("\n".join(["static void qdot(const double *q, const double *u, double *qd) {",
                             "  (void)q; (void)u; (void)qd;", *_qdot_lines(model, tree), "}", ""]))
@@ -161,12 +194,15 @@ void PREFIX_system(long N, const double *Q, const double *U, const double *P, lo
     }
 }
 
-/* u' for N states: -1, or the first state at which M* is not positive definite */
+/* u' for N states, MFM_LANES at a time: -1, or the first state at which M* is not positive definite */
 long PREFIX_accelerations(long N, const double *Q, const double *U, const double *P, long ps, double *UD)
 {
     long k;
-    for (k = 0; k < N; ++k)
-        if (aba(Q + k * NQ, U + k * NU, P + k * ps, UD + k * NU) != 0) return k;
+    for (k = 0; k < N; k += MFM_LANES) {
+        const int n = N - k < MFM_LANES ? (int)(N - k) : MFM_LANES;
+        const int bad = aba_n(n, Q + k * NQ, U + k * NU, P + k * ps, ps, UD + k * NU, NU);
+        if (bad) return k + bad - 1;
+    }
     return -1;
 }
 
@@ -181,9 +217,11 @@ int PREFIX_rhs(double t, const double *y, const double *p, double *ydot)
 long PREFIX_rhs_batch(long N, const double *Q, const double *U, const double *P, long ps, double *YD)
 {
     long k;
-    for (k = 0; k < N; ++k) {
-        qdot(Q + k * NQ, U + k * NU, YD + k * NY);
-        if (aba(Q + k * NQ, U + k * NU, P + k * ps, YD + k * NY + NQ) != 0) return k;
+    for (k = 0; k < N; ++k) qdot(Q + k * NQ, U + k * NU, YD + k * NY);
+    for (k = 0; k < N; k += MFM_LANES) {
+        const int n = N - k < MFM_LANES ? (int)(N - k) : MFM_LANES;
+        const int bad = aba_n(n, Q + k * NQ, U + k * NU, P + k * ps, ps, YD + k * NY + NQ, NY);
+        if (bad) return k + bad - 1;
     }
     return -1;
 }
@@ -223,7 +261,7 @@ class TreeCompiledModel(NumericBackend):
         self._tree_needs = [i for i, n in enumerate(self.parameters) if n in used]
         with stage(f"model {model.name!r}: gcc {opt} of the recursive C ({len(self.source) // 1000} kB)"):
             self.path, self.built = build_library(self.source, f"mfm_{_c_name(model)}_tree", cache_dir=cache_dir,
-                                                  opt=opt)
+                                                  opt=opt, native=True)
         lib = ctypes.CDLL(str(self.path))
         self._lib = lib
         self._np = len(self.parameters)
