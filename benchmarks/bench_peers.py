@@ -143,10 +143,14 @@ def _pin_cpp_driver() -> Path | None:
     cxx = shutil.which("g++") or shutil.which("c++")
     if not (cxx and (prefix / "include" / "pinocchio").is_dir() and eigen.is_dir()):
         return None
-    out = Path(tempfile.gettempdir()) / "mfm-bench-pin_aba_loop"
+    src = ROOT / "benchmarks" / "pin_aba_loop.cpp"
+    import hashlib
+
+    out = Path(tempfile.gettempdir()) / f"mfm-bench-pin_aba_loop-{hashlib.sha256(src.read_bytes()).hexdigest()[:12]}"
     if not out.exists():
-        src = ROOT / "benchmarks" / "pin_aba_loop.cpp"
-        cmd = [cxx, "-O2", "-DNDEBUG", "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", "-DBOOST_MPL_LIMIT_LIST_SIZE=30",
+        # Pinocchio's algorithms are templates compiled here from its headers: for this processor, as the
+        # generated C is (-march=native), at -O3
+        cmd = [cxx, "-O3", "-march=native", "-DNDEBUG", "-DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS", "-DBOOST_MPL_LIMIT_LIST_SIZE=30",
                "-DBOOST_MPL_LIMIT_VECTOR_SIZE=30", "-std=c++17", f"-I{prefix / 'include'}", f"-I{eigen}", str(src), "-o", str(out),
                f"-L{prefix / 'lib'}", "-lpinocchio_default", f"-Wl,-rpath,{prefix / 'lib'}"]
         if subprocess.run(cmd, capture_output=True).returncode != 0:
@@ -159,7 +163,7 @@ def _pin_cpp_rate(driver: Path, pm, QP, VP, repeat: int) -> float:
     lines = []
     for j in range(1, pm.njoints):
         X, Y = pm.jointPlacements[j], pm.inertias[j]
-        kind = 1 if pm.joints[j].shortname() == "JointModelFreeFlyer" else 0
+        kind = pm.joints[j].shortname().removeprefix("JointModel")
         I = Y.inertia
         vals = [pm.parents[j], kind, *X.rotation.reshape(-1), *X.translation, Y.mass, *Y.lever,
                 I[0, 0], I[0, 1], I[0, 2], I[1, 1], I[1, 2], I[2, 2]]
@@ -389,6 +393,23 @@ def bench_recursive(name: str, repeat: int) -> dict:
                          "recursive C batch": 10, "compile() batch": 10, "pin.aba loop": 10}, repeat)
     for k in ("recursive C batch", "compile() batch", "pin.aba loop"):
         rates[k] *= N  # states per second
+    # the C loop alone: 10^4 different states through the batch kernel (several at once, one per vector
+    # lane) and one at a time, against Pinocchio's ABA in a C++ loop over 10^4 of its random states
+    NL = 10_000
+    QL, UL = np.tile(q, (NL, 1)), rng.normal(size=(NL, nu))
+    for i, c in enumerate(model.coordinates):
+        if not c.name.startswith(("R1_", "x1_")):
+            QL[:, i] = rng.uniform(-1, 1, size=NL)
+    TL, OUT = np.zeros((NL, max(1, len(model.actuators)))), np.empty((NL, nu))
+    loops = _rates({"C loop": lambda: lib._batch(NL, QL.ctypes.data, UL.ctypes.data, TL.ctypes.data, OUT.ctypes.data),
+                    "C loop, one state at a time": lambda: lib._each(NL, QL.ctypes.data, UL.ctypes.data,
+                                                                      TL.ctypes.data, OUT.ctypes.data)},
+                   {"C loop": 1, "C loop, one state at a time": 1}, max(3, repeat))
+    rates.update({k: v * NL for k, v in loops.items()})
+    driver = _pin_cpp_driver()
+    if driver:
+        QPL = np.array([pin.randomConfiguration(pm, -np.ones(pm.nq), np.ones(pm.nq)) for _ in range(NL)])
+        rates["pin C++ loop"] = _pin_cpp_rate(driver, pm, QPL, rng.normal(size=(NL, pm.nv)), max(3, repeat))
     ops = operation_counts(model)
     n_bodies = len(model.bodies)
     return {"system": name, "bodies": n_bodies, "speeds": nu, "model_to_library_s": round(build, 2),
@@ -398,23 +419,41 @@ def bench_recursive(name: str, repeat: int) -> dict:
             "compile_path": cm.dynamics, "compile_model_to_library_s": round(compile_build, 2),
             "compile_single_vs_pin": rates["compile() bound single"] / rates["pin.aba single"],
             "compile_batch_vs_pin": rates["compile() batch"] / rates["pin.aba loop"],
+            "c_loop_vs_pin_cpp": rates["C loop"] / rates["pin C++ loop"] if "pin C++ loop" in rates else None,
+            "c_each_vs_pin_cpp": (rates["C loop, one state at a time"] / rates["pin C++ loop"]
+                                  if "pin C++ loop" in rates else None),
+            "load": os.getloadavg(),
             "ops": ops, "rnea_150n_48": 150 * nu - 48}
 
 
 def recursive_markdown(results: list[dict], header: str) -> str:
     rows = ["| system | bodies | speeds | model → library (s) | gcc (s) | single / pin.aba | batch / pin.aba loop "
-            "| FD mul / add / sin·cos | ID mul / add | 150n − 48 |", "|---|---|---|---|---|---|---|---|---|---|"]
+            "| FD (ABA) mul / add / sin·cos | FD (M* = LᵀL) mul / add / sqrt | ID mul / add | 150n − 48 |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         fd, id_ = r["ops"]["forward dynamics"], r["ops"]["inverse dynamics"]
+        ltl = r["ops"].get("forward dynamics by M* = LᵀL")
+        ltl = f"{ltl['mul']} / {ltl['add']} / {ltl['sqrt']}" if ltl else "—"
         rows.append(f"| {r['system']} | {r['bodies']} | {r['speeds']} | {r['model_to_library_s']} | {r['gcc_s']} | "
                     f"{r['single_vs_pin']:.2f}× | {r['batch_vs_pin']:.2f}× | {fd['mul']} / {fd['add']} / "
-                    f"{fd['sincos']} | {id_['mul']} / {id_['add']} | {r['rnea_150n_48']} |")
+                    f"{fd['sincos']} | {ltl} | {id_['mul']} / {id_['add']} | {r['rnea_150n_48']} |")
     rows += ["", "`dm.compile()` on the same systems (the path it takes; parameters as inputs, bound once):", "",
              "| system | path | model → library (s) | bound single / pin.aba | batch / pin.aba loop |",
              "|---|---|---|---|---|"]
     for r in results:
         rows.append(f"| {r['system']} | {r['compile_path']} | {r['compile_model_to_library_s']} | "
                     f"{r['compile_single_vs_pin']:.2f}× | {r['compile_batch_vs_pin']:.2f}× |")
+    rows += ["", "The C loop alone (10⁴ states; the generated C built with `-march=native`, Pinocchio's ABA compiled "
+             "from its headers with `-O3 -march=native`):", "",
+             "| system | C loop, lanes | C loop, one state at a time | Pinocchio ABA, C++ loop | lanes ÷ C++ "
+             "| one at a time ÷ C++ | load (1 min) |", "|---|---|---|---|---|---|---|"]
+    for r in results:
+        rt = r["rates"]
+        cpp = rt.get("pin C++ loop")
+        ratio = (lambda x: f"{x:.2f}×" if x is not None else "—")  # noqa: E731
+        rows.append(f"| {r['system']} | {_fmt_rate(rt['C loop'])} | {_fmt_rate(rt['C loop, one state at a time'])} | "
+                    f"{_fmt_rate(cpp) if cpp else '—'} | {ratio(r.get('c_loop_vs_pin_cpp'))} | "
+                    f"{ratio(r.get('c_each_vs_pin_cpp'))} | {r['load'][0]:.1f} |")
     return header + "\n\n" + "\n".join(rows) + "\n"
 
 
@@ -434,13 +473,18 @@ def main() -> None:
     os.environ.setdefault("MFM_PROGRESS", "0")
     if args.recursive is not None:
         results = []
-        for name in args.recursive or RECURSIVE_SYSTEMS:
+        loads = [os.getloadavg()]
+        names = args.recursive or RECURSIVE_SYSTEMS
+        for k, name in enumerate(names):
             results.append(bench_recursive(name, args.repeat))
             print(json.dumps(results[-1]), flush=True)
-        load = os.getloadavg()
-        md = recursive_markdown(results, f"{platform.machine()}, {os.cpu_count()} cores, load average "
-                                         f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} at the end; rates per CPU "
-                                         "second, best of the repeats; model → library is wall time in a fresh cache")
+            if k == (len(names) - 1) // 2:
+                loads.append(os.getloadavg())
+        loads.append(os.getloadavg())
+        load = " / ".join(f"{a:.1f}, {b:.1f}, {c:.1f}" for a, b, c in loads)
+        md = recursive_markdown(results, f"{platform.machine()}, {os.cpu_count()} cores, load average (1, 5, 15 min) "
+                                         f"at the start / middle / end: {load}; rates per CPU second, best of the "
+                                         "repeats; model → library is wall time in a fresh cache")
         print(md)
         if args.json:
             args.json.write_text(json.dumps({"results": results}, indent=1) + "\n")

@@ -1,9 +1,10 @@
 // Pinocchio's ABA in a C++ loop, for benchmarks/bench_peers.py (built there against the headers the
 // `pin` wheel ships, with Eigen's headers from the system: apt-get install libeigen3-dev).
 // Usage: pin_aba_loop MODEL.txt STATES.txt REPEAT, with MODEL.txt one line per joint
-//   "parent type R(9, row-major) p(3) mass lever(3) I(xx xy xz yy yz zz)"  (type 0: revolute z, 1: free flyer)
+//   "parent type R(9, row-major) p(3) mass lever(3) I(xx xy xz yy yz zz)"
+// (type: Pinocchio's joint name without "JointModel": RX RY RZ PX PY PZ RUBX RUBY RUBZ FreeFlyer)
 // as bench_peers.py writes it from a pinocchio.Model, and STATES.txt lines "q_1 .. q_nq v_1 .. v_nv".
-// Prints the best rate (ABA calls per CPU second).
+// Prints the best rate (ABA calls per CPU second) and the sum of the first accelerations (a check).
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/multibody.hpp>
 
@@ -11,6 +12,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <string>
 #include <vector>
 
 int main(int argc, char **argv)
@@ -21,7 +23,8 @@ int main(int argc, char **argv)
     }
     pinocchio::Model model;
     std::ifstream min(argv[1]);
-    int parent, type;
+    int parent;
+    std::string type;
     while (min >> parent >> type) {
         Eigen::Matrix3d R;
         Eigen::Vector3d p, c;
@@ -31,9 +34,22 @@ int main(int argc, char **argv)
         min >> p[0] >> p[1] >> p[2] >> m >> c[0] >> c[1] >> c[2];
         for (double &x : I) min >> x;
         const pinocchio::SE3 placement(R, p);
-        const pinocchio::JointIndex id = type == 1
-            ? model.addJoint(parent, pinocchio::JointModelFreeFlyer(), placement, "j" + std::to_string(model.njoints))
-            : model.addJoint(parent, pinocchio::JointModelRZ(), placement, "j" + std::to_string(model.njoints));
+        const std::string name = "j" + std::to_string(model.njoints);
+        pinocchio::JointIndex id;
+        if (type == "FreeFlyer") id = model.addJoint(parent, pinocchio::JointModelFreeFlyer(), placement, name);
+        else if (type == "RX") id = model.addJoint(parent, pinocchio::JointModelRX(), placement, name);
+        else if (type == "RY") id = model.addJoint(parent, pinocchio::JointModelRY(), placement, name);
+        else if (type == "RZ") id = model.addJoint(parent, pinocchio::JointModelRZ(), placement, name);
+        else if (type == "PX") id = model.addJoint(parent, pinocchio::JointModelPX(), placement, name);
+        else if (type == "PY") id = model.addJoint(parent, pinocchio::JointModelPY(), placement, name);
+        else if (type == "PZ") id = model.addJoint(parent, pinocchio::JointModelPZ(), placement, name);
+        else if (type == "RUBX") id = model.addJoint(parent, pinocchio::JointModelRUBX(), placement, name);
+        else if (type == "RUBY") id = model.addJoint(parent, pinocchio::JointModelRUBY(), placement, name);
+        else if (type == "RUBZ") id = model.addJoint(parent, pinocchio::JointModelRUBZ(), placement, name);
+        else {
+            std::cerr << "pin_aba_loop: joint type " << type << " is not read here\n";
+            return 2;
+        }
         Eigen::Matrix3d J;
         J << I[0], I[1], I[2], I[1], I[3], I[4], I[2], I[4], I[5];
         model.appendBodyToJoint(id, pinocchio::Inertia(m, c, J), pinocchio::SE3::Identity());

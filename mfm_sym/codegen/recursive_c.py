@@ -12,7 +12,8 @@ linear in the bodies) and M* with h for the other functions (``<name>_core``). F
 ``<name>_mass_matrix(q, M)`` (row-major n×n), ``<name>_forcing(q, u, tau, h)``,
 ``<name>_accelerations(q, u, tau, udot)`` (returns 1 if M* is not positive definite),
 ``<name>_inverse_dynamics(q, u, udot, tau, out)`` (τ = M* u̇ − h) and
-``<name>_accelerations_batch(N, Q, U, TAU, UDOT)``. ``tau`` holds the actuators' values in the
+``<name>_accelerations_batch(N, Q, U, TAU, UDOT)`` (several states at once, one per vector lane: see
+:data:`LANES_C`; ``<name>_accelerations_each`` takes them one at a time). ``tau`` holds the actuators' values in the
 model's order (``model.actuators``); every other parameter is folded in.
 """
 
@@ -251,12 +252,17 @@ def _tree_checked(model: Model, p) -> Tree:
 
 def operation_counts(model: Model, p: Mapping[str, float] | None = None) -> dict[str, dict[str, int]]:
     """Multiplications, additions, divisions, sin/cos and square roots of the generated forward
-    dynamics (``accelerations``) and inverse dynamics, after folding the constants."""
+    dynamics (``accelerations``: the articulated-body recursion) and inverse dynamics, after folding
+    the constants; ``"forward dynamics by M* = LᵀL"`` is the other way to u̇ (M* by composite bodies,
+    h by Newton–Euler, the tree-sparse factorisation and solve), for comparison."""
     tree = _tree_checked(model, p)
     out = {}
     em = _Emitter()
     _aba_body(tree, em, len(model.coordinates))
     out["forward dynamics"] = dict(em.counts)
+    em = _Emitter()
+    _body(tree, "accelerations", em, len(model.coordinates))
+    out["forward dynamics by M* = LᵀL"] = dict(em.counts)
     em = _Emitter()
     _body(tree, "inverse", em, len(model.coordinates))
     out["inverse dynamics"] = dict(em.counts)
@@ -350,6 +356,15 @@ int {name}_accelerations_packed(double *w) {{
   return {name}_accelerations(w, w + {nq}, w + {nq + nu}, w + {nq + nu + len(tree.actuators)});
 }}
 
+/* N states one at a time (a single lane each: what one call costs, without the lanes of the batch) */
+int {name}_accelerations_each(int N, const double *Q, const double *U, const double *TAU, double *UDOT) {{
+  int bad = 0;
+  for (long k = 0; k < N; ++k)
+    bad |= {name}_accelerations(Q + k * {nq}, U + k * {nu}, TAU + k * {na}, UDOT + k * {nu});
+  return bad;
+}}
+
+/* N states, MFM_LANES at a time: 0, or 1 if M* is not positive definite at one of them, 2 if one is not finite */
 int {name}_accelerations_batch(int N, const double *Q, const double *U, const double *TAU, double *UDOT) {{
   int bad = 0;
   for (long k = 0; k < N; k += MFM_LANES) {{

@@ -61,7 +61,10 @@ class RecursiveCompiled:
         self._acc.restype = ctypes.c_int
         self._batch.argtypes = [ctypes.c_int, _P, _P, _P, _P]
         self._batch.restype = ctypes.c_int
-        self._acc_packed = lib[f"{name}_accelerations_packed"]  # the fast single-state path
+        self._each = lib[f"{name}_accelerations_each"]  # one state at a time (for the benchmarks)
+        self._each.argtypes, self._each.restype = self._batch.argtypes, ctypes.c_int
+        # the fast single-state path: a call this short is cheaper holding the GIL
+        self._acc_packed = ctypes.PyDLL(str(self.path))[f"{name}_accelerations_packed"]
         self._acc_packed.restype = ctypes.c_int
         self._acc_packed.argtypes = [_P]
         self._qs, self._us = (self.nq,), (self.nu,)
