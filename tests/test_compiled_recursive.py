@@ -180,3 +180,16 @@ def test_lanes_give_each_state_its_own_parameters_and_find_the_singular_one():
     P = c._parameters("accelerations", pz, T)
     assert c._k_accelerations(T, Q, U, P)[1] == 4 and c._k_rhs(T, Q, U, P)[1] == 4
     assert c._k_accelerations(T[:4], Q[:4], U[:4], P[:4])[1] == -1
+
+
+def test_tree_libraries_are_built_for_this_processor(tmp_path):
+    # -march=native, keyed by the processor too (a shared cache folder never hands it to another machine)
+    from mfm_sym.numeric import build
+
+    src = "double twice(double x) { return 2.0 * x; }\n"
+    native, built = build.build_library(src, "twice", cache_dir=tmp_path, native=True)
+    plain, _ = build.build_library(src, "twice", cache_dir=tmp_path)
+    assert built and native != plain and build._processor_identity()
+    assert build.build_library(src, "twice", cache_dir=tmp_path, native=True) == (native, False)
+    c = derive(models.chain(3)).compile(cache_dir=CACHE, explicit=False)
+    assert c.path.name.startswith("mfm_chain3_tree-") and "#define MFM_LANES 4" in c.source
