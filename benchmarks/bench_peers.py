@@ -25,10 +25,13 @@ from the system (``apt-get install libeigen3-dev``); without them that row stays
 
 With ``--recursive [SYSTEM ...]`` it measures the recursive C instead (``humanoid``: talos_reduced
 with a floating base, ``tiago``: the full TIAGo, ``chain10/20/30``): model → library wall time,
-single calls and batches of 200 against ``pinocchio.aba``, and the operation counts of forward and
-inverse dynamics beside the classic recursive Newton–Euler's 150n − 48 multiplications — for
-``compile_recursive`` (constants folded) and for ``dm.compile()`` (the path it takes, parameters as
-inputs).
+single calls and batches of 200 against ``pinocchio.aba``, and the operation counts of forward
+dynamics (the articulated-body recursion, and M* = LᵀL for comparison) and inverse dynamics beside
+the classic recursive Newton–Euler's 150n − 48 multiplications — for ``compile_recursive``
+(constants folded) and for ``dm.compile()`` (the path it takes, parameters as inputs); and the
+generated C in a C loop over 10⁴ states (the batch kernel, several states per vector lane, and one
+state at a time) against Pinocchio's ABA in a C++ loop (``pin_aba_loop.cpp``, compiled from
+Pinocchio's headers with ``-O3 -march=native`` as the generated C is built for this processor).
 """
 
 from __future__ import annotations
@@ -356,10 +359,10 @@ def bench_recursive(name: str, repeat: int) -> dict:
 
     path, floating, locked = _recursive_system(name)
     cache = tempfile.mkdtemp(prefix="mfm-bench-cache-")
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), _cpu_with_children()
     model = Model.from_urdf(path, floating_base=floating, locked=locked)
     lib = compile_recursive(model, cache_dir=cache)
-    build = time.perf_counter() - t0
+    build, build_cpu = time.perf_counter() - t0, _cpu_with_children() - c0
     ref = PinocchioRobot(path, floating, locked)
     pm, pd = ref.model, ref.data
     rng = np.random.default_rng(0)
@@ -377,10 +380,10 @@ def bench_recursive(name: str, repeat: int) -> dict:
     # dm.compile(): the same passes with the parameters as inputs (the numeric interface's t, q, u, p)
     from mfm_sym import derive
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), _cpu_with_children()
     cm = derive(Model.from_urdf(path, floating_base=floating, locked=locked)).compile(
         cache_dir=tempfile.mkdtemp(prefix="mfm-bench-cache-"))
-    compile_build = time.perf_counter() - t0
+    compile_build, compile_cpu = time.perf_counter() - t0, _cpu_with_children() - c0
     p = cm.model.default_parameters
     bound = cm.bind(p)
     fns = {"recursive C single": lambda: lib.accelerations(q, u),
@@ -413,6 +416,7 @@ def bench_recursive(name: str, repeat: int) -> dict:
     ops = operation_counts(model)
     n_bodies = len(model.bodies)
     return {"system": name, "bodies": n_bodies, "speeds": nu, "model_to_library_s": round(build, 2),
+            "model_to_library_cpu_s": round(build_cpu, 2), "compile_model_to_library_cpu_s": round(compile_cpu, 2),
             "gcc_s": round(lib.build_seconds, 2), "source_kB": len(lib.source) // 1000, "rates": rates,
             "single_vs_pin": rates["recursive C single"] / rates["pin.aba single"],
             "batch_vs_pin": rates["recursive C batch"] / rates["pin.aba loop"],
@@ -427,21 +431,23 @@ def bench_recursive(name: str, repeat: int) -> dict:
 
 
 def recursive_markdown(results: list[dict], header: str) -> str:
-    rows = ["| system | bodies | speeds | model → library (s) | gcc (s) | single / pin.aba | batch / pin.aba loop "
+    rows = ["| system | bodies | speeds | model → library, wall / CPU (s) | gcc (s) | single / pin.aba | batch / pin.aba loop "
             "| FD (ABA) mul / add / sin·cos | FD (M* = LᵀL) mul / add / sqrt | ID mul / add | 150n − 48 |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         fd, id_ = r["ops"]["forward dynamics"], r["ops"]["inverse dynamics"]
         ltl = r["ops"].get("forward dynamics by M* = LᵀL")
         ltl = f"{ltl['mul']} / {ltl['add']} / {ltl['sqrt']}" if ltl else "—"
-        rows.append(f"| {r['system']} | {r['bodies']} | {r['speeds']} | {r['model_to_library_s']} | {r['gcc_s']} | "
+        rows.append(f"| {r['system']} | {r['bodies']} | {r['speeds']} | {r['model_to_library_s']} / "
+                    f"{r.get('model_to_library_cpu_s', '—')} | {r['gcc_s']} | "
                     f"{r['single_vs_pin']:.2f}× | {r['batch_vs_pin']:.2f}× | {fd['mul']} / {fd['add']} / "
                     f"{fd['sincos']} | {ltl} | {id_['mul']} / {id_['add']} | {r['rnea_150n_48']} |")
     rows += ["", "`dm.compile()` on the same systems (the path it takes; parameters as inputs, bound once):", "",
-             "| system | path | model → library (s) | bound single / pin.aba | batch / pin.aba loop |",
+             "| system | path | model → library, wall / CPU (s) | bound single / pin.aba | batch / pin.aba loop |",
              "|---|---|---|---|---|"]
     for r in results:
-        rows.append(f"| {r['system']} | {r['compile_path']} | {r['compile_model_to_library_s']} | "
+        rows.append(f"| {r['system']} | {r['compile_path']} | {r['compile_model_to_library_s']} / "
+                    f"{r.get('compile_model_to_library_cpu_s', '—')} | "
                     f"{r['compile_single_vs_pin']:.2f}× | {r['compile_batch_vs_pin']:.2f}× |")
     rows += ["", "The C loop alone (10⁴ states; the generated C built with `-march=native`, Pinocchio's ABA compiled "
              "from its headers with `-O3 -march=native`):", "",
@@ -484,7 +490,7 @@ def main() -> None:
         load = " / ".join(f"{a:.1f}, {b:.1f}, {c:.1f}" for a, b, c in loads)
         md = recursive_markdown(results, f"{platform.machine()}, {os.cpu_count()} cores, load average (1, 5, 15 min) "
                                          f"at the start / middle / end: {load}; rates per CPU second, best of the "
-                                         "repeats; model → library is wall time in a fresh cache")
+                                         "repeats; model → library in a fresh cache, wall and CPU (this process and gcc)")
         print(md)
         if args.json:
             args.json.write_text(json.dumps({"results": results}, indent=1) + "\n")
