@@ -208,6 +208,7 @@ def test_recursive_c_agrees_with_eq61(floating):
         Q.append(q), U.append(u), A.append(dm.numeric.accelerations(0.0, q, u, p))
     assert _rel(lib.accelerations(np.array(Q), np.array(U)), np.array(A)) <= TOL
     assert _rel(lib.accelerations(Q[0], U[0]), A[0]) <= TOL  # the fast single-state path, τ = 0
+    assert _rel(lib.accelerations(np.repeat(Q[0], 2)[::2], U[0]), A[0]) <= TOL  # a strided q, copied in
     # a batch runs several states at once, one per vector lane: 7 states (not a multiple of the lanes)
     Q7, U7 = np.array(Q + Q[:3]), np.array(U + U[::-1][:3])
     batch = lib.accelerations(Q7, U7)

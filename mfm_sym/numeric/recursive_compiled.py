@@ -73,6 +73,8 @@ class RecursiveCompiled:
         self._out = self._nqu + self.na
         self._work = np.zeros(self._out + self.nu)  # [q, u, tau = 0, udot]
         self._work_ptr = self._work.ctypes.data
+        w = self._work
+        self._wq, self._wu, self._wout = w[:self.nq], w[self.nq:self._nqu], w[self._out:]
 
     # ------------------------------------------------------------------ checks
     def _vec(self, a, n: int, what: str) -> np.ndarray:
@@ -113,14 +115,13 @@ class RecursiveCompiled:
     def accelerations(self, q, u, tau=None) -> np.ndarray:
         """u̇ from M* u̇ = h, one state or a batch (the tree-sparse LTL solve in C)."""
         if type(q) is _ND and type(u) is _ND and tau is None and q.shape == self._qs and u.shape == self._us \
-                and q.dtype is _F64 and u.dtype is _F64 and q.flags.c_contiguous and u.flags.c_contiguous:
+                and q.dtype is _F64 and u.dtype is _F64:
             # through a work buffer whose addresses are known (an array's .ctypes costs more than the
             # dynamics of a small robot); the C checks that the inputs are finite and M* positive definite
-            w = self._work
-            w[:self.nq] = q
-            w[self.nq:self._nqu] = u
+            self._wq[...] = q
+            self._wu[...] = u
             if self._acc_packed(self._work_ptr) == 0:
-                return w[self._out:].copy()
+                return self._wout.copy()
         q, u = self._vec(q, self.nq, "q"), self._vec(u, self.nu, "u")
         if q.ndim == 1 and u.ndim == 1:
             out = np.empty(self.nu)
