@@ -255,3 +255,24 @@ def test_mfm_codegen_offers_the_recursive_c(tmp_path, capsys):
     assert "int two_links_accelerations(" in text and "tau[1]" in text
     assert main(["codegen", str(path), "--lang", "js", "--recursive", "--out", str(tmp_path / "g2"), "--quiet"]) != 0
     assert "--recursive generates C only" in capsys.readouterr().err
+
+
+@needs_compiler
+def test_recursive_c_without_lanes_gives_the_same_numbers():
+    """Compilers without GCC's vector extension (or -DMFM_NO_LANES) get the scalar code: the same u̇."""
+    import ctypes
+
+    from mfm_sym.codegen.recursive_c import _c_name
+    from mfm_sym.numeric.build import build_library
+    from mfm_sym.numeric.recursive_compiled import compile_recursive
+
+    m = Model.from_urdf(TWO_LINKS)
+    lib = compile_recursive(m, cache_dir=CACHE)
+    path, _ = build_library("#define MFM_NO_LANES 1\n" + lib.source, "two_links_scalar", cache_dir=CACHE)
+    scalar = ctypes.CDLL(str(path))[f"{_c_name(m)}_accelerations_batch"]
+    rng = np.random.default_rng(9)
+    Q, U = map(np.array, zip(*[_random_state(m, rng) for _ in range(5)]))
+    tau = rng.normal(size=(5, len(m.actuators)))
+    out = np.empty_like(U)
+    assert scalar(5, *(ctypes.c_void_p(a.ctypes.data) for a in (Q, U, tau, out))) == 0
+    assert _rel(out, lib.accelerations(Q, U, tau)) <= TOL and "MFM_LANES 1" in lib.source

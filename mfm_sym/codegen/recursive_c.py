@@ -190,7 +190,8 @@ def _value(em: _Emitter, x) -> str:
 #: The forward dynamics runs on several states at once, one per lane of a vector (GCC's and clang's
 #: vector extension): 4 with AVX, 2 with SSE2 (any x86-64), else one. The straight-line code is the
 #: same; only sin and cos go lane by lane, and only for the lanes in use (a single state pays for one).
-LANES_C = r"""#if defined(__GNUC__) && !defined(__TINYC__)
+#: Other compilers, or ``-DMFM_NO_LANES``, get the scalar code (one lane).
+LANES_C = r"""#if defined(__GNUC__) && !defined(__TINYC__) && !defined(MFM_NO_LANES)
 #if defined(__AVX__)
 #define MFM_LANES 4
 #else
@@ -200,6 +201,7 @@ typedef double mfm_v __attribute__((vector_size(8 * MFM_LANES)));
 #define MFM_LANE(v, l) ((v)[l])
 #define MFM_V(x) ((mfm_v){0} + (x))
 #define MFM_OK(c) ((c) > MFM_V(0.0))
+#define MFM_MASK __typeof__(MFM_OK(MFM_V(1.0)))
 static inline mfm_v mfm_sin(mfm_v x, int n) {
   mfm_v r = MFM_V(sin(x[0]));
   for (int l = 1; l < n; ++l) r[l] = sin(x[l]);
@@ -216,6 +218,7 @@ typedef double mfm_v;
 #define MFM_LANE(v, l) (v)
 #define MFM_V(x) ((double)(x))
 #define MFM_OK(c) ((c) > 0.0)
+#define MFM_MASK int
 #define mfm_sin(x, n) sin(x)
 #define mfm_cos(x, n) cos(x)
 #endif
@@ -239,7 +242,7 @@ def lane_checks(em: _Emitter, pivots: list) -> list[str]:
     if not checks:
         return ["  (void)n;", "  return 0;"]
     cond = " & ".join(f"MFM_OK({c})" for c in checks)
-    return [f"  const __typeof__(MFM_OK(MFM_V(1.0))) ok = {cond};",
+    return [f"  const MFM_MASK ok = {cond};",
             "  for (int l = 0; l < n; ++l) if (!MFM_LANE(ok, l)) return l + 1;", "  return 0;"]
 
 
