@@ -212,6 +212,16 @@ static inline mfm_v mfm_cos(mfm_v x, int n) {
   for (int l = 1; l < n; ++l) r[l] = cos(x[l]);
   return r;
 }
+/* both of one angle in one loop (the compiler makes each lane's pair one sincos call) */
+static inline void mfm_sincos(mfm_v x, int n, mfm_v *s, mfm_v *c) {
+  mfm_v a = MFM_V(sin(x[0])), b = MFM_V(cos(x[0]));
+  for (int l = 1; l < n; ++l) {
+    a[l] = sin(x[l]);
+    b[l] = cos(x[l]);
+  }
+  *s = a;
+  *c = b;
+}
 #else
 #define MFM_LANES 1
 typedef double mfm_v;
@@ -221,18 +231,32 @@ typedef double mfm_v;
 #define MFM_MASK int
 #define mfm_sin(x, n) sin(x)
 #define mfm_cos(x, n) cos(x)
+#define mfm_sincos(x, n, s, c) (*(s) = sin(x), *(c) = cos(x))
 #endif
 """
 
 _FUNCTION_CALL = re.compile(r"= (sin|cos)\((\w+(?:\[\d+\])?)\);$")
 
 
+_COS_THEN_SIN = re.compile(r"  const double (t\d+) = cos\((\w+(?:\[\d+\])?)\);\n"
+                           r"  const double (t\d+) = sin\(\2\);$")
+
+
 def lane_lines(lines: list[str]) -> list[str]:
-    """The emitted statements on ``mfm_v`` (one state per lane; ``n`` lanes in use): see :data:`LANES_C`."""
+    """The emitted statements on ``mfm_v`` (one state per lane; ``n`` lanes in use): see :data:`LANES_C`.
+    A joint's cos and sin of one angle (emitted one after the other) become one ``mfm_sincos``."""
     out = []
-    for ln in lines:
-        ln = ln.replace("  const double ", "  const mfm_v ", 1)
+    k = 0
+    while k < len(lines):
+        pair = _COS_THEN_SIN.match("\n".join(lines[k:k + 2])) if k + 1 < len(lines) else None
+        if pair:
+            c, x, s = pair.groups()
+            out += [f"  mfm_v {c}, {s};", f"  mfm_sincos({x}, n, &{s}, &{c});"]
+            k += 2
+            continue
+        ln = lines[k].replace("  const double ", "  const mfm_v ", 1)
         out.append(_FUNCTION_CALL.sub(r"= mfm_\1(\2, n);", ln))
+        k += 1
     return out
 
 
