@@ -244,9 +244,10 @@ def _tex_escape(text: str) -> str:
 class DerivedModel:
     """A model with its kinematics, kinetics, derivation steps and numeric functions.
 
-    Nothing heavy happens in ``derive()``: B, M*, N* q̇ and F* are built on first use, the
-    lambdified functions on the first numeric call and the C library by :meth:`compile`; a step
-    that takes more than a second reports itself (:mod:`mfm_sym.progress`).
+    Nothing heavy happens in ``derive()``: the kinematics (E^(α), ω^(α), ẋ^(α)), B, M*, N* q̇ and F*
+    are built on first use, the lambdified functions on the first numeric call and the C library by
+    :meth:`compile` (whose recursive path needs none of the symbolic results); a step that takes
+    more than a second reports itself (:mod:`mfm_sym.progress`).
     """
 
     def __init__(self, model: Model):
