@@ -32,7 +32,8 @@ import sympy as sp
 from . import printing
 from .kinematics import Kinematics
 from .kinetics import Kinetics
-from .model import Free, Model, acceleration_symbol
+from .model import Free, Model, ModelError, acceleration_symbol
+from .progress import stage
 from ._optional import numeric_layer
 from .readable import readable
 from .variations import derive_restriction
@@ -243,16 +244,29 @@ def _tex_escape(text: str) -> str:
 class DerivedModel:
     """A model with its kinematics, kinetics, derivation steps and numeric functions.
 
-    Nothing heavy happens in ``derive()``: B, M*, N* q̇ and F* are built on first use, the
-    lambdified functions on the first numeric call and the C library by :meth:`compile`; a step
-    that takes more than a second reports itself (:mod:`mfm_sym.progress`).
+    Nothing heavy happens in ``derive()``: the kinematics (E^(α), ω^(α), ẋ^(α)), B, M*, N* q̇ and F*
+    are built on first use, the lambdified functions on the first numeric call and the C library by
+    :meth:`compile` (whose recursive path needs none of the symbolic results); a step that takes
+    more than a second reports itself (:mod:`mfm_sym.progress`).
     """
 
     def __init__(self, model: Model):
+        if not model.bodies:
+            raise ModelError(f"model {model.name!r} has no bodies")
         self.model = model
-        self.kinematics = Kinematics(model)
-        self.kinetics = Kinetics(self.kinematics)
         self.names = dict(model.latex_names)
+
+    @cached_property
+    def kinematics(self) -> Kinematics:
+        """E^(α), ω^(α), ẋ^(α), [B] (Eq. 6–33), built on first use: the compiled path by the tree
+        (:meth:`compile`) never needs them, and a deep chain's nested rotation products take minutes."""
+        with stage(f"model {self.model.name!r}: symbolic kinematics"):
+            return Kinematics(self.model)
+
+    @cached_property
+    def kinetics(self) -> Kinetics:
+        """[M], {Q}, M*, N* q̇, F* (Eq. 40–61), on first use."""
+        return Kinetics(self.kinematics)
 
     # ------------------------------------------------------------------ symbolic results
     @property
@@ -350,7 +364,7 @@ class DerivedModel:
         """The expressions the numeric backends evaluate (:class:`mfm_sym.numeric.Equations`)."""
         from .numeric.equations import Equations
 
-        return Equations(self.model, self.kinematics, self.kinetics)
+        return Equations(self.model, lambda: self.kinematics, lambda: self.kinetics)
 
     @cached_property
     def numeric(self):

@@ -208,6 +208,12 @@ def test_recursive_c_agrees_with_eq61(floating):
         Q.append(q), U.append(u), A.append(dm.numeric.accelerations(0.0, q, u, p))
     assert _rel(lib.accelerations(np.array(Q), np.array(U)), np.array(A)) <= TOL
     assert _rel(lib.accelerations(Q[0], U[0]), A[0]) <= TOL  # the fast single-state path, τ = 0
+    assert _rel(lib.accelerations(np.repeat(Q[0], 2)[::2], U[0]), A[0]) <= TOL  # a strided q, copied in
+    # a batch runs several states at once, one per vector lane: 7 states (not a multiple of the lanes)
+    Q7, U7 = np.array(Q + Q[:3]), np.array(U + U[::-1][:3])
+    batch = lib.accelerations(Q7, U7)
+    assert all(np.array_equal(batch[k], lib.accelerations(Q7[k], U7[k])) for k in range(7))
+    assert _rel(batch[:4], np.array(A)) <= TOL
     with pytest.raises(Exception, match="q must have"):
         lib.accelerations(Q[0][:-1], U[0])
 
@@ -249,3 +255,24 @@ def test_mfm_codegen_offers_the_recursive_c(tmp_path, capsys):
     assert "int two_links_accelerations(" in text and "tau[1]" in text
     assert main(["codegen", str(path), "--lang", "js", "--recursive", "--out", str(tmp_path / "g2"), "--quiet"]) != 0
     assert "--recursive generates C only" in capsys.readouterr().err
+
+
+@needs_compiler
+def test_recursive_c_without_lanes_gives_the_same_numbers():
+    """Compilers without GCC's vector extension (or -DMFM_NO_LANES) get the scalar code: the same u̇."""
+    import ctypes
+
+    from mfm_sym.codegen.recursive_c import _c_name
+    from mfm_sym.numeric.build import build_library
+    from mfm_sym.numeric.recursive_compiled import compile_recursive
+
+    m = Model.from_urdf(TWO_LINKS)
+    lib = compile_recursive(m, cache_dir=CACHE)
+    path, _ = build_library("#define MFM_NO_LANES 1\n" + lib.source, "two_links_scalar", cache_dir=CACHE)
+    scalar = ctypes.CDLL(str(path))[f"{_c_name(m)}_accelerations_batch"]
+    rng = np.random.default_rng(9)
+    Q, U = map(np.array, zip(*[_random_state(m, rng) for _ in range(5)]))
+    tau = rng.normal(size=(5, len(m.actuators)))
+    out = np.empty_like(U)
+    assert scalar(5, *(ctypes.c_void_p(a.ctypes.data) for a in (Q, U, tau, out))) == 0
+    assert _rel(out, lib.accelerations(Q, U, tau)) <= TOL and "MFM_LANES 1" in lib.source
