@@ -124,10 +124,9 @@ def full_import_graph() -> dict[str, set[str]]:
     return graph
 
 
-#: deferred imports that still close a cycle (each to be moved to the lower layer): the exercise
-#: authoring and bank modules call each other
-KNOWN_DEFERRED = {("mfm_sym.exercises.bank", "mfm_sym.exercises.authoring.banks"),
-                  ("mfm_sym.exercises.course.sheets", "mfm_sym.exercises.authoring.pdf")}
+#: deferred imports that still close a cycle (each to be moved to the lower layer): the bank loads
+#: its own exercise files through the authoring package, which registers them in the bank
+KNOWN_DEFERRED = {("mfm_sym.exercises.bank", "mfm_sym.exercises.authoring.banks")}
 
 
 def test_no_cycles_through_deferred_imports_but_the_known_ones():

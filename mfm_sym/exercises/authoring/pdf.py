@@ -132,13 +132,11 @@ def _who(student) -> str:
 
 def sheet_latex(title: str, student, variants) -> str:
     """The LaTeX of one student's sheet: name and id, the exercises, numbered parts, answer boxes."""
-    from ..course.sheets import points_line
-
     out = [_PREAMBLE, "\\begin{document}", f"{{\\Large\\textbf{{{_text(title)}}}}}\\par",
            f"Name: {_who(student)} \\hfill Student id: \\texttt{{{_text(student.id)}}}\\par", "\\medskip"]
     for k, (item, ex) in enumerate(variants, 1):
         out += [f"\\section*{{Exercise {k}: {_text(ex.title)}}}",
-                f"\\textit{{{_text(points_line(item, ex))}}}\\par", markdown_to_latex(ex.body)]
+                f"\\textit{{{_text(item.points_line(ex))}}}\\par", markdown_to_latex(ex.body)]
         for j, part in enumerate(ex.parts, 1):
             ask = ex.part(part).ask
             out += [f"\\textbf{{{k}.{j}}} ({_text(part)}) {markdown_to_latex(ask) if ask else ''}\\par", _box(ex, part)]

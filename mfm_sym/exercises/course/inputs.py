@@ -58,6 +58,17 @@ class SetItem:
     exercise_id: str
     points: float = 1.0
 
+    def part_points(self, ex, part: str) -> float:
+        """The points of ``part`` of the variant ``ex``: the set's points per part times the part's
+        own weight (1 in the Python templates; ``points`` of an exercise file's part)."""
+        return self.points * float(ex.part(part).points)
+
+    def points_line(self, ex) -> str:
+        """"Points per part: 2", or the points of each part when the exercise weighs its parts."""
+        if all(ex.part(p).points == 1 for p in ex.parts):
+            return f"Points per part: {self.points:g}"
+        return "Points: " + ", ".join(f"{p} {self.part_points(ex, p):g}" for p in ex.parts)
+
 
 @dataclass(frozen=True)
 class AssignmentSet:

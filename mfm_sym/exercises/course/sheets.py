@@ -81,23 +81,10 @@ def _answer_block() -> str:
     return f"```\n{PLACEHOLDER}\n```"
 
 
-def part_points(item: SetItem, ex, part: str) -> float:
-    """The points of ``part``: the set's points per part times the part's own weight (1 in the
-    Python templates; ``points`` of an exercise file's part)."""
-    return item.points * float(ex.part(part).points)
-
-
-def points_line(item: SetItem, ex) -> str:
-    """"Points per part: 2", or the points of each part when the exercise weighs its parts."""
-    if all(ex.part(p).points == 1 for p in ex.parts):
-        return f"Points per part: {item.points:g}"
-    return "Points: " + ", ".join(f"{p} {part_points(item, ex, p):g}" for p in ex.parts)
-
-
 def _sheet_markdown(title: str, student: Student, variants: list) -> str:
     out = [_heading(title, student), "", _INSTRUCTIONS, ""]
     for k, (item, ex) in enumerate(variants, 1):
-        out += [f"## Exercise {k}: {ex.title}", "", points_line(item, ex), "", ex.statement, ""]
+        out += [f"## Exercise {k}: {ex.title}", "", item.points_line(ex), "", ex.statement, ""]
         for part in ex.parts:
             out += [f"**Answer {k}.{part}** ({part}):", "", _answer_block(), ""]
     return "\n".join(out)
@@ -139,7 +126,7 @@ def _sheet_html(title: str, student: Student, variants: list, mathjax_src: "str 
             markdown_to_html(_INSTRUCTIONS)]
     for k, (item, ex) in enumerate(variants, 1):
         body += [f"<h2>Exercise {k}: {html.escape(ex.title)}</h2>",
-                 f"<p>{html.escape(points_line(item, ex))}</p>", markdown_to_html(ex.statement)]
+                 f"<p>{html.escape(item.points_line(ex))}</p>", markdown_to_html(ex.statement)]
         body.append("<p>Answer in the notebook: " + ", ".join(f"<strong>{k}.{html.escape(p)}</strong>"
                                                               for p in ex.parts) + "</p>")
     return page_html(title, "\n".join(body), mathjax_src)
@@ -163,7 +150,7 @@ def _notebook(title: str, student: Student, variants: list, names: dict):
     for k, (item, ex) in enumerate(variants, 1):
         slug = ex.id.replace(".", "_")
         nb.cells.append(locked(v4.new_markdown_cell(
-            f"## Exercise {k}: {ex.title}\n\n{points_line(item, ex)}\n\n{ex.statement}"), f"prompt_{slug}"))
+            f"## Exercise {k}: {ex.title}\n\n{item.points_line(ex)}\n\n{ex.statement}"), f"prompt_{slug}"))
         for j, part in enumerate(ex.parts, 1):
             nb.cells.append(locked(v4.new_markdown_cell(
                 f"**Answer {k}.{part}**: write your answer for part **{part}** in the box below."),
@@ -172,7 +159,7 @@ def _notebook(title: str, student: Student, variants: list, names: dict):
             cell.metadata["tags"] = [answer_tag(ex.id, part)]
             cell.metadata["mfm_exercises"] = {"exercise": ex.id, "part": part}
             cell.metadata["nbgrader"] = {"grade": True, "solution": True, "locked": False, "schema_version": 3,
-                                         "grade_id": grade_id(ex.id, j), "points": part_points(item, ex, part)}
+                                         "grade_id": grade_id(ex.id, j), "points": item.part_points(ex, part)}
             nb.cells.append(cell)
     nb.cells.append(locked(v4.new_code_cell(SELF_CHECK_SOURCE.format(student=student.id)), "self_check"))
     for k, cell in enumerate(nb.cells):  # stable ids: generating again gives the same files
