@@ -337,18 +337,24 @@ def cmd_codegen(args) -> int:
 
 
 def _codegen_recursive(target: Target, args) -> int:
-    """``--recursive``: the C of the tree passes with the model's constants folded (no derivation)."""
+    """``--recursive``: the tree passes with the model's constants folded (no derivation), in C, Python
+    or JavaScript."""
     from pathlib import Path
 
     from .codegen.recursive_c import _c_name, recursive_c_source
+    from .codegen.recursive_javascript import recursive_javascript_source
+    from .codegen.recursive_python import recursive_python_source
 
-    if args.lang != "c":
-        raise CLIError(f"--recursive generates C only, not {args.lang}")
-    with Progress(f"generating the recursive C for {target.model.name}", enabled=not args.quiet):
-        source = recursive_c_source(target.model)
+    writers = {"c": (recursive_c_source, ".c"), "python": (recursive_python_source, ".py"),
+               "js": (recursive_javascript_source, ".mjs")}
+    if args.lang not in writers:
+        raise CLIError(f"--recursive generates C, Python or JavaScript (--lang c, python or js), not {args.lang}")
+    write, suffix = writers[args.lang]
+    with Progress(f"generating the recursive {args.lang} for {target.model.name}", enabled=not args.quiet):
+        source = write(target.model)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{_c_name(target.model)}_recursive.c"
+    path = out / f"{_c_name(target.model)}_recursive{suffix}"
     path.write_text(source, encoding="utf-8")
     print(f"wrote {path}")
     return 0
@@ -457,8 +463,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", required=True, choices=("python", "c", "js", "octave"), help="target language")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.add_argument("--recursive", action="store_true",
-                   help="C of the tree passes with the constants folded (linear in the bodies) instead of the "
-                        "explicit Eq. 61")
+                   help="the tree passes with the constants folded (linear in the bodies; C, Python or "
+                        "JavaScript) instead of the explicit Eq. 61")
     _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_codegen)

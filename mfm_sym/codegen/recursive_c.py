@@ -21,23 +21,43 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Mapping
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 from ..model import Model
 from ..numeric.recursive import (RecursiveError, Tree, articulated_pass, bias_pass, kinematics_pass, ltl_solve,
                                  mass_pass, tree_of)
 
-__all__ = ["recursive_c_source", "operation_counts", "RecursiveError"]
+__all__ = ["recursive_c_source", "recursive_statements", "operation_counts", "Statements", "Syntax",
+           "RecursiveError"]
 
 
 #: above this many statements the M*/h function is compiled without optimisation (see below)
 QUICK_CORE_STATEMENTS = 4000
 
 
-class _Emitter:
-    """Collects the C statements and counts the operations."""
+@dataclass(frozen=True)
+class Syntax:
+    """How a target language writes the straight-line statements: ``<declare><name> = <expr><end>``,
+    its functions and its not-a-number."""
 
-    def __init__(self):
+    declare: str = "  const double "
+    end: str = ";"
+    functions: Mapping[str, str] = field(default_factory=lambda: {"sin": "sin", "cos": "cos", "sqrt": "sqrt"})
+    nan: str = "NAN"
+
+    def literal(self, x: float) -> str:
+        return repr(float(x)) if math.isfinite(x) else self.nan
+
+
+C_SYNTAX = Syntax()
+
+
+class _Emitter:
+    """Collects the statements (C unless another :class:`Syntax` is given) and counts the operations."""
+
+    def __init__(self, syntax: Syntax = C_SYNTAX):
+        self.syntax = syntax
         self.lines: list[str] = []
         self.n = 0
         self.counts = {"mul": 0, "add": 0, "div": 0, "sincos": 0, "sqrt": 0}
@@ -45,13 +65,9 @@ class _Emitter:
     def new(self, expr: str, kind: str) -> "_Sym":
         self.n += 1
         name = f"t{self.n}"
-        self.lines.append(f"  const double {name} = {expr};")
+        self.lines.append(f"{self.syntax.declare}{name} = {expr}{self.syntax.end}")
         self.counts[kind] += 1
         return _Sym(self, None, name)
-
-
-def _lit(x: float) -> str:
-    return repr(float(x)) if math.isfinite(x) else "NAN"
 
 
 class _Sym:
@@ -66,7 +82,7 @@ class _Sym:
         return other if isinstance(other, _Sym) else _Sym(self.em, float(other))
 
     def _s(self) -> str:
-        return self.name if self.c is None else f"({_lit(self.c)})"
+        return self.name if self.c is None else f"({self.em.syntax.literal(self.c)})"
 
     def __add__(self, other):
         o = self._wrap(other)
@@ -132,10 +148,12 @@ _Sym.__rtruediv__ = _rtruediv
 
 
 def _function(em: _Emitter, cname: str, fn, kind: str):
+    target = em.syntax.functions[cname]
+
     def apply(x: _Sym) -> _Sym:
         if x.c is not None:
             return _Sym(em, fn(x.c))
-        return em.new(f"{cname}({x.name})", kind)
+        return em.new(f"{target}({x.name})", kind)
     return apply
 
 
@@ -294,6 +312,39 @@ def operation_counts(model: Model, p: Mapping[str, float] | None = None) -> dict
     _body(tree, "inverse", em, len(model.coordinates))
     out["inverse dynamics"] = dict(em.counts)
     return out
+
+
+@dataclass
+class Statements:
+    """The straight-line passes of one robot in one :class:`Syntax`: ``core`` computes M* (row-major,
+    ``mass``) and h; ``aba`` computes u̇ (``accelerations``) with the pivots D_j of the articulated-body
+    recursion (all positive exactly when M* is positive definite). Entries are code strings."""
+
+    tree: Tree
+    core: list[str]
+    mass: list[str | None]
+    forcing: list[str]
+    aba: list[str]
+    accelerations: list[str]
+    pivots: list[str]
+
+
+def recursive_statements(model: Model, p: Mapping[str, float] | None = None,
+                         syntax: Syntax = C_SYNTAX) -> Statements:
+    """Run the tree passes of ``model`` (parameters ``p``, default the model's; the actuators stay
+    inputs ``tau``) on folding symbols and return their statements in ``syntax``; a structural zero of
+    M* is None."""
+    tree = _tree_checked(model, p)
+    nq = len(model.coordinates)
+    em = _Emitter(syntax)
+    M, h = _body(tree, "core", em, nq)
+    mass = [None if isinstance(x, _Sym) and x.c == 0 else _value(em, x) for x in M]
+    forcing = [_value(em, x) for x in h]
+    core = em.lines
+    em = _Emitter(syntax)
+    acc, pivots = _aba_body(tree, em, nq)
+    checks = [_value(em, d) for d in pivots if not (isinstance(d, _Sym) and d.c is not None and d.c > 0)]
+    return Statements(tree, core, mass, forcing, em.lines, [_value(em, x) for x in acc], checks)
 
 
 def recursive_c_source(model: Model, p: Mapping[str, float] | None = None) -> str:

@@ -447,6 +447,15 @@ def _dot6(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
 
 
+def _check_pivot(D, b: TreeBody, i: int) -> None:
+    """A pivot D_j that is a number (a float, or a constant the code generators folded) must be positive."""
+    value = D if isinstance(D, (int, float)) else getattr(D, "c", None)
+    if value is not None and not value > 0:
+        when = "at this state" if isinstance(D, (int, float)) else "at every state"
+        raise RecursiveError(f"M* is not positive definite {when}: speed {i} (the joint of body {b.name!r}) "
+                             f"carries no inertia (its articulated inertia along the joint is {value:g})")
+
+
 def articulated_pass(tree: Tree, kin: list[_Kin], tau: Sequence, loads=None, pivots: list | None = None) -> list:
     """Forward dynamics by the articulated-body recursion (Featherstone's ABA, inertial components):
     the tree's bodies from the leaves to the root give each joint its articulated inertia I^A and
@@ -477,6 +486,7 @@ def articulated_pass(tree: Tree, kin: list[_Kin], tau: Sequence, loads=None, piv
             D = _dot6(S, U)
             if pivots is not None:
                 pivots.append(D)
+            _check_pivot(D, b, i)
             inv = 1 / D
             u = tau[i] - _dot6(S, pa)
             W = [x * inv for x in U]
