@@ -13,7 +13,7 @@ linear in the bodies) and M* with h for the other functions (``<name>_core``). F
 ``<name>_accelerations(q, u, tau, udot)`` (returns 1 if M* is not positive definite),
 ``<name>_inverse_dynamics(q, u, udot, tau, out)`` (τ = M* u̇ − h) and
 ``<name>_accelerations_batch(N, Q, U, TAU, UDOT)`` (several states at once, one per vector lane: see
-:data:`LANES_C`; ``<name>_accelerations_each`` takes them one at a time). ``tau`` holds the actuators' values in the
+``LANES_C``; ``<name>_accelerations_each`` takes them one at a time). ``tau`` holds the actuators' values in the
 model's order (``model.actuators``); every other parameter is folded in.
 """
 
@@ -261,7 +261,7 @@ _COS_THEN_SIN = re.compile(r"  const double (t\d+) = cos\((\w+(?:\[\d+\])?)\);\n
 
 
 def lane_lines(lines: list[str]) -> list[str]:
-    """The emitted statements on ``mfm_v`` (one state per lane; ``n`` lanes in use): see :data:`LANES_C`.
+    """The emitted statements on ``mfm_v`` (one state per lane; ``n`` lanes in use): see ``LANES_C``.
     A joint's cos and sin of one angle (emitted one after the other) become one ``mfm_sincos``."""
     out = []
     k = 0

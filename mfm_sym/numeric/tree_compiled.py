@@ -6,10 +6,10 @@ M* by composite bodies, h = F* − N* q̇ by the backward Newton–Euler pass, u
 articulated-body recursion (linear in the bodies, M* never formed), q̇ (Ṙ = R ω̃, Eq. 67), batch
 kernels and the fixed-step simulations of :mod:`mfm_sym.numeric.compiled` on that rhs. Energy and
 momenta are not tree passes here: they come from the explicit library, built on their first call.
-u̇ runs on vector lanes (several states at once in a batch, :data:`mfm_sym.codegen.recursive_c.LANES_C`)
+u̇ runs on vector lanes (several states at once in a batch, ``LANES_C`` of :mod:`mfm_sym.codegen.recursive_c`)
 and the library is built for this processor (``-march=native``). Nothing here needs the symbolic
 kinematics: the source comes from the model's tree alone, so ``derive(model).compile()`` does no
-symbolic work (:class:`mfm_sym.DerivedModel` builds it on first use).
+symbolic work (:class:`~mfm_sym.derivation.DerivedModel` builds it on first use).
 """
 
 from __future__ import annotations
