@@ -234,7 +234,9 @@ def bench_system(name: str, repeat: int) -> dict:
     P = np.ascontiguousarray(np.broadcast_to(np.array(cm.parameter_vector(p, 0.0, "accelerations")), (1, len(cm.parameters))))
     ud = np.empty((N_BATCH, len(dm.speeds)))
     kern = cm._c["accelerations"]
-    out["c_loop"] = N_BATCH / _time(lambda: kern(N_BATCH, T0.ctypes.data, Q.ctypes.data, U.ctypes.data,
+    times = () if cm.dynamics == "recursive" else (T0.ctypes.data,)  # the tree library takes no t
+    out["dynamics"] = cm.dynamics
+    out["c_loop"] = N_BATCH / _time(lambda: kern(N_BATCH, *times, Q.ctypes.data, U.ctypes.data,
                                                   P.ctypes.data, 0, ud.ctypes.data), repeat)
     # whole simulations: 10^4 RK4 steps
     z0 = (q, u)

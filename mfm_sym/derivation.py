@@ -381,8 +381,8 @@ class DerivedModel:
         recursion, code and build linear in the bodies, no symbolic M* needed), and ``"explicit"``,
         the generated C of Eq. 61 (:class:`mfm_sym.numeric.CompiledModel`). By default the recursive
         path is taken for a model it can evaluate (no prescribed motion, no loads besides gravity and
-        actuators) with at least ``RECURSIVE_FROM_SPEEDS`` (10) speeds: below, the explicit library
-        runs as fast or faster and builds in about a second (``benchmarks/bench_compile_paths.py``).
+        actuators) with at least ``RECURSIVE_FROM_SPEEDS`` (7) speeds: below, the explicit library's
+        single calls run as fast or faster and it builds in about a second (``benchmarks/bench_compile_paths.py``).
         ``explicit=True`` forces Eq. 61; ``explicit=False`` the recursive path (an error names why a
         model cannot take it).
 

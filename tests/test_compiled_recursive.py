@@ -95,11 +95,11 @@ def test_ur5_equals_the_explicit_library():
 
 
 def test_the_rule_and_the_keyword(monkeypatch):
-    # from RECURSIVE_FROM_SPEEDS (10) speeds on, compile() takes the recursive path; below, Eq. 61
+    # from RECURSIVE_FROM_SPEEDS (7) speeds on, compile() takes the recursive path; below, Eq. 61
     # (here from 3 speeds on, so that the test builds small libraries)
     import mfm_sym.numeric.tree_compiled as tc
 
-    assert RECURSIVE_FROM_SPEEDS == 10
+    assert RECURSIVE_FROM_SPEEDS == 7
     monkeypatch.setattr(tc, "RECURSIVE_FROM_SPEEDS", 3)
     assert derive(models.chain(2)).compile(cache_dir=CACHE).dynamics == "explicit"
     big = derive(models.chain(3))

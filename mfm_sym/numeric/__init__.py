@@ -7,7 +7,7 @@
 Eq. 61 can also be evaluated by following the tree, at a cost linear in the bodies (real robots):
 :mod:`mfm_sym.numeric.recursive` (``RecursiveModel(model)``, floats) and
 :mod:`mfm_sym.numeric.recursive_compiled` (``compile_recursive(model)``, the robot's C with its
-constants folded), tested against the explicit Eq. 61; ``dm.compile()`` takes it from 10 speeds on
+constants folded), tested against the explicit Eq. 61; ``dm.compile()`` takes it from 7 speeds on
 (:mod:`mfm_sym.numeric.tree_compiled`, the same interface with the parameters as inputs).
 
 Both implement :class:`mfm_sym.numeric.interface.NumericBackend` (the stable interface):

@@ -38,10 +38,11 @@ __all__ = ["TreeCompiledModel", "TreeCompiledBound", "recursive_backend_source",
 TREE_FUNCTIONS = ("mass_matrix", "forcing", "mass_matrix_and_forcing", "accelerations", "qdot", "rhs",
                   "inverse_dynamics")
 
-#: ``compile()`` takes the recursive path from this many speeds on (benchmarks/bench_compile_paths.py: below,
-#: the explicit library's batches run up to 1.6× faster and it builds in about a second; from 10 speeds the
-#: two run alike and the explicit build takes ~4× longer, growing much faster with the bodies)
-RECURSIVE_FROM_SPEEDS = 10
+#: ``compile()`` takes the recursive path from this many speeds on (benchmarks/bench_compile_paths.py and
+#: bench_peers.py: from 6 speeds its batches run faster and it builds faster, and from 7 its single calls too
+#: (the Panda); at 6 the explicit library's single call is still ahead (the UR5), below it builds in about a
+#: second and its batches run up to 1.2× faster)
+RECURSIVE_FROM_SPEEDS = 7
 
 _D = ctypes.c_void_p
 _I = ctypes.c_long
