@@ -11,8 +11,8 @@ a fresh profile (an empty HTTP cache) for every repeat, and times
   it typeset (request, rendering and MathJax), the first step shown (steps appear as they are
   computed), and the longest task on the page's main thread meanwhile (how long the page could
   not answer: MathJax typesetting one step);
-* second visit: the same page opened again in the same profile, Python started from the service
-  worker's cache and the stored bytecode (``MFMLive.loadedIn``);
+* second visit: the same page opened again in the same profile, Python restored from the memory
+  snapshot the first visit stored (the site's files from the service worker's cache) (``MFMLive.loadedIn``);
 * ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
   process, for the ratio.
 
@@ -68,7 +68,10 @@ def _wait(browser: Chromium, session: str, expression: str, timeout: float) -> N
 
 
 def measure(url: str) -> dict:
+    import os
+
     browser = Chromium(CHROMIUM)
+    load = [os.getloadavg()[0]]
     try:
         t0 = time.perf_counter()
         session = browser.open(url)
@@ -80,6 +83,8 @@ def measure(url: str) -> dict:
         _wait(browser, session, "!MFMLive.cells[0].busy", 600)
         assert browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live") == "done"
         cold = browser.evaluate(session, "MFMLive.loadedIn")
+        cold_phases = browser.evaluate(session, "MFMLive.loadPhases")
+        assert cold_phases["snapshot"] == "made", cold_phases
         browser.evaluate(session, "window.longTasks = []; new PerformanceObserver((list) => list.getEntries()"
                                   ".forEach((e) => longTasks.push(e.duration))).observe({type: 'longtask'}); 1")
         browser.evaluate(session, f"MFMLive.cells[0].editor.value = {json.dumps(source)}; "
@@ -93,8 +98,9 @@ def measure(url: str) -> dict:
         last = browser.evaluate(session, "MFMLive.cells[0].stepSeconds.slice(-1)[0]")
         steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
         longest = browser.evaluate(session, "Math.max(0, ...longTasks)") / 1000
-        # a second visit in the same browser profile: the service worker's cache and the stored bytecode
+        # a second visit in the same browser profile: the service worker's cache and the stored memory snapshot
         browser.wait_until(session, "navigator.serviceWorker.controller !== null", 60, "the service worker")
+        browser.wait_until(session, "MFMLive.snapshotStored === true", 120, "the memory snapshot stored")
         time.sleep(3)
         again = browser.open(url)
         browser.evaluate(again, "MFMLive.cells[0].open(), 1")
@@ -102,9 +108,18 @@ def measure(url: str) -> dict:
                                 "MFMLive.cells[0].runButton.click(); 1")
         _wait(browser, again, "!MFMLive.cells[0].busy", 600)
         warm = browser.evaluate(again, "MFMLive.loadedIn")
-        assert browser.evaluate(again, "MFMLive.loadPhases.bytecodeFromCache"), "the bytecode was not cached"
-        return {"page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
+        warm_phases = browser.evaluate(again, "MFMLive.loadPhases")
+        assert warm_phases["snapshot"] == "used", warm_phases
+        # the same cell run on the second visit (Python restored from the snapshot)
+        browser.evaluate(again, f"MFMLive.cells[0].editor.value = {json.dumps(source)}; "
+                                "MFMLive.cells[0].runButton.click(); 1")
+        _wait(browser, again, "!MFMLive.cells[0].busy", 1200)
+        assert browser.evaluate(again, "MFMLive.cells[0].cell.dataset.live") == "done"
+        warm_all = browser.evaluate(again, "MFMLive.cells[0].stepSeconds.slice(-1)[0]")
+        load.append(os.getloadavg()[0])
+        return {"load": load, "page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
                 "first_step_s": first, "all_steps_s": last, "second_visit_load_s": warm,
+                "second_visit_all_steps_s": warm_all, "phases_first": cold_phases, "phases_second": warm_phases,
                 "longest_task_s": longest, "steps": steps, "source": source}
     finally:
         browser.close()
@@ -183,14 +198,14 @@ def main() -> None:
     for k in range(args.repeat):
         runs.append(measure(url))
         print(f"run {k + 1}: page {runs[-1]['page_s']:.1f} s, cold load {runs[-1]['cold_load_s']:.1f} s, second visit "
-              f"{runs[-1]['second_visit_load_s']:.1f} s, ship–crane {runs[-1]['ship_crane_python_s']:.1f} s in Python, "
+              f"{runs[-1]['second_visit_load_s']:.1f} s (every step {runs[-1]['second_visit_all_steps_s']:.1f} s), ship–crane {runs[-1]['ship_crane_python_s']:.1f} s in Python, "
               f"first step shown {runs[-1]['first_step_s']:.1f} s, every step {runs[-1]['all_steps_s']:.1f} s, "
               f"longest main-thread task {runs[-1]['longest_task_s']:.2f} s",
               flush=True)
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
     keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "all_steps_s",
-            "ship_crane_shown_s", "longest_task_s")
+            "ship_crane_shown_s", "longest_task_s", "second_visit_all_steps_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
@@ -208,19 +223,24 @@ def main() -> None:
     manifest = json.loads((args.html / "_static" / "live" / "manifest.json").read_text(encoding="utf8"))
     meta |= {"pyodide": manifest["pyodide"], "wheels": manifest["wheels"]}
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "live.json").write_text(json.dumps({"meta": meta, "row": row, "main_job": jobs}, indent=2) + "\n")
+    load = [r["load"] for r in runs]
+    row["load_min"], row["load_max"] = min(min(x) for x in load), max(max(x) for x in load)
+    (args.out / "live.json").write_text(json.dumps({"meta": meta, "row": row, "main_job": jobs, "runs": [
+        {k: v for k, v in r.items() if k != "source"} for r in runs]}, indent=2) + "\n")
 
     def cell(key: str) -> str:
         return f"{row[key]:.1f} [{row[key + '_min']:.1f}–{row[key + '_max']:.1f}]"
 
-    lines = ["| measure | seconds (median [min–max]) |", "|---|---|",
+    lines = [f"load average (1 min) {row['load_min']:.1f}–{row['load_max']:.1f} of 2 cores", "",
+             "| measure | seconds (median [min–max]) |", "|---|---|",
              f"| page load (static page) | {cell('page_s')} |",
              f"| cold load: Pyodide + sympy + mpmath + mfm_sym in a new worker | {cell('cold_load_s')} |",
-             f"| the same on a second visit (service worker cache, stored bytecode) | {cell('second_visit_load_s')} |",
+             f"| the same on a second visit (restored from the stored memory snapshot) | {cell('second_visit_load_s')} |",
              f"| ship–crane derivation in the page, Python ({row['steps']} steps) | {cell('ship_crane_python_s')} |",
              f"| ship–crane: first step shown after Run | {cell('first_step_s')} |",
              f"| ship–crane: every step shown (M*, N* as buttons: typeset on request) | {cell('all_steps_s')} |",
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
+             f"| ship–crane: every step shown, on the second visit | {cell('second_visit_all_steps_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
              f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |",

@@ -14,6 +14,11 @@ too large once expanded is shown as computed), so the time of a step does not de
 machine and neither does what is shown. Results are cached per expression and per group, so an
 entry that recurs (in [B], [Ḃ], [M*], the equations of motion, the ``.tex``) is tidied once.
 
+Forms computed beforehand can be loaded (:func:`load_shipped`; the book build ships them for its own
+models, :func:`shipped_table`): each is keyed by a hash of the expression it belongs to
+(:func:`expression_key`), so an expression that was not computed beforehand, e.g. one of an edited
+model, is tidied as usual, and a loaded form is the very expression :func:`readable` computes.
+
 >>> import sympy as sp
 >>> a, w = sp.symbols("a omega_1")
 >>> readable(sp.sin(a)**2 * w + sp.cos(a)**2 * w)
@@ -22,12 +27,13 @@ omega_1
 
 from __future__ import annotations
 
+import hashlib
 import math
 
 import sympy as sp
 from sympy.simplify.fu import TR10i
 
-__all__ = ["readable", "readable_scalar", "MAX_OPS"]
+__all__ = ["readable", "readable_scalar", "MAX_OPS", "expression_key", "shipped_table", "load_shipped"]
 
 #: entries with more operations than this once expanded are shown as computed
 MAX_OPS = 120
@@ -38,6 +44,8 @@ _CACHE_SIZE = 50000
 
 _SHOWN: dict = {}
 _GROUPS: dict = {}
+#: forms computed beforehand (:func:`load_shipped`): expression key -> serialized form
+_SHIPPED: dict[str, list] = {}
 
 
 def readable(expr):
@@ -53,7 +61,9 @@ def readable_scalar(expr):
         return expr
     out = _SHOWN.get(expr)
     if out is None:
-        out = _tidy(expr)
+        out = _from_shipped(expr) if _SHIPPED else None
+        if out is None:
+            out = _tidy(expr)
         if len(_SHOWN) < _CACHE_SIZE:
             _SHOWN[expr] = out
     return out
@@ -132,3 +142,102 @@ def _by_velocities(expr: sp.Expr, speeds: set) -> sp.Expr:
             (velocity if (f in speeds or (f.is_Pow and f.base in speeds)) else rest).append(f)
         groups.setdefault(sp.Mul(*velocity), []).append(sp.Mul(*rest))
     return sp.Add(*[_angle_sums(sp.Add(*rest)) if v == 1 else _group(sp.Add(*rest)) * v for v, rest in groups.items()])
+
+
+# ---------------------------------------------------------------- forms computed beforehand
+
+def expression_key(expr: sp.Basic) -> str:
+    """A key of ``expr`` that is the same in every Python process: a SHA-256 of its tree, node by node in
+    the order sympy stores the arguments (that order does not depend on the process's hash seed)."""
+    digest = hashlib.sha256()
+    parts: list[str] = []
+    _key_text(expr, parts)
+    digest.update("\x00".join(parts).encode("utf8"))
+    return digest.hexdigest()[:32]
+
+
+def _key_text(e: sp.Basic, parts: list[str]) -> None:
+    if not e.args:
+        parts.append(sp.srepr(e) if not isinstance(e, sp.Symbol) or type(e) is not sp.Symbol
+                     else f"S{e.name}{sorted(e._assumptions_orig.items())}")
+        return
+    parts.append(f"{type(e).__name__}({len(e.args)}")
+    for a in e.args:
+        _key_text(a, parts)
+
+
+#: the functions a serialized form may name (every one the display forms of the models use)
+_FUNCTIONS = ("sin", "cos", "tan", "exp", "log", "Abs", "sign")
+
+
+def _to_tree(e: sp.Basic) -> list:
+    """``e`` as nested JSON lists, node by node in the order sympy stores them (so nothing is re-sorted or
+    re-evaluated when it is rebuilt); a ValueError for a node outside this small vocabulary."""
+    if type(e) is sp.Symbol:
+        return ["S", e.name, dict(e._assumptions_orig)]
+    if isinstance(e, sp.Integer):
+        return ["I", str(int(e))]
+    if isinstance(e, sp.Rational):
+        return ["Q", str(e.p), str(e.q)]
+    if e in (sp.pi, sp.E):
+        return ["C", type(e).__name__]
+    name = type(e).__name__
+    if name in ("Add", "Mul", "Pow") or name in _FUNCTIONS:
+        return [name, *(_to_tree(a) for a in e.args)]
+    raise ValueError(f"readable: a {name} cannot be serialized")
+
+
+def _from_tree(tree: list) -> sp.Basic:
+    kind, *rest = tree
+    if kind == "S":
+        return sp.Symbol(rest[0], **rest[1])
+    if kind == "I":
+        return sp.Integer(int(rest[0]))
+    if kind == "Q":
+        return sp.Rational(int(rest[0]), int(rest[1]))
+    if kind == "C":
+        return {"Pi": sp.pi, "Exp1": sp.E}[rest[0]]
+    args = [_from_tree(a) for a in rest]
+    if kind in ("Add", "Mul"):
+        return getattr(sp, kind)._from_args(args)
+    if kind == "Pow":
+        return sp.Pow(*args, evaluate=False)
+    if kind in _FUNCTIONS:
+        return getattr(sp, kind)(*args, evaluate=False)
+    raise ValueError(f"readable: unknown node {kind!r} in a shipped form")
+
+
+def shipped_table(exprs=None) -> dict[str, list]:
+    """The display forms of ``exprs`` (default: every expression tidied so far in this process) for
+    :func:`load_shipped`: {expression_key(e): form}, the form ``["="]`` where it is ``e`` itself.
+    Forms that do not rebuild to the very same expression are left out (they are computed when needed)."""
+    table = {}
+    for e in (list(_SHOWN) if exprs is None else exprs):
+        form = readable_scalar(e)
+        if form == e:
+            table[expression_key(e)] = ["="]
+            continue
+        try:
+            tree = _to_tree(form)
+        except ValueError:
+            continue
+        if _from_tree(tree) == form:
+            table[expression_key(e)] = tree
+    return table
+
+
+def load_shipped(table: dict[str, list]) -> None:
+    """Use the display forms of ``table`` (from :func:`shipped_table`, e.g. shipped with the book)."""
+    _SHIPPED.update(table)
+
+
+def _from_shipped(expr: sp.Expr):
+    tree = _SHIPPED.get(expression_key(expr))
+    if tree is None:
+        return None
+    if tree == ["="]:
+        return expr
+    try:
+        return _from_tree(tree)
+    except (ValueError, TypeError, KeyError, AttributeError):  # a damaged table: compute instead
+        return None

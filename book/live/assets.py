@@ -3,15 +3,19 @@
 Everything the live cells load is served by the book itself, so a plain local HTTP server is
 enough and no request leaves it:
 
-* ``live.js``, ``live.css``, ``worker.mjs``, ``runner.py`` from this folder, and ``dist/viewer.js``
+* ``live.js``, ``live.css``, ``worker.mjs``, ``runner.py``, ``live_site.py`` from this folder, and ``dist/viewer.js``
   (the 3D view bundled with three.js by ``build.mjs``, committed) with three.js's license;
 * ``pyodide/``: the Pyodide core (interpreter, standard library, lock file) from the npm package
   pinned in the repository's ``package-lock.json``, installed with ``npm ci`` when missing;
 * ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
   (``pip download``), and a pure-Python wheel of mfm_sym built from the checkout
   (``pip wheel --no-deps``, offline);
-* ``manifest.json``: the wheel file names and versions and a hash of the staged files (``version``),
-  read by the worker;
+* ``display.json``: the display forms (:mod:`mfm_sym.readable`) of every expression the book's live
+  cells show, computed here in CPython by running each chapter's ``live-model`` cell through
+  ``runner.py``; keyed by a hash of the expression, so the page looks each one up instead of
+  simplifying it again, and an edited model's new expressions are simplified in the page as usual;
+* ``manifest.json``: the wheel file names and versions, the display table's name and a hash of the
+  staged files (``version``, which also names the memory snapshot the worker stores), read by the worker;
 * ``<html>/mfm-live-sw.js``: the service worker (``sw.js``) at the site's root, so that it serves
   every page; its ``VERSION`` is a hash of the staged files, so each build gets its own cache.
 
@@ -33,7 +37,7 @@ from mfm_sym import external_tools
 
 LIVE = Path(__file__).resolve().parent
 REPO = LIVE.parents[1]
-SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py", "dist/viewer.js", "dist/LICENSE.three.txt")
+SOURCES = ("live.js", "live.css", "worker.mjs", "runner.py", "live_site.py", "dist/viewer.js", "dist/LICENSE.three.txt")
 #: the service worker's file name at the site's root (its scope is the whole book)
 SERVICE_WORKER = "mfm-live-sw.js"
 #: the files of the npm package the worker needs (the rest are for Node or the REPL page)
@@ -100,6 +104,48 @@ def mfm_sym_wheel(into: Path, repo: Path = REPO) -> Path:
     return target
 
 
+_DISPLAY_TABLE = r"""
+import importlib.util, json, sys
+spec = importlib.util.spec_from_file_location("mfm_live_runner", sys.argv[1])
+runner = importlib.util.module_from_spec(spec); spec.loader.exec_module(runner)
+from mfm_sym import readable
+for source in json.loads(open(sys.argv[2], encoding="utf8").read()):
+    result = runner.run_cell(source)
+    if not result["ok"]:
+        raise SystemExit(f"live cell failed in CPython: {result['error']}\n{source}")
+json.dump(readable.shipped_table(), open(sys.argv[3], "w", encoding="utf8"), separators=(",", ":"))
+"""
+
+
+def live_cell_sources(book: Path = LIVE.parent) -> list[str]:
+    """The code of every ``live-model`` cell of the book's chapters, in file order."""
+    sources = []
+    for page in sorted(book.glob("ch*.md")):
+        lines = page.read_text(encoding="utf8").splitlines()
+        for k, line in enumerate(lines):
+            if line.startswith("```{code-cell}") and k + 1 < len(lines) and "live-model" in lines[k + 1]:
+                body = []
+                for text in lines[k + 2:]:
+                    if text.startswith("```"):
+                        break
+                    body.append(text)
+                sources.append("\n".join(body).strip() + "\n")
+    return sources
+
+
+def display_table(target: Path, repo: Path = REPO) -> Path:
+    """``display.json``: the readable forms of everything the live cells show, computed in a fresh CPython."""
+    with tempfile.TemporaryDirectory() as tmp:
+        cells = Path(tmp) / "cells.json"
+        cells.write_text(json.dumps(live_cell_sources(repo / "book")), encoding="utf8")
+        env = {**external_tools.environment(), "PYTHONPATH": str(repo)}
+        proc = subprocess.run([sys.executable, "-c", _DISPLAY_TABLE, str(LIVE / "runner.py"), str(cells), str(Path(target).resolve())],
+                              cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    if proc.returncode:
+        raise SystemExit(f"live assets: the display table failed:\n{proc.stdout[-3000:]}")
+    return target
+
+
 def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
     """Copy every live-cell file into ``html/_static/live`` (see the module docstring); returns that folder."""
     dest = Path(html) / "_static" / "live"
@@ -115,11 +161,13 @@ def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
             shutil.copy2(pyodide / name, dest / "pyodide" / name)
     wheels = [shutil.copy2(w, dest / "wheels" / w.name) for w in pinned_wheels(cache)]
     wheels.append(mfm_sym_wheel(dest / "wheels", repo))
+    display_table(dest / "display.json", repo)
     digest = hashlib.sha256()
     for path in sorted(p for p in dest.rglob("*") if p.is_file()):
         digest.update(path.relative_to(dest).as_posix().encode() + b"\0" + path.read_bytes())
     version = digest.hexdigest()[:16]
-    manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels], "version": version}
+    manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels],
+                "display": "display.json", "version": version}
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
     service_worker = (LIVE / "sw.js").read_text(encoding="utf8").replace("__VERSION__", version)
     (Path(html) / SERVICE_WORKER).write_text(service_worker, encoding="utf8")

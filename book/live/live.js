@@ -57,8 +57,9 @@
       if (msg.kind === "status") live.cells.forEach((c) => c.busy && c.setStatus(msg.text));
       else if (msg.kind === "ready") {
         live.loadedIn = live.loadedIn ?? (performance.now() - started) / 1000;
-        live.loadPhases = live.loadPhases ?? msg.phases;     // seconds: python, wheels, imports
+        live.loadPhases = live.loadPhases ?? msg.phases;     // seconds of each part; snapshot: made/used/rebuilt/none
       }
+      else if (msg.kind === "snapshot") live.snapshotStored = msg.stored;
       else if (msg.kind === "broken") failAll(`Python could not start: ${msg.message}`);
       else if (msg.kind === "progress") {
         const job = pending.get(msg.id);

@@ -36,7 +36,7 @@ from typing import Any, Callable
 import sympy as sp
 
 import mfm_sym
-from mfm_sym import Derivation, DerivedModel, Model, derive, models, printing
+from mfm_sym import Derivation, DerivedModel, Model, derive, models, printing, readable
 from mfm_sym.codegen import generate_source
 from mfm_sym.poses import BodyPoses, scene
 
@@ -248,6 +248,26 @@ def simulation_setup(source: str, t_end: float = 5.0, dt: float = 0.01) -> dict[
             "u0": [float(v) for v in options["u0"]] if "u0" in options else None,
             "t_end": float(options.get("t_end", t_end)), "dt": float(options.get("dt", dt)),
             "coordinates": list(dm.coordinates), "speeds": list(dm.speeds)}
+
+
+def start(display_cache: str | None = None) -> None:
+    """Prepare the worker's Python: the display forms the book computed beforehand
+    (:func:`mfm_sym.readable.load_shipped`, from ``display_cache`` when that file exists)."""
+    if display_cache:
+        try:
+            with open(display_cache, encoding="utf8") as file:
+                table = json.load(file)
+        except FileNotFoundError:
+            return
+        readable.load_shipped(table)
+
+
+def ready() -> str:
+    """A check that this Python (maybe restored from a memory snapshot) answers: a small sympy result."""
+    x = sp.Symbol("x")
+    if sp.expand((x + 1) ** 2) != x**2 + 2 * x + 1:
+        raise RuntimeError("the live cells' Python does not compute")
+    return "ready"
 
 
 def body_poses(frames: dict[str, list]) -> list[list[float]]:

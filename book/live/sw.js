@@ -7,6 +7,8 @@
 //   new VERSION, hence a new cache, and the old one is dropped;
 // * every other file of the site (pages, styles, MathJax) is answered from the cache too, and
 //   refreshed from the server in the background, so the next visit sees a rebuilt book.
+// (The worker keeps its own memory snapshot of Python in the Cache Storage cache
+// "mfm-python-snapshot", under the same build's version; see worker.mjs.)
 // Only this site's own GET requests are handled; nothing else is stored.
 const VERSION = "__VERSION__";
 const LIVE_CACHE = `mfm-live-${VERSION}`;
@@ -50,10 +52,10 @@ async function store(urls) {
 async function liveFiles() {
   const base = new URL(LIVE_PATH, self.location.origin);
   const manifest = await (await fetch(new URL("manifest.json", base))).json();
-  const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py", "dist/viewer.js",
+  const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py", "live_site.py", "dist/viewer.js",
     ...["pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json"]
       .map((name) => "pyodide/" + name),
-    ...manifest.wheels.map((name) => "wheels/" + name)];
+    ...manifest.wheels.map((name) => "wheels/" + name), ...(manifest.display ? [manifest.display] : [])];
   return files.map((name) => new URL(name, base).href);
 }
 

@@ -3,92 +3,146 @@
 //   {id, kind: "run", source}   run an edited model cell (runner.run_cell)
 //   {id, kind: "simulate", source}  generate the JavaScript of the last derived model and run it here
 //                                   (with the body poses of the recorded states, for the 3D view)
-// and receives {kind: "status", text} while loading, {id, kind: "progress", event} while a cell runs
+// and receives {kind: "status", text} while loading, {kind: "ready", phases} once Python is up
+// ({kind: "snapshot", stored} when a first visit's snapshot is stored), {id, kind: "progress", event} while a cell runs
 // (its head, then each derivation step as soon as Python has computed it), then
 // {id, kind: "result", result} or {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
 // worker and starts a new one, so nothing here needs to watch the clock.
+//
+// Starting Python. On a first visit the interpreter starts, the wheels are unpacked (live_site.py),
+// sympy, mpmath and mfm_sym are imported, and a memory snapshot of the interpreter
+// (pyodide.makeMemorySnapshot) is stored in the browser's Cache Storage under this build's version; a
+// later visit restores that snapshot instead of starting and importing again, and writes the wheel
+// files back, from which a module imported later comes (live_site.restored). A snapshot of another
+// build is deleted; one that cannot be restored (another Pyodide, a damaged entry) is dropped, Python
+// starts as on a first visit and a new snapshot is stored.
 import { loadPyodide } from "./pyodide/pyodide.mjs";
+import createPyodideModule from "./pyodide/pyodide.asm.mjs";
 
 const base = new URL(".", import.meta.url);
 const status = (text) => postMessage({ kind: "status", text });
+const HOME = "/home/pyodide";
+//: the Cache Storage cache of the memory snapshots (one entry: this build's)
+const SNAPSHOTS = "mfm-python-snapshot";
 
-const phases = {};   // seconds of each part of the start, reported with "ready"
+const phases = {};   // seconds of each part of the start, and how it started (snapshot), reported with "ready"
 
 async function start() {
   let mark = performance.now();
   const phase = (name) => { const now = performance.now(); phases[name] = (now - mark) / 1000; mark = now; };
   status("loading Python (Pyodide)…");
   const manifest = await (await fetch(new URL("manifest.json", base))).json();
-  const py = await loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {} });
-  phase("python");
-  await openBytecodeCache(py, manifest.version);
-  phase("bytecode");
-  phases.bytecodeFromCache = bytecode.stored;
-  status("loading sympy, mpmath and mfm_sym…");
-  await py.loadPackage(manifest.wheels.map((w) => new URL("wheels/" + w, base).href),
-    { messageCallback: () => {}, errorCallback: (m) => status(m) });
-  phase("wheels");
-  const runner = await (await fetch(new URL("runner.py", base))).text();
-  py.FS.mkdirTree("/home/pyodide/live");
-  py.FS.writeFile("/home/pyodide/live/mfm_live_runner.py", runner);
-  py.runPython("import sys, json; sys.path.insert(0, '/home/pyodide/live'); import mfm_live_runner as R");
-  phase("imports");
+  // the files Python needs, fetched while the interpreter starts
+  const files = Promise.all([
+    ...manifest.wheels.map(async (name) => [`${HOME}/wheels/${name}`, await bytesOf("wheels/" + name)]),
+    bytesOf("runner.py").then((bytes) => [`${HOME}/live/mfm_live_runner.py`, bytes]),
+    bytesOf("live_site.py").then((bytes) => [`${HOME}/live/mfm_live_site.py`, bytes]),
+    ...(manifest.display ? [bytesOf(manifest.display).then((bytes) => [`${HOME}/live/display.json`, bytes])] : []),
+  ]);
+  files.catch(() => undefined);     // awaited below; a failure is reported there
+  const key = manifest.version ? new URL(`snapshot/${manifest.version}.bin`, base).href : null;
+  const stored = await storedSnapshot(key);
+  phase("manifest");
+  let py = null;
+  if (stored) {
+    try {
+      py = await fromSnapshot(stored);
+      writeFiles(py, await files);
+      py.runPython("mfm_live_site.restored(); R.ready()");        // the runner and sympy answer: the snapshot is usable
+      phases.snapshot = "used";
+    } catch (e) {
+      py = null;
+      phases.snapshot = "rebuilt";      // another Pyodide or a damaged entry: start anew, store a new one
+      phases.snapshotError = messageOf(e);
+      await dropSnapshot(key);
+    }
+    phase("restore");
+  }
+  if (!py) {
+    const snapshot = Boolean(key) && typeof caches === "object";
+    py = await loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {},
+      _makeSnapshot: snapshot });
+    phase("python");
+    status("loading sympy, mpmath and mfm_sym…");
+    writeFiles(py, await files);
+    py.runPython(`
+import sys
+sys.path.insert(0, "${HOME}/live")
+import mfm_live_site
+mfm_live_site.install([${manifest.wheels.map((w) => JSON.stringify(`${HOME}/wheels/${w}`)).join(", ")}])`);
+    phase("wheels");
+    py.runPython(`
+import json, mfm_live_runner as R
+R.start("${HOME}/live/display.json")`);
+    phase("imports");
+    phases.snapshot = phases.snapshot || "none";
+    if (snapshot) {
+      // taken now, before any cell runs (nothing of a page's request in it); stored while the page works
+      try {
+        const bytes = py.makeMemorySnapshot();
+        phases.snapshot = phases.snapshot === "rebuilt" ? "rebuilt" : "made";
+        storeSnapshot(key, bytes).then(() => postMessage({ kind: "snapshot", stored: true }),
+          (e) => postMessage({ kind: "snapshot", stored: false, message: messageOf(e) }));
+      } catch (e) {
+        phases.snapshotError = messageOf(e);   // only a speed-up
+      }
+      phase("snapshotting");
+    }
+  }
   return py;
 }
 
-// Compiled Python (.pyc) of sympy, mpmath and mfm_sym, kept in the browser (IndexedDB) between visits:
-// on a first visit the modules the runner imported are compiled once, after the first request, and
-// stored under this build's version; a later visit imports them without compiling the sources again.
-const BYTECODE = "/mfm-bytecode";
-let bytecode = { prefix: null, stored: false, persistent: false };
-
-function syncfs(py, populate) {
-  return new Promise((resolve, reject) => py.FS.syncfs(populate, (error) => (error ? reject(error) : resolve())));
+async function bytesOf(name) {
+  const response = await fetch(new URL(name, base));
+  if (!response.ok) throw new Error(`${name}: HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
 }
 
-async function openBytecodeCache(py, version) {
-  if (!version) return;
-  py.FS.mkdirTree(BYTECODE);
+function writeFiles(py, files) {
+  for (const [path, bytes] of files) {
+    py.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
+    py.FS.writeFile(path, bytes);
+  }
+}
+
+/** This build's stored snapshot (bytes) or null; other builds' snapshots are deleted. */
+async function storedSnapshot(key) {
+  if (!key || typeof caches !== "object") return null;
   try {
-    py.FS.mount(py.FS.filesystems.IDBFS, {}, BYTECODE);
-    await syncfs(py, true);
-    bytecode.persistent = true;
+    const cache = await caches.open(SNAPSHOTS);
+    for (const request of await cache.keys()) if (request.url !== key) await cache.delete(request);
+    const hit = await cache.match(key);
+    return hit ? new Uint8Array(await hit.arrayBuffer()) : null;
   } catch (e) {
-    // no IndexedDB (a private window): compile as usual
+    return null;                        // no Cache Storage here (a private window): start as usual
   }
-  for (const name of py.FS.readdir(BYTECODE)) {       // other builds' bytecode is of no use any more
-    if (name !== version && name !== "." && name !== "..") py.runPython(`import shutil; shutil.rmtree(${JSON.stringify(BYTECODE + "/" + name)})`);
-  }
-  bytecode.prefix = `${BYTECODE}/${version}`;
-  bytecode.stored = py.FS.analyzePath(bytecode.prefix + "/done").exists;
-  py.runPython(`import sys; sys.pycache_prefix = ${JSON.stringify(bytecode.prefix)}`);
 }
 
-/** Compile every imported module of the wheels into the cache (unchecked hash-based .pyc: the files of a
- *  build never change, and its version names the folder) and store it; once per build and browser. It runs
- *  in small chunks between requests, so a request that comes meanwhile waits a fraction of a second at most. */
-async function storeBytecode(py) {
-  if (!bytecode.prefix || bytecode.stored || !bytecode.persistent) return;
-  bytecode.stored = true;
-  const sources = JSON.parse(py.runPython(`
-import json, sys
-json.dumps(sorted({f for m in list(sys.modules.values()) if (f := getattr(m, "__file__", None) or "").endswith(".py")
-                   and "/site-packages/" in f}))`));
-  for (let k = 0; k < sources.length; k += 20) {
-    py.globals.set("LIVE_SOURCES", py.toPy(sources.slice(k, k + 20)));
-    try {
-      py.runPython(`
-import importlib.util, py_compile
-for source in LIVE_SOURCES:
-    py_compile.compile(source, cfile=importlib.util.cache_from_source(source), doraise=False,
-                       invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)`);
-    } finally {
-      py.globals.delete("LIVE_SOURCES");
-    }
-    await new Promise((resolve) => setTimeout(resolve, 0));
+async function storeSnapshot(key, bytes) {
+  const cache = await caches.open(SNAPSHOTS);
+  await cache.put(key, new Response(bytes, { headers: { "content-type": "application/octet-stream" } }));
+}
+
+async function dropSnapshot(key) {
+  try {
+    await (await caches.open(SNAPSHOTS)).delete(key);
+  } catch (e) {
+    // nothing stored
   }
-  py.runPython(`import os, sys; open(os.path.join(sys.pycache_prefix, "done"), "w").close()`);
-  await syncfs(py, false);
+}
+
+/** Pyodide restored from a snapshot. The interpreter's memory is larger than a new one's, so it is grown
+ *  to the snapshot's size before Pyodide copies the snapshot into it. */
+async function fromSnapshot(snapshot) {
+  const header = new Uint32Array(snapshot.buffer, snapshot.byteOffset, 4);
+  const heap = snapshot.byteLength - header[1];
+  const create = async (settings) => {
+    const module = await createPyodideModule(settings);
+    if (module.HEAP8.length < heap) module.growMemory(heap);
+    return module;
+  };
+  return loadPyodide({ indexURL: new URL("pyodide/", base).href, stdout: () => {}, stderr: () => {},
+    _loadSnapshot: snapshot, createPyodideModule: create });
 }
 
 const ready = start();
@@ -181,11 +235,6 @@ onmessage = async (event) => {
     postMessage({ id, kind: "result", result });
   } catch (e) {
     postMessage({ id, kind: "failure", message: messageOf(e) });
-  }
-  try {
-    await storeBytecode(await ready);
-  } catch (e) {
-    // the cache is only a speed-up
   }
 };
 
