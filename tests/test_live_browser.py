@@ -323,26 +323,52 @@ def test_steps_are_shown_as_they_are_computed(browser, page):
     assert cell["steps"][0] < cell["result"], cell
 
 
-def test_a_second_visit_starts_from_the_cache_and_works_offline(browser, html):
-    """After a first visit the service worker serves the book and its Python files, and the compiled
-    bytecode is kept: with the server gone, the page opens and its live cell derives."""
+_SNAPSHOT_KEYS = "caches.open('mfm-python-snapshot').then((c) => c.keys()).then((keys) => keys.map((r) => r.url))"
+
+# the stored snapshot with its Pyodide build id changed (bytes 16-47 of the header), as after an
+# update of Pyodide, and an entry of another build of the book beside it
+_STALE_SNAPSHOT = """(async () => {
+  const cache = await caches.open('mfm-python-snapshot');
+  const [key] = await cache.keys();
+  const bytes = new Uint8Array(await (await cache.match(key)).arrayBuffer());
+  for (let k = 16; k < 48; k++) bytes[k] ^= 0xff;
+  await cache.put(key, new Response(bytes));
+  await cache.put(new URL('0000000000000000.bin', key.url).href, new Response(new Uint8Array(8)));
+  return (await cache.keys()).length;
+})()"""
+
+
+def test_a_second_visit_starts_from_the_snapshot_and_works_offline(browser, html):
+    """A first visit stores a memory snapshot of Python after its imports; the second visit, with the
+    server gone, is served by the service worker, restores Python from the snapshot and derives.
+    A stale snapshot (another Pyodide build) is dropped, Python starts anew and a new one is stored,
+    and another build's entry is deleted; the visit after that uses the new snapshot."""
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(html)))
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
     url = f"http://127.0.0.1:{httpd.server_address[1]}/ch04_pendulum.html"
-    phases = []
+    phases, keys = [], []
     try:
-        for visit in ("first", "offline"):
+        for visit in ("first", "offline", "stale", "after the rebuild"):
             session = _open(browser, url)
             browser.evaluate(session, "MFMLive.cells[0].open(), 1")
             assert _run(browser, session, "model = models.planar_pendulum()") == "done", visit
             phases.append(browser.evaluate(session, "MFMLive.loadPhases"))
-            _wait(browser, session, "navigator.serviceWorker.controller !== null", 30, "the service worker")
-            time.sleep(2)                       # the bytecode is stored after the first request
-            httpd.shutdown()
-            httpd.server_close()                # refused at once, not queued: offline
+            if phases[-1]["snapshot"] in ("made", "rebuilt"):
+                _wait(browser, session, "MFMLive.snapshotStored === true", 120, "the snapshot stored")
+            keys.append(browser.evaluate(session, _SNAPSHOT_KEYS))
+            if visit == "first":
+                _wait(browser, session, "navigator.serviceWorker.controller !== null", 30, "the service worker")
+                time.sleep(2)                   # the service worker stores the live files
+                httpd.shutdown()
+                httpd.server_close()            # refused at once, not queued: offline
+            if visit == "offline":
+                assert browser.evaluate(session, _STALE_SNAPSHOT) == 2
     finally:
         httpd.server_close()
-    assert [p["bytecodeFromCache"] for p in phases] == [False, True], phases
+    assert [p["snapshot"] for p in phases] == ["made", "used", "rebuilt", "used"], phases
+    assert "build id mismatch" in phases[2]["snapshotError"], phases[2]
+    assert all(len(k) == 1 and k[0].endswith(".bin") for k in keys), keys     # one build, one snapshot
+    assert keys[0] == keys[2] and "0000000000000000" not in keys[2][0], keys
 
 
 def test_a_large_step_is_typeset_only_on_request(browser, page):
