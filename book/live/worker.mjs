@@ -41,22 +41,26 @@ async function start() {
   ]);
   files.catch(() => undefined);     // awaited below; a failure is reported there
   const key = manifest.version ? new URL(`snapshot/${manifest.version}.bin`, base).href : null;
-  const stored = await storedSnapshot(key);
   phase("manifest");
+  const stored = await storedSnapshot(key);
+  phase("snapshotRead");
   let py = null;
   if (stored) {
     try {
       py = await fromSnapshot(stored);
+      phase("restore");
       writeFiles(py, await files);
+      phase("files");
       py.runPython("mfm_live_site.restored(); R.ready()");        // the runner and sympy answer: the snapshot is usable
+      phase("check");
       phases.snapshot = "used";
     } catch (e) {
       py = null;
       phases.snapshot = "rebuilt";      // another Pyodide or a damaged entry: start anew, store a new one
       phases.snapshotError = messageOf(e);
       await dropSnapshot(key);
+      phase("restoreFailed");
     }
-    phase("restore");
   }
   if (!py) {
     const snapshot = Boolean(key) && typeof caches === "object";
