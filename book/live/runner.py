@@ -26,6 +26,7 @@ from __future__ import annotations
 import ast
 import contextlib
 import difflib
+import importlib
 import inspect
 import io
 import json
@@ -250,9 +251,19 @@ def simulation_setup(source: str, t_end: float = 5.0, dt: float = 0.01) -> dict[
             "coordinates": list(dm.coordinates), "speeds": list(dm.speeds)}
 
 
+#: modules that a first Run and Simulate import on first use; imported at the start, so that a memory
+#: snapshot taken then holds them (a later visit restored from it does not compile them again)
+FIRST_USE = ("mfm_sym.exercises.safe_parse", "mfm_sym.thesis.parameters", "sympy.assumptions.wrapper",
+             "sympy.sets.setexpr", "mfm_sym.codegen.javascript")
+
+
 def start(display_cache: str | None = None) -> None:
-    """Prepare the worker's Python: the display forms the book computed beforehand
+    """Prepare the worker's Python: the modules of :data:`FIRST_USE`, sympy's own first-use imports
+    (:func:`ready`), and the display forms the book computed beforehand
     (:func:`mfm_sym.readable.load_shipped`, from ``display_cache`` when that file exists)."""
+    for name in FIRST_USE:
+        importlib.import_module(name)
+    ready()
     if display_cache:
         try:
             with open(display_cache, encoding="utf8") as file:
