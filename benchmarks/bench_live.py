@@ -116,10 +116,11 @@ def measure(url: str) -> dict:
         _wait(browser, again, "!MFMLive.cells[0].busy", 1200)
         assert browser.evaluate(again, "MFMLive.cells[0].cell.dataset.live") == "done"
         warm_all = browser.evaluate(again, "MFMLive.cells[0].stepSeconds.slice(-1)[0]")
+        warm_python = browser.evaluate(again, "MFMLive.cells[0].result.ms") / 1000
         load.append(os.getloadavg()[0])
         return {"load": load, "page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
                 "first_step_s": first, "all_steps_s": last, "second_visit_load_s": warm,
-                "second_visit_all_steps_s": warm_all, "phases_first": cold_phases, "phases_second": warm_phases,
+                "second_visit_all_steps_s": warm_all, "second_visit_python_s": warm_python, "phases_first": cold_phases, "phases_second": warm_phases,
                 "longest_task_s": longest, "steps": steps, "source": source}
     finally:
         browser.close()
@@ -205,7 +206,7 @@ def main() -> None:
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
     keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "all_steps_s",
-            "ship_crane_shown_s", "longest_task_s", "second_visit_all_steps_s")
+            "ship_crane_shown_s", "longest_task_s", "second_visit_all_steps_s", "second_visit_python_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
@@ -240,7 +241,8 @@ def main() -> None:
              f"| ship–crane: first step shown after Run | {cell('first_step_s')} |",
              f"| ship–crane: every step shown (M*, N* as buttons: typeset on request) | {cell('all_steps_s')} |",
              f"| ship–crane derivation until shown (rendered, typeset) | {cell('ship_crane_shown_s')} |",
-             f"| ship–crane: every step shown, on the second visit | {cell('second_visit_all_steps_s')} |",
+             f"| ship–crane on the second visit: Python | {cell('second_visit_python_s')} |",
+             f"| ship–crane on the second visit: every step shown | {cell('second_visit_all_steps_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
              f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |",
