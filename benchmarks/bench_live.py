@@ -14,7 +14,7 @@ a fresh profile (an empty HTTP cache) for every repeat, and times
 * second visit: the same page opened again in the same profile, Python restored from the memory
   snapshot the first visit stored (the site's files from the service worker's cache) (``MFMLive.loadedIn``);
 * ship–crane in CPython: the same cell through the same runner (book/live/runner.py) in a fresh
-  process, for the ratio.
+  process, for the ratio, and again with the display forms the book ships (``display.json``).
 
 and, without a browser, the main job in CPython: ``mfm derive ship_crane --markdown ship_crane.md
 --tex ship_crane.tex`` in a fresh process (wall and CPU time, the load average before and after).
@@ -48,6 +48,7 @@ import importlib.util, json, sys, time
 spec = importlib.util.spec_from_file_location("runner", sys.argv[1])
 runner = importlib.util.module_from_spec(spec); spec.loader.exec_module(runner)
 source = open(sys.argv[2], encoding="utf8").read()
+runner.start(sys.argv[3] if len(sys.argv) > 3 else None)   # with the book's display forms (display.json)?
 t0 = time.perf_counter(); result = runner.run_cell(source); elapsed = time.perf_counter() - t0
 assert result["ok"], result.get("error")
 print(json.dumps({"seconds": elapsed, "steps": len(result["steps"])}))
@@ -126,12 +127,13 @@ def measure(url: str) -> dict:
         browser.close()
 
 
-def cpython(source: str) -> dict:
+def cpython(source: str, display: Path | None = None) -> dict:
     cell = ROOT / "benchmarks" / "results" / ".ship_crane_cell.py"
     cell.parent.mkdir(parents=True, exist_ok=True)
     cell.write_text(source, encoding="utf8")
     try:
-        proc = subprocess.run([sys.executable, "-c", _CPYTHON, str(ROOT / "book" / "live" / "runner.py"), str(cell)],
+        proc = subprocess.run([sys.executable, "-c", _CPYTHON, str(ROOT / "book" / "live" / "runner.py"), str(cell),
+                               *([str(display)] if display else [])],
                               capture_output=True, text=True, check=True, env={"PYTHONPATH": str(ROOT)})
     finally:
         cell.unlink()
@@ -205,11 +207,14 @@ def main() -> None:
               flush=True)
     httpd.shutdown()
     native = [cpython(runs[0]["source"])["seconds"] for _ in range(args.repeat)]
+    shipped = [cpython(runs[0]["source"], args.html / "_static" / "live" / "display.json")["seconds"]
+               for _ in range(args.repeat)]
     keys = ("page_s", "cold_load_s", "second_visit_load_s", "ship_crane_python_s", "first_step_s", "all_steps_s",
             "ship_crane_shown_s", "longest_task_s", "second_visit_all_steps_s", "second_visit_python_s")
     row = {key: statistics.median(r[key] for r in runs) for key in keys}
     row |= {f"{key}_min": min(r[key] for r in runs) for key in keys} | {f"{key}_max": max(r[key] for r in runs) for key in keys}
     row["cpython_ship_crane_s"] = statistics.median(native)
+    row["cpython_ship_crane_shipped_s"] = statistics.median(shipped)
     row["pyodide_over_cpython"] = row["ship_crane_python_s"] / row["cpython_ship_crane_s"]
     row["steps"] = runs[0]["steps"]
     mine = [j for j in jobs if j["source"] == _label(ROOT)]
@@ -245,6 +250,8 @@ def main() -> None:
              f"| ship–crane on the second visit: every step shown | {cell('second_visit_all_steps_s')} |",
              f"| longest task on the page's main thread meanwhile (typesetting one step) | {cell('longest_task_s')} |",
              f"| the same in CPython {platform.python_version()} | {row['cpython_ship_crane_s']:.1f} |",
+             f"| the same in CPython with the book's display table (display.json) | "
+             f"{row['cpython_ship_crane_shipped_s']:.1f} |",
              f"| Pyodide / CPython | {row['pyodide_over_cpython']:.1f} |",
              f"| main job, `mfm derive ship_crane --markdown --tex`, wall (CPU) at load {row['main_job_load']:.1f} | "
              f"{row['main_job_wall_s']:.1f} ({row['main_job_cpu_s']:.1f}) |"]

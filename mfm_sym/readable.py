@@ -158,8 +158,7 @@ def expression_key(expr: sp.Basic) -> str:
 
 def _key_text(e: sp.Basic, parts: list[str]) -> None:
     if not e.args:
-        parts.append(sp.srepr(e) if not isinstance(e, sp.Symbol) or type(e) is not sp.Symbol
-                     else f"S{e.name}{sorted(e._assumptions_orig.items())}")
+        parts.append(f"S{e.name}{sorted(e._assumptions_orig.items())}" if type(e) is sp.Symbol else sp.srepr(e))
         return
     parts.append(f"{type(e).__name__}({len(e.args)}")
     for a in e.args:
