@@ -323,6 +323,18 @@ def test_steps_are_shown_as_they_are_computed(browser, page):
     assert cell["steps"][0] < cell["result"], cell
 
 
+# run on a first visit: how many of the sympy modules imported at the start were loaded from the
+# build's bytecode.zip (an unchecked-hash .pyc, flags 1) rather than compiled in the page (flags 0)
+_PRECOMPILED = """import importlib.util, sys
+site = [p for p in sys.path if p.endswith("/site-packages")][0]
+imported = [m.__file__ for m in list(sys.modules.values()) if (getattr(m, "__file__", None) or "").startswith(site + "/sympy/")]
+def flags(source):
+    with open(importlib.util.cache_from_source(source), "rb") as pyc:
+        return int.from_bytes(pyc.read(8)[4:8], "little")
+print("precompiled", len(imported), sum(flags(f) == 1 for f in imported))
+model = models.planar_pendulum()
+"""
+
 _SNAPSHOT_KEYS = "caches.open('mfm-python-snapshot').then((c) => c.keys()).then((keys) => keys.map((r) => r.url))"
 
 # the stored snapshot with its Pyodide build id changed (bytes 16-47 of the header), as after an
@@ -342,7 +354,8 @@ def test_a_second_visit_starts_from_the_snapshot_and_works_offline(browser, html
     """A first visit stores a memory snapshot of Python after its imports; the second visit, with the
     server gone, is served by the service worker, restores Python from the snapshot and derives.
     A stale snapshot (another Pyodide build) is dropped, Python starts anew and a new one is stored,
-    and another build's entry is deleted; the visit after that uses the new snapshot."""
+    and another build's entry is deleted; the visit after that uses the new snapshot. The first visit
+    imports sympy from the bytecode the build compiled (bytecode.zip), compiling none of it."""
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(html)))
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
     url = f"http://127.0.0.1:{httpd.server_address[1]}/ch04_pendulum.html"
@@ -351,7 +364,11 @@ def test_a_second_visit_starts_from_the_snapshot_and_works_offline(browser, html
         for visit in ("first", "offline", "stale", "after the rebuild"):
             session = _open(browser, url)
             browser.evaluate(session, "MFMLive.cells[0].open(), 1")
-            assert _run(browser, session, "model = models.planar_pendulum()") == "done", visit
+            source = _PRECOMPILED if visit == "first" else "model = models.planar_pendulum()"
+            assert _run(browser, session, source) == "done", visit
+            if visit == "first":
+                words = browser.evaluate(session, "MFMLive.cells[0].result.stdout").split()
+                assert words[0] == "precompiled" and int(words[1]) > 300 and words[1] == words[2], words
             phases.append(browser.evaluate(session, "MFMLive.loadPhases"))
             if phases[-1]["snapshot"] in ("made", "rebuilt"):
                 _wait(browser, session, "MFMLive.snapshotStored === true", 120, "the snapshot stored")

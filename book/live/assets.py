@@ -10,6 +10,10 @@ enough and no request leaves it:
 * ``wheels/``: sympy and mpmath from PyPI, pinned with hashes in ``requirements.txt``
   (``pip download``), and a pure-Python wheel of mfm_sym built from the checkout
   (``pip wheel --no-deps``, offline);
+* ``bytecode.zip``: the compiled bytecode (.pyc) of every module of the wheels the worker imports at its
+  start, compiled at build time by the shipped Pyodide itself under Node (``precompile.mjs``), so that
+  a first visit does not compile them (most of their import time); without Node it is left out and
+  the page compiles them;
 * ``display.json``: the display forms (:mod:`mfm_sym.readable`) of every expression the book's live
   cells show, computed here in CPython by running each chapter's ``live-model`` cell through
   ``runner.py``; keyed by a hash of the expression, so the page looks each one up instead of
@@ -146,6 +150,16 @@ def display_table(target: Path, repo: Path = REPO) -> Path:
     return target
 
 
+def bytecode_zip(target: Path, wheels: list[Path], repo: Path = REPO) -> Path | None:
+    """``bytecode.zip`` for the wheels (see the module docstring), or None when Node is not installed."""
+    if external_tools.find("node") is None:
+        print("live assets: no Node, so no precompiled bytecode (the page compiles the modules itself)")
+        return None
+    _run(external_tools.command("node", str(LIVE / "precompile.mjs"), str(pyodide_folder(repo)), str(LIVE),
+                                str(Path(target).resolve()), *(str(Path(w).resolve()) for w in wheels)), repo)
+    return target
+
+
 def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
     """Copy every live-cell file into ``html/_static/live`` (see the module docstring); returns that folder."""
     dest = Path(html) / "_static" / "live"
@@ -162,12 +176,13 @@ def stage(html: Path, cache: Path, repo: Path = REPO) -> Path:
     wheels = [shutil.copy2(w, dest / "wheels" / w.name) for w in pinned_wheels(cache)]
     wheels.append(mfm_sym_wheel(dest / "wheels", repo))
     display_table(dest / "display.json", repo)
+    bytecode = bytecode_zip(dest / "bytecode.zip", [Path(w) for w in wheels], repo)
     digest = hashlib.sha256()
     for path in sorted(p for p in dest.rglob("*") if p.is_file()):
         digest.update(path.relative_to(dest).as_posix().encode() + b"\0" + path.read_bytes())
     version = digest.hexdigest()[:16]
     manifest = {"pyodide": locked_pyodide_version(repo), "wheels": [Path(w).name for w in wheels],
-                "display": "display.json", "version": version}
+                "display": "display.json", "bytecode": bytecode.name if bytecode else None, "version": version}
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1), encoding="utf8")
     service_worker = (LIVE / "sw.js").read_text(encoding="utf8").replace("__VERSION__", version)
     (Path(html) / SERVICE_WORKER).write_text(service_worker, encoding="utf8")

@@ -41,14 +41,18 @@ class WheelFinder:
             return None
 
 
-def install(wheels: list[str]) -> None:
-    """Unpack ``wheels`` (paths of .whl files) into site-packages and add the path hook (first visit)."""
+def install(wheels: list[str], bytecode: str | None = None) -> None:
+    """Unpack ``wheels`` (paths of .whl files) into site-packages, and the archive ``bytecode`` of their
+    compiled modules (the book's bytecode.zip) beside them, and add the finder (first visit)."""
     for wheel in wheels:
         with zipfile.ZipFile(wheel) as archive:
             names = archive.namelist()
             archive.extractall(SITE, [n for n in names if not _SKIPPED.intersection(n.split("/")[1:-1])])
             for name in names:
                 _TOP.setdefault(name.split("/")[0], wheel)
+    if bytecode:
+        with zipfile.ZipFile(bytecode) as archive:
+            archive.extractall(SITE)
     sys.meta_path.append(WheelFinder)
     importlib.invalidate_caches()
 

@@ -55,7 +55,7 @@ async function liveFiles() {
   const files = ["manifest.json", "live.js", "live.css", "worker.mjs", "runner.py", "live_site.py", "dist/viewer.js",
     ...["pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json"]
       .map((name) => "pyodide/" + name),
-    ...manifest.wheels.map((name) => "wheels/" + name), ...(manifest.display ? [manifest.display] : [])];
+    ...manifest.wheels.map((name) => "wheels/" + name), ...[manifest.display, manifest.bytecode].filter(Boolean)];
   return files.map((name) => new URL(name, base).href);
 }
 

@@ -9,7 +9,8 @@
 // {id, kind: "result", result} or {id, kind: "failure", message}. A runaway cell is stopped by the page, which terminates this
 // worker and starts a new one, so nothing here needs to watch the clock.
 //
-// Starting Python. On a first visit the interpreter starts, the wheels are unpacked (live_site.py),
+// Starting Python. On a first visit the interpreter starts, the wheels are unpacked (live_site.py)
+// with the bytecode the build compiled (bytecode.zip),
 // sympy, mpmath and mfm_sym are imported, and a memory snapshot of the interpreter
 // (pyodide.makeMemorySnapshot) is stored in the browser's Cache Storage under this build's version; a
 // later visit restores that snapshot instead of starting and importing again, and writes the wheel
@@ -38,6 +39,7 @@ async function start() {
     bytesOf("runner.py").then((bytes) => [`${HOME}/live/mfm_live_runner.py`, bytes]),
     bytesOf("live_site.py").then((bytes) => [`${HOME}/live/mfm_live_site.py`, bytes]),
     ...(manifest.display ? [bytesOf(manifest.display).then((bytes) => [`${HOME}/live/display.json`, bytes])] : []),
+    ...(manifest.bytecode ? [bytesOf(manifest.bytecode).then((bytes) => [`${HOME}/bytecode.zip`, bytes])] : []),
   ]);
   files.catch(() => undefined);     // awaited below; a failure is reported there
   const key = manifest.version ? new URL(`snapshot/${manifest.version}.bin`, base).href : null;
@@ -73,7 +75,8 @@ async function start() {
 import sys
 sys.path.insert(0, "${HOME}/live")
 import mfm_live_site
-mfm_live_site.install([${manifest.wheels.map((w) => JSON.stringify(`${HOME}/wheels/${w}`)).join(", ")}])`);
+mfm_live_site.install([${manifest.wheels.map((w) => JSON.stringify(`${HOME}/wheels/${w}`)).join(", ")}],
+                      ${manifest.bytecode ? JSON.stringify(`${HOME}/bytecode.zip`) : "None"})`);
     phase("wheels");
     py.runPython(`
 import json, mfm_live_runner as R
