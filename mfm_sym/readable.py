@@ -14,9 +14,9 @@ too large once expanded is shown as computed), so the time of a step does not de
 machine and neither does what is shown. Results are cached per expression and per group, so an
 entry that recurs (in [B], [Ḃ], [M*], the equations of motion, the ``.tex``) is tidied once.
 
-Forms computed beforehand can be loaded (:func:`load_shipped`; the book build ships them for its own
-models, :func:`shipped_table`): each is keyed by a hash of the expression it belongs to
-(:func:`expression_key`), so an expression that was not computed beforehand, e.g. one of an edited
+Forms computed beforehand can be loaded (``load_shipped``; the book build ships them for its own
+models, ``shipped_table``): each is keyed by a hash of the expression it belongs to
+(``expression_key``), so an expression that was not computed beforehand, e.g. one of an edited
 model, is tidied as usual, and a loaded form is the very expression :func:`readable` computes.
 
 >>> import sympy as sp
