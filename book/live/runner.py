@@ -26,6 +26,7 @@ from __future__ import annotations
 import ast
 import contextlib
 import difflib
+import importlib
 import inspect
 import io
 import json
@@ -36,7 +37,7 @@ from typing import Any, Callable
 import sympy as sp
 
 import mfm_sym
-from mfm_sym import Derivation, DerivedModel, Model, derive, models, printing
+from mfm_sym import Derivation, DerivedModel, Model, derive, models, printing, readable
 from mfm_sym.codegen import generate_source
 from mfm_sym.poses import BodyPoses, scene
 
@@ -248,6 +249,36 @@ def simulation_setup(source: str, t_end: float = 5.0, dt: float = 0.01) -> dict[
             "u0": [float(v) for v in options["u0"]] if "u0" in options else None,
             "t_end": float(options.get("t_end", t_end)), "dt": float(options.get("dt", dt)),
             "coordinates": list(dm.coordinates), "speeds": list(dm.speeds)}
+
+
+#: modules that a first Run and Simulate import on first use; imported at the start, so that a memory
+#: snapshot taken then holds them (a later visit restored from it does not compile them again)
+FIRST_USE = ("mfm_sym.exercises.safe_parse", "mfm_sym.thesis.parameters", "sympy.assumptions.wrapper",
+             "sympy.sets.setexpr", "mfm_sym.codegen.javascript")
+
+
+def start(display_cache: str | None = None) -> None:
+    """Prepare the worker's Python: the modules of :data:`FIRST_USE`, sympy's own first-use imports
+    (:func:`ready`), and the display forms the book computed beforehand
+    (:func:`mfm_sym.readable.load_shipped`, from ``display_cache`` when that file exists)."""
+    for name in FIRST_USE:
+        importlib.import_module(name)
+    ready()
+    if display_cache:
+        try:
+            with open(display_cache, encoding="utf8") as file:
+                table = json.load(file)
+        except FileNotFoundError:
+            return
+        readable.load_shipped(table)
+
+
+def ready() -> str:
+    """A check that this Python (maybe restored from a memory snapshot) answers: a small sympy result."""
+    x = sp.Symbol("x")
+    if sp.expand((x + 1) ** 2) != x**2 + 2 * x + 1:
+        raise RuntimeError("the live cells' Python does not compute")
+    return "ready"
 
 
 def body_poses(frames: dict[str, list]) -> list[list[float]]:
