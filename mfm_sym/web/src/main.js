@@ -1,6 +1,6 @@
 // The page: scene, control panel, read-outs, plot, Python trajectory playback and the test hook.
 
-import { createScene, buildShip, poseShip, resize, setRopeLength } from "./scene.js";
+import { createScene, buildShip, poseShip, runView, setRopeLength } from "./scene.js";
 import { AnglePlot } from "./plot.js";
 import { adaptModel, excitationPeriods, Simulation, simulateHeadless } from "./engine.js";
 import { startPlayback } from "./playback.js";
@@ -33,8 +33,6 @@ function start() {
   let trajectory = null;
   let playing = true;
   let simTarget = 0;
-  let lastFrame = null;
-  let frames = 0;
   // the page's angles at the trajectory's own sample times (no interpolation in the comparison)
   let nextSample = 0;
   let lastMatch = null;
@@ -224,14 +222,10 @@ function start() {
     return angles;
   }
 
-  function onResize() { resize(view, $("view")); }
-  window.addEventListener("resize", onResize);
-  onResize();
-
-  function frame(now) {
-    requestAnimationFrame(frame);
-    const dtWall = lastFrame === null ? 0 : Math.min((now - lastFrame) / 1000, 0.1);
-    lastFrame = now;
+  showParameters(defaults);
+  showPeriods(defaults);
+  if (config.trajectory) loadTrajectory(config.trajectory);
+  const drawn = runView(view, $("view"), (dtWall) => {
     if (playing) {
       simTarget += dtWall * Number($("speed").value);
       try {
@@ -244,19 +238,11 @@ function start() {
     }
     update();
     plot.draw();
-    view.controls.update();
-    view.renderer.render(view.scene, view.camera);
-    frames += 1;
-  }
-
-  showParameters(defaults);
-  showPeriods(defaults);
-  if (config.trajectory) loadTrajectory(config.trajectory);
-  requestAnimationFrame(frame);
+  });
 
   // ---------------------------------------------------------------- test hook
   window.mfmTest = {
-    get framesRendered() { return frames; },
+    get framesRendered() { return drawn.frames; },
     get time() { return sim.t; },
     parameterNames: api.parameters.slice(),
     parameters: () => ({ ...sim.params }),

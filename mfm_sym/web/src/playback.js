@@ -5,7 +5,7 @@
 // each other, shifted along e2 by their `offset`, and posed by sampleTrajectory (exact at the samples,
 // linear in between). The roll can be drawn exaggerated (drawing only; the read-outs are the runs').
 
-import { buildShip, createScene, poseShip, resize } from "./scene.js";
+import { buildShip, createScene, poseShip, runView } from "./scene.js";
 import { AnglePlot } from "./plot.js";
 import { sampleTrajectory } from "./trajectory.js";
 
@@ -58,7 +58,7 @@ export function startPlayback(config) {
   plot.setReference(pb.runs[1] || null);
   const tEnd = Math.min(...pb.runs.map((r) => r.t[r.t.length - 1]));
 
-  let playing = true, tau = 0, lastFrame = null, frames = 0;
+  let playing = true, tau = 0;
   const fmt = (v) => (v * DEG).toFixed(4);
   function pose(t) {
     const samples = pb.runs.map((run) => sampleTrajectory(run, t));
@@ -85,28 +85,18 @@ export function startPlayback(config) {
   $("play").addEventListener("click", () => { playing = true; });
   $("pause").addEventListener("click", () => { playing = false; });
   $("reset").addEventListener("click", () => { tau = 0; plot.clear(); plot.setReference(pb.runs[1] || null); });
-  function onResize() { resize(view, $("view")); }
-  window.addEventListener("resize", onResize);
-  onResize();
-  function frame(now) {
-    requestAnimationFrame(frame);
-    const dtWall = lastFrame === null ? 0 : Math.min((now - lastFrame) / 1000, 0.1);
-    lastFrame = now;
+  update();
+  const drawn = runView(view, $("view"), (dtWall) => {
     if (playing) {
       tau += dtWall * Number($("speed").value);
       if (tau > tEnd) { tau = 0; plot.clear(); plot.setReference(pb.runs[1] || null); }
     }
     update();
     plot.draw();
-    view.controls.update();
-    view.renderer.render(view.scene, view.camera);
-    frames += 1;
-  }
-  update();
-  requestAnimationFrame(frame);
+  });
 
   window.mfmTest = {
-    get framesRendered() { return frames; },
+    get framesRendered() { return drawn.frames; },
     get time() { return tau; },
     pause() { playing = false; },
     play() { playing = true; },

@@ -224,3 +224,25 @@ export function resize(view, container) {
   view.camera.aspect = w / h;
   view.camera.updateProjectionMatrix();
 }
+
+/** Keep ``view`` sized to ``container`` and draw it on every animation frame, after ``step(dt)`` has
+ * advanced the page's state (dt: wall seconds since the last frame, at most 0.1; 0 on the first).
+ * Returns ``{frames}``, the count of frames drawn (the pages' test hooks read it). */
+export function runView(view, container, step) {
+  const onResize = () => resize(view, container);
+  window.addEventListener("resize", onResize);
+  onResize();
+  const drawn = { frames: 0 };
+  let last = null;
+  function frame(now) {
+    requestAnimationFrame(frame);
+    const dt = last === null ? 0 : Math.min((now - last) / 1000, 0.1);
+    last = now;
+    step(dt);
+    view.controls.update();
+    view.renderer.render(view.scene, view.camera);
+    drawn.frames += 1;
+  }
+  requestAnimationFrame(frame);
+  return drawn;
+}
