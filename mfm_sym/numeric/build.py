@@ -20,6 +20,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
@@ -108,8 +109,9 @@ def _processor_identity() -> str:
 
 
 def build_library(source: str, name: str, *, cache_dir=None, opt: str = "-O2",
-                  native: bool = False) -> tuple[Path, bool]:
+                  native: bool = False, include_dirs: Sequence[str] = ()) -> tuple[Path, bool]:
     """Compile ``source`` (one C99 translation unit) into a shared library; (path, built_now).
+    ``include_dirs`` are searched for headers (``-I``).
 
     ``native``: for the instructions of this processor (``-march=native``: fused multiply-adds and
     wider vectors where it has them), keyed by the processor too, so a cache folder shared with another
@@ -119,16 +121,17 @@ def build_library(source: str, name: str, *, cache_dir=None, opt: str = "-O2",
     An existing library for the same key is reused. Raises :class:`CompilerNotFoundError` or
     :class:`BuildError` with the compiler's first error lines.
     """
+    includes = [f"-I{d}" for d in include_dirs]
     if native:
         try:
-            return _build(source, name, cache_dir, [opt, "-march=native", "-fira-algorithm=priority", *FLAGS],
-                          _processor_identity())
+            return _build(source, name, cache_dir, [opt, "-march=native", "-fira-algorithm=priority", *FLAGS,
+                                                    *includes], _processor_identity())
         except CompilerNotFoundError:
             raise
         except BuildError as exc:
             if not str(exc).startswith("compiling the C code"):
                 raise
-    return _build(source, name, cache_dir, [opt, *FLAGS], "")
+    return _build(source, name, cache_dir, [opt, *FLAGS, *includes], "")
 
 
 def _build(source: str, name: str, cache_dir, flags: list[str], machine: str) -> tuple[Path, bool]:

@@ -31,6 +31,7 @@ from ..model import t
 from ..progress import stage
 from .build import BuildError, build_library
 from .equations import Equations
+from .fastcall import single_caller
 from .interface import BoundParameters, NumericBackend, ParameterError, StateError
 
 __all__ = ["CompiledModel", "CompiledBound", "compile_model", "SIMULATION_METHODS"]
@@ -785,10 +786,21 @@ class CompiledBound(BoundParameters):
         self._lock = threading.Lock()
         self._c_acc = backend._c_one["accelerations"] if "accelerations" in self._ok else None
         self._c_rhs = backend._c_one["rhs"] if "rhs" in self._ok else None
+        # the same calls without ctypes, on a buffer of their own (None where the extension is unavailable)
+        wf = self._wf = w.copy()
+        self._fast_acc = single_caller(self._c_acc, wf, self._it, (o, nf), [(0, nq), (nq, nf)]) \
+            if self._c_acc is not None else None
+        self._fast_rhs = single_caller(self._c_rhs, wf, self._it, (o, nq + nf), [(0, nq + nf)]) \
+            if self._c_rhs is not None else None
 
     # accelerations and rhs are written out alike rather than through a shared helper: a further
     # Python call would cost a tenth of the whole call
     def accelerations(self, t_val, q, u) -> np.ndarray:
+        f = self._fast_acc
+        if f is not None:
+            a = f(t_val, q, u)
+            if a is not None:
+                return a
         c = self._c_acc
         if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
                 and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
@@ -805,6 +817,11 @@ class CompiledBound(BoundParameters):
         return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
 
     def rhs(self, t_val, y) -> np.ndarray:
+        f = self._fast_rhs
+        if f is not None:
+            a = f(t_val, y)
+            if a is not None:
+                return a
         c = self._c_rhs
         if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
             lock = self._lock

@@ -28,6 +28,7 @@ from ..model import Model
 from ..progress import stage
 from .build import build_library
 from .compiled import _LOOPS, CompiledModel
+from .fastcall import single_caller
 from .interface import BoundParameters, NumericBackend, ParameterError
 from .recursive import RecursiveError, Tree, tree_of
 
@@ -399,8 +400,19 @@ class TreeCompiledBound(BoundParameters):
         self._it = o + ny
         self._wp = w.ctypes.data
         self._lock = threading.Lock()
+        # the same calls without ctypes, on a buffer of their own (None where the extension is unavailable)
+        wf = self._wf = w.copy()
+        self._fast_acc = single_caller(self._c_acc, wf, self._it, (o, nf), [(0, nq), (nq, nf)]) \
+            if self._c_acc is not None else None
+        self._fast_rhs = single_caller(self._c_rhs, wf, self._it, (o, ny), [(0, ny)]) \
+            if self._c_rhs is not None else None
 
     def accelerations(self, t_val, q, u) -> np.ndarray:
+        f = self._fast_acc
+        if f is not None:
+            a = f(t_val, q, u)
+            if a is not None:
+                return a
         c = self._c_acc
         if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
                 and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
@@ -417,6 +429,11 @@ class TreeCompiledBound(BoundParameters):
         return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
 
     def rhs(self, t_val, y) -> np.ndarray:
+        f = self._fast_rhs
+        if f is not None:
+            a = f(t_val, y)
+            if a is not None:
+                return a
         c = self._c_rhs
         if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
             lock = self._lock
