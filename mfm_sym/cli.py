@@ -337,26 +337,28 @@ def cmd_codegen(args) -> int:
 
 
 def _codegen_recursive(target: Target, args) -> int:
-    """``--recursive``: the tree passes with the model's constants folded (no derivation), in C, Python
-    or JavaScript."""
+    """``--recursive``: the tree passes with the model's constants folded (no derivation), in C, Python,
+    JavaScript or Octave."""
     from pathlib import Path
 
     from .codegen.recursive_c import _c_name, recursive_c_source
     from .codegen.recursive_javascript import recursive_javascript_source
+    from .codegen.recursive_octave import recursive_octave_source
     from .codegen.recursive_python import recursive_python_source
 
-    writers = {"c": (recursive_c_source, ".c"), "python": (recursive_python_source, ".py"),
-               "js": (recursive_javascript_source, ".mjs")}
-    if args.lang not in writers:
-        raise CLIError(f"--recursive generates C, Python or JavaScript (--lang c, python or js), not {args.lang}")
-    write, suffix = writers[args.lang]
+    stem = f"{_c_name(target.model)}_recursive"
+    writers = {"c": lambda m: {f"{stem}.c": recursive_c_source(m)},
+               "python": lambda m: {f"{stem}.py": recursive_python_source(m)},
+               "js": lambda m: {f"{stem}.mjs": recursive_javascript_source(m)},
+               "octave": recursive_octave_source}
     with Progress(f"generating the recursive {args.lang} for {target.model.name}", enabled=not args.quiet):
-        source = write(target.model)
+        files = writers[args.lang](target.model)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{_c_name(target.model)}_recursive{suffix}"
-    path.write_text(source, encoding="utf-8")
-    print(f"wrote {path}")
+    for name, source in files.items():
+        path = out / name
+        path.write_text(source, encoding="utf-8")
+        print(f"wrote {path}")
     return 0
 
 
@@ -463,8 +465,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", required=True, choices=("python", "c", "js", "octave"), help="target language")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.add_argument("--recursive", action="store_true",
-                   help="the tree passes with the constants folded (linear in the bodies; C, Python or "
-                        "JavaScript) instead of the explicit Eq. 61")
+                   help="the tree passes with the constants folded (linear in the bodies) instead of the "
+                        "explicit Eq. 61")
     _urdf_arguments(p)
     _common(p)
     p.set_defaults(handler=cmd_codegen)

@@ -253,8 +253,6 @@ def test_mfm_codegen_offers_the_recursive_c(tmp_path, capsys):
     assert main(["codegen", str(path), "--lang", "c", "--recursive", "--out", str(tmp_path / "gen"), "--quiet"]) == 0
     text = (tmp_path / "gen" / "two_links_recursive.c").read_text()
     assert "int two_links_accelerations(" in text and "tau[1]" in text
-    assert main(["codegen", str(path), "--lang", "octave", "--recursive", "--out", str(tmp_path / "g2"), "--quiet"]) != 0
-    assert "--recursive generates C, Python or JavaScript" in capsys.readouterr().err
 
 
 @needs_compiler

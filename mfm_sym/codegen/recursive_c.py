@@ -45,9 +45,15 @@ class Syntax:
     end: str = ";"
     functions: Mapping[str, str] = field(default_factory=lambda: {"sin": "sin", "cos": "cos", "sqrt": "sqrt"})
     nan: str = "NAN"
+    #: the index of an array's first element (1 in Octave, which also writes ``q(1)``)
+    first_index: int = 0
 
     def literal(self, x: float) -> str:
         return repr(float(x)) if math.isfinite(x) else self.nan
+
+    def element(self, array: str, i: int) -> str:
+        """Entry ``i`` (counted from 0) of an input array."""
+        return f"{array}({i + 1})" if self.first_index == 1 else f"{array}[{i}]"
 
 
 C_SYNTAX = Syntax()
@@ -166,15 +172,15 @@ def _body(tree: Tree, what: str, em: _Emitter, n_q: int):
     """Run the passes on symbols: ``"core"`` gives M* (row-major) and h; ``"inverse"`` the
     Newton–Euler inverse dynamics M* u̇ − h; ``"accelerations"`` u̇ by the unrolled LTL solve
     (for the operation counts)."""
-    q = [_Sym(em, None, f"q[{i}]") for i in range(n_q)]
-    u = [_Sym(em, None, f"u[{i}]") for i in range(tree.n_u)]
+    q = [_Sym(em, None, em.syntax.element("q", i)) for i in range(n_q)]
+    u = [_Sym(em, None, em.syntax.element("u", i)) for i in range(tree.n_u)]
     cos = _function(em, "cos", math.cos, "sincos")
     sin = _function(em, "sin", math.sin, "sincos")
     sqrt = _function(em, "sqrt", math.sqrt, "sqrt")
     kin = kinematics_pass(tree, q, u, cos, sin)
-    taus = [_Sym(em, None, f"tau[{k}]") for k in range(len(tree.actuators))]
+    taus = [_Sym(em, None, em.syntax.element("tau", k)) for k in range(len(tree.actuators))]
     if what == "inverse":
-        ud = [_Sym(em, None, f"udot[{i}]") for i in range(tree.n_u)]
+        ud = [_Sym(em, None, em.syntax.element("udot", i)) for i in range(tree.n_u)]
         out = bias_pass(tree, kin, ud)
         for (i, _), tk in zip(tree.actuators, taus):
             out[i] = out[i] - tk
@@ -190,13 +196,13 @@ def _body(tree: Tree, what: str, em: _Emitter, n_q: int):
 
 def _aba_body(tree: Tree, em: _Emitter, n_q: int):
     """u̇ by the articulated-body recursion on symbols, and the pivots D_j (positive when M* is)."""
-    q = [_Sym(em, None, f"q[{i}]") for i in range(n_q)]
-    u = [_Sym(em, None, f"u[{i}]") for i in range(tree.n_u)]
+    q = [_Sym(em, None, em.syntax.element("q", i)) for i in range(n_q)]
+    u = [_Sym(em, None, em.syntax.element("u", i)) for i in range(tree.n_u)]
     kin = kinematics_pass(tree, q, u, _function(em, "cos", math.cos, "sincos"),
                           _function(em, "sin", math.sin, "sincos"))
     tau: list = [_Sym(em, 0.0) for _ in range(tree.n_u)]
     for k, (i, _) in enumerate(tree.actuators):
-        tau[i] = tau[i] + _Sym(em, None, f"tau[{k}]")
+        tau[i] = tau[i] + _Sym(em, None, em.syntax.element("tau", k))
     pivots: list = []
     return articulated_pass(tree, kin, tau, pivots=pivots), pivots
 
