@@ -82,7 +82,8 @@ def measure(url: str) -> dict:
         browser.evaluate(session, "MFMLive.cells[0].editor.value = 'model = models.planar_pendulum()'; "
                                   "MFMLive.cells[0].runButton.click(); 1")
         _wait(browser, session, "!MFMLive.cells[0].busy", 600)
-        assert browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live") == "done"
+        assert browser.evaluate(session, "MFMLive.cells[0].cell.dataset.live") == "done", \
+            browser.evaluate(session, "MFMLive.cells[0].output.innerText.slice(0, 800)")
         cold = browser.evaluate(session, "MFMLive.loadedIn")
         cold_phases = browser.evaluate(session, "MFMLive.loadPhases")
         assert cold_phases["snapshot"] == "made", cold_phases
@@ -96,6 +97,7 @@ def measure(url: str) -> dict:
         python = browser.evaluate(session, "MFMLive.cells[0].result.ms") / 1000
         shown = browser.evaluate(session, "MFMLive.cells[0].seconds")
         first = browser.evaluate(session, "MFMLive.cells[0].stepSeconds[0]")
+        arrived = browser.evaluate(session, "MFMLive.cells[0].stepArrivals[0]")  # from the worker, not yet typeset
         last = browser.evaluate(session, "MFMLive.cells[0].stepSeconds.slice(-1)[0]")
         steps = browser.evaluate(session, "MFMLive.cells[0].result.steps.length")
         longest = browser.evaluate(session, "Math.max(0, ...longTasks)") / 1000
@@ -120,7 +122,7 @@ def measure(url: str) -> dict:
         warm_python = browser.evaluate(again, "MFMLive.cells[0].result.ms") / 1000
         load.append(os.getloadavg()[0])
         return {"load": load, "page_s": page, "cold_load_s": cold, "ship_crane_python_s": python, "ship_crane_shown_s": shown,
-                "first_step_s": first, "all_steps_s": last, "second_visit_load_s": warm,
+                "first_step_s": first, "first_step_arrived_s": arrived, "all_steps_s": last, "second_visit_load_s": warm,
                 "second_visit_all_steps_s": warm_all, "second_visit_python_s": warm_python, "phases_first": cold_phases, "phases_second": warm_phases,
                 "longest_task_s": longest, "steps": steps, "source": source}
     finally:

@@ -77,14 +77,18 @@ def stage(what: str) -> Iterator[None]:
         return
     rep = _Reporter(what)
     start = time.perf_counter()
-    timer = threading.Timer(DELAY, lambda: rep.show(f"mfm: {what} …"))
+    timer: threading.Timer | None = threading.Timer(DELAY, lambda: rep.show(f"mfm: {what} …"))
     timer.daemon = True
-    timer.start()
+    try:
+        timer.start()
+    except RuntimeError:  # no threads (Python in WebAssembly, the book's live cells): no report
+        timer = None
     _depth.n = 1
     try:
         yield
     finally:
         _depth.n = 0
-        timer.cancel()
+        if timer is not None:
+            timer.cancel()
         if rep.shown:
             rep.show(f"mfm: {what} — done in {time.perf_counter() - start:.1f} s")

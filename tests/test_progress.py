@@ -24,3 +24,16 @@ def test_quick_steps_and_silenced_progress_say_nothing(monkeypatch, capsys):
     with progress.stage("slow but silenced"):
         time.sleep(0.1)
     assert capsys.readouterr().err == ""
+
+
+def test_without_threads_a_step_runs_unreported(monkeypatch, capsys):
+    """Python in WebAssembly (the book's live cells) cannot start a thread: the step still runs."""
+    def refuse(self):
+        raise RuntimeError("can't start new thread")
+
+    monkeypatch.setattr(progress.threading.Timer, "start", refuse)
+    monkeypatch.setattr(progress, "DELAY", 0.0)
+    ran = []
+    with progress.stage("symbolic kinematics"):
+        ran.append(1)
+    assert ran == [1] and capsys.readouterr().err == ""
