@@ -34,7 +34,7 @@ from .equations import Equations
 from .fastcall import single_caller
 from .interface import BoundParameters, NumericBackend, ParameterError, StateError
 
-__all__ = ["CompiledModel", "CompiledBound", "compile_model", "SIMULATION_METHODS"]
+__all__ = ["CompiledModel", "CompiledBound", "SingleStateBound", "compile_model", "SIMULATION_METHODS"]
 
 #: the fixed-step methods the library integrates in C, by code
 SIMULATION_METHODS = {"rk4": 0, "midpoint": 1, "lie-rk4": 2}
@@ -751,47 +751,31 @@ class CompiledModel(NumericBackend):
         return ts, zs, n
 
 
-class CompiledBound(BoundParameters):
-    """The compiled functions with the parameters fixed (:meth:`CompiledModel.bind`).
+class SingleStateBound(BoundParameters):
+    """The single-state calls of a bound library (explicit or recursive): ``accelerations(t, q, u)``
+    and ``rhs(t, y)`` of one state — t a number, q, u (or y) float64 vectors of the right length — go
+    through the extension of :mod:`mfm_sym.numeric.fastcall`, or else copy the state into this object's
+    work buffer, which holds the parameter vector since binding, and call C with its address (which
+    checks that the inputs are finite) under a lock, so that threads may share the object. Anything
+    else, and any error (missing parameters, a NaN, a singular M*), takes the general path, which
+    checks and explains. A subclass lays out the buffer and calls ``_attach``."""
 
-    ``accelerations(t, q, u)`` and ``rhs(t, y)`` of one state — t a number, q, u (or y) float64
-    vectors of the right length — copy the state into this object's work buffer, which holds the
-    parameter vector since binding, and call C with its address (which checks that the inputs are
-    finite); under a lock, so that threads may share the object. Anything else, and any error
-    (missing parameters, a NaN, a singular M*), takes the general path, which checks and explains.
-    """
-
-    source = None  # the dict bound, when the backend keeps this object for calls with that dict
-
-    def __init__(self, backend: CompiledModel, p):
-        super().__init__(backend, p)
-        nq, nf = backend._nq, backend._nf
+    def _attach(self, w: np.ndarray, nq: int, nf: int, out: int, t_index: int, c_acc, c_rhs) -> None:
+        """The work buffer ``w``: q, u (= y) from 0, the output from ``out``, t at ``t_index``; the C
+        functions (None where the parameters do not allow the fast path)."""
         self._qs, self._us, self._ys = (nq,), (nf,), (nq + nf,)
-        self._ok = set()
-        if not any(callable(v) for v in self.p.values()):
-            for fn in ("accelerations", "rhs"):
-                try:
-                    pv = backend.parameter_vector(self.p, 0.0, fn)
-                except ParameterError:
-                    continue
-                self._ok.add(fn)
-        w = self._w = np.zeros(len(backend._work))
-        if self._ok:
-            w[backend._slices[2]] = pv
-        self._q, self._u, self._y = w[:nq], w[nq: nq + nf], w[: nq + nf]
-        o = backend._sa.start
-        self._a, self._ay = w[o: o + nf], w[o: o + nq + nf]
-        self._it = backend._i_t
+        self._w, self._q, self._u, self._y = w, w[:nq], w[nq: nq + nf], w[: nq + nf]
+        self._a, self._ay = w[out: out + nf], w[out: out + nq + nf]
+        self._it = t_index
         self._wp = w.ctypes.data
         self._lock = threading.Lock()
-        self._c_acc = backend._c_one["accelerations"] if "accelerations" in self._ok else None
-        self._c_rhs = backend._c_one["rhs"] if "rhs" in self._ok else None
+        self._c_acc, self._c_rhs = c_acc, c_rhs
         # the same calls without ctypes, on a buffer of their own (None where the extension is unavailable)
         wf = self._wf = w.copy()
-        self._fast_acc = single_caller(self._c_acc, wf, self._it, (o, nf), [(0, nq), (nq, nf)]) \
-            if self._c_acc is not None else None
-        self._fast_rhs = single_caller(self._c_rhs, wf, self._it, (o, nq + nf), [(0, nq + nf)]) \
-            if self._c_rhs is not None else None
+        self._fast_acc = single_caller(c_acc, wf, t_index, (out, nf), [(0, nq), (nq, nf)]) \
+            if c_acc is not None else None
+        self._fast_rhs = single_caller(c_rhs, wf, t_index, (out, nq + nf), [(0, nq + nf)]) \
+            if c_rhs is not None else None
 
     # accelerations and rhs are written out alike rather than through a shared helper: a further
     # Python call would cost a tenth of the whole call
@@ -834,6 +818,30 @@ class CompiledBound(BoundParameters):
             finally:
                 lock.release()
         return NumericBackend.rhs(self.backend, t_val, y, self.p)
+
+
+class CompiledBound(SingleStateBound):
+    """The compiled functions with the parameters fixed (:meth:`CompiledModel.bind`); single states as
+    :class:`SingleStateBound` says."""
+
+    source = None  # the dict bound, when the backend keeps this object for calls with that dict
+
+    def __init__(self, backend: CompiledModel, p):
+        super().__init__(backend, p)
+        ok = set()
+        if not any(callable(v) for v in self.p.values()):
+            for fn in ("accelerations", "rhs"):
+                try:
+                    pv = backend.parameter_vector(self.p, 0.0, fn)
+                except ParameterError:
+                    continue
+                ok.add(fn)
+        w = np.zeros(len(backend._work))
+        if ok:
+            w[backend._slices[2]] = pv
+        self._attach(w, backend._nq, backend._nf, backend._sa.start, backend._i_t,
+                     backend._c_one["accelerations"] if "accelerations" in ok else None,
+                     backend._c_one["rhs"] if "rhs" in ok else None)
 
 
 def compile_model(derived, *, cache_dir=None, opt: str = "-O2") -> CompiledModel:

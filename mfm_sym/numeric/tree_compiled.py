@@ -27,9 +27,8 @@ from ..codegen.recursive_c import (LANES_C, QUICK_CORE_STATEMENTS, _aba_body, _b
 from ..model import Model
 from ..progress import stage
 from .build import build_library
-from .compiled import _LOOPS, CompiledModel
-from .fastcall import single_caller
-from .interface import BoundParameters, NumericBackend, ParameterError
+from .compiled import _LOOPS, CompiledModel, SingleStateBound
+from .interface import NumericBackend, ParameterError
 from .recursive import RecursiveError, Tree, tree_of
 
 __all__ = ["TreeCompiledModel", "TreeCompiledBound", "recursive_backend_source", "tree_path_applies", "TREE_FUNCTIONS",
@@ -48,9 +47,6 @@ RECURSIVE_FROM_SPEEDS = 7
 _D = ctypes.c_void_p
 _I = ctypes.c_long
 _F = ctypes.c_double
-_F64 = np.dtype(np.float64)
-_ND = np.ndarray
-_T = (float, int, np.float64)
 
 
 # ----------------------------------------------------------------------------- the compiled backend's library
@@ -374,10 +370,10 @@ class TreeCompiledModel(NumericBackend):
     simulate_fixed = CompiledModel.simulate_fixed
 
 
-class TreeCompiledBound(BoundParameters):
+class TreeCompiledBound(SingleStateBound):
     """The tree library's functions with the parameters fixed (:meth:`TreeCompiledModel.bind`): one
-    state goes through a work buffer [q | u | p | out | t] and one pointer to C (under a lock);
-    anything else, and any error, takes the general path, which checks and explains."""
+    state through a work buffer [q | u | p | out | t], as :class:`~mfm_sym.numeric.compiled.SingleStateBound`
+    says."""
 
     source = None
 
@@ -385,67 +381,15 @@ class TreeCompiledBound(BoundParameters):
         super().__init__(backend, p)
         nq, nf, npar = backend._nq, backend._nf, backend._np
         ny = nq + nf
-        self._qs, self._us, self._ys = (nq,), (nf,), (ny,)
-        w = self._w = np.zeros(ny + npar + ny + 1)
-        self._c_acc = self._c_rhs = None
+        w = np.zeros(ny + npar + ny + 1)
+        c_acc = c_rhs = None
         if not any(callable(v) for v in self.p.values()):
             try:
                 w[ny: ny + npar] = backend.parameter_vector(self.p, 0.0, "accelerations")
-                self._c_acc, self._c_rhs = backend._c_one["accelerations"], backend._c_one["rhs"]
+                c_acc, c_rhs = backend._c_one["accelerations"], backend._c_one["rhs"]
             except ParameterError:
                 pass
-        self._q, self._u, self._y = w[:nq], w[nq:ny], w[:ny]
-        o = ny + npar
-        self._a, self._ay = w[o: o + nf], w[o: o + ny]
-        self._it = o + ny
-        self._wp = w.ctypes.data
-        self._lock = threading.Lock()
-        # the same calls without ctypes, on a buffer of their own (None where the extension is unavailable)
-        wf = self._wf = w.copy()
-        self._fast_acc = single_caller(self._c_acc, wf, self._it, (o, nf), [(0, nq), (nq, nf)]) \
-            if self._c_acc is not None else None
-        self._fast_rhs = single_caller(self._c_rhs, wf, self._it, (o, ny), [(0, ny)]) \
-            if self._c_rhs is not None else None
-
-    def accelerations(self, t_val, q, u) -> np.ndarray:
-        f = self._fast_acc
-        if f is not None:
-            a = f(t_val, q, u)
-            if a is not None:
-                return a
-        c = self._c_acc
-        if c is not None and type(q) is _ND and type(u) is _ND and q.dtype is _F64 and u.dtype is _F64 \
-                and q.shape == self._qs and u.shape == self._us and type(t_val) in _T:
-            lock = self._lock
-            lock.acquire()
-            try:
-                self._q[...] = q
-                self._u[...] = u
-                self._w[self._it] = t_val
-                if c(self._wp) == -1:
-                    return self._a.copy()
-            finally:
-                lock.release()
-        return NumericBackend.accelerations(self.backend, t_val, q, u, self.p)
-
-    def rhs(self, t_val, y) -> np.ndarray:
-        f = self._fast_rhs
-        if f is not None:
-            a = f(t_val, y)
-            if a is not None:
-                return a
-        c = self._c_rhs
-        if c is not None and type(y) is _ND and y.dtype is _F64 and y.shape == self._ys and type(t_val) in _T:
-            lock = self._lock
-            lock.acquire()
-            try:
-                self._y[...] = y
-                self._w[self._it] = t_val
-                if c(self._wp) == -1:
-                    return self._ay.copy()
-            finally:
-                lock.release()
-        return NumericBackend.rhs(self.backend, t_val, y, self.p)
+        self._attach(w, nq, nf, ny + npar, ny + npar + ny, c_acc, c_rhs)
 
 
 def tree_path_applies(model: Model) -> str | None:
