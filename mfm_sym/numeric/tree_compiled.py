@@ -23,7 +23,7 @@ import numpy as np
 from ..codegen.c import _LIE
 from ..codegen.printers import printer
 from ..codegen.recursive_c import (LANES_C, QUICK_CORE_STATEMENTS, _aba_body, _body, _c_name, _Emitter, _Sym, _value,
-                                   lane_checks, lane_lines)
+                                   lane_checks, lane_lines, pivot_checks)
 from ..model import Model
 from ..progress import stage
 from .build import build_library
@@ -148,7 +148,7 @@ def recursive_backend_source(model: Model, prefix: str = "mfmt") -> tuple[str, l
            "static int aba_lanes(const mfm_v *q, const mfm_v *u, const mfm_v *p, mfm_v *udot, int n) {",
            f"  const mfm_v tau[{na}] = {{{tau_init if act_index else 'MFM_V(0.0)'}}};", "  (void)tau; (void)p;",
            *lane_consts, *lane_lines(aba_lines)]
-    aba += [f"  udot[{i}] = MFM_V({_value(em, x)});" for i, x in enumerate(acc)] + lane_checks(em, pivots) + ["}", ""]
+    aba += [f"  udot[{i}] = MFM_V({_value(em, x)});" for i, x in enumerate(acc)] + lane_checks(pivot_checks(em, pivots)) + ["}", ""]
     aba.append(f"""static const int p_used[{max(1, len(p_used))}] = {{{", ".join(map(str, p_used)) or "0"}}};
 
 /* n <= MFM_LANES states through the lanes: Q, U, P (strides NQ, NU, ps) to UD (stride us); as aba_lanes */
