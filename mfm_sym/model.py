@@ -98,7 +98,7 @@ def parse_formula(text: str, where: str) -> sp.Expr:
     if re.search(r"\bt\b", text):
         vocabulary["t"] = t
     try:
-        out = parse_answer(text, vocabulary)
+        out = parse_answer(text, vocabulary, evaluate=True)
     except (AnswerError, ValueError) as exc:
         raise ModelError(f"{where}: {text!r}: {str(exc).replace('the answer', 'the formula')}") from None
     if not isinstance(out, sp.Expr):

@@ -283,7 +283,7 @@ class _Reader:
         from .exercises.safe_parse import AnswerError, parse_answer
 
         try:
-            out = parse_answer(value, names)
+            out = parse_answer(value, names, evaluate=True)
         except AnswerError as exc:
             raise self.error(path, where, key,
                              f"{value!r}: {str(exc).replace('the answer', 'the expression')}") from None

@@ -7,12 +7,14 @@ from __future__ import annotations
 
 import ast
 import builtins
+import importlib
 import importlib.util
 import json
 import keyword
-import time
+import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -26,6 +28,8 @@ from mfm_sym.exercises.safe_parse import (
     canonical_name,
     parse_answer,
 )
+
+sympy_assumptions = importlib.import_module("sympy.core.assumptions")  # the module, not its function
 
 HOSTILE_FILE = Path(__file__).parent / "data" / "hostile_inputs.txt"
 
@@ -49,14 +53,38 @@ def load_hostile_inputs(path: Path = HOSTILE_FILE) -> list[tuple[str, str]]:
     return cases
 
 
+def _same_value(typed, evaluated) -> bool:
+    if isinstance(evaluated, sp.MatrixBase):
+        return typed.shape == evaluated.shape and all(_same_value(a, b) for a, b in zip(typed, evaluated))
+    done = typed.doit()
+    if done == evaluated or sp.simplify(done - evaluated) == 0:
+        return True
+    difference, size = complex(sp.N(done - evaluated, 30)), abs(complex(sp.N(evaluated, 30)))
+    return bool(done.has(sp.Float)) and abs(difference) <= 1e-25 * max(size, 1.0)  # floats of 30 digits
+
+
 def parse(text: str, names=None, **kwargs):
-    return parse_answer(text, NAMES if names is None else names, **kwargs)
+    """The answer parsed as sympy evaluates it; parsed as typed (the students' path) it must
+    have the same value."""
+    names = NAMES if names is None else names
+    evaluated = parse_answer(text, names, evaluate=True, **kwargs)
+    if isinstance(text, str):
+        typed = parse_answer(text, names, **kwargs)
+        assert _same_value(typed, evaluated), (text, typed, evaluated)
+    return evaluated
 
 
 def error_of(text: str, names=None, **kwargs) -> AnswerError:
-    with pytest.raises(AnswerError) as info:
-        parse(text, names, **kwargs)
-    return info.value
+    """The error for ``text``: the same whether the answer is built as typed or evaluated."""
+    names = NAMES if names is None else names
+    errors = []
+    for evaluate in (False, True):
+        with pytest.raises(AnswerError) as info:
+            parse_answer(text, names, evaluate=evaluate, **kwargs)
+        errors.append(info.value)
+    typed, evaluated = errors
+    assert (typed.code, typed.position) == (evaluated.code, evaluated.position), text
+    return evaluated
 
 
 # ------------------------------------------------------------------------------------------------
@@ -296,7 +324,7 @@ def test_functions_can_be_narrowed():
         ("'θ'", "not_allowed", 0, "quotes"),
         ("x.y", "not_allowed", 1, "attribute"),
         ("x\u200b", "bad_character", 1, "U+200B ZERO WIDTH SPACE"),
-        ("1/(x-x)", "undefined", 1, "division by zero"),  # x - x is exactly 0
+        ("1/(2-2)", "undefined", 1, "division by zero"),  # a constant divisor is computed exactly
     ],
 )
 def test_errors_name_what_and_where(text, code, position, words):
@@ -353,10 +381,9 @@ def test_limits_can_be_changed():
     assert parse("x^200", limits=Limits(max_exponent=300)) == x**200
 
 
-def test_huge_exact_constants_stay_cheap():
-    start = time.monotonic()
-    value = parse("sqrt(10^40+3)*asin(1/(10^40+7))*(10^40+1)^(1/3)")
-    assert value.is_number and time.monotonic() - start < 1.0
+def test_huge_exact_constants_become_30_digit_floats_before_roots_and_functions():
+    value = parse("sqrt(10^40+3)*asin(1/(10^40+7))*(10^40+1)^(1/3)")  # sympy would factor them
+    assert value.is_number and value.has(sp.Float) and not value.has(sp.Rational(10**40 + 3))
     assert abs(float(value) - (1e40 + 3) ** 0.5 * (1 / (1e40 + 7)) * (1e40 + 1) ** (1 / 3)) < 1e-6 * abs(float(value))
 
 
@@ -401,12 +428,20 @@ def test_sympy_answers_are_validated():
 
 class Tripwire:
     """Makes eval/exec/compile and string parsing in sympy raise while active, and records
-    every import made meanwhile."""
+    every import made and every question put to sympy's assumptions about an expression with
+    symbols meanwhile (their cost has no bound: an answer must be read without them)."""
 
     def __init__(self, monkeypatch):
         self.calls: list[str] = []
         self.imports: list[str] = []
+        self.facts: set[str] = set()
         real_import = builtins.__import__
+        real_ask = sympy_assumptions._ask
+
+        def recording_ask(fact, obj):
+            if getattr(obj, "free_symbols", None):  # of numbers, questions are cheap
+                self.facts.add(fact)
+            return real_ask(fact, obj)
 
         def forbidden(name):
             def trap(*args, **kwargs):
@@ -426,7 +461,12 @@ class Tripwire:
             monkeypatch.setattr(builtins, name, forbidden(name))
         for name in ("parse_expr", "eval_expr", "stringify_expr"):
             monkeypatch.setattr(sympy_parser, name, forbidden(name))
+        monkeypatch.setattr(sympy_assumptions, "_ask", recording_ask)
         monkeypatch.setattr(builtins, "__import__", recording_import)  # last: setattr itself imports
+
+    @property
+    def assumptions_asked(self) -> set[str]:
+        return self.facts - {"commutative"}  # the one sympy needs to hold an unevaluated product
 
 
 def test_hostile_corpus_is_large_and_known_codes():
@@ -438,21 +478,18 @@ def test_hostile_corpus_is_large_and_known_codes():
 
 
 @pytest.mark.parametrize("code, text", load_hostile_inputs(), ids=lambda v: repr(v)[:40])
-def test_hostile_inputs_are_refused_quickly_and_never_run(monkeypatch, code, text):
+def test_hostile_inputs_are_refused_and_never_run(monkeypatch, code, text):
     tripwire = Tripwire(monkeypatch)
-    start = time.monotonic()
     position = None
     try:
         parse_answer(text, NAMES)
         got = "ok"
     except AnswerError as err:
         got, position = err.code, err.position
-    elapsed = time.monotonic() - start
     monkeypatch.undo()
     assert got == code
     assert position is None or 0 <= position <= len(text)
-    assert elapsed < 3.0
-    assert tripwire.calls == []
+    assert tripwire.calls == [] and tripwire.assumptions_asked == set()
     assert all(
         name.split(".")[0] in ("sympy", "mpmath", "math", "fractions", "numbers") for name in tripwire.imports
     ), tripwire.imports
@@ -498,12 +535,38 @@ def test_python_keywords_table_covers_the_language():
     assert set(keyword.kwlist) <= safe_parse.PYTHON_KEYWORDS
 
 
-def test_reading_time_has_a_safety_net():
-    slow = "+".join(f"sqrt({k})" for k in range(2, 150))
-    assert error_of(slow, limits=Limits(max_seconds=0.0)).code == "too_large"
-    start = time.monotonic()
-    parse(slow)
-    assert time.monotonic() - start < 1.0
+# sympy's automatic simplification of these, with symbols that carry no assumptions, took 28 s
+# and 14 s on a 2-core x86_64 machine (its questions of assumptions expand y**99 as a polynomial)
+CRAFTED = ["abs(atan(csc(x)/cosh((pi-7)*y^99))) + acos(x^2)", "sinh(log(sinh(2*10^29*(x^2)^99/z)))",
+           "+".join(f"sqrt({k})" for k in range(2, 150))]
+
+
+@pytest.mark.parametrize("text", CRAFTED, ids=range(len(CRAFTED)))
+def test_answers_are_read_as_typed_without_questions_of_assumptions(monkeypatch, text):
+    plain = dict(zip("xyz", sp.symbols("x y z")))
+    tripwire = Tripwire(monkeypatch)
+    typed = parse_answer(text, plain)
+    monkeypatch.undo()
+    assert tripwire.assumptions_asked == set() and tripwire.calls == []
+    point = {plain["x"]: sp.Rational(1, 3), plain["y"]: sp.Rational(1, 2), plain["z"]: sp.Rational(3, 2)}
+    walked = safe_parse_value(typed, point)
+    assert math.isclose(walked, complex(sp.N(typed.xreplace(point).doit(), 30)).real, rel_tol=1e-12)
+
+
+def safe_parse_value(expr, point) -> float:
+    """``expr`` at ``point`` by the checker's own numeric walk (no sympy evaluation)."""
+    from mfm_sym.exercises.equivalence import _evaluate
+
+    symbols = sorted(point, key=str)
+    columns = np.array([[float(point[s]) for s in symbols]])
+    return float(_evaluate([expr], symbols, columns)[0, 0])
+
+
+def test_a_typed_answer_keeps_its_form():
+    assert parse_answer("x + x", NAMES).args == (x, x)
+    assert parse_answer("abs(x^2)", NAMES) == sp.Abs(sp.Pow(x, 2), evaluate=False)
+    assert parse_answer("2^3 + 1/2", NAMES) == sp.Rational(17, 2)  # numbers alone are combined
+    assert parse_answer("x + x", NAMES, evaluate=True) == 2 * x
 
 
 # ------------------------------------------------------------------------------------------------

@@ -14,9 +14,13 @@ Grammar
   ``-x^2`` is ``-(x^2)``;
 * function calls with parentheses: ``sin cos tan cot sec csc asin acos atan atan2 sinh cosh tanh
   exp log sqrt abs`` (``ln``, ``arcsin``, ``arccos``, ``arctan`` are aliases); ``log`` is natural.
-  ``exp log sqrt abs`` simplify as sympy does; the trigonometric and hyperbolic functions are
-  evaluated only at integers (``sin(0)`` is 0, ``sin(pi/6)`` stays as written: sympy's search
-  for special values costs up to 0.2 s a call, and the checker needs only numbers);
+  An answer is built as typed: only numbers are combined (``2^3 + 1/2`` is 17/2, ``sqrt(8)`` is
+  2√2, ``exp log sqrt abs`` are evaluated at numbers, the trigonometric and hyperbolic functions
+  at integers), and ``x + x`` stays ``x + x``.  Sympy's automatic simplification asks questions of
+  assumptions whose cost has no bound, so it is left to the checker (``evaluate=True`` applies it,
+  for trusted text); reading an answer then costs time in proportion to its size, and the limits
+  below, which count characters, tokens and nodes, never seconds, give the same verdict on any
+  machine;
 * constants: ``pi`` (or ``π``).  ``e`` and ``E`` are *not* Euler's number: they are ordinary
   names, unknown unless the exercise allows them (write ``exp(1)``, or pass
   ``constants={**DEFAULT_CONSTANTS, "e": sympy.E}``);
@@ -84,7 +88,6 @@ from __future__ import annotations
 import math
 import re
 import string
-import time
 import unicodedata
 from dataclasses import asdict, dataclass
 from typing import Callable, Iterable, Mapping, Sequence, Union
@@ -167,7 +170,10 @@ class AnswerError(ValueError):
 
 @dataclass(frozen=True)
 class Limits:
-    """Bounds that keep parsing (and later checking) fast whatever the student types."""
+    """Bounds that keep parsing (and later checking) fast whatever the student types.
+
+    They count characters, tokens and nodes, never seconds: the same text gets the same verdict on
+    any machine, however loaded, and in the browser."""
 
     max_length: int = 2000  #: characters (code points)
     max_tokens: int = 1000
@@ -178,7 +184,6 @@ class Limits:
     max_magnitude: float = 1e300  #: largest |value| of a constant part of the answer
     max_size: int = 20000  #: estimated size of the expression (nodes), matrix products included
     max_matrix_dim: int = 20  #: rows and columns of a matrix
-    max_seconds: float = 1.0  #: time to read the answer (a safety net: the limits above keep it far lower)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -235,9 +240,12 @@ class _FunctionSpec:
     # 0.2 s a call, so they are evaluated only at integers (sin(0) = 0); numbers need no more
     evaluate: bool = False
 
-    def build(self, *args: sp.Expr) -> sp.Expr:
-        evaluate = self.evaluate or all(isinstance(a, sp.Integer) for a in args)
-        return self.sympy_function(*args, evaluate=evaluate)
+    def build(self, *args: sp.Expr, as_typed: bool) -> sp.Expr:
+        """The call; ``as_typed`` evaluates it only at numbers (``exp log sqrt abs``) or integers."""
+        if self.evaluate and not as_typed:
+            return self.sympy_function(*args)
+        numbers = sp.Number if self.evaluate else sp.Integer
+        return self.sympy_function(*args, evaluate=all(isinstance(a, numbers) for a in args))
 
 
 _FUNCTIONS: dict[str, _FunctionSpec] = {
@@ -890,10 +898,12 @@ class _Node:
     chain: str | None = None  # "add" or "mul"
     operands: list | None = None
 
+    as_typed: bool = True  # build the chain unevaluated (see :func:`parse_answer`)
+
     @property
     def expr(self):
         if self.operands is not None:
-            self.built = (sp.Add if self.chain == "add" else sp.Mul)(*self.operands)
+            self.built = _chain(self.chain, self.operands, self.as_typed)
             self.operands = None
         return self.built
 
@@ -905,6 +915,12 @@ class _Node:
             operands = [self.expr]
         operands.append(operand)
         return operands
+
+
+def _chain(kind: str, operands: Sequence[sp.Expr], as_typed: bool) -> sp.Expr:
+    """One sympy Add or Mul of ``operands``; as typed it is left unevaluated unless all are numbers."""
+    evaluate = not as_typed or all(isinstance(e, sp.Number) for e in operands)
+    return (sp.Add if kind == "add" else sp.Mul)(*operands, evaluate=evaluate)
 
 
 def _shape_text(shape: tuple[int, int] | None) -> str:
@@ -923,13 +939,31 @@ def _tame(expr: sp.Expr) -> sp.Expr:
 
 
 class _Parser:
-    def __init__(self, text: str, vocabulary: Vocabulary):
+    def __init__(self, text: str, vocabulary: Vocabulary, as_typed: bool):
         self.text = text
         self.vocabulary = vocabulary
         self.limits = vocabulary.limits
-        self.deadline = time.monotonic() + self.limits.max_seconds
+        self.as_typed = as_typed
         self.tokens = _tokenize(text, self.limits)
         self.index = 0
+
+    # -- sympy objects, as typed or evaluated ------------------------------------------------------
+    # As typed, only numbers are combined (exact rationals, bounded by the limits on digits).
+    def add(self, terms: Sequence[sp.Expr]) -> sp.Expr:
+        return _chain("add", terms, self.as_typed)
+
+    def mul(self, factors: Sequence[sp.Expr]) -> sp.Expr:
+        return _chain("mul", factors, self.as_typed)
+
+    def neg(self, e: sp.Expr) -> sp.Expr:
+        return -e if isinstance(e, sp.Number) or not self.as_typed else sp.Mul(-1, e, evaluate=False)
+
+    def pow(self, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
+        numbers = isinstance(base, sp.Number) and isinstance(exponent, sp.Number)
+        return sp.Pow(base, exponent, evaluate=numbers or not self.as_typed)
+
+    def div(self, numerator: sp.Expr, denominator: sp.Expr) -> sp.Expr:
+        return self.mul([numerator, self.pow(denominator, sp.Integer(-1))])
 
     # -- token helpers -------------------------------------------------------------------------
     def peek(self) -> _Token:
@@ -985,8 +1019,6 @@ class _Parser:
         last_operator = None
         while True:
             token = self.peek()
-            if time.monotonic() > self.deadline:
-                raise self.error("too_large", "the answer takes too long to read (simplify it first)", token.pos)
             if token.kind == "T" or (token.kind == "op" and token.text == "^" and self.transpose_follows(left)):
                 if _BINDING["^"] <= min_binding:
                     break
@@ -1165,7 +1197,7 @@ class _Parser:
             except (_Undefined, ValueError, ZeroDivisionError):
                 raise self.error("undefined", f"{name}(...) is undefined here", token.pos) from None
             self.check_magnitude(approx, token.pos)
-        expr = spec.build(*(_tame(a.expr) if const else a.expr for a in args))
+        expr = spec.build(*(_tame(a.expr) if const else a.expr for a in args), as_typed=self.as_typed)
         if const:
             self.check_exact(expr, token.pos)
         return _Node(expr, None, size, const, approx, any(a.has_pow for a in args))
@@ -1243,11 +1275,12 @@ class _Parser:
         if node.shape:
             size = node.size + node.shape[0] * node.shape[1]
             self.check_size(size, pos)
-            return _Node([[-e for e in row] for row in node.expr], node.shape, size, node.const, None, node.has_pow)
+            return _Node([[self.neg(e) for e in row] for row in node.expr], node.shape, size, node.const, None,
+                         node.has_pow)
         size = node.size + 1
         self.check_size(size, pos)
         approx = -node.approx if node.const else None
-        return _Node(-node.expr, None, size, node.const, approx, node.has_pow)
+        return _Node(self.neg(node.expr), None, size, node.const, approx, node.has_pow)
 
     def apply(self, op: str, a: _Node, b: _Node, pos: int) -> _Node:
         if op == "^":
@@ -1266,8 +1299,9 @@ class _Parser:
             self.check_magnitude(approx, pos)
         eb = b.expr
         chain = "add" if op in "+-" else "mul"
-        operand = eb if op in "+*" else -eb if op == "-" else sp.Pow(eb, -1)
-        return _Node(None, None, size, const, approx, a.has_pow or b.has_pow, chain, a.extended(chain, operand))
+        operand = eb if op in "+*" else self.neg(eb) if op == "-" else self.pow(eb, sp.Integer(-1))
+        return _Node(None, None, size, const, approx, a.has_pow or b.has_pow, chain, a.extended(chain, operand),
+                     self.as_typed)
 
     def matrix_operation(self, op: str, a: _Node, b: _Node, pos: int) -> _Node:
         has_pow, const = a.has_pow or b.has_pow, a.const and b.const
@@ -1278,8 +1312,8 @@ class _Parser:
             r, c = a.shape
             size = a.size + b.size + r * c
             self.check_size(size, pos)
-            combine = (lambda x, y: x + y) if op == "+" else (lambda x, y: x - y)
-            rows = [[combine(x, y) for x, y in zip(ra, rb)] for ra, rb in zip(a.expr, b.expr)]
+            rows = [[self.add([x, y if op == "+" else self.neg(y)]) for x, y in zip(ra, rb)]
+                    for ra, rb in zip(a.expr, b.expr)]
             return _Node(rows, a.shape, size, const, None, has_pow)
         if op == "/":
             if b.shape:
@@ -1298,7 +1332,7 @@ class _Parser:
         size = scalar.size * r * c + matrix.size + r * c
         self.check_size(size, pos)
         s = scalar.expr
-        rows = [[e / s if divide else s * e for e in row] for row in matrix.expr]
+        rows = [[self.div(e, s) if divide else self.mul([s, e]) for e in row] for row in matrix.expr]
         return _Node(rows, matrix.shape, size, matrix.const and scalar.const, None, matrix.has_pow or scalar.has_pow)
 
     def product_size(self, a: _Node, b: _Node) -> int:
@@ -1311,7 +1345,8 @@ class _Parser:
             raise self.error("shape", f"cannot multiply a {r}×{k} matrix by a {k2}×{c} matrix", pos)
         size = self.product_size(a, b)
         self.check_size(size, pos)
-        rows = [[sp.Add(*[a.expr[i][m] * b.expr[m][j] for m in range(k)]) for j in range(c)] for i in range(r)]
+        rows = [[self.add([self.mul([a.expr[i][m], b.expr[m][j]]) for m in range(k)]) for j in range(c)]
+                for i in range(r)]
         return _Node(rows, (r, c), size, a.const and b.const, None, a.has_pow or b.has_pow)
 
     def power(self, a: _Node, b: _Node, pos: int) -> _Node:
@@ -1342,7 +1377,7 @@ class _Parser:
                 approx = math.inf
             self.check_magnitude(approx, pos)
         base = _tame(a.expr) if const and not (isinstance(b.expr, sp.Integer)) else a.expr
-        expr = sp.Pow(base, b.expr)
+        expr = self.pow(base, b.expr)
         if const:
             self.check_exact(expr, pos)
         return _Node(expr, None, size, const, approx, True)
@@ -1416,8 +1451,14 @@ def parse_answer(
     functions: Iterable[str] | None = None,
     constants: Mapping[str, sp.Expr] | None = None,
     limits: Limits | None = None,
+    evaluate: bool = False,
 ) -> Answer:
     """Parse a typed answer (or validate a sympy one) into a sympy expression or ImmutableMatrix.
+
+    The expression is built as typed (``evaluate=False``): sympy's automatic simplification asks
+    questions of assumptions whose cost has no bound (``abs`` of a sum with a 99th power took over
+    a minute), so parsing an answer costs time in proportion to its size, and the checker decides
+    equality.  ``evaluate=True`` simplifies as sympy does, for trusted text such as a model file.
 
     ``allowed_symbols`` maps each name the student may type to its quantity (a Symbol, ``θ(t)``
     or ``θ'(t)``); Greek and LaTeX spellings of a name are the same name.  ``functions`` narrows
@@ -1436,7 +1477,7 @@ def parse_answer(
     vocabulary = Vocabulary.build(allowed_symbols, functions, constants, limits)
     if not isinstance(answer, str):
         return _as_sympy_answer(answer, vocabulary)
-    node = _Parser(answer, vocabulary).parse()
+    node = _Parser(answer, vocabulary, as_typed=not evaluate).parse()
     if node.shape:
         return sp.ImmutableMatrix(node.expr)
     return node.expr

@@ -303,7 +303,7 @@ class ExerciseFile:
         names = {m: sp.Symbol(m, real=True) for m in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", value)
                  if m not in RESERVED_NAMES or m == "t"}  # sin, cos, pi, ... are read as themselves
         try:
-            return parse_answer(value, names)
+            return parse_answer(value, names, evaluate=True)
         except AnswerError as exc:
             raise self.error(path, f"{key}: {value!r}: {exc}") from None
 

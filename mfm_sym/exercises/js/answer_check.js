@@ -44,7 +44,7 @@
 
   var DEFAULT_LIMITS = {
     max_length: 2000, max_tokens: 1000, max_depth: 50, max_exponent: 100.0, max_digits: 40,
-    max_literal_exponent: 300, max_magnitude: 1e300, max_size: 20000, max_matrix_dim: 20, max_seconds: 1.0
+    max_literal_exponent: 300, max_magnitude: 1e300, max_size: 20000, max_matrix_dim: 20
   };
 
   var GREEK_LETTERS = {
@@ -516,7 +516,6 @@
   function Parser(text, vocabulary) {
     this.vocabulary = vocabulary;
     this.limits = vocabulary.limits;
-    this.deadline = Date.now() + 1000 * this.limits.max_seconds;
     this.tokens = tokenize(text, this.limits);
     this.index = 0;
   }
@@ -566,9 +565,6 @@
     for (;;) {
       var token = this.peek();
       var previousKind = this.previous().kind;
-      if (Date.now() > this.deadline) {
-        throw new AnswerError("too_large", "the answer takes too long to read (simplify it first)", token.pos);
-      }
       if (token.kind === "T" || (token.kind === "op" && token.text === "^" && this.transposeFollows(left))) {
         if (BINDING["^"] <= minBinding) { break; }
         var used = token.kind === "T" ? 1 : this.transposeFollows(left);

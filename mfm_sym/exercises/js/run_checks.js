@@ -25,12 +25,7 @@ var chunks = [];
 process.stdin.on("data", function (chunk) { chunks.push(chunk); });
 process.stdin.on("end", function () {
   var request = JSON.parse(Buffer.concat(chunks).toString("utf8"));
-  var verdicts = (request.cases || []).map(function (c) {
-    var started = Date.now();
-    var v = MFMAnswer.check(c.text, c.expected);
-    v.elapsed_ms = Date.now() - started;
-    return v;
-  });
+  var verdicts = (request.cases || []).map(function (c) { return MFMAnswer.check(c.text, c.expected); });
   var tables = {
     error_codes: MFMAnswer.ERROR_CODES,
     limits: MFMAnswer.DEFAULT_LIMITS,
