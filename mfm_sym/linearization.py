@@ -171,7 +171,13 @@ class Jacobians:
         eq = derived.numeric_equations
         self.equations = eq
         self.input_symbols: list[sp.Symbol] = list(self.model.inputs)
-        self.accelerations = [sp.Dummy(f"a{i}", real=True) for i in range(eq.nf)]
+        # plain symbols with names no model symbol has (a Dummy among lambdify's arguments makes it
+        # rename every argument in every entry: seconds on a large model)
+        taken = {s.name for s in (*self.model.free_coordinates, *self.model.free_speeds, *eq.param_symbols)}
+        prefix = "_a"
+        while any(name.startswith(prefix) for name in taken):
+            prefix = "_" + prefix
+        self.accelerations = [sp.Symbol(f"{prefix}{i}", real=True) for i in range(eq.nf)]
 
     # ------------------------------------------------------------------ symbolic
     @cached_property
@@ -201,11 +207,39 @@ class Jacobians:
         return [t, *self.model.free_coordinates, *self.model.free_speeds, *self.accelerations, *eq.param_symbols]
 
     @cached_property
+    def graph(self):
+        """(:class:`~mfm_sym.dag_jacobian.JacobianGraph`, entries): the blocks of :attr:`expressions`,
+        flattened row-major in the order Jr_y, Jr_w, Jqd_y, Jqd_w, as statements of a common-subexpression
+        graph differentiated in forward mode (the same derivatives, in seconds rather than minutes)."""
+        from .dag_jacobian import jacobian_graph
+
+        eq, m, lay = self.equations, self.model, self.layout
+        n = eq.nf
+        q, u, w = m.free_coordinates, m.free_speeds, self.input_symbols
+        with stage(f"model {m.name!r}: differentiate the equations (Jacobians)"):
+            M = sp.Matrix(n, n, eq.mass)
+            r = sp.Matrix(eq.forcing) - M * sp.Matrix(self.accelerations)
+            qd = [eq.qdot[i] for _, i in lay.plain]
+            graph = jacobian_graph([*r, *qd], [*q, *u, *w])
+            T = lay.symbolic_tangent_map()
+            nq, nu = len(q), len(u)
+
+            def tangent_row(row):  # ∂/∂q · T, then ∂/∂u: one row of a y-block; ∂/∂w: the w-block's row
+                dq = row[:nq]
+                y = [sp.Add(*[dq[k] * T[k, j] for k in range(nq) if dq[k] != 0 and T[k, j] != 0])
+                     for j in range(T.shape[1])]
+                return y + list(row[nq:nq + nu]), list(row[nq + nu:])
+
+            r_rows = [tangent_row(row) for row in graph.rows[:n]]
+            qd_rows = [tangent_row(row) for row in graph.rows[n:]]
+            entries = [e for rows in (r_rows, qd_rows) for block in (0, 1) for row in rows for e in row[block]]
+        return graph, entries
+
+    @cached_property
     def _function(self):
-        ex = self.expressions
-        entries = [e for k in ("Jr_y", "Jr_w", "Jqd_y", "Jqd_w") for e in ex[k]]
+        graph, entries = self.graph
         with stage(f"model {self.model.name!r}: lambdify the Jacobians"):
-            return sp.lambdify(self.arguments, entries, modules="math", cse=True)
+            return sp.lambdify(self.arguments, entries, modules="math", cse=graph.cse)
 
     # ------------------------------------------------------------------ numeric
     def _blocks(self, t_val: float, q, u, a, pv):

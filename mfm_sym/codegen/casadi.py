@@ -40,11 +40,14 @@ def _casadi():
     return casadi
 
 
-def sympy_to_casadi(exprs, env: dict):
+def sympy_to_casadi(exprs, env: dict, statements=()):
     """The sympy expressions ``exprs`` as CasADi expressions, symbols looked up in ``env`` (sympy
-    symbol → CasADi SX); one ``sympy.cse`` first, so shared subexpressions are built once."""
+    symbol → CasADi SX) and in ``statements`` ((symbol, expression) pairs in evaluation order, such as
+    a :class:`~mfm_sym.dag_jacobian.JacobianGraph`'s); one ``sympy.cse`` first, so shared
+    subexpressions are built once."""
     ca = _casadi()
     reps, reduced = sp.cse(list(exprs), symbols=(sp.Dummy(f"c{k}") for k in itertools.count()))
+    reps = [*statements, *reps]
     env = dict(env)
     memo: dict = {}
 
@@ -169,10 +172,9 @@ def to_casadi(derived) -> CasadiModel:
     env.update({s: P[i] for i, s in enumerate(params)})
     env.update({s: W[i] for i, s in enumerate(inputs)})
     env.update({s: a[i] for i, s in enumerate(jac.accelerations)})
-    ex = jac.expressions
-    blocks = [ex[k] for k in ("Jr_y", "Jr_w", "Jqd_y", "Jqd_w")]
-    flat = [*eq.mass, *eq.forcing, *eq.qdot] + [e for b in blocks for e in b]
-    out = sympy_to_casadi(flat, env)
+    graph, jacobian_entries = jac.graph
+    flat = [*eq.mass, *eq.forcing, *eq.qdot] + jacobian_entries
+    out = sympy_to_casadi(flat, env, graph.needed(jacobian_entries))
     k = 0
 
     def take(n):

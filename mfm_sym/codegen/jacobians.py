@@ -9,7 +9,8 @@ in the same language, same folder) for M* and the forcing, and add
 * the sizes NT (tangent configuration), NY = NT + NU, NW (inputs), and the names of the tangent
   coordinates (``TANGENT``) and inputs (``INPUTS``).
 
-The entries are the symbolic derivatives of r = forcing − M* a (cse'd), so A's lower rows are
+The entries are the exact derivatives of r = forcing − M* a, written as the statements of
+:attr:`mfm_sym.linearization.Jacobians.graph` (forward mode on the common subexpressions), so A's lower rows are
 M*⁻¹ ∂r/∂y at a = u̇ (a Cholesky solve), as in :class:`mfm_sym.linearization.Jacobians`.
 Languages: Python (numpy), C99, JavaScript (ES module), Octave/MATLAB: ``mfm_<model>_jacobians.py``,
 ``mfm_<model>_jacobians.h/.c`` (``mfm_<model>_linearize``, ``mfm_<model>_with_inputs``),
@@ -18,7 +19,6 @@ Languages: Python (numpy), C99, JavaScript (ES module), Octave/MATLAB: ``mfm_<mo
 
 from __future__ import annotations
 
-import itertools
 import json
 
 import sympy as sp
@@ -28,11 +28,6 @@ from .printers import printer
 from .system import CodegenError
 
 __all__ = ["generate_jacobians", "JACOBIAN_LANGUAGES"]
-
-
-def _flat(jac) -> list[sp.Expr]:
-    ex = jac.expressions
-    return [e for k in ("Jr_y", "Jr_w", "Jqd_y", "Jqd_w") for e in ex[k]]
 
 
 def _kernel(derived, lang: str, index):
@@ -48,11 +43,10 @@ def _kernel(derived, lang: str, index):
         names[s] = index("a", i)
     for i, s in enumerate(jac.equations.param_symbols):
         names[s] = index("p", i)
-    exprs = _flat(jac)
-    if any(e.has(sp.Piecewise) for e in exprs):
+    graph, reduced = jac.graph
+    reps = graph.needed(reduced)
+    if any(e.has(sp.Piecewise) for e in reduced) or any(e.has(sp.Piecewise) for _, e in reps):
         raise CodegenError(f"model {m.name!r}: Jacobians of piecewise prescriptions are not generated")
-    temps = (sp.Symbol(f"<jw{k}>") for k in itertools.count())
-    reps, reduced = sp.cse(exprs, symbols=temps)
     for k, (s, _) in enumerate(reps):
         names[s] = f"w{k}"
     pr = printer(lang, names)
