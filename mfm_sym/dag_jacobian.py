@@ -37,7 +37,7 @@ class JacobianGraph:
         self.rows = rows
 
     def needed(self, entries: Sequence[sp.Expr]) -> Statements:
-        """The statements that ``entries`` (built from :attr:`rows`) depend on, in evaluation order."""
+        """The statements that ``entries`` (built from ``rows``) depend on, in evaluation order."""
         defined = {symbol: k for k, (symbol, _) in enumerate(self.statements)}
         keep: set[int] = set()
         pending = [defined[s] for e in entries for s in sp.sympify(e).free_symbols if s in defined]
@@ -50,7 +50,7 @@ class JacobianGraph:
 
     def cse(self, entries: Sequence[sp.Expr]):
         """``(statements, entries)`` for ``sympy.lambdify(..., cse=graph.cse)``: the entries (built from
-        :attr:`rows`) evaluated after the statements they need, without a second common-subexpression search."""
+        ``rows``) evaluated after the statements they need, without a second common-subexpression search."""
         entries = list(entries)
         return self.needed(entries), entries
 
