@@ -11,11 +11,15 @@ Every page is built; ``--only`` names the chapters (toc file names, several allo
 notebooks are executed. The other notebooks are rendered without outputs, so the build stays
 fast and cross-references between chapters still resolve. Notebook outputs are cached
 (``execute_notebooks: cache``): an unchanged notebook is not executed again. The cache keys on
-a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``.
+a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``. Jupyter Book
+executes the notebooks one after another; so that a fresh build uses every core, the notebooks
+missing from the cache are first executed side by side into it (``book/execute_parallel.py``),
+and Sphinx then reads them from the cache.
 
-After Sphinx, the live cells' files (book/live: the loader, the worker, Pyodide from npm, the
-sympy/mpmath wheels from PyPI and a wheel of mfm_sym built from the checkout) are copied into
-``_build/html/_static/live`` by ``book/live/assets.py``; see "Live cells" in book/README.md.
+While Sphinx runs (on one core), ``book/live/assets.py`` stages the live cells' files (book/live:
+the loader, the worker, Pyodide from npm, the sympy/mpmath wheels from PyPI and a wheel of mfm_sym
+built from the checkout) in a side folder; they are moved into ``_build/html/_static/live`` after
+Sphinx; see "Live cells" in book/README.md.
 
 Jupyter Book and every program it starts run in :func:`mfm_sym.external_tools.environment`:
 a home folder of their own, so nothing a user's home folder holds (or lacks) changes the build.
@@ -31,6 +35,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -120,23 +125,76 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
     if fresh:
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
     _warm_up_matplotlib()
+    config = config_for(only, book)
+    log = _execute_side_by_side(config, output, book)
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
     command = [str(jupyter_book) if jupyter_book.exists() else "jupyter-book"]
-    with tempfile.TemporaryDirectory() as tmp:
+    html = output / "_build" / "html"
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(max_workers=1) as side:
         config_path = Path(tmp) / "_config.yml"
-        config_path.write_text(yaml.safe_dump(config_for(only, book)), encoding="utf8")
+        config_path.write_text(yaml.safe_dump(config), encoding="utf8")
         command += ["build", str(book), "--path-output", str(output), "--config", str(config_path),
                     "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
+        # the live cells' files are staged while Sphinx, on one core, reads and writes the pages
+        site = Path(tmp) / "live_site"
+        staging = side.submit(_live_assets().stage, site, output / "_build" / ".live_cache") \
+            if (book / "live").is_dir() else None
         # the kernels, matplotlib and IPython get a home folder of their own: no user's start-up
         # files, kernel specs or caches change what the book shows
         proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True, env=external_tools.environment())
-    log, html = proc.stdout, output / "_build" / "html"
-    if (book / "live").is_dir() and html.is_dir():
-        log += f"live cells: staged in {_live_assets().stage(html, output / '_build' / '.live_cache')}\n"
+        log += proc.stdout
+        if staging is not None:
+            staging.result()
+            if html.is_dir():
+                log += f"live cells: staged in {_move_live_site(site, html)}\n"
     if echo:
         print(log)
     return BuildResult(proc.returncode, log, html)
+
+
+def notebooks_to_execute(config: dict, book: Path = BOOK) -> list[Path]:
+    """The toc's MyST notebooks that ``config`` (:func:`config_for`) has executed: not excluded from execution."""
+    from pathlib import PurePosixPath
+
+    from myst_nb.core.read import is_myst_markdown_notebook
+
+    excluded = config.get("execute", {}).get("exclude_patterns", [])
+    found = []
+    for name in toc_files(book):
+        path = _source_of(name, book)
+        if path.suffix == ".md" and is_myst_markdown_notebook(path.read_text(encoding="utf8")) \
+                and not any(PurePosixPath(path.as_posix()).match(pattern) for pattern in excluded):
+            found.append(path)
+    return found
+
+
+def _execute_side_by_side(config: dict, output: Path, book: Path) -> str:
+    """Fill the execution cache by ``book/execute_parallel.py`` (the notebooks side by side, one per
+    core) before Sphinx reads them one by one; its report, for the log."""
+    if config.get("execute", {}).get("execute_notebooks") != "cache":
+        return ""
+    notebooks = notebooks_to_execute(config, book)
+    if not notebooks:
+        return ""
+    proc = subprocess.run([sys.executable, str(book / "execute_parallel.py"),
+                           str(output / "_build" / ".jupyter_cache"), *map(str, notebooks)],
+                          cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          env=external_tools.environment())
+    return proc.stdout
+
+
+def _move_live_site(site: Path, html: Path) -> Path:
+    """Move what ``book/live/assets.py`` staged into ``site`` (``_static/live``, the service worker) into ``html``."""
+    for relative in (Path("_static") / "live", Path(_live_assets().SERVICE_WORKER)):
+        target = html / relative
+        if target.is_dir():
+            shutil.rmtree(target)
+        elif target.exists():
+            target.unlink()
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(site / relative), str(target))
+    return html / "_static" / "live"
 
 
 def _live_assets():

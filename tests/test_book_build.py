@@ -74,6 +74,17 @@ def test_full_build_passes_with_no_warning_and_no_failed_cell(full_build):
     assert "build succeeded" in full_build.log
 
 
+def test_notebooks_executed_side_by_side_are_found_in_the_cache(full_build):
+    # book/execute_parallel.py filled the cache under the hash myst-nb looks up: Sphinx executed nothing itself
+    executed = builder.notebooks_to_execute(builder.config_for(None))
+    assert f"executed {len(executed)} notebooks in" in full_build.log, full_build.log[:2000]
+    assert "Executing notebook using" not in full_build.log
+    cached = [line for line in full_build.log.splitlines() if "Using cached notebook" in line]
+    assert len(cached) == len(executed), (len(cached), len(executed))
+    for path in executed:
+        assert any(str(path) in line for line in cached), path
+
+
 def test_every_toc_entry_has_a_page(html):
     names = builder.toc_files()
     assert names[0] == "intro" and set(CHAPTERS) <= set(names)

@@ -1,0 +1,116 @@
+"""Execute the book's notebooks side by side into Jupyter Book's execution cache.
+
+Jupyter Book 1.x executes the notebooks one after another while Sphinx reads them, so on a
+machine with two cores one of them idles through most of a fresh build. Before Sphinx starts,
+``book/build.py`` runs this script: every notebook that is to be executed and is not in the cache
+yet is read by myst-nb's own reader, executed by jupyter-cache's ``single_nb_execution`` in the
+book's folder with the book's timeout (what myst-nb does), a few notebooks at a time, longest
+first, and stored in the cache under the hash myst-nb looks up. Sphinx then finds every notebook
+cached, and the outputs are those a serial build gives. A notebook that fails is not stored:
+Sphinx executes it again and reports the error as usual.
+
+Usage: ``python book/execute_parallel.py CACHE_FOLDER NOTEBOOK.md ...`` (``--jobs N``, default:
+the number of cores). Run it with the environment the build gives the kernels
+(:func:`mfm_sym.external_tools.environment`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import nbformat
+import yaml
+
+BOOK = Path(__file__).resolve().parent
+#: myst-nb's reader type of a MyST Markdown notebook, as myst-nb records it in the cache's project
+MYST_READ_DATA = {"type": "plugin", "name": "myst_nb_md"}
+
+
+def read_notebook(path: Path, book: Path = BOOK) -> nbformat.NotebookNode:
+    """``path`` as myst-nb reads it, with the Markdown extensions of the book's ``_config.yml``."""
+    from myst_nb.core.read import read_myst_markdown_notebook
+    from myst_parser.config.main import MdParserConfig
+
+    config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
+    extensions = set(config.get("parse", {}).get("myst_enable_extensions", []))
+    return read_myst_markdown_notebook(path.read_text(encoding="utf8"), config=MdParserConfig(enable_extensions=extensions),
+                                       add_source_map=True, path=str(path))
+
+
+def _timeout(book: Path) -> int:
+    config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
+    return int(config.get("execute", {}).get("timeout", 30))
+
+
+def _execute(path: str, book: str) -> tuple[str, str | None, float, str | None]:
+    """(path, executed notebook as JSON or None on failure, seconds, error) — in a worker process."""
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    nb = read_notebook(Path(path), Path(book))
+    result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=_timeout(Path(book)),
+                                 allow_errors=False, meta_override=True)
+    if result.err is not None:
+        return path, None, result.time, f"{type(result.err).__name__}: {result.err}"
+    return path, nbformat.writes(nb), result.time, None
+
+
+def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, book: Path = BOOK) -> dict[str, float]:
+    """Execute the ``notebooks`` missing from the jupyter-cache at ``cache_folder``, ``jobs`` at a time,
+    and store them there; returns the seconds each took (a failure: ``nan``, printed to stderr)."""
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+
+    Path(cache_folder).mkdir(parents=True, exist_ok=True)
+    cache = get_cache(str(cache_folder))
+    missing = []
+    for path in notebooks:
+        try:
+            cache.match_cache_notebook(read_notebook(path, book))
+        except KeyError:
+            missing.append(path)
+    # longest first: the size of a notebook's code is a fair guess of its running time
+    missing.sort(key=lambda p: -sum(len(c.source) for c in read_notebook(p, book).cells if c.cell_type == "code"))
+    seconds: dict[str, float] = {}
+    if not missing:
+        return seconds
+    workers = max(1, min(jobs or os.cpu_count() or 1, len(missing)))
+    if workers > 1:
+        # one thread of linear algebra per kernel: the kernels side by side already use every core, and
+        # BLAS threads spinning on a busy core cost more than they save (1.2x the CPU time on two cores)
+        for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(name, "1")
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(_execute, str(p), str(book)) for p in missing]
+        for future in as_completed(futures):
+            path, text, took, error = future.result()
+            seconds[Path(path).name] = took if error is None else float("nan")
+            if error is not None:
+                print(f"{Path(path).name}: not cached, Sphinx will execute it again ({error})", file=sys.stderr)
+                continue
+            record = cache.add_nb_to_project(path, read_data=MYST_READ_DATA)
+            cache.cache_notebook_bundle(CacheBundleIn(nbformat.reads(text, as_version=4), record.uri,
+                                                      data={"execution_seconds": took}),
+                                        check_validity=False, overwrite=True)
+    return seconds
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("cache", type=Path, help="the jupyter-cache folder (<output>/_build/.jupyter_cache)")
+    parser.add_argument("notebooks", type=Path, nargs="*", help="the MyST Markdown notebooks to execute")
+    parser.add_argument("--jobs", type=int, default=None, help="notebooks executed at a time (default: cores)")
+    args = parser.parse_args(argv)
+    start = time.perf_counter()
+    seconds = execute(args.cache, [p.resolve() for p in args.notebooks], args.jobs)
+    listing = ", ".join(f"{name} {s:.0f} s" for name, s in sorted(seconds.items(), key=lambda kv: -kv[1]))
+    print(f"executed {len(seconds)} notebooks in {time.perf_counter() - start:.0f} s wall ({listing or 'all cached'})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
