@@ -6,6 +6,7 @@ Usage (from the repository root)::
     python book/build.py --only ch03_rotations_2d   # execute one chapter, render the rest unexecuted
     python book/build.py --output /some/dir         # build elsewhere (cache: /some/dir/_build/.jupyter_cache)
     python book/build.py --fresh                    # drop the execution cache first
+    python book/build.py --fresh --jobs 1           # ... and execute one notebook at a time
 
 Every page is built; ``--only`` names the chapters (toc file names, several allowed) whose
 notebooks are executed. The other notebooks are rendered without outputs, so the build stays
@@ -114,7 +115,7 @@ def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
 
 
 def build(output: Path | None = None, only: list[str] | None = None, fresh: bool = False,
-          book: Path = BOOK, echo: bool = True) -> BuildResult:
+          book: Path = BOOK, echo: bool = True, jobs: int | None = None) -> BuildResult:
     """Run ``jupyter-book build`` with ``-W -n --keep-going``; see the module docstring."""
     output = Path(output) if output else book
     for name in toc_files(book):
@@ -126,7 +127,7 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
     _warm_up_matplotlib()
     config = config_for(only, book)
-    log = _execute_side_by_side(config, output, book)
+    log = _execute_side_by_side(config, output, book, jobs)
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
     command = [str(jupyter_book) if jupyter_book.exists() else "jupyter-book"]
     html = output / "_build" / "html"
@@ -169,16 +170,17 @@ def notebooks_to_execute(config: dict, book: Path = BOOK) -> list[Path]:
     return found
 
 
-def _execute_side_by_side(config: dict, output: Path, book: Path) -> str:
-    """Fill the execution cache by ``book/execute_parallel.py`` (the notebooks side by side, one per
-    core) before Sphinx reads them one by one; its report, for the log."""
+def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | None = None) -> str:
+    """Fill the execution cache by ``book/execute_parallel.py`` (the notebooks side by side, ``jobs`` at
+    a time, default one per core) before Sphinx reads them one by one; its report, for the log."""
     if config.get("execute", {}).get("execute_notebooks") != "cache":
         return ""
     notebooks = notebooks_to_execute(config, book)
     if not notebooks:
         return ""
     proc = subprocess.run([sys.executable, str(book / "execute_parallel.py"),
-                           str(output / "_build" / ".jupyter_cache"), *map(str, notebooks)],
+                           str(output / "_build" / ".jupyter_cache"), *map(str, notebooks),
+                           *(["--jobs", str(jobs)] if jobs else [])],
                           cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=external_tools.environment())
     return proc.stdout
@@ -227,8 +229,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", nargs="+", metavar="CHAPTER", help="execute only these toc entries")
     parser.add_argument("--output", type=Path, help="output folder (default: book/)")
     parser.add_argument("--fresh", action="store_true", help="drop the execution cache first")
+    parser.add_argument("--jobs", type=int, help="notebooks executed at a time (default: one per core)")
     args = parser.parse_args(argv)
-    result = build(args.output, args.only, args.fresh)
+    result = build(args.output, args.only, args.fresh, jobs=args.jobs)
     status = "OK" if result.ok else f"FAILED (exit status {result.returncode})"
     print(f"book build {status}: open {result.html / 'index.html'}")
     return result.returncode
