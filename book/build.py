@@ -38,7 +38,7 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 import yaml
 
@@ -156,8 +156,6 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
 
 def notebooks_to_execute(config: dict, book: Path = BOOK) -> list[Path]:
     """The toc's MyST notebooks that ``config`` (:func:`config_for`) has executed: not excluded from execution."""
-    from pathlib import PurePosixPath
-
     from myst_nb.core.read import is_myst_markdown_notebook
 
     excluded = config.get("execute", {}).get("exclude_patterns", [])
@@ -183,6 +181,8 @@ def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | No
                            *(["--jobs", str(jobs)] if jobs else [])],
                           cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=external_tools.environment())
+    if proc.returncode:  # the notebooks it did not store are executed by Sphinx, one after another
+        return proc.stdout + f"book/execute_parallel.py failed (exit status {proc.returncode})\n"
     return proc.stdout
 
 
