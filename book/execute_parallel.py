@@ -67,14 +67,15 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
 
     Path(cache_folder).mkdir(parents=True, exist_ok=True)
     cache = get_cache(str(cache_folder))
-    missing = []
+    code_size: dict[Path, int] = {}
     for path in notebooks:
+        nb = read_notebook(path, book)
         try:
-            cache.match_cache_notebook(read_notebook(path, book))
+            cache.match_cache_notebook(nb)
         except KeyError:
-            missing.append(path)
+            code_size[path] = sum(len(c.source) for c in nb.cells if c.cell_type == "code")
     # longest first: the size of a notebook's code is a fair guess of its running time
-    missing.sort(key=lambda p: -sum(len(c.source) for c in read_notebook(p, book).cells if c.cell_type == "code"))
+    missing = sorted(code_size, key=lambda p: -code_size[p])
     seconds: dict[str, float] = {}
     if not missing:
         return seconds
