@@ -14,6 +14,8 @@ True
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = [
@@ -106,20 +108,27 @@ def _sinc_terms(theta: float) -> tuple[float, float]:
     if theta < _SMALL:
         t2 = theta * theta
         return 1.0 - t2 / 6.0 + t2 * t2 / 120.0, 0.5 - t2 / 24.0 + t2 * t2 / 720.0
-    return np.sin(theta) / theta, (1.0 - np.cos(theta)) / (theta * theta)
+    return math.sin(theta) / theta, (1.0 - math.cos(theta)) / (theta * theta)
 
 
 def exp_so3(w, dt: float = 1.0) -> np.ndarray:
     """exp(Δt ω̃) = I + sin θ ñ + (1 − cos θ) ñ², θ = Δt‖ω‖ (Rodrigues, Eq. 69).
 
     Written with sin θ/θ and (1 − cos θ)/θ², which have series near θ = 0, so that
-    ω = 0 gives exactly the identity and small angles lose no accuracy.
+    ω = 0 gives exactly the identity and small angles lose no accuracy. With v = Δt ω,
+    ṽ² = v vᵀ − θ² I, so the nine entries are formed from v directly (the integrators call
+    this several times per step).
     """
     v = np.asarray(w, dtype=float) * dt
-    theta = float(np.sqrt(v @ v))
-    a, b = _sinc_terms(theta)
-    W = tilde(v)
-    return np.eye(3) + a * W + b * (W @ W)
+    if v.shape != (3,):
+        raise ValueError(f"exp_so3: ω must be a 3-vector, got shape {v.shape}")
+    x, y, z = v.tolist()
+    t2 = x * x + y * y + z * z
+    a, b = _sinc_terms(math.sqrt(t2))
+    bxy, bxz, byz = b * x * y, b * x * z, b * y * z
+    return np.array([[1.0 + b * (x * x - t2), bxy - a * z, bxz + a * y],
+                     [bxy + a * z, 1.0 + b * (y * y - t2), byz - a * x],
+                     [bxz - a * y, byz + a * x, 1.0 + b * (z * z - t2)]])
 
 
 def log_so3(R) -> np.ndarray:

@@ -91,10 +91,9 @@ class ModelSystem(System):
         self.evaluations += 1
         lay = self.layout
         z = lay.join(rotations, y)
-        q, u = z[: self._nq], z[self._nq:]
-        qdot = self.numeric.qdot(t, q, u, self.parameters)
-        udot = self.numeric.accelerations(t, q, u, self.parameters)
-        return np.concatenate([qdot[lay.vector_q], udot])
+        # one evaluation of the equations gives q̇ and u̇ together (q̇ and u̇ asked for apart evaluate them twice)
+        zdot = self.numeric.rhs(t, z, self.parameters)
+        return np.concatenate([zdot[: self._nq][lay.vector_q], zdot[self._nq:]])
 
     def flat_rate(self, t, z):
         self.evaluations += 1
@@ -110,17 +109,19 @@ def dexp_inv_body(phi: np.ndarray, w: np.ndarray) -> np.ndarray:
     φ̇ = ω + ½ φ × ω + c φ × (φ × ω), c = (1 − (θ/2) cot(θ/2))/θ², θ = ‖φ‖ (series below 1e-3).
 
     This is :func:`mfm_sym.lie.numeric.dexp_inv_so3` evaluated at −φ (that function is the
-    inverse for the spatial rate ω̃ = Ṙ Rᵀ), written with ω̃ products for speed.
+    inverse for the spatial rate ω̃ = Ṙ Rᵀ), written with cross products of floats for speed.
     """
-    theta2 = float(phi @ phi)
+    p1, p2, p3 = np.asarray(phi, dtype=float).tolist()
+    w1, w2, w3 = np.asarray(w, dtype=float).tolist()
+    theta2 = p1 * p1 + p2 * p2 + p3 * p3
     if theta2 < 1e-6:
         c = 1.0 / 12.0 + theta2 / 720.0 + theta2 * theta2 / 30240.0
     else:
         theta = math.sqrt(theta2)
         c = (1.0 - 0.5 * theta / math.tan(0.5 * theta)) / theta2
-    P = tilde(phi)
-    Pw = P @ w
-    return w + 0.5 * Pw + c * (P @ Pw)
+    a1, a2, a3 = p2 * w3 - p3 * w2, p3 * w1 - p1 * w3, p1 * w2 - p2 * w1  # φ × ω
+    b1, b2, b3 = p2 * a3 - p3 * a2, p3 * a1 - p1 * a3, p1 * a2 - p2 * a1  # φ × (φ × ω)
+    return np.array([w1 + 0.5 * a1 + c * b1, w2 + 0.5 * a2 + c * b2, w3 + 0.5 * a3 + c * b3])
 
 
 # ------------------------------------------------------------------------------------ steps

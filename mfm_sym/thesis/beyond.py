@@ -256,12 +256,11 @@ def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str,
     z0 = np.concatenate([q0, np.zeros(len(eqs.speeds))])
     start = time.perf_counter()
     ts, zs, _ = integrate_fixed(system, method, 0.0, t_end, dt, z0)
-    pres = np.array([eqs.prescribed_values(tk, system.pv) for tk in ts])
+    pres = eqs.prescribed_values(ts, system.pv)  # (N, n_c, 3): one call for all samples
     idx = {n: i for i, n in enumerate(eqs.prescribed)}
     tq: dict[str, np.ndarray] = {}
     if torques:
-        forces = [eqs.joint_forces(tk, z[:nq], z[nq:], system.pv) for tk, z in zip(ts, zs)]
-        tq = {n: np.array([fk[n] for fk in forces]) for n in eqs.prescribed}
+        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(system.pv))  # one batched call
     x = np.zeros((ts.size, 3)) if pinned else zs[:, 0:3].copy()
     run = AtSeaRun(label="pinned" if pinned else "afloat", t=ts, x=x,
                    R=zs[:, r0:r0 + 9].reshape(-1, 3, 3).copy(), omega=zs[:, nq + (0 if pinned else 3):][:, :3].copy(),
