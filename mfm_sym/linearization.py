@@ -200,6 +200,36 @@ class Jacobians:
             Jqd_w = qd.jacobian(w) if (lay.plain and w) else sp.zeros(len(lay.plain), len(w))
         return {"Jr_y": Jr_y, "Jr_w": Jr_w, "Jqd_y": Jqd_y, "Jqd_w": Jqd_w}
 
+    def entry(self, block: str, row: int, column: int) -> sp.Expr:
+        """One entry of :attr:`expressions` (``block`` one of its keys), differentiated alone: the same
+        expression as ``expressions[block][row, column]``, without the whole Jacobian (seconds on a large
+        model) when one entry is to be shown."""
+        if "expressions" in self.__dict__:
+            return self.expressions[block][row, column]
+        eq, m, lay = self.equations, self.model, self.layout
+        n, q, u, w = eq.nf, m.free_coordinates, m.free_speeds, self.input_symbols
+        if block in ("Jr_y", "Jr_w"):
+            rows = n
+            if not (isinstance(row, int) and 0 <= row < rows):
+                raise IndexError(f"model {m.name!r}: {block} has {rows} rows, not a row {row!r}")
+            f = eq.forcing[row] - sp.Add(*[eq.mass[row * n + k] * self.accelerations[k] for k in range(n)])
+        elif block in ("Jqd_y", "Jqd_w"):
+            rows = len(lay.plain)
+            if not (isinstance(row, int) and 0 <= row < rows):
+                raise IndexError(f"model {m.name!r}: {block} has {rows} rows, not a row {row!r}")
+            f = eq.qdot[lay.plain[row][1]]
+        else:
+            raise KeyError(f"unknown Jacobian block {block!r}; blocks: Jr_y, Jr_w, Jqd_y, Jqd_w")
+        columns = len(w) if block.endswith("_w") else lay.nt + n
+        if not (isinstance(column, int) and 0 <= column < columns):
+            raise IndexError(f"model {m.name!r}: {block} has {columns} columns, not a column {column!r}")
+        if block.endswith("_w"):
+            return sp.diff(f, w[column])
+        if column >= lay.nt:
+            return sp.diff(f, u[column - lay.nt])
+        T = lay.symbolic_tangent_map()
+        return sp.Add(*[sp.diff(f, q[k]) * T[k, column] for k in range(len(q)) if T[k, column] != 0])
+
     @cached_property
     def arguments(self) -> list[sp.Symbol]:
         """The arguments of the Jacobian entries: t, q, u, a (u̇), then the parameters (inputs among them)."""

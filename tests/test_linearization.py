@@ -13,6 +13,7 @@ from functools import lru_cache
 
 import numpy as np
 import pytest
+import sympy as sp
 
 from compiled_models import CACHE, compiled, derived, needs_compiler
 from mfm_sym import derive, models
@@ -241,7 +242,6 @@ def test_set_inputs_names_parameters_only():
 
 def _welded_ship(phi: float, xi: float):
     """The ship afloat with its crane and boom welded at φ, ξ (Fixed joints): the reference for locking."""
-    import sympy as sp
 
     from mfm_sym.model import Fixed, Free, Model
 
@@ -349,3 +349,27 @@ def test_the_page_roll_readout_from_the_linearised_mode():
         assert r["natural_period"] == pytest.approx(roll_natural_period(params), rel=2e-3)
         assert r["hydrostatic_period"] == pytest.approx(roll_natural_period(params), rel=1e-6)
         assert 0 < r["damping_ratio"] < 0.5 and r["period"] > r["natural_period"]
+
+
+@pytest.mark.parametrize("name", ["two_link_arm", "heavy_top", "ship_crane_at_sea"])
+def test_one_jacobian_entry_equals_that_of_the_whole_jacobian(name):
+    # Jacobians.entry differentiates one entry alone (chapter 13 shows one of the ship's); it must be
+    # the entry of the full symbolic blocks, term by term: free base (tangent columns), joints, inputs
+    dm = derive(models.ship_crane_at_sea(actuated=True)) if name == "ship_crane_at_sea" else derive(getattr(models, name)())
+    alone = derive(dm.model).linear  # a second object: entry() must not read the full blocks
+    full = dm.linear.expressions
+    rng = np.random.default_rng(3)
+    for block, M in full.items():
+        cells = [(i, j) for i in range(M.rows) for j in range(M.cols)]
+        if name == "ship_crane_at_sea":  # the full blocks are large: random entries, and every column of one row
+            cells = [cells[k] for k in rng.choice(len(cells), size=min(12, len(cells)), replace=False)]
+            cells += [(0, j) for j in range(M.cols)]
+        for i, j in cells:
+            assert sp.expand(alone.entry(block, i, j) - M[i, j]) == 0, (block, i, j)
+    assert "expressions" not in alone.__dict__
+    with pytest.raises(KeyError, match="Jr_y"):
+        alone.entry("J", 0, 0)
+    with pytest.raises(IndexError, match="rows"):
+        alone.entry("Jr_y", full["Jr_y"].rows, 0)
+    with pytest.raises(IndexError, match="columns"):
+        alone.entry("Jr_y", 0, full["Jr_y"].cols)

@@ -60,8 +60,9 @@ class LambdifiedModel(NumericBackend):
                         dtype=float)
 
     # ------------------------------------------------------------------ one state (see NumericBackend._fast)
-    def _one_system(self, name: str, t_val, q, u, p):
-        """(M, forcing, q̇) at one state by the direct path, or None (then the general path runs)."""
+    def _one_flat(self, name: str, t_val, q, u, p):
+        """The system function's values [M row-major, forcing, q̇] at one state by the direct path as
+        one array, or None (then the general path runs)."""
         pv = self._fast(name, t_val, q, u, p)
         if pv is None:
             return None
@@ -70,10 +71,15 @@ class LambdifiedModel(NumericBackend):
         if not math.isfinite(math.fsum(ql) + math.fsum(ul) + t_val):
             return None
         f = self._fns.get("system") or self._fn("system")
-        flat = f(t_val, *ql, *ul, *pv)
+        return np.array(f(t_val, *ql, *ul, *pv), dtype=float)
+
+    def _one_system(self, name: str, t_val, q, u, p):
+        """(M, forcing, q̇) at one state by the direct path, or None (then the general path runs)."""
+        flat = self._one_flat(name, t_val, q, u, p)
+        if flat is None:
+            return None
         n, nn = self._nf, self._nf * self._nf
-        return (np.array(flat[:nn], dtype=float).reshape(n, n), np.array(flat[nn:nn + n], dtype=float),
-                np.array(flat[nn + n:], dtype=float))
+        return flat[:nn].reshape(n, n), flat[nn:nn + n], flat[nn + n:]
 
     def accelerations(self, t_val, q, u, p):
         out = self._one_system("accelerations", t_val, q, u, p)
@@ -101,11 +107,16 @@ class LambdifiedModel(NumericBackend):
 
     def rhs(self, t_val, y, p):
         if type(y) is np.ndarray and y.shape == self._yshape:
-            out = self._one_system("rhs", t_val, y[: self._nq], y[self._nq:], p)
-            if out is not None:
-                x = self._cholesky_solve(out[0], out[1])
+            nq, n = self._nq, self._nf
+            flat = self._one_flat("rhs", t_val, y[:nq], y[nq:], p)
+            if flat is not None:
+                nn = n * n
+                x = self._cholesky_solve(flat[:nn].reshape(n, n), flat[nn:nn + n])
                 if x is not None:
-                    return np.concatenate([out[2], x])
+                    out = np.empty(nq + n)
+                    out[:nq] = flat[nn + n:]
+                    out[nq:] = x
+                    return out
         return super().rhs(t_val, y, p)
 
     # ------------------------------------------------------------------ kernels

@@ -46,6 +46,12 @@ def derived_actuated_at_sea():
     return derive(models.ship_crane_at_sea(actuated=True))
 
 
+@lru_cache(maxsize=None)
+def _default_parameters() -> dict[str, float]:
+    """The actuated model's default parameters, once per process (the 3D page's roll table asks ~1900 times)."""
+    return derived_actuated_at_sea().default_parameters
+
+
 @dataclass(frozen=True)
 class RollMode:
     """The roll mode of the ship afloat with the crane at φ and the boom at ξ (held)."""
@@ -97,7 +103,7 @@ def roll_mode(phi: float = 0.0, xi: float = 0.0, parameters: Mapping[str, float]
     A ship without positive roll stiffness (GM ≤ 0, or restoring off) has no roll mode: error.
     """
     dm = derived_actuated_at_sea()
-    p = dict(dm.default_parameters)
+    p = dict(_default_parameters())
     for k, v in (parameters or {}).items():
         if k not in p:
             raise ReproductionError(f"roll_mode: unknown parameter {k!r}; known: {', '.join(sorted(p))}")
