@@ -7,6 +7,7 @@ one entry, values to substitute (``at``) and how to simplify; :func:`compute` re
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any, Callable, Mapping
 
 import sympy as sp
@@ -319,6 +320,13 @@ def simplified(value, how: str = "auto"):
         return sp.ImmutableMatrix(value.applyfunc(lambda e: simplified(e, how)))
     if how == "none" or not isinstance(value, sp.Expr) or value.is_number:
         return value
+    return _simplified_entry(value, how)
+
+
+@lru_cache(maxsize=4096)
+def _simplified_entry(value: sp.Expr, how: str) -> sp.Expr:
+    """One entry of :func:`simplified`, once per process: the variants of an exercise and its named
+    wrong answers (a transpose, a sign) repeat entries, and trigsimp takes a tenth of a second each."""
     if how == "auto":
         if sp.count_ops(value) > 200:
             return value
