@@ -5,9 +5,12 @@ Reports, for each repeat, the wall time, the CPU time of the build and everythin
 and how busy the machine was: the load average before and after and the share of CPU time the
 virtual machine's host took away while the build ran (*steal*, from ``/proc/stat``; 0 on a
 machine of one's own). A build that had both cores to itself uses about 2 CPU seconds per wall
-second while the notebooks run.
+second while the notebooks run. The speed of the machine itself varies (a shared host): before
+and after each build a fixed pure-Python loop is timed (*reference*, seconds; smaller is faster),
+so that builds at different times can be compared.
 
-Usage: ``python benchmarks/bench_book_build.py [--repeat N] [--jobs N]``
+Usage: ``python benchmarks/bench_book_build.py [--repeat N] [--jobs N [N ...]]`` (several job
+counts take turns, so that they share the machine's changes of speed)
 """
 
 from __future__ import annotations
@@ -39,6 +42,15 @@ def _steal(before: list[int] | None, after: list[int] | None) -> float:
     return d[7] / sum(d) if len(d) > 7 and sum(d) else float("nan")
 
 
+def reference_seconds() -> float:
+    """CPU seconds of a fixed pure-Python loop (20 million additions of squares)."""
+    start = time.process_time()
+    total = 0
+    for i in range(20_000_000):
+        total += i * i
+    return time.process_time() - start
+
+
 def build_once(jobs: int | None) -> dict:
     with tempfile.TemporaryDirectory() as out:
         command = [sys.executable, str(REPO / "book" / "build.py"), "--fresh", "--output", out]
@@ -62,16 +74,20 @@ def build_once(jobs: int | None) -> dict:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeat", type=int, default=1)
-    parser.add_argument("--jobs", type=int, default=None, help="notebooks executed at a time (default: cores)")
+    parser.add_argument("--jobs", type=int, nargs="+", default=[None],
+                        help="notebooks executed at a time (default: one per core); several take turns")
     args = parser.parse_args(argv)
-    print(f"{os.cpu_count()} cores; python book/build.py --fresh --output NEW_FOLDER"
-          + (f" --jobs {args.jobs}" if args.jobs else ""), flush=True)
+    print(f"{os.cpu_count()} cores; python book/build.py --fresh --output NEW_FOLDER [--jobs N]", flush=True)
     for k in range(args.repeat):
-        r = build_once(args.jobs)
-        print(f"run {k + 1}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU, notebooks executed in "
-              f"{r['execute_wall_s']:.0f} s wall; load {r['load_before']:.1f} → {r['load_after']:.1f}, "
-              f"steal {100 * r['steal']:.0f} %", flush=True)
-        print(f"  per notebook: {r['notebooks']}", flush=True)
+        for jobs in args.jobs:
+            before = reference_seconds()
+            r = build_once(jobs)
+            after = reference_seconds()
+            print(f"run {k + 1}, jobs {jobs or os.cpu_count()}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU, "
+                  f"notebooks executed in {r['execute_wall_s']:.0f} s wall; load {r['load_before']:.1f} → "
+                  f"{r['load_after']:.1f}, steal {100 * r['steal']:.0f} %, reference {before:.2f} → {after:.2f} s",
+                  flush=True)
+            print(f"  per notebook: {r['notebooks']}", flush=True)
     return 0
 
 
