@@ -14,7 +14,7 @@ import pytest
 
 from mfm_sym import derive, models
 from mfm_sym.codegen.checking import CHECK_MODELS
-from mfm_sym.numeric.build import CompilerNotFoundError, find_compiler
+from mfm_sym.numeric.build import compiler_found
 
 #: ready models and the code-generation check models: free bases (3D and 2D), spherical roots,
 #: prescribed motions (a rate integrated to a Piecewise angle, a prescribed prismatic joint), motors
@@ -27,15 +27,7 @@ CACHE = tempfile.mkdtemp(prefix="mfm-test-cache-")
 atexit.register(shutil.rmtree, CACHE, ignore_errors=True)
 
 
-def have_compiler() -> bool:
-    try:
-        find_compiler()
-        return True
-    except CompilerNotFoundError:
-        return False
-
-
-needs_compiler = pytest.mark.skipif(not have_compiler(), reason="no C compiler: the compiled backend cannot be built")
+needs_compiler = pytest.mark.skipif(not compiler_found(), reason="no C compiler: the compiled backend cannot be built")
 
 
 @lru_cache(maxsize=None)

@@ -15,8 +15,9 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from compiled_models import CACHE, have_compiler
+from compiled_models import CACHE
 from mfm_sym import derive
+from mfm_sym.numeric.build import compiler_found
 from reference import robot_arms as ra
 
 try:
@@ -41,7 +42,7 @@ def _backend(name):
     """The compiled functions where a compiler exists (the lambdified ones are tested against them in
     test_compiled.py); the UR5 is checked with both."""
     dm = _derived(name)
-    return dm.compile(cache_dir=CACHE) if have_compiler() else dm.numeric
+    return dm.compile(cache_dir=CACHE) if compiler_found() else dm.numeric
 
 
 def _rel(a, b) -> float:
@@ -65,7 +66,7 @@ def _reference(name, pm, pd, q, u):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_equations_agree_with_pinocchio(name):
-    backends = [_backend(name)] + ([_derived(name).numeric] if name == "ur5" and have_compiler() else [])
+    backends = [_backend(name)] + ([_derived(name).numeric] if name == "ur5" and compiler_found() else [])
     pm = ra.pinocchio_model(name)
     pd = pm.createData()
     rng = np.random.default_rng(2024)

@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiled_models import compiled, derived, have_compiler
+from compiled_models import compiled, derived
 from mfm_sym.codegen.checking import sample_inputs
+from mfm_sym.numeric.build import compiler_found
 
-BACKENDS = ["lambdify", pytest.param("c", marks=pytest.mark.skipif(not have_compiler(), reason="no C compiler"))]
+BACKENDS = ["lambdify", pytest.param("c", marks=pytest.mark.skipif(not compiler_found(), reason="no C compiler"))]
 NAMES = ["ship_crane_at_sea", "two_link_arm", "heavy_top", "planar_free_arm"]
 N = 7
 

@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from compiled_models import needs_compiler
 from mfm_sym.simulation.integrators import integrate_fixed
 from mfm_sym.thesis import beyond as by
 from mfm_sym.thesis import reproduction as rp
@@ -341,3 +342,40 @@ def test_roll_resonance_sweep_rows():
         assert r["amplification"] == pytest.approx(r["peak_roll_deg"] / r["static_heel_deg"])
         assert r["roll_period_s"] == pytest.approx(by.roll_natural_period(by.afloat_parameters(GMt=r["GMt"])))
     assert rows[0]["peak_roll_deg"] > rows[1]["peak_roll_deg"]
+
+
+@needs_compiler
+@pytest.mark.parametrize("method", ["lie-rk4", "midpoint", "rk4"])
+def test_runs_in_c_equal_the_python_loop(method):
+    """CompiledEquations.integrate, which at_sea_run and simplified_run use: the library's loop in C
+    against integrate_fixed on the lambdified Eq. 61, from rest afloat and on the thesis's case."""
+    eqs = by.compiled_at_sea(False)
+    pv = eqs.parameter_vector(by.afloat_parameters())
+    z0 = np.zeros(len(eqs.coordinates) + len(eqs.speeds))
+    z0[3:12] = np.eye(3).reshape(-1)
+    tc, zc = eqs.integrate(method, 0.0, 30.0, 0.05, z0, pv, backend="c")
+    tp, zp = eqs.integrate(method, 0.0, 30.0, 0.05, z0, pv, backend="python")
+    np.testing.assert_allclose(tc, tp, rtol=0, atol=1e-12)
+    assert np.abs(zc - zp).max() <= 1e-12 * max(1.0, np.abs(zp).max())
+    # the simplified model is chaotic over the thesis's 150 s (rounding grows to ~1e-6): 20 s here
+    thesis = rp.compiled("rate")
+    case = rp.thesis_grid_case(boom_motion="rate")
+    pv = thesis.parameter_vector(case.parameters())
+    z0 = np.concatenate([np.eye(3).reshape(-1), case.omega0])
+    _, zc = thesis.integrate(method, case.t_start, 20.0, case.dt, z0, pv, backend="c")
+    _, zp = thesis.integrate(method, case.t_start, 20.0, case.dt, z0, pv, backend="python")
+    assert np.abs(zc - zp).max() <= 1e-11
+
+
+def test_without_a_compiler_runs_stay_in_python(monkeypatch):
+    eqs = rp.compiled("rate")
+    case = rp.thesis_grid_case(boom_motion="rate")
+    pv = eqs.parameter_vector(case.parameters())
+    z0 = np.concatenate([np.eye(3).reshape(-1), case.omega0])
+    monkeypatch.setenv("CC", "no-such-c-compiler")
+    ta, za = eqs.integrate("midpoint", 0.0, 5.0, 0.05, z0, pv)
+    tp, zp = eqs.integrate("midpoint", 0.0, 5.0, 0.05, z0, pv, backend="python")
+    np.testing.assert_array_equal(ta, tp)
+    np.testing.assert_array_equal(za, zp)
+    with pytest.raises(rp.ReproductionError, match="backend must be 'auto', 'c' or 'python'"):
+        eqs.integrate("midpoint", 0.0, 5.0, 0.05, z0, pv, backend="fortran")

@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from compiled_models import compiled, derived, have_compiler
+from compiled_models import compiled, derived
 from mfm_sym import derive, models, t
 from mfm_sym.codegen.checking import sample_inputs
+from mfm_sym.numeric.build import compiler_found
 
-BACKENDS = ["lambdify", pytest.param("c", marks=pytest.mark.skipif(not have_compiler(), reason="no C compiler"))]
+BACKENDS = ["lambdify", pytest.param("c", marks=pytest.mark.skipif(not compiler_found(), reason="no C compiler"))]
 
 
 def _backend(name, kind):

@@ -102,3 +102,20 @@ def test_cli_backend_c(tmp_path, monkeypatch, capsys):
     b = np.loadtxt(csv_py, delimiter=",", skiprows=1)
     np.testing.assert_allclose(a, b, rtol=1e-11, atol=1e-12)
     assert main([*args, "--backend", "cuda"]) == 2
+
+
+def test_backend_auto_takes_c_when_it_can(monkeypatch):
+    p, initial, dt, t_end = CASES["two_link_arm"]
+    auto = simulate(derived("two_link_arm"), t_end, dt, "rk4", p, initial, backend="auto")
+    py = simulate(derived("two_link_arm"), t_end, dt, "rk4", p, initial, backend="python")
+    assert (auto.stats["backend"], auto.stats["loop"]) == ("c", "c")
+    np.testing.assert_allclose(auto.q, py.q, rtol=1e-12, atol=1e-12)
+    # a callable parameter cannot be compiled in: the Python loop, without an error
+    timed = simulate(derived("two_link_arm"), t_end, dt, "rk4", dict(p, tau1=lambda t: 0.4), initial, backend="auto")
+    assert timed.stats["loop"] == "python"
+    np.testing.assert_allclose(timed.q, py.q, rtol=1e-12, atol=1e-12)
+    # no C compiler on the machine: the lambdified functions and the Python loop
+    monkeypatch.setenv("CC", "no-such-c-compiler")
+    plain = simulate(derived("two_link_arm"), t_end, dt, "rk4", p, initial, backend="auto")
+    assert (plain.stats["backend"], plain.stats["loop"]) == ("lambdify", "python")
+    np.testing.assert_array_equal(plain.q, py.q)

@@ -24,7 +24,8 @@ from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
-__all__ = ["BuildError", "CompilerNotFoundError", "cache_folder", "find_compiler", "build_library", "FLAGS"]
+__all__ = ["BuildError", "CompilerNotFoundError", "cache_folder", "find_compiler", "compiler_found", "build_library",
+           "FLAGS"]
 
 #: compiler flags of every build (the optimisation level is an argument)
 FLAGS = ("-std=c99", "-fPIC", "-shared")
@@ -75,6 +76,15 @@ def find_compiler() -> list[str]:
     raise CompilerNotFoundError("no C compiler found (looked for $CC, cc, gcc, clang): install one, e.g. "
                                 "`apt-get install gcc` on Debian/Ubuntu or `xcode-select --install` on macOS "
                                 "(the lambdified functions, dm.numeric, need no compiler)")
+
+
+def compiler_found() -> bool:
+    """Whether :func:`find_compiler` finds a C compiler (for code that compiles only when it can)."""
+    try:
+        find_compiler()
+    except CompilerNotFoundError:
+        return False
+    return True
 
 
 @lru_cache(maxsize=None)

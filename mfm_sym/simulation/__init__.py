@@ -67,18 +67,21 @@ METHODS = (*FIXED_STEP_METHODS, "solve_ivp")
 
 
 #: the numeric backends :func:`simulate` runs on
-BACKENDS = ("python", "c")
+BACKENDS = ("python", "c", "auto")
 
 
 def numeric_of(model, backend: str | None = "python") -> NumericBackend:
     """The numeric functions of a Model, DerivedModel or numeric backend object: lambdified
-    (``backend="python"``) or compiled (``"c"``, :meth:`mfm_sym.DerivedModel.compile`); ``None``:
-    the object's own backend, lambdified for a model."""
+    (``backend="python"``) or compiled (``"c"``, :meth:`mfm_sym.DerivedModel.compile`); ``"auto"``:
+    compiled when a C compiler is found, else lambdified; ``None``: the object's own backend,
+    lambdified for a model."""
     if backend is None:
         backend = "c" if getattr(model, "backend", None) == "c" else "python"
     if backend not in BACKENDS:
         raise SimulationError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
     if isinstance(model, NumericBackend):
+        if backend == "auto":
+            return model
         if backend == "c" and model.backend != "c":
             raise SimulationError("backend='c' needs a Model or DerivedModel (or a compiled model), "
                                   f"got the {model.backend} functions")
@@ -89,6 +92,10 @@ def numeric_of(model, backend: str | None = "python") -> NumericBackend:
         model = derive(model)
     if not hasattr(model, "numeric") or not hasattr(model, "compile"):
         raise TypeError(f"simulate needs a Model, DerivedModel or numeric model, got {type(model).__name__}")
+    if backend == "auto":
+        from ..numeric.build import compiler_found
+
+        backend = "c" if compiler_found() else "python"
     return model.compile() if backend == "c" else model.numeric
 
 
@@ -159,12 +166,18 @@ def simulate(
     ``midpoint``, ``lie-rk4``) in C in one call, with the same arithmetic and the same result;
     prescribed motions are compiled in, parameters must be numbers (a Python callable of t is
     refused). ``solve_ivp`` with ``backend="c"`` calls the compiled right-hand side from scipy.
+    ``backend="auto"``: ``"c"`` when a C compiler is found and every parameter is a number, else
+    ``"python"``.
     """
     if method not in METHODS:
         raise SimulationError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     if backend is None:
         backend = "c" if getattr(model, "backend", None) == "c" else "python"
+    if backend == "auto" and any(callable(v) for v in (parameters or {}).values()):
+        backend = "python"
     numeric = numeric_of(model, backend)
+    if backend == "auto":
+        backend = "c" if numeric.backend == "c" else "python"
     p = check_parameters(numeric, parameters)
     if isinstance(initial, tuple):
         q0, u0 = (np.asarray(v, dtype=float).reshape(-1) for v in initial)

@@ -43,9 +43,8 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..simulation.angles import roll_pitch_yaw
-from ..simulation.integrators import integrate_fixed
 from .parameters import THESIS, ship_inertia
-from .reproduction import CompiledEquations, CompiledSystem, ReproductionError
+from .reproduction import CompiledEquations, ReproductionError
 
 __all__ = [
     "RHO_SEA",
@@ -118,10 +117,7 @@ def compiled_at_sea(pinned: bool = False) -> CompiledEquations:
 def derived_at_sea():
     """``derive(models.ship_crane_at_sea())`` (the free ship), once per process; the 3D view
     (:mod:`mfm_sym.webview`) uses the same one."""
-    from .. import models
-    from ..derivation import derive
-
-    return derive(models.ship_crane_at_sea())
+    return compiled_at_sea(False).derived
 
 
 def roll_natural_period(parameters: Mapping[str, float] | None = None, theta: float = 1e-5) -> float:
@@ -248,19 +244,19 @@ def at_sea_run(parameters: Mapping[str, float] | None = None, *, pinned: bool = 
 def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str, torques: bool) -> AtSeaRun:
     p = dict(pkey)
     eqs = compiled_at_sea(pinned)
-    system = CompiledSystem(eqs, p)
+    pv = eqs.parameter_vector(p)
     nq = len(eqs.coordinates)
     q0 = np.zeros(nq)
     r0 = 0 if pinned else 3
     q0[r0:r0 + 9] = np.eye(3).reshape(-1)
     z0 = np.concatenate([q0, np.zeros(len(eqs.speeds))])
     start = time.perf_counter()
-    ts, zs, _ = integrate_fixed(system, method, 0.0, t_end, dt, z0)
-    pres = eqs.prescribed_values(ts, system.pv)  # (N, n_c, 3): one call for all samples
+    ts, zs = eqs.integrate(method, 0.0, t_end, dt, z0, pv)
+    pres = eqs.prescribed_values(ts, pv)  # (N, n_c, 3): one call for all samples
     idx = {n: i for i, n in enumerate(eqs.prescribed)}
     tq: dict[str, np.ndarray] = {}
     if torques:
-        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(system.pv))  # one batched call
+        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(pv))  # one batched call
     x = np.zeros((ts.size, 3)) if pinned else zs[:, 0:3].copy()
     run = AtSeaRun(label="pinned" if pinned else "afloat", t=ts, x=x,
                    R=zs[:, r0:r0 + 9].reshape(-1, 3, 3).copy(), omega=zs[:, nq + (0 if pinned else 3):][:, :3].copy(),

@@ -49,10 +49,8 @@ DEPARTURE_THRESHOLD = 0.01
 
 @lru_cache(maxsize=None)
 def derived(boom_motion: str = "rate"):
-    """``derive(simplified_model(boom_motion))``, once per process."""
-    from ..derivation import derive
-
-    return derive(simplified_model(boom_motion))  # type: ignore[arg-type]
+    """``derive(simplified_model(boom_motion))``, once per process (that of :func:`compiled`)."""
+    return compiled(boom_motion).derived
 
 
 def converged_run(case: Case, rtol: float = 1e-12, atol: float | None = None) -> Run:
@@ -72,7 +70,7 @@ def _converged_run(case: Case, rtol: float, atol: float) -> Run:
 
     w = case.omega0
     res = simulate(derived(case.boom_motion), t_end=case.t_end, t_start=case.t_start, dt=case.dt, method="solve_ivp",
-                   parameters=case.parameters(), rtol=rtol, atol=atol, energy=False,
+                   parameters=case.parameters(), rtol=rtol, atol=atol, energy=False, backend="auto",
                    initial={"omega1_1": w[0], "omega1_2": w[1], "omega1_3": w[2]})
     names = res.prescribed_names
     phi, xi = res.prescribed[:, names.index("phi")], res.prescribed[:, names.index("xi")]

@@ -50,6 +50,7 @@ import sympy as sp
 
 from ..lie.numeric import exp_so3
 from ..model import Model, Revolute, Spherical, t
+from ..numeric.build import compiler_found
 from ..simulation.angles import roll_pitch_yaw
 from ..simulation.integrators import ModelSystem, System, integrate_fixed
 from ..simulation.layout import RotationBlock, StateLayout
@@ -114,6 +115,7 @@ class CompiledEquations:
     """
 
     def __init__(self, derived):
+        self.derived = derived
         self.model: Model = derived.model
         self.name = self.model.name
         self.numeric = derived.numeric
@@ -186,6 +188,24 @@ class CompiledEquations:
         M*_cf u̇_f + M*_cc q̈_c − (F* − N* q̇)_c."""
         q, u = self._state(q, u)
         return self.numeric.joint_forces(float(t_val), q, u, self._p(pv))
+
+    # ------------------------------------------------------------------ whole runs
+    def integrate(self, method: str, t0: float, t_end: float, dt: float, z0, pv: Sequence[float],
+                  backend: Literal["auto", "c", "python"] = "auto") -> tuple[np.ndarray, np.ndarray]:
+        """(t, z) of a fixed-step run from ``z0`` = (q, u): the loop of
+        :func:`mfm_sym.simulation.integrate_fixed`, run in C by the model's library (``"c"``,
+        ``dm.compile()``, built once per process and cached on disk), in Python (``"python"``), or in
+        C when a C compiler is found (``"auto"``). Both do the same operations and differ by rounding
+        only: about 1e-14 after a damped run afloat, while a chaotic run (the simplified model over
+        the thesis's 150 s) amplifies it to about 1e-6."""
+        if backend not in ("auto", "c", "python"):
+            raise ReproductionError(f"integrate: backend must be 'auto', 'c' or 'python', got {backend!r}")
+        p = self._p(pv)
+        if backend == "c" or (backend == "auto" and compiler_found()):
+            ts, zs, _ = self.derived.compile(explicit=True).simulate_fixed(method, t0, t_end, dt, z0, p)
+        else:
+            ts, zs, _ = integrate_fixed(ModelSystem(self.numeric, p), method, t0, t_end, dt, z0)
+        return ts, zs
 
     def prescribed_values(self, t_val: float, pv: Sequence[float]) -> np.ndarray:
         """Rows (q, q̇, q̈) of the prescribed coordinates at t (a number, or a vector of times: one row
@@ -357,11 +377,11 @@ def simplified_run(case: Case = Case(), *, torques: bool = True, method: str = "
 def _simplified_run(case: Case, torques: bool, method: str) -> Run:
     eqs = compiled(case.boom_motion)
     p = case.parameters()
-    system = CompiledSystem(eqs, p)
+    pv = eqs.parameter_vector(p)
     z0 = np.concatenate([np.eye(3).reshape(-1), np.asarray(case.omega0, dtype=float)])
     start = time.perf_counter()
-    ts, zs, _ = integrate_fixed(system, method, case.t_start, case.t_end, case.dt, z0)
-    run = _run_from_states(eqs, system.pv, ts, zs, torques, case.label,
+    ts, zs = eqs.integrate(method, case.t_start, case.t_end, case.dt, z0, pv)
+    run = _run_from_states(eqs, pv, ts, zs, torques, case.label,
                            f"mfm_sym: Eq. 61 with the crane and boom prescribed; {method} (RK4 + Eq. 68 for R)"
                            if method == "midpoint" else f"mfm_sym: Eq. 61 with the crane and boom prescribed; {method}",
                            p)
