@@ -4,7 +4,12 @@ Each line times one call in this process, in order, so later calls reuse what ea
 compiled (as the book does): compiling section 4's model, one 150 s run (RK4, Δt = 0.05 s, R by
 Eq. 68, motor torques at every sample), the thesis's ``getOmegaRK4``, the comparison and the
 error budget, then compiling the model afloat, one 150 s run afloat (lie-rk4), the table of
-section 4's simplifications and the default parameter study (3 × 3 runs of 60 s).
+section 4's simplifications and the default parameter study (3 × 3 runs of 60 s). The runs take
+the C loop when a C compiler is found (``CompiledEquations.integrate``, backend ``"auto"``; a
+model's first run then includes building its library). After compiling the model afloat, one
+100 s run afloat is timed with each loop (and the build of the C library between them); the
+last line is chapter 12's convergence report (three DOP853 runs at rtol 1e-12, the compiled
+right-hand side).
 
 Run:  .venv/bin/python benchmarks/bench_thesis_run.py [--out results.json] [--skip-afloat]
 """
@@ -19,11 +24,29 @@ import time
 
 
 def _timed(label: str, fn, rows: list) -> object:
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     out = fn()
     rows.append((label, time.perf_counter() - start))
-    print(f"{label:<58} {rows[-1][1]:8.2f} s", flush=True)
+    print(f"{label:<58} {rows[-1][1]:8.3f} s wall {time.process_time() - cpu:8.3f} s CPU", flush=True)
     return out
+
+
+def _loops(by, rows: list) -> None:
+    """One 100 s run afloat from rest (lie-rk4, Δt = 0.05 s) in Python and in C."""
+    import numpy as np
+
+    from mfm_sym.numeric.build import compiler_found
+
+    eqs = by.compiled_at_sea(False)
+    pv = eqs.parameter_vector(by.afloat_parameters())
+    z0 = np.zeros(len(eqs.coordinates) + len(eqs.speeds))
+    z0[3:12] = np.eye(3).reshape(-1)
+    run = lambda backend: eqs.integrate("lie-rk4", 0.0, 100.0, 0.05, z0, pv, backend=backend)  # noqa: E731
+    _, z_py = _timed("100 s afloat, the Python loop", lambda: run("python"), rows)
+    if compiler_found():
+        _timed("build the C library of the model afloat", lambda: eqs.derived.compile(explicit=True), rows)
+        _, z_c = _timed("100 s afloat, the C loop", lambda: run("c"), rows)
+        print(f"{'max |z_C - z_Python|':<58} {np.abs(z_c - z_py).max():8.1e}")
 
 
 def main() -> None:
@@ -44,9 +67,14 @@ def main() -> None:
         from mfm_sym.thesis import beyond as by
 
         _timed("compile the model afloat (derive + lambdify)", lambda: by.compiled_at_sea(False), rows)
+        _loops(by, rows)
         _timed("one run afloat, 150 s, lie-rk4, with motor torques", lambda: by.at_sea_run(), rows)
         _timed("simplification_table() (10 rows of 150 s)", by.simplification_table, rows)
         _timed("parameter_study() default 3 x 3 grid of 60 s", by.parameter_study, rows)
+        from mfm_sym.thesis import chaos
+
+        _timed("chaos.convergence_report (3 DOP853 runs, rtol 1e-12)",
+               lambda: chaos.convergence_report(rp.thesis_grid_case(boom_motion="rate")), rows)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"\nload average (1 min) during the run: {load:.2f} on {os.cpu_count()} CPUs")
     if args.out:
