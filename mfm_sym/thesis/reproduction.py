@@ -50,7 +50,7 @@ import sympy as sp
 
 from ..lie.numeric import exp_so3
 from ..model import Model, Revolute, Spherical, t
-from ..numeric.build import compiler_found
+from ..simulation import numeric_of
 from ..simulation.angles import roll_pitch_yaw
 from ..simulation.integrators import ModelSystem, System, integrate_fixed
 from ..simulation.layout import RotationBlock, StateLayout
@@ -195,16 +195,17 @@ class CompiledEquations:
         """(t, z) of a fixed-step run from ``z0`` = (q, u): the loop of
         :func:`mfm_sym.simulation.integrate_fixed`, run in C by the model's library (``"c"``,
         ``dm.compile()``, built once per process and cached on disk), in Python (``"python"``), or in
-        C when a C compiler is found (``"auto"``). Both do the same operations and differ by rounding
+        C when a C compiler is found (``"auto"``), as :func:`mfm_sym.simulation.numeric_of` chooses. Both do the same operations and differ by rounding
         only: about 1e-14 after a damped run afloat, while a chaotic run (the simplified model over
         the thesis's 150 s) amplifies it to about 1e-6."""
         if backend not in ("auto", "c", "python"):
             raise ReproductionError(f"integrate: backend must be 'auto', 'c' or 'python', got {backend!r}")
         p = self._p(pv)
-        if backend == "c" or (backend == "auto" and compiler_found()):
-            ts, zs, _ = self.derived.compile(explicit=True).simulate_fixed(method, t0, t_end, dt, z0, p)
+        numeric = numeric_of(self.derived, backend)
+        if numeric.backend == "c":
+            ts, zs, _ = numeric.simulate_fixed(method, t0, t_end, dt, z0, p)
         else:
-            ts, zs, _ = integrate_fixed(ModelSystem(self.numeric, p), method, t0, t_end, dt, z0)
+            ts, zs, _ = integrate_fixed(ModelSystem(numeric, p), method, t0, t_end, dt, z0)
         return ts, zs
 
     def prescribed_values(self, t_val: float, pv: Sequence[float]) -> np.ndarray:
