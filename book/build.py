@@ -45,6 +45,13 @@ import yaml
 from mfm_sym import assets, external_tools
 
 BOOK = Path(__file__).resolve().parent
+sys.path.insert(0, str(BOOK))
+from import_costs import skip_unused_optional_imports  # noqa: E402
+
+skip_unused_optional_imports()
+#: Jupyter Book's command line, in a Python that leaves out the same optional import (see book/import_costs.py)
+JUPYTER_BOOK = ("import sys; from import_costs import skip_unused_optional_imports; skip_unused_optional_imports(); "
+                "from jupyter_book.cli.main import main; sys.exit(main())")
 
 
 @dataclass
@@ -128,8 +135,7 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
     _warm_up_matplotlib()
     config = config_for(only, book)
     log = _execute_side_by_side(config, output, book, jobs)
-    jupyter_book = Path(sys.executable).with_name("jupyter-book")
-    command = [str(jupyter_book) if jupyter_book.exists() else "jupyter-book"]
+    command = [sys.executable, "-c", JUPYTER_BOOK]  # run in ``book``, where import_costs.py is
     html = output / "_build" / "html"
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(max_workers=1) as side:
         config_path = Path(tmp) / "_config.yml"

@@ -23,10 +23,14 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-import nbformat
-import yaml
-
 BOOK = Path(__file__).resolve().parent
+sys.path.insert(0, str(BOOK))
+from import_costs import skip_unused_optional_imports  # noqa: E402
+
+skip_unused_optional_imports()  # before nbformat; the worker processes inherit it
+
+import nbformat  # noqa: E402
+import yaml  # noqa: E402
 #: myst-nb's reader type of a MyST Markdown notebook, as myst-nb records it in the cache's project
 MYST_READ_DATA = {"type": "plugin", "name": "myst_nb_md"}
 

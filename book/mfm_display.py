@@ -19,6 +19,10 @@ from __future__ import annotations
 
 import html
 
+from import_costs import skip_unused_optional_imports
+
+skip_unused_optional_imports()  # for the chapters that glue values (myst_nb.glue imports nbformat)
+
 import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef

@@ -212,7 +212,7 @@ def export_fmu(
         jac = jacobian_source(itf)
     sources = fmu_sources(itf, fmi_version, "{}", jac, kind)
     token = _token(itf, fmi_version, kind, sources)
-    sources = fmu_sources(itf, fmi_version, token, jac, kind)
+    sources["config.h"] = config_header(itf, token, jac is not None, kind)  # the one file that holds the token
     if fmi_version == 2:
         xml = fmi2_model_description(itf, identifier, token, kind, stop_time, jac is not None)
     else:
