@@ -45,13 +45,13 @@ import yaml
 from mfm_sym import assets, external_tools
 
 BOOK = Path(__file__).resolve().parent
-sys.path.insert(0, str(BOOK))
-from import_costs import skip_unused_optional_imports  # noqa: E402
 
-skip_unused_optional_imports()
-#: Jupyter Book's command line, in a Python that leaves out the same optional import (see book/import_costs.py)
-JUPYTER_BOOK = ("import sys; from import_costs import skip_unused_optional_imports; skip_unused_optional_imports(); "
-                "from jupyter_book.cli.main import main; sys.exit(main())")
+
+def jupyter_book_command() -> list[str]:
+    """``jupyter-book`` in this Python, leaving out the optional import that book/import_costs.py names."""
+    code = (f"import sys; sys.path.append({str(BOOK)!r}); from import_costs import skip_unused_optional_imports; "
+            "skip_unused_optional_imports(); from jupyter_book.cli.main import main; sys.exit(main())")
+    return [sys.executable, "-c", code]
 
 
 @dataclass
@@ -135,7 +135,7 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
     _warm_up_matplotlib()
     config = config_for(only, book)
     log = _execute_side_by_side(config, output, book, jobs)
-    command = [sys.executable, "-c", JUPYTER_BOOK]  # run in ``book``, where import_costs.py is
+    command = jupyter_book_command()
     html = output / "_build" / "html"
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(max_workers=1) as side:
         config_path = Path(tmp) / "_config.yml"
@@ -237,6 +237,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--fresh", action="store_true", help="drop the execution cache first")
     parser.add_argument("--jobs", type=int, help="notebooks executed at a time (default: one per core)")
     args = parser.parse_args(argv)
+    sys.path.insert(0, str(BOOK))
+    from import_costs import skip_unused_optional_imports
+
+    skip_unused_optional_imports()  # this process reads the notebooks with myst-nb, which imports nbformat
     result = build(args.output, args.only, args.fresh, jobs=args.jobs)
     status = "OK" if result.ok else f"FAILED (exit status {result.returncode})"
     print(f"book build {status}: open {result.html / 'index.html'}")

@@ -24,10 +24,11 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 BOOK = Path(__file__).resolve().parent
-sys.path.insert(0, str(BOOK))
-from import_costs import skip_unused_optional_imports  # noqa: E402
+if __name__ == "__main__":  # before nbformat is imported; the worker processes inherit it
+    sys.path.insert(0, str(BOOK))
+    from import_costs import skip_unused_optional_imports
 
-skip_unused_optional_imports()  # before nbformat; the worker processes inherit it
+    skip_unused_optional_imports()
 
 import nbformat  # noqa: E402
 import yaml  # noqa: E402

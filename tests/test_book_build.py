@@ -273,3 +273,34 @@ def test_only_executes_the_named_chapter(tmp_path):
 def test_only_rejects_a_name_not_in_the_toc():
     with pytest.raises(SystemExit, match="ch99_missing.*not in _toc.yml"):
         builder.config_for(["ch99_missing"])
+
+
+# ------------------------------------------------------------------------ import costs
+def test_book_processes_leave_out_the_iri_grammar_and_nbformat_still_validates():
+    """book/import_costs.py: in the processes it is applied to (the kernels through mfm_display,
+    the build, its workers and Sphinx), rfc3987_syntax is not imported and nbformat still tells a
+    valid notebook from a broken one."""
+    import subprocess
+
+    code = """
+import sys
+sys.path.insert(0, sys.argv[1])
+import mfm_display  # what every chapter's kernel imports first
+import nbformat
+from nbformat.validator import NotebookValidationError
+assert sys.modules["rfc3987_syntax"] is None, "rfc3987_syntax was imported"
+nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
+nbformat.validate(nb)
+nb.cells[0]["cell_type"] = "no-such-type"
+try:
+    nbformat.validate(nb)
+except NotebookValidationError:
+    print("rejected")
+"""
+    proc = subprocess.run([sys.executable, "-c", code, str(BOOK)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip() == "rejected"
+    command = builder.jupyter_book_command()
+    assert command[:2] == [sys.executable, "-c"] and "skip_unused_optional_imports()" in command[2]
+    help_text = subprocess.run([*command, "build", "--help"], capture_output=True, text=True, cwd=REPO)
+    assert help_text.returncode == 0 and "--path-output" in help_text.stdout, help_text.stderr[-2000:]

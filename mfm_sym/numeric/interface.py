@@ -14,6 +14,7 @@ leading axis N.
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 import numpy as np
@@ -126,7 +127,7 @@ class NumericBackend:
             x = float(v)
         except (TypeError, ValueError):
             raise ParameterError(f"model {self.model.name!r}: parameter {name!r} = {v!r} is not a number") from None
-        if finite and not np.isfinite(x):
+        if finite and not math.isfinite(x):
             raise ParameterError(f"model {self.model.name!r}: parameter {name!r} = {v!r} is not finite")
         return x
 
