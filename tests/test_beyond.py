@@ -367,6 +367,30 @@ def test_runs_in_c_equal_the_python_loop(method):
     assert np.abs(zc - zp).max() <= 1e-11
 
 
+@needs_compiler
+def test_joint_forces_along_a_run_in_c_equal_python_and_the_one_state_call():
+    """CompiledEquations.joint_forces_along (the motor torques of at_sea_run and the thesis's runs):
+    the library's batch kernel against the lambdified batch and the one-state call at some samples."""
+    eqs = by.compiled_at_sea(False)
+    pv = eqs.parameter_vector(by.afloat_parameters())
+    z0 = np.zeros(len(eqs.coordinates) + len(eqs.speeds))
+    z0[3:12] = np.eye(3).reshape(-1)
+    ts, zs = eqs.integrate("lie-rk4", 0.0, 20.0, 0.05, z0, pv)
+    tc = eqs.joint_forces_along(ts, zs, pv, backend="c")
+    tp = eqs.joint_forces_along(ts, zs, pv, backend="python")
+    assert set(tc) == set(tp) == set(eqs.prescribed)
+    nq = len(eqs.coordinates)
+    for name in eqs.prescribed:
+        scale = max(1.0, np.abs(tp[name]).max())
+        assert tc[name].shape == ts.shape and np.abs(tp[name]).max() > 0
+        assert np.abs(tc[name] - tp[name]).max() <= 1e-11 * scale
+        for k in (0, 137, len(ts) - 1):
+            one = eqs.joint_forces(ts[k], zs[k, :nq], zs[k, nq:], pv)[name]
+            assert abs(one - tc[name][k]) <= 1e-11 * scale
+    with pytest.raises(rp.ReproductionError, match="joint_forces_along: backend must be"):
+        eqs.joint_forces_along(ts, zs, pv, backend="fortran")
+
+
 def test_without_a_compiler_runs_stay_in_python(monkeypatch):
     eqs = rp.compiled("rate")
     case = rp.thesis_grid_case(boom_motion="rate")

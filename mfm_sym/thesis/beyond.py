@@ -256,7 +256,7 @@ def _at_sea_run(pkey: tuple, pinned: bool, t_end: float, dt: float, method: str,
     idx = {n: i for i, n in enumerate(eqs.prescribed)}
     tq: dict[str, np.ndarray] = {}
     if torques:
-        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(pv))  # one batched call
+        tq = eqs.joint_forces_along(ts, zs, pv)  # one batched call
     x = np.zeros((ts.size, 3)) if pinned else zs[:, 0:3].copy()
     run = AtSeaRun(label="pinned" if pinned else "afloat", t=ts, x=x,
                    R=zs[:, r0:r0 + 9].reshape(-1, 3, 3).copy(), omega=zs[:, nq + (0 if pinned else 3):][:, :3].copy(),

@@ -198,15 +198,27 @@ class CompiledEquations:
         C when a C compiler is found (``"auto"``), as :func:`mfm_sym.simulation.numeric_of` chooses. Both do the same operations and differ by rounding
         only: about 1e-14 after a damped run afloat, while a chaotic run (the simplified model over
         the thesis's 150 s) amplifies it to about 1e-6."""
-        if backend not in ("auto", "c", "python"):
-            raise ReproductionError(f"integrate: backend must be 'auto', 'c' or 'python', got {backend!r}")
         p = self._p(pv)
-        numeric = numeric_of(self.derived, backend)
+        numeric = self._backend("integrate", backend)
         if numeric.backend == "c":
             ts, zs, _ = numeric.simulate_fixed(method, t0, t_end, dt, z0, p)
         else:
             ts, zs, _ = integrate_fixed(ModelSystem(numeric, p), method, t0, t_end, dt, z0)
         return ts, zs
+
+    def joint_forces_along(self, ts, zs, pv: Sequence[float],
+                           backend: Literal["auto", "c", "python"] = "auto") -> dict[str, np.ndarray]:
+        """:meth:`joint_forces` at every sample of a run (t, z) of :meth:`integrate`, by coordinate name:
+        one batched call of the backend :meth:`integrate` takes for the same ``backend``."""
+        nq = len(self.coordinates)
+        zs = np.asarray(zs, dtype=float)
+        return self._backend("joint_forces_along", backend).joint_forces(np.asarray(ts, dtype=float), zs[:, :nq],
+                                                                        zs[:, nq:], self._p(pv))
+
+    def _backend(self, caller: str, backend: str):
+        if backend not in ("auto", "c", "python"):
+            raise ReproductionError(f"{caller}: backend must be 'auto', 'c' or 'python', got {backend!r}")
+        return numeric_of(self.derived, backend)
 
     def prescribed_values(self, t_val: float, pv: Sequence[float]) -> np.ndarray:
         """Rows (q, q̇, q̈) of the prescribed coordinates at t (a number, or a vector of times: one row
@@ -396,7 +408,7 @@ def _run_from_states(eqs: CompiledEquations, pv, ts, zs, torques: bool, label: s
     idx = {n: i for i, n in enumerate(eqs.prescribed)}
     tq: dict[str, np.ndarray] = {}
     if torques:  # one batched call over the samples
-        tq = eqs.numeric.joint_forces(ts, zs[:, :nq], zs[:, nq:], eqs._p(pv))
+        tq = eqs.joint_forces_along(ts, zs, pv)
     return Run(label=label, t=np.asarray(ts, dtype=float), omega=zs[:, nq:nq + 3].copy(),
                R=zs[:, :9].reshape(-1, 3, 3).copy(), crane_angle=pres[:, idx["phi"], 0],
                crane_rate=pres[:, idx["phi"], 1], boom_angle=pres[:, idx["xi"], 0], boom_rate=pres[:, idx["xi"], 1], source=source,
