@@ -29,6 +29,7 @@ import numbers
 import re
 import string
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Iterable, Sequence
 
 import sympy as sp
@@ -747,20 +748,19 @@ class Model:
         if (angle is None) == (rate is None):
             raise ModelError(f"prescribe {coordinate!r}: give exactly one of angle= or rate=")
         q = b.coordinates[0]
-        tau = sp.Dummy("tau", real=True)
         where = f"prescribe {coordinate!r}"
         if angle is not None:
             qa = self._expr(angle, f"{where}, angle")
             qr = sp.diff(qa, t)
         else:
             qr = self._expr(rate, f"{where}, rate")
-            qa = self._expr(initial, f"{where}, initial") + sp.integrate(qr.subs(t, tau), (tau, 0, t))
+            qa = self._expr(initial, f"{where}, initial") + _integral_from_zero(qr)
         for what, e in (("angle", qa), ("rate", qr)):
             bad = e.free_symbols & (set(self.coordinates) | set(self.speeds))
             if bad:
                 raise ModelError(f"prescribe {coordinate!r}: the {what} may depend on t and parameters only, "
                                  f"not on {sorted(map(str, bad))}")
-        p = Prescription(q, sp.simplify(qa), qr, sp.diff(qr, t))
+        p = Prescription(q, _simplified(qa), qr, sp.diff(qr, t))
         self.prescriptions[q] = p
         return p
 
@@ -896,3 +896,17 @@ def acceleration_symbol(u: sp.Symbol) -> sp.Symbol:
     if n.startswith("xdot"):
         return sp.Symbol("x" + n[4:] + "_ddot", real=True)
     return sp.Symbol(n + "_dot", real=True)
+
+
+# The same motion laws are prescribed again and again (every build of a ready model, every variant
+# of an exercise), and sympy's integrate and simplify take a tenth of a second each: once per process.
+@lru_cache(maxsize=512)
+def _integral_from_zero(rate: sp.Expr) -> sp.Expr:
+    """∫₀ᵗ rate(τ) dτ: the prescribed coordinate's change since t = 0."""
+    tau = sp.Dummy("tau", real=True)
+    return sp.integrate(rate.subs(t, tau), (tau, 0, t))
+
+
+@lru_cache(maxsize=512)
+def _simplified(e: sp.Expr) -> sp.Expr:
+    return sp.simplify(e)
