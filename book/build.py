@@ -237,8 +237,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--fresh", action="store_true", help="drop the execution cache first")
     parser.add_argument("--jobs", type=int, help="notebooks executed at a time (default: one per core)")
     args = parser.parse_args(argv)
-    sys.path.insert(0, str(BOOK))
-    from import_costs import skip_unused_optional_imports
+    from import_costs import skip_unused_optional_imports  # beside this script, on sys.path
 
     skip_unused_optional_imports()  # this process reads the notebooks with myst-nb, which imports nbformat
     result = build(args.output, args.only, args.fresh, jobs=args.jobs)

@@ -25,8 +25,7 @@ from pathlib import Path
 
 BOOK = Path(__file__).resolve().parent
 if __name__ == "__main__":  # before nbformat is imported; the worker processes inherit it
-    sys.path.insert(0, str(BOOK))
-    from import_costs import skip_unused_optional_imports
+    from import_costs import skip_unused_optional_imports  # beside this script, on sys.path
 
     skip_unused_optional_imports()
 

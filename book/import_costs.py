@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import sys
 
-#: the optional modules left out, with what they would cost (seconds of CPU on the book's machine)
-SKIPPED = {"rfc3987_syntax": 1.6}
+#: the optional modules left out
+SKIPPED = ("rfc3987_syntax",)
 
 
 def skip_unused_optional_imports() -> None:

@@ -909,4 +909,5 @@ def _integral_from_zero(rate: sp.Expr) -> sp.Expr:
 
 @lru_cache(maxsize=512)
 def _simplified(e: sp.Expr) -> sp.Expr:
+    """``sp.simplify(e)``: the prescribed angle as the model stores it."""
     return sp.simplify(e)
