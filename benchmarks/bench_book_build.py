@@ -9,8 +9,9 @@ second while the notebooks run. The speed of the machine itself varies (a shared
 and after each build a fixed pure-Python loop is timed (*reference*, seconds; smaller is faster),
 so that builds at different times can be compared.
 
-Usage: ``python benchmarks/bench_book_build.py [--repeat N] [--jobs N [N ...]]`` (several job
-counts take turns, so that they share the machine's changes of speed)
+Usage: ``python benchmarks/bench_book_build.py [--repeat N] [--jobs N [N ...]] [--kernels forked fresh]``
+(several job counts, or the kernels forked by book/forked_kernels.py and kernels started as
+programs of their own (``--no-fork``), take turns, so that they share the machine's changes of speed)
 """
 
 from __future__ import annotations
@@ -51,11 +52,13 @@ def reference_seconds() -> float:
     return time.process_time() - start
 
 
-def build_once(jobs: int | None) -> dict:
+def build_once(jobs: int | None, kernels: str = "forked") -> dict:
     with tempfile.TemporaryDirectory() as out:
         command = [sys.executable, str(REPO / "book" / "build.py"), "--fresh", "--output", out]
         if jobs:
             command += ["--jobs", str(jobs)]
+        if kernels == "fresh":
+            command += ["--no-fork"]
         load, ticks, start = os.getloadavg()[0], _cpu_ticks(), time.perf_counter()
         proc = subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         log = proc.stdout.read()
@@ -76,14 +79,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=1)
     parser.add_argument("--jobs", type=int, nargs="+", default=[None],
                         help="notebooks executed at a time (default: one per core); several take turns")
+    parser.add_argument("--kernels", nargs="+", choices=("forked", "fresh"), default=["forked"],
+                        help="forked (the default of book/build.py) or fresh (--no-fork); several take turns")
     args = parser.parse_args(argv)
-    print(f"{os.cpu_count()} cores; python book/build.py --fresh --output NEW_FOLDER [--jobs N]", flush=True)
+    print(f"{os.cpu_count()} cores; python book/build.py --fresh --output NEW_FOLDER [--jobs N] [--no-fork]", flush=True)
     for k in range(args.repeat):
-        for jobs in args.jobs:
+        for jobs, kernels in [(j, c) for j in args.jobs for c in args.kernels]:
             before = reference_seconds()
-            r = build_once(jobs)
+            r = build_once(jobs, kernels)
             after = reference_seconds()
-            print(f"run {k + 1}, jobs {jobs or os.cpu_count()}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU, "
+            print(f"run {k + 1}, jobs {jobs or os.cpu_count()}, {kernels} kernels: {r['wall_s']:.0f} s wall, "
+                  f"{r['cpu_s']:.0f} s CPU, "
                   f"notebooks executed in {r['execute_wall_s']:.0f} s wall; load {r['load_before']:.1f} → "
                   f"{r['load_after']:.1f}, steal {100 * r['steal']:.0f} %, reference {before:.2f} → {after:.2f} s",
                   flush=True)

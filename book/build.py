@@ -7,6 +7,7 @@ Usage (from the repository root)::
     python book/build.py --output /some/dir         # build elsewhere (cache: /some/dir/_build/.jupyter_cache)
     python book/build.py --fresh                    # drop the execution cache first
     python book/build.py --fresh --jobs 1           # ... and execute one notebook at a time
+    python book/build.py --fresh --no-fork          # ... every kernel a program of its own (not forked)
 
 Every page is built; ``--only`` names the chapters (toc file names, several allowed) whose
 notebooks are executed. The other notebooks are rendered without outputs, so the build stays
@@ -14,8 +15,9 @@ fast and cross-references between chapters still resolve. Notebook outputs are c
 (``execute_notebooks: cache``): an unchanged notebook is not executed again. The cache keys on
 a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``. Jupyter Book
 executes the notebooks one after another; so that a fresh build uses every core, the notebooks
-missing from the cache are first executed side by side into it (``book/execute_parallel.py``),
-and Sphinx then reads them from the cache.
+missing from the cache are first executed side by side into it (``book/execute_parallel.py``, with
+kernels forked from one process that has imported sympy, numpy, matplotlib and mfm_sym:
+``book/forked_kernels.py``), and Sphinx then reads them from the cache.
 
 While Sphinx runs (on one core), ``book/live/assets.py`` stages the live cells' files (book/live:
 the loader, the worker, Pyodide from npm, the sympy/mpmath wheels from PyPI and a wheel of mfm_sym
@@ -122,7 +124,7 @@ def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
 
 
 def build(output: Path | None = None, only: list[str] | None = None, fresh: bool = False,
-          book: Path = BOOK, echo: bool = True, jobs: int | None = None) -> BuildResult:
+          book: Path = BOOK, echo: bool = True, jobs: int | None = None, fork: bool = True) -> BuildResult:
     """Run ``jupyter-book build`` with ``-W -n --keep-going``; see the module docstring."""
     output = Path(output) if output else book
     for name in toc_files(book):
@@ -134,7 +136,7 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
     _warm_up_matplotlib()
     config = config_for(only, book)
-    log = _execute_side_by_side(config, output, book, jobs)
+    log = _execute_side_by_side(config, output, book, jobs, fork)
     command = jupyter_book_command()
     html = output / "_build" / "html"
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(max_workers=1) as side:
@@ -174,9 +176,10 @@ def notebooks_to_execute(config: dict, book: Path = BOOK) -> list[Path]:
     return found
 
 
-def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | None = None) -> str:
+def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | None = None, fork: bool = True) -> str:
     """Fill the execution cache by ``book/execute_parallel.py`` (the notebooks side by side, ``jobs`` at
-    a time, default one per core) before Sphinx reads them one by one; its report, for the log."""
+    a time, default one per core; forked kernels unless not ``fork``) before Sphinx reads them one by
+    one; its report, for the log."""
     if config.get("execute", {}).get("execute_notebooks") != "cache":
         return ""
     notebooks = notebooks_to_execute(config, book)
@@ -184,7 +187,7 @@ def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | No
         return ""
     proc = subprocess.run([sys.executable, str(book / "execute_parallel.py"),
                            str(output / "_build" / ".jupyter_cache"), *map(str, notebooks),
-                           *(["--jobs", str(jobs)] if jobs else [])],
+                           *(["--jobs", str(jobs)] if jobs else []), *([] if fork else ["--no-fork"])],
                           cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=external_tools.environment())
     if proc.returncode:  # the notebooks it did not store are executed by Sphinx, one after another
@@ -236,11 +239,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--output", type=Path, help="output folder (default: book/)")
     parser.add_argument("--fresh", action="store_true", help="drop the execution cache first")
     parser.add_argument("--jobs", type=int, help="notebooks executed at a time (default: one per core)")
+    parser.add_argument("--no-fork", action="store_true", help="start every kernel as a program of its own")
     args = parser.parse_args(argv)
     from import_costs import skip_unused_optional_imports  # beside this script, on sys.path
 
     skip_unused_optional_imports()  # this process reads the notebooks with myst-nb, which imports nbformat
-    result = build(args.output, args.only, args.fresh, jobs=args.jobs)
+    result = build(args.output, args.only, args.fresh, jobs=args.jobs, fork=not args.no_fork)
     status = "OK" if result.ok else f"FAILED (exit status {result.returncode})"
     print(f"book build {status}: open {result.html / 'index.html'}")
     return result.returncode

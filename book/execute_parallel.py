@@ -9,16 +9,22 @@ first, and stored in the cache under the hash myst-nb looks up. Sphinx then find
 cached, and the outputs are those a serial build gives. A notebook that fails is not stored:
 Sphinx executes it again and reports the error as usual.
 
+The kernels are forked from one process that has imported the modules every chapter imports
+(book/forked_kernels.py): each notebook still gets a new process of its own, without paying for
+those imports again (``--no-fork``: every kernel started as a program of its own).
+
 Usage: ``python book/execute_parallel.py CACHE_FOLDER NOTEBOOK.md ...`` (``--jobs N``, default:
-the number of cores). Run it with the environment the build gives the kernels
+the number of cores; ``--no-fork``). Run it with the environment the build gives the kernels
 (:func:`mfm_sym.external_tools.environment`).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
@@ -29,6 +35,7 @@ if __name__ == "__main__":  # before nbformat is imported; the worker processes 
 
     skip_unused_optional_imports()
 
+import forked_kernels  # noqa: E402  (beside this script)
 import nbformat  # noqa: E402
 import yaml  # noqa: E402
 #: myst-nb's reader type of a MyST Markdown notebook, as myst-nb records it in the cache's project
@@ -51,21 +58,27 @@ def _timeout(book: Path) -> int:
     return int(config.get("execute", {}).get("timeout", 30))
 
 
-def _execute(path: str, book: str) -> tuple[str, str | None, float, str | None]:
-    """(path, executed notebook as JSON or None on failure, seconds, error) — in a worker process."""
+def _execute(path: str, book: str, forks: str | None = None) -> tuple[str, str | None, float, str | None]:
+    """(path, executed notebook as JSON or None on failure, seconds, error) — in a worker process;
+    the kernel is forked by the server at ``forks`` when given (book/forked_kernels.py)."""
     from jupyter_cache.executors.utils import single_nb_execution
 
     nb = read_notebook(Path(path), Path(book))
+    options = {"kernel_manager_class": forked_kernels.kernel_manager_class(forks)} if forks else {}
     result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=_timeout(Path(book)),
-                                 allow_errors=False, meta_override=True)
+                                 allow_errors=False, meta_override=True, **options)
     if result.err is not None:
         return path, None, result.time, f"{type(result.err).__name__}: {result.err}"
     return path, nbformat.writes(nb), result.time, None
 
 
-def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, book: Path = BOOK) -> dict[str, float]:
+def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, book: Path = BOOK,
+            fork: bool = True) -> dict[str, float]:
     """Execute the ``notebooks`` missing from the jupyter-cache at ``cache_folder``, ``jobs`` at a time,
-    and store them there; returns the seconds each took (a failure: ``nan``, printed to stderr)."""
+    and store them there; returns the seconds each took (a failure: ``nan``, printed to stderr).
+
+    With ``fork``, the kernels are forked from one process that has imported the common modules
+    (book/forked_kernels.py); if that server cannot start, each kernel is started as usual."""
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
@@ -89,8 +102,10 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
         # BLAS threads spinning on a busy core cost more than they save (1.2x the CPU time on two cores)
         for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
             os.environ.setdefault(name, "1")
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(_execute, str(p), str(book)) for p in missing]
+    with tempfile.TemporaryDirectory() as folder, contextlib.ExitStack() as stack:
+        forks = _fork_server(stack, Path(folder), book) if fork else None
+        pool = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+        futures = [pool.submit(_execute, str(p), str(book), forks) for p in missing]
         for future in as_completed(futures):
             path, text, took, error = future.result()
             seconds[Path(path).name] = took if error is None else float("nan")
@@ -104,14 +119,25 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
     return seconds
 
 
+def _fork_server(stack: contextlib.ExitStack, folder: Path, book: Path) -> str | None:
+    """The address of a kernel fork server entered into ``stack``, or None (printed) when it cannot start."""
+    try:
+        return stack.enter_context(forked_kernels.ForkServer(folder, cwd=book)).address
+    except (forked_kernels.ForkServerError, OSError) as error:
+        print(f"each kernel is started on its own: {error}", file=sys.stderr)
+        return None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("cache", type=Path, help="the jupyter-cache folder (<output>/_build/.jupyter_cache)")
     parser.add_argument("notebooks", type=Path, nargs="*", help="the MyST Markdown notebooks to execute")
     parser.add_argument("--jobs", type=int, default=None, help="notebooks executed at a time (default: cores)")
+    parser.add_argument("--no-fork", action="store_true",
+                        help="start every kernel as a program of its own (default: forked, book/forked_kernels.py)")
     args = parser.parse_args(argv)
     start = time.perf_counter()
-    seconds = execute(args.cache, [p.resolve() for p in args.notebooks], args.jobs)
+    seconds = execute(args.cache, [p.resolve() for p in args.notebooks], args.jobs, fork=not args.no_fork)
     listing = ", ".join(f"{name} {s:.0f} s" for name, s in sorted(seconds.items(), key=lambda kv: -kv[1]))
     print(f"executed {len(seconds)} notebooks in {time.perf_counter() - start:.0f} s wall ({listing or 'all cached'})")
     return 0
