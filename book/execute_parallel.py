@@ -82,29 +82,31 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
-    Path(cache_folder).mkdir(parents=True, exist_ok=True)
-    cache = get_cache(str(cache_folder))
-    code_size: dict[Path, int] = {}
-    for path in notebooks:
-        nb = read_notebook(path, book)
-        try:
-            cache.match_cache_notebook(nb)
-        except KeyError:
-            code_size[path] = sum(len(c.source) for c in nb.cells if c.cell_type == "code")
-    # longest first: the size of a notebook's code is a fair guess of its running time
-    missing = sorted(code_size, key=lambda p: -code_size[p])
-    seconds: dict[str, float] = {}
-    if not missing:
-        return seconds
-    workers = max(1, min(jobs or os.cpu_count() or 1, len(missing)))
+    workers = max(1, min(jobs or os.cpu_count() or 1, len(notebooks)))
     if workers > 1:
         # one thread of linear algebra per kernel: the kernels side by side already use every core, and
         # BLAS threads spinning on a busy core cost more than they save (1.2x the CPU time on two cores)
         for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
             os.environ.setdefault(name, "1")
+    seconds: dict[str, float] = {}
     with tempfile.TemporaryDirectory() as folder, contextlib.ExitStack() as stack:
-        forks = _fork_server(stack, Path(folder), book) if fork else None
-        pool = stack.enter_context(ProcessPoolExecutor(max_workers=workers))
+        # the server imports while the notebooks are read and looked up in the cache
+        server = stack.enter_context(forked_kernels.ForkServer(Path(folder), cwd=book)) if fork and notebooks else None
+        Path(cache_folder).mkdir(parents=True, exist_ok=True)
+        cache = get_cache(str(cache_folder))
+        code_size: dict[Path, int] = {}
+        for path in notebooks:
+            nb = read_notebook(path, book)
+            try:
+                cache.match_cache_notebook(nb)
+            except KeyError:
+                code_size[path] = sum(len(c.source) for c in nb.cells if c.cell_type == "code")
+        # longest first: the size of a notebook's code is a fair guess of its running time
+        missing = sorted(code_size, key=lambda p: -code_size[p])
+        if not missing:
+            return seconds
+        forks = _fork_server_address(server) if server else None
+        pool = stack.enter_context(ProcessPoolExecutor(max_workers=min(workers, len(missing))))
         futures = [pool.submit(_execute, str(p), str(book), forks) for p in missing]
         for future in as_completed(futures):
             path, text, took, error = future.result()
@@ -119,10 +121,10 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
     return seconds
 
 
-def _fork_server(stack: contextlib.ExitStack, folder: Path, book: Path) -> str | None:
-    """The address of a kernel fork server entered into ``stack``, or None (printed) when it cannot start."""
+def _fork_server_address(server: forked_kernels.ForkServer) -> str | None:
+    """The address of the kernel fork ``server``, or None (printed) when it did not start."""
     try:
-        return stack.enter_context(forked_kernels.ForkServer(folder, cwd=book)).address
+        return server.address
     except (forked_kernels.ForkServerError, OSError) as error:
         print(f"each kernel is started on its own: {error}", file=sys.stderr)
         return None

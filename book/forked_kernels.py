@@ -196,23 +196,39 @@ def _read_line(connection: socket.socket) -> dict:
 
 
 class ForkServer:
-    """A running fork server (``with ForkServer(folder) as server: ... server.address``)."""
+    """A fork server started in the background (``with ForkServer(folder) as server: ... server.address``).
+
+    It imports :data:`PRELOAD` while the caller goes on; :attr:`address` waits until it listens."""
 
     def __init__(self, folder: Path, cwd: Path | None = None):
-        self.address = str(Path(folder) / "kernels.sock")
+        self._address = str(Path(folder) / "kernels.sock")
         # the kernels write to the server's standard output and error as a kernel started by
         # jupyter-client writes to its notebook process's: the readiness line comes on a pipe of its own
         ready_read, ready_write = os.pipe()
-        self._process = subprocess.Popen([sys.executable, __file__, self.address, str(ready_write)],
+        self._process = subprocess.Popen([sys.executable, __file__, self._address, str(ready_write)],
                                          stdin=subprocess.PIPE, cwd=cwd, pass_fds=(ready_write,))
         os.close(ready_write)
-        with os.fdopen(ready_read, "rb") as answer:
-            line = answer.readline()
-        if line.strip() != b"ready":
-            self.close()
-            raise ForkServerError(f"the kernel fork server did not start (exit status {self._process.poll()})")
+        self._ready = os.fdopen(ready_read, "rb")
+        self._listening = False
+
+    @property
+    def address(self) -> str:
+        """The server's Unix socket, once it listens (raises :class:`ForkServerError` if it never does)."""
+        if not self._listening:
+            with self._ready:
+                line = self._ready.readline()
+            if line.strip() != b"ready":
+                self.close()
+                raise ForkServerError(f"the kernel fork server did not start (exit status {self._process.poll()})")
+            self._listening = True
+        return self._address
 
     def close(self) -> None:
+        """Stop the server, and with it every kernel it forked that still runs."""
+        if not self._ready.closed:
+            self._ready.close()
+        if not self._listening:  # never asked for (every notebook was cached) or never ready: no kernel to end
+            self._process.kill()
         if self._process.stdin and not self._process.stdin.closed:
             self._process.stdin.close()
         try:
