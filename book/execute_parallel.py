@@ -11,7 +11,10 @@ Sphinx executes it again and reports the error as usual.
 
 The kernels are forked from one process that has imported the modules every chapter imports
 (book/forked_kernels.py): each notebook still gets a new process of its own, without paying for
-those imports again (``--no-fork``: every kernel started as a program of its own).
+those imports again (``--no-fork``: every kernel started as a program of its own). The kernels
+keep the exercise variants they compute in one folder (``$MFM_EXERCISE_CACHE``, see
+:mod:`mfm_sym.exercises.web`), so that the variants a chapter and the bank's chapter both show are
+computed once.
 
 Usage: ``python book/execute_parallel.py CACHE_FOLDER NOTEBOOK.md ...`` (``--jobs N``, default:
 the number of cores; ``--no-fork``). Run it with the environment the build gives the kernels
@@ -38,6 +41,9 @@ if __name__ == "__main__":  # before nbformat is imported; the worker processes 
 import forked_kernels  # noqa: E402  (beside this script)
 import nbformat  # noqa: E402
 import yaml  # noqa: E402
+#: mfm_sym.exercises.web.CACHE_VARIABLE: the folder where the kernels keep the exercise variants they
+#: compute (the chapters and the bank's chapter show the same ones), one folder per run
+EXERCISE_CACHE_VARIABLE = "MFM_EXERCISE_CACHE"
 #: myst-nb's reader type of a MyST Markdown notebook, as myst-nb records it in the cache's project
 MYST_READ_DATA = {"type": "plugin", "name": "myst_nb_md"}
 
@@ -90,6 +96,9 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
             os.environ.setdefault(name, "1")
     seconds: dict[str, float] = {}
     with tempfile.TemporaryDirectory() as folder, contextlib.ExitStack() as stack:
+        if EXERCISE_CACHE_VARIABLE not in os.environ:  # for the kernels (a folder the user named stays)
+            os.environ[EXERCISE_CACHE_VARIABLE] = str(Path(folder) / "exercise-variants")
+            stack.callback(os.environ.pop, EXERCISE_CACHE_VARIABLE, None)
         # the server imports while the notebooks are read and looked up in the cache
         server = stack.enter_context(forked_kernels.ForkServer(Path(folder), cwd=book)) if fork and notebooks else None
         Path(cache_folder).mkdir(parents=True, exist_ok=True)

@@ -677,9 +677,22 @@ def rotation_entries(prefix: str, meaning: str = "R_{ij}", matrix: str = "R") ->
             for i in (1, 2, 3) for j in (1, 2, 3)]
 
 
-def register_external(tmpl: ExerciseTemplate) -> None:
+#: ids of exercises registered by :func:`register_external` that are not the package's own
+_EXTERNAL: set[str] = set()
+
+
+def register_external(tmpl: ExerciseTemplate, *, shipped: bool = False) -> None:
     """Register (or replace) an exercise that is not one of the package's templates, such as one read
-    from a course's exercise file (:mod:`mfm_sym.exercises.authoring`); cached variants are dropped."""
+    from a course's exercise file (:mod:`mfm_sym.exercises.authoring`); cached variants are dropped.
+    ``shipped``: the exercise is one of the package's own exercise files (``mfm_sym/exercises/builtin``)."""
     _load_templates()
     _REGISTRY[tmpl.id] = tmpl
+    (_EXTERNAL.discard if shipped else _EXTERNAL.add)(tmpl.id)
     _exercise.cache_clear()
+
+
+def is_shipped(exercise_id: str) -> bool:
+    """Whether ``exercise_id`` is one of the package's own exercises (a template or a built-in file),
+    so that everything about it is determined by the installed package."""
+    _load_templates()
+    return exercise_id in _REGISTRY and exercise_id not in _EXTERNAL

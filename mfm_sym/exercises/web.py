@@ -13,6 +13,12 @@ the first widget shown by this Python process.  In a notebook whose first widget
 again later, show :func:`checker_script` once in its own cell (or pass ``include_script=True``);
 a widget that finds no checker on the page says so.  Nothing is fetched from the network.
 
+Computing a variant (its keys simplified, evaluated at the sample points) is most of a widget's
+cost. When ``$MFM_EXERCISE_CACHE`` names a folder, each variant of the package's own exercises is
+kept there as JSON, keyed by exercise, seed, whether answers are revealed, and a fingerprint of
+the installed mfm_sym and sympy (:func:`package_fingerprint`); the book build sets it for its
+chapters, which show the same variants in their own pages and in the bank's chapter.
+
 >>> html = widget_html("ch04.pendulum.B", seed=1, variants=1, include_script=False)
 >>> "mfm-exercise" in html and "answer_check" not in html
 True
@@ -23,15 +29,19 @@ from __future__ import annotations
 import hashlib
 import html as html_lib
 import json
+import os
 import re
 from functools import lru_cache
 from pathlib import Path
 from typing import Iterable
 
-from .bank import exercise
+from .bank import exercise, is_shipped
 
 __all__ = ["browser_widget", "widget_html", "checker_script", "checker_script_html", "standalone_page",
-           "markdown_to_html", "widget_data"]
+           "markdown_to_html", "widget_data", "package_fingerprint", "CACHE_VARIABLE"]
+
+#: the environment variable naming a folder for computed variants (see the module docstring)
+CACHE_VARIABLE = "MFM_EXERCISE_CACHE"
 
 _JS_DIR = Path(__file__).resolve().parent / "js"
 _SCRIPT_SHOWN = False
@@ -248,23 +258,65 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3, reveal_after
     if reveal_after is not None and (isinstance(reveal_after, bool) or not isinstance(reveal_after, int)
                                      or not 1 <= reveal_after <= 100):
         raise ValueError(f"browser_widget: reveal_after must be None or a whole number from 1 to 100, not {reveal_after!r}")
-    out = []
-    for s in range(seed, seed + variants):
-        ex = exercise(exercise_id, s)
-        parts = []
-        for name in ex.parts:
-            part = ex.part(name)
-            label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
-            entry = {"name": name, "box_html": _box_html(name, markdown_to_html(label), reveal_after is not None),
-                     "expected": ex.export(name)}
-            if part.wrong:  # named mistakes: their values, to tell their feedback
-                entry["wrong"] = [{"name": w.name, "feedback": w.feedback, "expected": ex.export(name, w.answer)}
-                                  for w in part.wrong]
-            if reveal_after is not None:
-                entry["answer"] = {"text": ex.answer_text(name), "latex": ex.answer_latex(name)}
-            parts.append(entry)
-        out.append({"seed": s, "prompt_html": markdown_to_html(ex.prompt), "parts": parts})
+    out = [_variant(exercise_id, s, reveal_after is not None)["data"] for s in range(seed, seed + variants)]
     return {"exercise": exercise_id, "variants": out, "reveal_after": reveal_after}
+
+
+def _variant(exercise_id: str, seed: int, reveal: bool) -> dict:
+    """``{"data": one variant of widget_data, "hints": the parts' hints}``, from ``$MFM_EXERCISE_CACHE``
+    when it holds it (the package's own exercises only), else computed (and kept there)."""
+    folder = os.environ.get(CACHE_VARIABLE)
+    path = None
+    if folder and is_shipped(exercise_id):
+        key = json.dumps([package_fingerprint(), exercise_id, seed, reveal])
+        path = Path(folder) / f"variant-{hashlib.sha256(key.encode()).hexdigest()[:32]}.json"
+        try:
+            return json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            pass  # not there yet (or cut short by a crash): computed below
+    ex = exercise(exercise_id, seed)
+    parts = []
+    for name in ex.parts:
+        part = ex.part(name)
+        label = f"`{name}`: {part.ask}" if part.ask else f"`{name}`"   # the answer's name, as code
+        entry = {"name": name, "box_html": _box_html(name, markdown_to_html(label), reveal),
+                 "expected": ex.export(name)}
+        if part.wrong:  # named mistakes: their values, to tell their feedback
+            entry["wrong"] = [{"name": w.name, "feedback": w.feedback, "expected": ex.export(name, w.answer)}
+                              for w in part.wrong]
+        if reveal:
+            entry["answer"] = {"text": ex.answer_text(name), "latex": ex.answer_latex(name)}
+        parts.append(entry)
+    variant = {"data": {"seed": seed, "prompt_html": markdown_to_html(ex.prompt), "parts": parts}, "hints": _hints(ex)}
+    if path is not None:
+        try:  # written whole, then renamed: a reader never sees half a file
+            Path(folder).mkdir(parents=True, exist_ok=True)
+            partial = path.with_suffix(f".{os.getpid()}.tmp")
+            partial.write_text(json.dumps(variant), encoding="utf-8")
+            os.replace(partial, path)
+        except OSError:
+            pass  # a folder that cannot be written to only means no cache
+    return variant
+
+
+def _hints(ex) -> list[str]:
+    return [f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints]
+
+
+@lru_cache(maxsize=1)
+def package_fingerprint() -> str:
+    """A hash of sympy's version and of every source file of the installed mfm_sym (its vendored
+    files aside): a kept variant is used only by the code that computed it."""
+    import sympy
+
+    root = Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256(sympy.__version__.encode())
+    for path in sorted(root.rglob("*")):
+        relative = path.relative_to(root)
+        if path.is_file() and relative.parts[0] != "vendor" and "__pycache__" not in relative.parts \
+                and path.suffix in (".py", ".toml", ".json", ".yaml", ".yml", ".md", ".js", ".txt"):
+            digest.update(relative.as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()
 
 
 def _box_html(name: str, label_html: str, reveal: bool = False) -> str:
@@ -299,8 +351,9 @@ def widget_html(exercise_id: str, seed: int = 0, variants: int = 3, include_scri
     data = widget_data(exercise_id, seed, variants, reveal_after)
     first = data["variants"][0]
     if hint is None:  # the hints an exercise file gives its parts
-        ex = exercise(exercise_id, seed)
-        hint = "\n\n".join(f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints) or None
+        kept = os.environ.get(CACHE_VARIABLE) and is_shipped(exercise_id)
+        hints = _variant(exercise_id, seed, reveal_after is not None)["hints"] if kept else _hints(exercise(exercise_id, seed))
+        hint = "\n\n".join(hints) or None
     uid = "mfm-ex-" + hashlib.sha256(f"{exercise_id}|{seed}|{variants}".encode()).hexdigest()[:12]
     parts = [
         checker_script_html() if include_script else "",

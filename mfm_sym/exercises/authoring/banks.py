@@ -67,7 +67,7 @@ def register_bank(folder: "str | Path", *, builtin: bool = False) -> list[str]:
         _ROOTS[ef.id] = Path(folder).resolve()
         if builtin:
             _BUILTIN.add(ef.id)
-        bank.register_external(ef.template())
+        bank.register_external(ef.template(), shipped=builtin)
     return [ef.id for ef in files]
 
 
