@@ -38,6 +38,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
@@ -146,17 +147,18 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
                     "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
         # the live cells' files are staged while Sphinx, on one core, reads and writes the pages
         site = Path(tmp) / "live_site"
-        staging = side.submit(_live_assets().stage, site, output / "_build" / ".live_cache") \
+        staging = side.submit(_timed, _live_assets().stage, site, output / "_build" / ".live_cache") \
             if (book / "live").is_dir() else None
+        start = time.perf_counter()
         # the kernels, matplotlib and IPython get a home folder of their own: no user's start-up
         # files, kernel specs or caches change what the book shows
         proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True, env=external_tools.environment())
-        log += proc.stdout
+        log += proc.stdout + f"Sphinx: {time.perf_counter() - start:.0f} s wall\n"
         if staging is not None:
-            staging.result()
+            staged = staging.result()
             if html.is_dir():
-                log += f"live cells: staged in {_move_live_site(site, html)}\n"
+                log += f"live cells: staged in {_move_live_site(site, html)} ({staged:.0f} s wall, beside Sphinx)\n"
     if echo:
         print(log)
     return BuildResult(proc.returncode, log, html)
@@ -193,6 +195,13 @@ def _execute_side_by_side(config: dict, output: Path, book: Path, jobs: int | No
     if proc.returncode:  # the notebooks it did not store are executed by Sphinx, one after another
         return proc.stdout + f"book/execute_parallel.py failed (exit status {proc.returncode})\n"
     return proc.stdout
+
+
+def _timed(function, *args) -> float:
+    """The seconds ``function(*args)`` took."""
+    start = time.perf_counter()
+    function(*args)
+    return time.perf_counter() - start
 
 
 def _move_live_site(site: Path, html: Path) -> Path:

@@ -59,6 +59,20 @@ def read_notebook(path: Path, book: Path = BOOK) -> nbformat.NotebookNode:
                                        add_source_map=True, path=str(path))
 
 
+#: characters of code a notebook of the book runs per second, about (two notebooks side by side)
+CODE_PER_SECOND = 2000
+
+
+def expected_seconds(nb: nbformat.NotebookNode) -> float:
+    """About how long ``nb`` runs: ``mfm_book: execution_seconds`` of its front matter, for the few
+    notebooks whose running time their code does not tell (an optimisation, a long simulation), else
+    the size of its code over :data:`CODE_PER_SECOND`."""
+    given = (nb.metadata.get("mfm_book") or {}).get("execution_seconds")
+    if isinstance(given, (int, float)) and not isinstance(given, bool) and given >= 0:
+        return float(given)
+    return sum(len(c.source) for c in nb.cells if c.cell_type == "code") / CODE_PER_SECOND
+
+
 def _timeout(book: Path) -> int:
     config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
     return int(config.get("execute", {}).get("timeout", 30))
@@ -103,15 +117,14 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
         server = stack.enter_context(forked_kernels.ForkServer(Path(folder), cwd=book)) if fork and notebooks else None
         Path(cache_folder).mkdir(parents=True, exist_ok=True)
         cache = get_cache(str(cache_folder))
-        code_size: dict[Path, int] = {}
+        expected: dict[Path, float] = {}
         for path in notebooks:
             nb = read_notebook(path, book)
             try:
                 cache.match_cache_notebook(nb)
             except KeyError:
-                code_size[path] = sum(len(c.source) for c in nb.cells if c.cell_type == "code")
-        # longest first: the size of a notebook's code is a fair guess of its running time
-        missing = sorted(code_size, key=lambda p: -code_size[p])
+                expected[path] = expected_seconds(nb)
+        missing = sorted(expected, key=lambda p: -expected[p])  # longest first: no long one left for the end
         if not missing:
             return seconds
         forks = _fork_server_address(server) if server else None

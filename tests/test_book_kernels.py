@@ -134,3 +134,20 @@ def test_closing_the_server_ends_its_kernels_and_a_request_that_is_no_kernel_fai
                                              str(tmp_path))
         assert wrong.wait(timeout=20) == 1  # "not an IPython kernel command", and nothing else ran
     assert kernel.wait(timeout=20) == -9 and _gone(kernel.pid)
+
+
+def test_notebooks_are_started_longest_first_by_their_expected_seconds(monkeypatch):
+    """book/execute_parallel.py starts the notebooks that run longest first: a front matter's
+    ``mfm_book: execution_seconds`` where the code's size would mislead (chapter 13b's optimisation
+    is short code), else the size of the code."""
+    monkeypatch.syspath_prepend(str(BOOK))
+    import execute_parallel
+
+    hinted = execute_parallel.read_notebook(BOOK / "ch13b_least_roll_slew.md")
+    plain = execute_parallel.read_notebook(BOOK / "ch02_frames_and_notation.md")
+    code = sum(len(c.source) for c in plain.cells if c.cell_type == "code")
+    assert execute_parallel.expected_seconds(hinted) == hinted.metadata["mfm_book"]["execution_seconds"] >= 10
+    assert execute_parallel.expected_seconds(plain) == code / execute_parallel.CODE_PER_SECOND
+    assert execute_parallel.expected_seconds(hinted) > execute_parallel.expected_seconds(plain)
+    plain.metadata["mfm_book"] = {"execution_seconds": "a while"}  # not a number: the code's size decides
+    assert execute_parallel.expected_seconds(plain) == code / execute_parallel.CODE_PER_SECOND
