@@ -29,20 +29,8 @@ CART = "course.incline_cart.steps"
 
 
 @pytest.fixture(autouse=True)
-def _own_registry():
+def _own_registry(own_exercise_registry):
     """Course exercises registered by a test do not stay in the bank for other tests."""
-    from mfm_sym.exercises.authoring import banks
-
-    bank.list_exercises()
-    saved, files, roots = dict(bank._REGISTRY), dict(banks._FILES), dict(banks._ROOTS)
-    yield
-    bank._REGISTRY.clear()
-    bank._REGISTRY.update(saved)
-    banks._FILES.clear()
-    banks._FILES.update(files)
-    banks._ROOTS.clear()
-    banks._ROOTS.update(roots)
-    bank._exercise.cache_clear()
 
 
 def _sym(name):

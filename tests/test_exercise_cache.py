@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from mfm_sym.exercises import bank, web
-from mfm_sym.exercises.authoring import banks, register_bank
+from mfm_sym.exercises.authoring import register_bank
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE, FILE = "ch03.planar.Omega", "ch04.pendulum.B"  # a Python template and a built-in file
@@ -20,20 +20,8 @@ CART = "course.incline_cart.steps"
 
 
 @pytest.fixture(autouse=True)
-def _own_registry(monkeypatch):
-    bank.list_exercises()
-    saved, external, files, roots = dict(bank._REGISTRY), set(bank._EXTERNAL), dict(banks._FILES), dict(banks._ROOTS)
+def _own_registry(own_exercise_registry, monkeypatch):
     monkeypatch.delenv(web.CACHE_VARIABLE, raising=False)
-    yield
-    bank._REGISTRY.clear()
-    bank._REGISTRY.update(saved)
-    bank._EXTERNAL.clear()
-    bank._EXTERNAL.update(external)
-    banks._FILES.clear()
-    banks._FILES.update(files)
-    banks._ROOTS.clear()
-    banks._ROOTS.update(roots)
-    bank._exercise.cache_clear()
 
 
 def _no_computing(*args, **kwargs):
