@@ -130,12 +130,11 @@ def _become_kernel(request: dict) -> None:
         os.environ.clear()
         os.environ.update(request["env"])
         argv = request["argv"]
-        launcher = argv.index("ipykernel_launcher") if "ipykernel_launcher" in argv else None
-        if launcher is None:
-            raise ForkServerError(f"not an IPython kernel command: {argv}")
+        if not forkable(argv):
+            raise ForkServerError(f"not this Python's IPython kernel command: {argv}")
         import ipykernel_launcher  # noqa: F401  (its file name, as sys.argv[0] of a kernel started by -m)
 
-        sys.argv = [ipykernel_launcher.__file__, *argv[launcher + 1:]]
+        sys.argv = [ipykernel_launcher.__file__, *argv[3:]]
         # as ipykernel_launcher does: no script folder on sys.path (IPython puts the working folder back)
         if sys.path and Path(sys.path[0]).resolve() == Path(__file__).resolve().parent:
             del sys.path[0]
@@ -305,6 +304,12 @@ class ForkedProcess:
         self.send_signal(signal.SIGKILL)
 
 
+def forkable(cmd: list[str]) -> bool:
+    """Whether the kernel command ``cmd`` is this Python's ``-m ipykernel_launcher``, which the server can fork."""
+    return (len(cmd) >= 3 and list(cmd[1:3]) == ["-m", "ipykernel_launcher"]
+            and os.path.abspath(cmd[0]) == os.path.abspath(sys.executable))
+
+
 def kernel_manager_class(address: str) -> type:
     """An ``AsyncKernelManager`` (for nbclient's ``kernel_manager_class``) whose kernels the server at ``address`` forks."""
     import uuid
@@ -314,6 +319,8 @@ def kernel_manager_class(address: str) -> type:
 
     class ForkingProvisioner(LocalProvisioner):
         async def launch_kernel(self, cmd, **kwargs):
+            if not forkable(cmd):  # another kernel (another Python): started as a program, as usual
+                return await super().launch_kernel(cmd, **kwargs)
             env = dict(kwargs.get("env") or os.environ)
             env["JPY_PARENT_PID"] = str(os.getpid())  # as jupyter-client's launcher sets it on Unix
             cwd = str(kwargs.get("cwd") or Path.cwd())

@@ -132,7 +132,7 @@ def test_closing_the_server_ends_its_kernels_and_a_request_that_is_no_kernel_fai
         assert kernel.poll() is None and not _gone(kernel.pid, within=0.1)
         wrong = forked_kernels.ForkedProcess(running.address, [sys.executable, "-c", "pass"], dict(os.environ),
                                              str(tmp_path))
-        assert wrong.wait(timeout=20) == 1  # "not an IPython kernel command", and nothing else ran
+        assert wrong.wait(timeout=20) == 1  # "not this Python's IPython kernel command", and nothing else ran
     assert kernel.wait(timeout=20) == -9 and _gone(kernel.pid)
 
 
@@ -151,3 +151,11 @@ def test_notebooks_are_started_longest_first_by_their_expected_seconds(monkeypat
     assert execute_parallel.expected_seconds(hinted) > execute_parallel.expected_seconds(plain)
     plain.metadata["mfm_book"] = {"execution_seconds": "a while"}  # not a number: the code's size decides
     assert execute_parallel.expected_seconds(plain) == code / execute_parallel.CODE_PER_SECOND
+
+
+def test_only_this_pythons_ipython_kernel_is_forked():
+    """Any other kernel command (another Python, another program) is started as jupyter-client starts it."""
+    assert forked_kernels.forkable([sys.executable, "-m", "ipykernel_launcher", "-f", "kernel.json"])
+    assert not forked_kernels.forkable(["/opt/other/bin/python", "-m", "ipykernel_launcher", "-f", "kernel.json"])
+    assert not forked_kernels.forkable([sys.executable, "-c", "pass"])
+    assert not forked_kernels.forkable([sys.executable])
