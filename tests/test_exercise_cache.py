@@ -47,6 +47,8 @@ def test_a_broken_kept_variant_is_computed_again(tmp_path, monkeypatch):
     (kept,) = tmp_path.glob("variant-*.json")
     kept.write_text('{"data": {"seed"', encoding="utf-8")  # cut short
     assert web.widget_html(FILE, seed=2, variants=1) == computed
+    kept.write_text('{"data": [], "hints": 3}', encoding="utf-8")  # JSON, but not a variant
+    assert web.widget_html(FILE, seed=2, variants=1) == computed
     monkeypatch.setattr(web, "exercise", _no_computing)
     assert web.widget_html(FILE, seed=2, variants=1) == computed  # and written whole again
 

@@ -271,7 +271,9 @@ def _variant(exercise_id: str, seed: int, reveal: bool) -> dict:
         key = json.dumps([package_fingerprint(), exercise_id, seed, reveal])
         path = Path(folder) / f"variant-{hashlib.sha256(key.encode()).hexdigest()[:32]}.json"
         try:
-            return json.loads(path.read_text(encoding="utf-8"))
+            kept = json.loads(path.read_text(encoding="utf-8"))
+            if isinstance(kept, dict) and isinstance(kept.get("data"), dict) and isinstance(kept.get("hints"), list):
+                return kept
         except (OSError, ValueError):
             pass  # not there yet (or cut short by a crash): computed below
     ex = exercise(exercise_id, seed)
