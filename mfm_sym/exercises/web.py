@@ -253,13 +253,19 @@ def widget_data(exercise_id: str, seed: int = 0, variants: int = 3, reveal_after
     browser checker's data (expected values at the sample points).  Only with ``reveal_after``
     does it also carry each part's answer (typed text and LaTeX), to show after that many
     checked attempts."""
+    return _data_and_hints(exercise_id, seed, variants, reveal_after)[0]
+
+
+def _data_and_hints(exercise_id: str, seed: int, variants: int, reveal_after: int | None) -> tuple[dict, list[str]]:
+    """:func:`widget_data` and the hints of the first variant's parts."""
     if not isinstance(variants, int) or isinstance(variants, bool) or not 1 <= variants <= 20:
         raise ValueError(f"browser_widget: variants must be a whole number from 1 to 20, not {variants!r}")
     if reveal_after is not None and (isinstance(reveal_after, bool) or not isinstance(reveal_after, int)
                                      or not 1 <= reveal_after <= 100):
         raise ValueError(f"browser_widget: reveal_after must be None or a whole number from 1 to 100, not {reveal_after!r}")
-    out = [_variant(exercise_id, s, reveal_after is not None)["data"] for s in range(seed, seed + variants)]
-    return {"exercise": exercise_id, "variants": out, "reveal_after": reveal_after}
+    kept = [_variant(exercise_id, s, reveal_after is not None) for s in range(seed, seed + variants)]
+    data = {"exercise": exercise_id, "variants": [v["data"] for v in kept], "reveal_after": reveal_after}
+    return data, kept[0]["hints"]
 
 
 def _variant(exercise_id: str, seed: int, reveal: bool) -> dict:
@@ -289,7 +295,8 @@ def _variant(exercise_id: str, seed: int, reveal: bool) -> dict:
         if reveal:
             entry["answer"] = {"text": ex.answer_text(name), "latex": ex.answer_latex(name)}
         parts.append(entry)
-    variant = {"data": {"seed": seed, "prompt_html": markdown_to_html(ex.prompt), "parts": parts}, "hints": _hints(ex)}
+    hints = [f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints]
+    variant = {"data": {"seed": seed, "prompt_html": markdown_to_html(ex.prompt), "parts": parts}, "hints": hints}
     if path is not None:
         try:  # written whole, then renamed: a reader never sees half a file
             Path(folder).mkdir(parents=True, exist_ok=True)
@@ -299,10 +306,6 @@ def _variant(exercise_id: str, seed: int, reveal: bool) -> dict:
         except OSError:
             pass  # a folder that cannot be written to only means no cache
     return variant
-
-
-def _hints(ex) -> list[str]:
-    return [f"**{p}**: {h}" for p in ex.parts for h in ex.part(p).hints]
 
 
 @lru_cache(maxsize=1)
@@ -350,11 +353,9 @@ def widget_html(exercise_id: str, seed: int = 0, variants: int = 3, include_scri
     exercise file) is shown behind a *Hint* button;
     ``reveal_after`` offers *Show answer* on a part after that many checked, not correct attempts
     (the answer is then in the page's data: leave it ``None`` where answers must stay hidden)."""
-    data = widget_data(exercise_id, seed, variants, reveal_after)
+    data, hints = _data_and_hints(exercise_id, seed, variants, reveal_after)
     first = data["variants"][0]
     if hint is None:  # the hints an exercise file gives its parts
-        kept = os.environ.get(CACHE_VARIABLE) and is_shipped(exercise_id)
-        hints = _variant(exercise_id, seed, reveal_after is not None)["hints"] if kept else _hints(exercise(exercise_id, seed))
         hint = "\n\n".join(hints) or None
     uid = "mfm-ex-" + hashlib.sha256(f"{exercise_id}|{seed}|{variants}".encode()).hexdigest()[:12]
     parts = [
