@@ -4,9 +4,9 @@
 //
 // Runs the Pyodide of PYODIDE_DIR (the npm package the book ships) under Node, unpacks the wheels
 // the way the page does (LIVE_DIR/live_site.py), starts the runner (LIVE_DIR/runner.py) as the page
-// does, compiles every module of the wheels it imported to an unchecked-hash .pyc file (the files of
-// a build never change) and writes them, as paths relative to site-packages, into OUT_ZIP
-// (bytecode.zip); a module imported later is compiled in the page as usual. The page unpacks that archive beside the sources, so that a first visit imports
+// does, keeps every module of the wheels it imported as an unchecked-hash .pyc file (the files of
+// a build never change), made of the code object the import itself compiled (nothing is compiled
+// twice), and writes them, as paths relative to site-packages, into OUT_ZIP (bytecode.zip); a module imported later is compiled in the page as usual. The page unpacks that archive beside the sources, so that a first visit imports
 // sympy, mpmath and mfm_sym without compiling them (compiling is most of their import time in Pyodide).
 import { readFileSync, writeFileSync } from "node:fs";
 import { basename } from "node:path";
@@ -25,22 +25,30 @@ const paths = wheels.map((wheel) => {
 py.FS.writeFile("/home/pyodide/live/mfm_live_site.py", readFileSync(`${liveDir}/live_site.py`));
 py.FS.writeFile("/home/pyodide/live/mfm_live_runner.py", readFileSync(`${liveDir}/runner.py`));
 py.runPython(`
-import importlib.util, os, py_compile, sys, zipfile
+import importlib.machinery, importlib.util, os, sys, zipfile
+from importlib._bootstrap_external import _code_to_hash_pyc
 sys.path.insert(0, "/home/pyodide/live")
 import mfm_live_site
+# every module of site-packages imported from here on is compiled once, by the import itself: its
+# code object is kept as an unchecked-hash .pyc (what py_compile writes) when it is compiled
+site = mfm_live_site.SITE + "/"
+compiled = {}
+source_to_code = importlib.machinery.SourceFileLoader.source_to_code
+def keep(self, data, path, *args, **kwargs):
+    code = source_to_code(self, data, path, *args, **kwargs)
+    if isinstance(path, str) and path.startswith(site) and path.endswith(".py"):
+        compiled[path] = bytes(_code_to_hash_pyc(code, importlib.util.source_hash(data), False))
+    return code
+importlib.machinery.SourceFileLoader.source_to_code = keep
 mfm_live_site.install(${JSON.stringify(paths)})
 import mfm_live_runner
 mfm_live_runner.start(None)
-site = mfm_live_site.SITE + "/"
-sources = sorted({f for m in list(sys.modules.values()) if (f := getattr(m, "__file__", None) or "").startswith(site)
-                  and f.endswith(".py")})
+importlib.machinery.SourceFileLoader.source_to_code = source_to_code
+imported = {getattr(m, "__file__", None) for m in list(sys.modules.values())}
 with zipfile.ZipFile("/home/pyodide/bytecode.zip", "w") as archive:
-    for source in sources:
-        target = importlib.util.cache_from_source(source)
-        py_compile.compile(source, cfile=target, doraise=True,
-                           invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
-        info = zipfile.ZipInfo(os.path.relpath(target, site), (1980, 1, 1, 0, 0, 0))
+    for source in sorted(f for f in compiled if f in imported):
+        info = zipfile.ZipInfo(os.path.relpath(importlib.util.cache_from_source(source), site), (1980, 1, 1, 0, 0, 0))
         info.compress_type = zipfile.ZIP_DEFLATED
-        archive.writestr(info, open(target, "rb").read())
+        archive.writestr(info, compiled[source])
 `);
 writeFileSync(out, py.FS.readFile("/home/pyodide/bytecode.zip"));

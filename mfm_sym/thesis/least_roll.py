@@ -87,18 +87,19 @@ def held_dynamics():
     uphi, uxi = dm.speeds.index("phi_dot"), dm.speeds.index("xi_dot")
     q, u, Mc = ca.MX.sym("q", nq), ca.MX.sym("u", nu), ca.MX.sym("Mc")
 
-    def acc(mc, mb):
-        return cas.accelerations(0, q, u, P, ca.vertcat(mc, mb))
+    def rhs(mc, mb):  # (q̇, u̇) from one evaluation of M*, f and q̇ (cas.rhs)
+        y = cas.rhs(0, q, u, P, ca.vertcat(mc, mb))
+        return y[:nq], y[nq:]
 
-    a0, a1 = acc(Mc, 0), acc(Mc, 1)
+    qd0, a0 = rhs(Mc, 0)
+    _, a1 = rhs(Mc, 1)
     Mb = -a0[uxi] / (a1[uxi] - a0[uxi])
-    f_slew = ca.Function("f_slew", [q, u, Mc], [cas.qdot(0, q, u, P, ca.vertcat(Mc, Mb)), a0 + (a1 - a0) * Mb],
-                         ["q", "u", "Mc"], ["qdot", "udot"])
-    b0 = acc(0, 0)
-    bc, bb = acc(1, 0) - b0, acc(0, 1) - b0
+    f_slew = ca.Function("f_slew", [q, u, Mc], [qd0, a0 + (a1 - a0) * Mb], ["q", "u", "Mc"], ["qdot", "udot"])
+    qd, b0 = rhs(0, 0)
+    bc, bb = rhs(1, 0)[1] - b0, rhs(0, 1)[1] - b0
     S = ca.vertcat(ca.horzcat(bc[uphi], bb[uphi]), ca.horzcat(bc[uxi], bb[uxi]))
     tau = -ca.solve(S, ca.vertcat(b0[uphi], b0[uxi]))
-    f_hold = ca.Function("f_hold", [q, u], [cas.qdot(0, q, u, P, tau), b0 + bc * tau[0] + bb * tau[1], tau[0], tau[1]],
+    f_hold = ca.Function("f_hold", [q, u], [qd, b0 + bc * tau[0] + bb * tau[1], tau[0], tau[1]],
                          ["q", "u"], ["qdot", "udot", "Mc", "Mb"])
     return f_slew, f_hold, dm, cas, p
 
