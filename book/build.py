@@ -95,16 +95,6 @@ def _source_of(name: str, book: Path) -> Path:
     raise FileNotFoundError(f"_toc.yml names {name!r} but neither {name}.md nor {name}.ipynb exists in {book}")
 
 
-def _warm_up_matplotlib() -> None:
-    """Let matplotlib build its font cache now, not inside a cell.
-
-    On a fresh machine the first import logs "building the font cache" to stderr, which the
-    book's ``stderr_output: warn`` would turn into a build warning.
-    """
-    subprocess.run([sys.executable, "-c", "import matplotlib.pyplot"], stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, check=False, env=external_tools.environment())
-
-
 def config_for(only: list[str] | None, book: Path = BOOK) -> dict:
     """The book's ``_config.yml``, with execution restricted to ``only`` when given."""
     config = yaml.safe_load((book / "_config.yml").read_text(encoding="utf8"))
@@ -135,7 +125,6 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
                          "into every page; put assets in book/vendor instead")
     if fresh:
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
-    _warm_up_matplotlib()
     config = config_for(only, book)
     log = _execute_side_by_side(config, output, book, jobs, fork)
     command = jupyter_book_command()

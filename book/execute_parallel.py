@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -128,6 +129,8 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
         if not missing:
             return seconds
         forks = _fork_server_address(server) if server else None
+        if forks is None:  # the fork server, which imports matplotlib.pyplot before any kernel, is not there
+            warm_up_matplotlib()
         pool = stack.enter_context(ProcessPoolExecutor(max_workers=min(workers, len(missing))))
         futures = [pool.submit(_execute, str(p), str(book), forks) for p in missing]
         for future in as_completed(futures):
@@ -141,6 +144,16 @@ def execute(cache_folder: Path, notebooks: list[Path], jobs: int | None = None, 
                                                       data={"execution_seconds": took}),
                                         check_validity=False, overwrite=True)
     return seconds
+
+
+def warm_up_matplotlib() -> None:
+    """Let matplotlib build its font cache now, not inside a cell.
+
+    On a fresh machine the first import logs "building the font cache" to stderr, which the
+    book's ``stderr_output: warn`` would turn into a build warning.
+    """
+    subprocess.run([sys.executable, "-c", "import matplotlib.pyplot"], stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, check=False)
 
 
 def _fork_server_address(server: forked_kernels.ForkServer) -> str | None:
