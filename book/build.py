@@ -17,7 +17,8 @@ a notebook's code, not on mfm_sym, so after changing the package use ``--fresh``
 executes the notebooks one after another; so that a fresh build uses every core, the notebooks
 missing from the cache are first executed side by side into it (``book/execute_parallel.py``, with
 kernels forked from one process that has imported sympy, numpy, matplotlib and mfm_sym:
-``book/forked_kernels.py``), and Sphinx then reads them from the cache.
+``book/forked_kernels.py``), and Sphinx then reads them from the cache. The Sphinx process is started
+first and imports its modules meanwhile (while the notebooks start, a core is often idle).
 
 While Sphinx runs (on one core), ``book/live/assets.py`` stages the live cells' files (book/live:
 the loader, the worker, Pyodide from npm, the sympy/mpmath wheels from PyPI and a wheel of mfm_sym
@@ -50,11 +51,24 @@ from mfm_sym import assets, external_tools
 BOOK = Path(__file__).resolve().parent
 
 
-def jupyter_book_command() -> list[str]:
-    """``jupyter-book`` in this Python, leaving out the optional import that book/import_costs.py names."""
+#: imported by the Sphinx process that :func:`build` starts ahead, while the notebooks are executed:
+#: Jupyter Book, Sphinx, the book's extensions and the package its API reference documents
+SPHINX_PRELOAD = ("jupyter_book.sphinx", "sphinx.application", "myst_nb", "sphinx_book_theme", "sphinx_design",
+                  "sphinx_exercise", "sphinxcontrib.bibtex", "sphinx_togglebutton", "sphinx_copybutton",
+                  "sphinx_external_toc", "sphinx_comments", "sphinx.ext.autodoc", "mfm_sym")
+
+
+def jupyter_book_command(wait: bool = False) -> list[str]:
+    """``jupyter-book`` in this Python, leaving out the optional import that book/import_costs.py names.
+
+    With ``wait`` it imports :data:`SPHINX_PRELOAD` and then waits for a line on its stdin before it
+    starts (stdin closed without one: it exits with status 1)."""
     code = (f"import sys; sys.path.append({str(BOOK)!r}); from import_costs import skip_unused_optional_imports; "
-            "skip_unused_optional_imports(); from jupyter_book.cli.main import main; sys.exit(main())")
-    return [sys.executable, "-c", code]
+            "skip_unused_optional_imports(); from jupyter_book.cli.main import main; ")
+    if wait:
+        code += (f"import importlib; [importlib.import_module(m) for m in {SPHINX_PRELOAD!r}]; "
+                 "sys.stdin.readline() or sys.exit(1); ")
+    return [sys.executable, "-c", code + "sys.exit(main())"]
 
 
 @dataclass
@@ -126,31 +140,38 @@ def build(output: Path | None = None, only: list[str] | None = None, fresh: bool
     if fresh:
         shutil.rmtree(output / "_build" / ".jupyter_cache", ignore_errors=True)
     config = config_for(only, book)
-    log = _execute_side_by_side(config, output, book, jobs, fork)
-    command = jupyter_book_command()
     html = output / "_build" / "html"
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(max_workers=1) as side:
         config_path = Path(tmp) / "_config.yml"
         config_path.write_text(yaml.safe_dump(config), encoding="utf8")
-        command += ["build", str(book), "--path-output", str(output), "--config", str(config_path),
-                    "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going", "--builder", "html"]
+        command = [*jupyter_book_command(wait=True), "build", str(book), "--path-output", str(output),
+                   "--config", str(config_path), "--toc", str(book / "_toc.yml"), "-W", "-n", "--keep-going",
+                   "--builder", "html"]
+        # Sphinx is started now and imports its modules while the notebooks are executed; it reads them
+        # once they are in the cache. The kernels, matplotlib and IPython get a home folder of their own:
+        # no user's start-up files, kernel specs or caches change what the book shows
+        sphinx = subprocess.Popen(command, cwd=book, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True, env=external_tools.environment())
+        try:
+            log = _execute_side_by_side(config, output, book, jobs, fork)
+        except BaseException:
+            sphinx.kill()
+            sphinx.communicate()
+            raise
         # the live cells' files are staged while Sphinx, on one core, reads and writes the pages
         site = Path(tmp) / "live_site"
         staging = side.submit(_timed, _live_assets().stage, site, output / "_build" / ".live_cache") \
             if (book / "live").is_dir() else None
         start = time.perf_counter()
-        # the kernels, matplotlib and IPython get a home folder of their own: no user's start-up
-        # files, kernel specs or caches change what the book shows
-        proc = subprocess.run(command, cwd=book, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              text=True, env=external_tools.environment())
-        log += proc.stdout + f"Sphinx: {time.perf_counter() - start:.0f} s wall\n"
+        out, _ = sphinx.communicate("go\n")
+        log += out + f"Sphinx: {time.perf_counter() - start:.0f} s wall\n"
         if staging is not None:
             staged = staging.result()
             if html.is_dir():
                 log += f"live cells: staged in {_move_live_site(site, html)} ({staged:.0f} s wall, beside Sphinx)\n"
     if echo:
         print(log)
-    return BuildResult(proc.returncode, log, html)
+    return BuildResult(sphinx.returncode, log, html)
 
 
 def notebooks_to_execute(config: dict, book: Path = BOOK) -> list[Path]:
