@@ -6,8 +6,10 @@
 // the way the page does (LIVE_DIR/live_site.py), starts the runner (LIVE_DIR/runner.py) as the page
 // does, keeps every module of the wheels it imported as an unchecked-hash .pyc file (the files of
 // a build never change), made of the code object the import itself compiled (nothing is compiled
-// twice), and writes them, as paths relative to site-packages, into OUT_ZIP (bytecode.zip); a module imported later is compiled in the page as usual. The page unpacks that archive beside the sources, so that a first visit imports
-// sympy, mpmath and mfm_sym without compiling them (compiling is most of their import time in Pyodide).
+// twice), and writes them, as paths relative to site-packages, into OUT_ZIP (bytecode.zip); a module
+// imported later is compiled in the page as usual. The page unpacks that archive beside the sources,
+// so that a first visit imports sympy, mpmath and mfm_sym without compiling them (compiling is most
+// of their import time in Pyodide).
 import { readFileSync, writeFileSync } from "node:fs";
 import { basename } from "node:path";
 import { pathToFileURL } from "node:url";
